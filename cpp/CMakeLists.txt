@@ -1,0 +1,10 @@
+add_library(twowheel
+  src/errors.cpp
+  src/integrators.cpp
+  src/robot_model.cpp
+  src/robot_params.cpp
+)
+add_library(twowheel::twowheel ALIAS twowheel)
+target_include_directories(twowheel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(twowheel PUBLIC Eigen3::Eigen PRIVATE twowheel_warnings)
+target_compile_features(twowheel PUBLIC cxx_std_17)

@@ -1,0 +1,105 @@
+#pragma once
+/// \file robot_model.hpp
+/// Closed-form Lagrangian dynamics τ = M(q) q̈ + H(q, q̇) + G(q) of the planar two-wheel mobile
+/// manipulator (paper eq. (1)–(4)), on a flat floor with rolling without slip.
+///
+/// Conventions (see docs/conventions.md):
+/// - planar X–Z model, X forward along the floor, Z up; every angle positive clockwise as the
+///   paper draws it, so a positive angle tilts a link from +Z towards +X;
+/// - q = (θw, θ0, θ1, θ2, θ3): θw the wheel angle relative to the body (the motor's encoder),
+///   θ0 the passive body angle from the vertical, θ1..θ3 the arm joints each relative to the
+///   previous link; the wheel's absolute angle is θw + θ0 and the axle travels
+///   x = R (θw + θ0), starting from x = 0 at q = 0;
+/// - generalized forces τ = (τw, 0, τ1, τ2, τ3): the body joint is passive.
+///
+/// Every method is const, allocates nothing and is safe to call from many threads at once.
+/// Inputs must be finite (std::invalid_argument otherwise).
+
+#include "twowheel/robot_params.hpp"
+#include "twowheel/types.hpp"
+
+namespace twowheel {
+
+/// M, H and G evaluated together at one state (one set of sines and cosines).
+struct DynamicsTerms {
+  Matrix5 mass_matrix;           ///< M(q), (5,5), kg·m²
+  Vector5 coriolis_centrifugal;  ///< H(q, q̇), (5,), N·m
+  Vector5 gravity;               ///< G(q), (5,), N·m
+};
+
+class RobotModel {
+ public:
+  /// Validates `params` (std::invalid_argument naming the field) and keeps a copy.
+  explicit RobotModel(const RobotParams& params = RobotParams{});
+
+  const RobotParams& params() const { return params_; }
+
+  /// M(q): (5,5) symmetric positive definite inertia matrix, kg·m² (kg·m for rows mixing).
+  /// \param q (5,) rad
+  Matrix5 mass_matrix(const Vector5& q) const;
+
+  /// H(q, q̇): (5,) Coriolis and centrifugal generalized forces, N·m.
+  /// \param q (5,) rad  \param dq (5,) rad/s
+  Vector5 coriolis_centrifugal(const Vector5& q, const Vector5& dq) const;
+
+  /// G(q): (5,) gravity generalized forces, N·m (the derivative of the potential energy).
+  /// \param q (5,) rad
+  Vector5 gravity(const Vector5& q) const;
+
+  /// M, H and G at once. \param q (5,) rad \param dq (5,) rad/s
+  DynamicsTerms dynamics_terms(const Vector5& q, const Vector5& dq) const;
+
+  /// q̈ = M⁻¹ (τ + Jᵀ F − H − G): (5,) rad/s².
+  /// \param q (5,) rad  \param dq (5,) rad/s
+  /// \param tau (5,) generalized forces, N·m; tau[1] is an external torque on the passive body
+  ///        joint, zero on the real robot
+  /// \param wheel_force horizontal external force on the wheel centre, N, positive along +X,
+  ///        mapped through wheel_jacobian()
+  Vector5 forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
+                           double wheel_force = 0.0) const;
+
+  /// τ = M q̈ + H + G: (5,) N·m, the generalized forces that produce q̈ with no external force.
+  /// \param q (5,) rad  \param dq (5,) rad/s  \param ddq (5,) rad/s²
+  Vector5 inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq) const;
+
+  /// ∂x/∂q of the wheel centre's horizontal position: (5,) m, R·(1, 1, 0, 0, 0). A horizontal
+  /// force F on the wheel contributes the generalized force F·wheel_jacobian().
+  Vector5 wheel_jacobian() const;
+
+  /// ½ q̇ᵀ M(q) q̇, J.
+  double kinetic_energy(const Vector5& q, const Vector5& dq) const;
+
+  /// g Σ m_i z_i with heights measured from the floor (z = 0), J.
+  double potential_energy(const Vector5& q) const;
+
+  /// Centre of gravity relative to the wheel axle, (2,) = (x, z), m: paper eq. (5)–(6)
+  /// corrected, Σ m_i p_i / Σ m_i over the body and the three arm masses (the masses the wheel
+  /// carries, as the paper divides). With include_wheel, the wheel's mass (at the axle) joins
+  /// the average.
+  Vector2 cog(const Vector5& q, bool include_wheel = false) const;
+
+  /// World positions of the wheel centre and the four point masses (body, link 1..3 tips):
+  /// (5,2) rows of (x, z), m.
+  MassPositions mass_positions(const Vector5& q) const;
+
+  /// Total mass, kg.
+  double total_mass() const { return total_mass_; }
+
+ private:
+  struct Trig;
+  Trig trig(const Vector5& q) const;
+  Matrix5 mass_matrix(const Trig& t) const;
+  Vector5 coriolis_centrifugal(const Trig& t, const Vector5& dq) const;
+  Vector5 gravity(const Trig& t) const;
+
+  RobotParams params_;
+  // Point masses above the axle, index 0 = body, 1..3 = arm link tips.
+  double mass_[4];
+  double length_[4];        // l0, l1, l2, l3, m
+  double inertia_[4];       // I0, I1, I2, I3, kg·m²
+  double outboard_mass_[4]; // μ_j = Σ_{k ≥ j} m_k, kg: mass carried at or beyond link j
+  double total_mass_;
+  double carried_mass_;     // m0 + m1 + m2 + m3
+};
+
+}  // namespace twowheel

@@ -1,0 +1,207 @@
+#include "twowheel/robot_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "twowheel/errors.hpp"
+
+namespace twowheel {
+
+// The model is derived in absolute coordinates P = (φ, α0, α1, α2, α3): φ = θw + θ0 the
+// wheel's absolute angle and α_j = θ0 + … + θj the absolute angle of link j (link 0 = body).
+// There the chain of point masses on a rolling wheel has the textbook form
+//   Ma(φ,φ)     = m_total R² + I_w
+//   Ma(φ,α_j)   = R μ_j L_j cos α_j
+//   Ma(α_i,α_j) = μ_max(i,j) L_i L_j cos(α_i − α_j) + δ_ij I_i
+//   h_φ   = −R Σ_j μ_j L_j sin α_j α̇_j²,   h_αi = Σ_j μ_max(i,j) L_i L_j sin(α_i − α_j) α̇_j²
+//   g_φ   = 0,                              g_αj = −g μ_j L_j sin α_j
+// with μ_j the mass at or beyond link j. Since P = T q with a constant T, the equations in q
+// are Tᵀ(Ma T q̈ + h + g) = τ: M = Tᵀ Ma T, H = Tᵀ h, G = Tᵀ g (see docs/dynamics.md).
+
+namespace {
+
+// P = T q.
+const Matrix5& coordinate_map() {
+  static const Matrix5 t = (Matrix5() << 1, 1, 0, 0, 0,  //
+                            0, 1, 0, 0, 0,               //
+                            0, 1, 1, 0, 0,               //
+                            0, 1, 1, 1, 0,               //
+                            0, 1, 1, 1, 1)
+                               .finished();
+  return t;
+}
+
+// Tᵀ v, the generalized force in q of a generalized force v in P.
+Vector5 to_joint_space(const Vector5& v) {
+  Vector5 out;
+  out[kArm3] = v[4];
+  out[kArm2] = v[3] + out[kArm3];
+  out[kArm1] = v[2] + out[kArm2];
+  out[kBody] = v[0] + v[1] + out[kArm1];
+  out[kWheel] = v[0];
+  return out;
+}
+
+}  // namespace
+
+struct RobotModel::Trig {
+  double s[4];  // sin α_j
+  double c[4];  // cos α_j
+};
+
+RobotModel::RobotModel(const RobotParams& params) : params_(params) {
+  params_.validate();
+  mass_[0] = params_.body_mass;
+  length_[0] = params_.body_length;
+  inertia_[0] = params_.body_inertia;
+  for (int i = 0; i < 3; ++i) {
+    mass_[i + 1] = params_.link_masses[i];
+    length_[i + 1] = params_.link_lengths[i];
+    inertia_[i + 1] = params_.link_inertias[i];
+  }
+  double outboard = 0.0;
+  for (int j = 3; j >= 0; --j) {
+    outboard += mass_[j];
+    outboard_mass_[j] = outboard;
+  }
+  carried_mass_ = outboard_mass_[0];
+  total_mass_ = carried_mass_ + params_.wheel_mass;
+}
+
+RobotModel::Trig RobotModel::trig(const Vector5& q) const {
+  require_finite(q, "q");
+  Trig t;
+  double alpha = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    alpha += q[kBody + j];
+    t.s[j] = std::sin(alpha);
+    t.c[j] = std::cos(alpha);
+  }
+  return t;
+}
+
+Matrix5 RobotModel::mass_matrix(const Trig& t) const {
+  const double r = params_.wheel_radius;
+  Matrix5 ma;
+  ma(0, 0) = total_mass_ * r * r + params_.wheel_inertia;
+  for (int i = 0; i < 4; ++i) {
+    ma(0, 1 + i) = ma(1 + i, 0) = r * outboard_mass_[i] * length_[i] * t.c[i];
+    for (int j = i; j < 4; ++j) {
+      const double cos_ij = t.c[i] * t.c[j] + t.s[i] * t.s[j];
+      ma(1 + i, 1 + j) = ma(1 + j, 1 + i) = outboard_mass_[j] * length_[i] * length_[j] * cos_ij;
+    }
+    ma(1 + i, 1 + i) += inertia_[i];
+  }
+  const Matrix5& tmap = coordinate_map();
+  Matrix5 m = tmap.transpose() * ma * tmap;
+  m(kWheel, kWheel) += params_.rotor_inertias[0];
+  for (int i = 0; i < 3; ++i) m(kArm1 + i, kArm1 + i) += params_.rotor_inertias[1 + i];
+  return m;
+}
+
+Vector5 RobotModel::coriolis_centrifugal(const Trig& t, const Vector5& dq) const {
+  const double r = params_.wheel_radius;
+  double omega_sq[4];
+  double omega = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    omega += dq[kBody + j];
+    omega_sq[j] = omega * omega;
+  }
+  Vector5 h = Vector5::Zero();
+  for (int j = 0; j < 4; ++j) {
+    h[0] -= r * outboard_mass_[j] * length_[j] * t.s[j] * omega_sq[j];
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      if (i == j) continue;
+      const double sin_ij = t.s[i] * t.c[j] - t.c[i] * t.s[j];
+      h[1 + i] += outboard_mass_[std::max(i, j)] * length_[i] * length_[j] * sin_ij * omega_sq[j];
+    }
+  }
+  return to_joint_space(h);
+}
+
+Vector5 RobotModel::gravity(const Trig& t) const {
+  Vector5 g = Vector5::Zero();
+  for (int j = 0; j < 4; ++j) {
+    g[1 + j] = -params_.gravity * outboard_mass_[j] * length_[j] * t.s[j];
+  }
+  return to_joint_space(g);
+}
+
+Matrix5 RobotModel::mass_matrix(const Vector5& q) const { return mass_matrix(trig(q)); }
+
+Vector5 RobotModel::coriolis_centrifugal(const Vector5& q, const Vector5& dq) const {
+  const Trig t = trig(q);
+  require_finite(dq, "dq");
+  return coriolis_centrifugal(t, dq);
+}
+
+Vector5 RobotModel::gravity(const Vector5& q) const { return gravity(trig(q)); }
+
+DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq) const {
+  const Trig t = trig(q);
+  require_finite(dq, "dq");
+  return DynamicsTerms{mass_matrix(t), coriolis_centrifugal(t, dq), gravity(t)};
+}
+
+Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
+                                     double wheel_force) const {
+  require_finite(tau, "tau");
+  require_finite(wheel_force, "wheel_force");
+  const DynamicsTerms terms = dynamics_terms(q, dq);
+  const Vector5 rhs =
+      tau + wheel_force * wheel_jacobian() - terms.coriolis_centrifugal - terms.gravity;
+  return terms.mass_matrix.llt().solve(rhs);
+}
+
+Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq,
+                                     const Vector5& ddq) const {
+  require_finite(ddq, "ddq");
+  const DynamicsTerms terms = dynamics_terms(q, dq);
+  return terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity;
+}
+
+Vector5 RobotModel::wheel_jacobian() const {
+  Vector5 j = Vector5::Zero();
+  j[kWheel] = j[kBody] = params_.wheel_radius;
+  return j;
+}
+
+double RobotModel::kinetic_energy(const Vector5& q, const Vector5& dq) const {
+  require_finite(dq, "dq");
+  return 0.5 * dq.dot(mass_matrix(q) * dq);
+}
+
+double RobotModel::potential_energy(const Vector5& q) const {
+  const MassPositions p = mass_positions(q);
+  double weighted_height = params_.wheel_mass * p(0, 1);
+  for (int k = 0; k < 4; ++k) weighted_height += mass_[k] * p(1 + k, 1);
+  return params_.gravity * weighted_height;
+}
+
+Vector2 RobotModel::cog(const Vector5& q, bool include_wheel) const {
+  const MassPositions p = mass_positions(q);
+  Vector2 moment = Vector2::Zero();
+  for (int k = 0; k < 4; ++k) {
+    moment += mass_[k] * (p.row(1 + k) - p.row(0)).transpose();
+  }
+  return moment / (include_wheel ? total_mass_ : carried_mass_);
+}
+
+MassPositions RobotModel::mass_positions(const Vector5& q) const {
+  const Trig t = trig(q);
+  const double r = params_.wheel_radius;
+  MassPositions p;
+  p(0, 0) = r * (q[kWheel] + q[kBody]);
+  p(0, 1) = r;
+  for (int k = 0; k < 4; ++k) {
+    p(1 + k, 0) = p(k, 0) + length_[k] * t.s[k];
+    p(1 + k, 1) = p(k, 1) + length_[k] * t.c[k];
+  }
+  // Row 1 (the body) hangs from the axle (row 0); rows 2..4 chain from the previous mass.
+  return p;
+}
+
+}  // namespace twowheel

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs everything the tests need, builds, and runs every test: the C++ suite under ctest
+# and the Python suite under pytest. Run from anywhere: `bash scripts/test.sh`.
+# CI (.ci/run) calls this same script, so the README's test command is what CI proves.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+# System packages: a compiler, CMake's generator and GoogleTest.
+need_apt=()
+command -v g++ >/dev/null || need_apt+=(g++)
+[ -f /usr/include/gtest/gtest.h ] || need_apt+=(libgtest-dev)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${need_apt[@]}"
+fi
+
+# Python environment: the active virtualenv if there is one, else .venv in the checkout.
+if [ -n "${VIRTUAL_ENV:-}" ]; then
+  python="$VIRTUAL_ENV/bin/python"
+else
+  [ -x .venv/bin/python ] || python3 -m venv .venv
+  python="$root/.venv/bin/python"
+fi
+"$python" -m pip install -q --upgrade pip
+# Build tools first so the C++ suite can use the same Eigen (cmeel-eigen) as the wheel.
+"$python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=3.0" "cmeel-eigen>=3.4" cmake ninja
+cmake_bin="$("$python" -c 'import cmake, os; print(os.path.join(cmake.CMAKE_BIN_DIR, "cmake"))')"
+ctest_bin="$(dirname "$cmake_bin")/ctest"
+
+echo "== C++ tests (ctest) =="
+"$cmake_bin" -S . -B build/cpp-tests -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
+  -DTWOWHEEL_WERROR=ON -DPython3_EXECUTABLE="$python"
+"$cmake_bin" --build build/cpp-tests -j "$(nproc)"
+"$ctest_bin" --test-dir build/cpp-tests --output-on-failure -j "$(nproc)"
+
+if [ -f pyproject.toml ]; then
+  echo "== Python tests (pytest) =="
+  "$python" -m pip install -q ".[test]"
+  "$python" -m pytest tests/python -q
+fi
