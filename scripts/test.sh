@@ -39,5 +39,6 @@ echo "== C++ tests (ctest) =="
 if [ -f pyproject.toml ]; then
   echo "== Python tests (pytest) =="
   "$python" -m pip install -q ".[test]"
-  "$python" -m pytest tests/python -q
+  # The venv's bin first, so the tests find the installed `twowheel` console script.
+  PATH="$(dirname "$python"):$PATH" "$python" -m pytest tests/python -q
 fi

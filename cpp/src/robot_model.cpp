@@ -95,6 +95,8 @@ Matrix5 RobotModel::mass_matrix(const Trig& t) const {
   }
   const Matrix5& tmap = coordinate_map();
   Matrix5 m = tmap.transpose() * ma * tmap;
+  // The product is symmetric only up to round-off; make it exactly so.
+  m.triangularView<Eigen::StrictlyLower>() = m.transpose();
   m(kWheel, kWheel) += params_.rotor_inertias[0];
   for (int i = 0; i < 3; ++i) m(kArm1 + i, kArm1 + i) += params_.rotor_inertias[1 + i];
   return m;
@@ -130,20 +132,26 @@ Vector5 RobotModel::gravity(const Trig& t) const {
   return to_joint_space(g);
 }
 
-Matrix5 RobotModel::mass_matrix(const Vector5& q) const { return mass_matrix(trig(q)); }
+Matrix5 RobotModel::mass_matrix(const Vector5& q) const {
+  return require_finite_result(mass_matrix(trig(q)), "mass_matrix");
+}
 
 Vector5 RobotModel::coriolis_centrifugal(const Vector5& q, const Vector5& dq) const {
   const Trig t = trig(q);
   require_finite(dq, "dq");
-  return coriolis_centrifugal(t, dq);
+  return require_finite_result(coriolis_centrifugal(t, dq), "coriolis_centrifugal");
 }
 
-Vector5 RobotModel::gravity(const Vector5& q) const { return gravity(trig(q)); }
+Vector5 RobotModel::gravity(const Vector5& q) const {
+  return require_finite_result(gravity(trig(q)), "gravity");
+}
 
 DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq) const {
   const Trig t = trig(q);
   require_finite(dq, "dq");
-  return DynamicsTerms{mass_matrix(t), coriolis_centrifugal(t, dq), gravity(t)};
+  return DynamicsTerms{require_finite_result(mass_matrix(t), "mass_matrix"),
+                       require_finite_result(coriolis_centrifugal(t, dq), "coriolis_centrifugal"),
+                       require_finite_result(gravity(t), "gravity")};
 }
 
 Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
@@ -153,14 +161,16 @@ Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const 
   const DynamicsTerms terms = dynamics_terms(q, dq);
   const Vector5 rhs =
       tau + wheel_force * wheel_jacobian() - terms.coriolis_centrifugal - terms.gravity;
-  return terms.mass_matrix.llt().solve(rhs);
+  return require_finite_result(Vector5(terms.mass_matrix.llt().solve(rhs)), "forward_dynamics");
 }
 
 Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq,
                                      const Vector5& ddq) const {
   require_finite(ddq, "ddq");
   const DynamicsTerms terms = dynamics_terms(q, dq);
-  return terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity;
+  return require_finite_result(
+      Vector5(terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity),
+      "inverse_dynamics");
 }
 
 Vector5 RobotModel::wheel_jacobian() const {
@@ -171,7 +181,8 @@ Vector5 RobotModel::wheel_jacobian() const {
 
 double RobotModel::kinetic_energy(const Vector5& q, const Vector5& dq) const {
   require_finite(dq, "dq");
-  return 0.5 * dq.dot(mass_matrix(q) * dq);
+  const double energy = 0.5 * dq.dot(mass_matrix(q) * dq);
+  return require_finite_result(Eigen::Matrix<double, 1, 1>(energy), "kinetic_energy")(0);
 }
 
 double RobotModel::potential_energy(const Vector5& q) const {

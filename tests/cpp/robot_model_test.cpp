@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "twowheel/errors.hpp"
 #include "twowheel/integrators.hpp"
 
 namespace twowheel {
@@ -49,7 +50,7 @@ TEST_P(RobotModelTest, MassMatrixIsSymmetricPositiveDefinite) {
   for (int trial = 0; trial < 1000; ++trial) {
     const Vector5 q = rng.uniform(kPi);
     const Matrix5 m = model.mass_matrix(q);
-    ASSERT_LE((m - m.transpose()).cwiseAbs().maxCoeff(), 1e-14 * m.cwiseAbs().maxCoeff());
+    ASSERT_TRUE((m.array() == m.transpose().array()).all()) << "M is not exactly symmetric";
     const Eigen::SelfAdjointEigenSolver<Matrix5> eig(m);
     ASSERT_GT(eig.eigenvalues().minCoeff(), 1e-8) << "q = " << q.transpose();
   }
@@ -239,6 +240,19 @@ TEST(RobotModel, RejectsNonFiniteInputsNamingTheArgument) {
   EXPECT_THROW(model.forward_dynamics(good, good, bad), std::invalid_argument);
   EXPECT_THROW(model.forward_dynamics(good, good, good, INFINITY), std::invalid_argument);
   EXPECT_THROW(model.inverse_dynamics(good, good, bad), std::invalid_argument);
+}
+
+TEST(RobotModel, OverflowFromFiniteInputsIsReportedNotReturned) {
+  const RobotModel model;
+  Vector5 q = Vector5::Zero(), huge = Vector5::Constant(1e200);
+  q[kBody] = 0.3;
+  EXPECT_THROW(model.coriolis_centrifugal(q, huge), SimulationError);
+  EXPECT_THROW(model.forward_dynamics(q, huge, Vector5::Zero()), SimulationError);
+  EXPECT_THROW(model.inverse_dynamics(q, Vector5::Zero(), Vector5::Constant(1e308)),
+               SimulationError);
+  EXPECT_THROW(model.kinetic_energy(q, huge), SimulationError);
+  // Large but representable inputs still give finite answers.
+  EXPECT_TRUE(model.forward_dynamics(q, Vector5::Constant(1e100), Vector5::Zero()).allFinite());
 }
 
 // Largest energy error of the unforced robot released at rest from `q0`, integrated by RK4,

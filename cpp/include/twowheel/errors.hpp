@@ -44,4 +44,18 @@ void require_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
   }
 }
 
+/// Throws SimulationError unless every element of `result` is finite: for a computation whose
+/// finite inputs overflowed (e.g. velocities of 1e200 rad/s squared).
+template <class Derived>
+const Derived& require_finite_result(const Eigen::MatrixBase<Derived>& result, const char* what) {
+  for (Eigen::Index i = 0; i < result.size(); ++i) {
+    const double x = result.derived().data()[i];
+    if (!(x - x == 0.0)) {
+      throw SimulationError(std::string(what) + " overflowed: element " + std::to_string(i) +
+                            " is " + format_value(x) + " for finite inputs");
+    }
+  }
+  return result.derived();
+}
+
 }  // namespace twowheel

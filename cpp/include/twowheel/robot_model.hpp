@@ -13,7 +13,9 @@
 /// - generalized forces τ = (τw, 0, τ1, τ2, τ3): the body joint is passive.
 ///
 /// Every method is const, allocates nothing and is safe to call from many threads at once.
-/// Inputs must be finite (std::invalid_argument otherwise).
+/// Inputs must be finite (std::invalid_argument naming the argument otherwise); finite inputs
+/// so large that a result overflows (say |q̇| ~ 1e160 rad/s) throw SimulationError, so no
+/// method ever returns NaN or infinity.
 
 #include "twowheel/robot_params.hpp"
 #include "twowheel/types.hpp"

@@ -1,0 +1,449 @@
+"""
+Compiled core of twowheel; import from the twowheel package instead.
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['RobotModel', 'RobotParams', 'SimulationError', 'euler_step', 'integrate', 'rk4_step']
+class SimulationError(RuntimeError):
+    """
+    A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
+    """
+class RobotParams:
+    """
+    Physical parameters of the planar two-wheel mobile manipulator (SI units).
+    
+    Defaults are the paper's Table 6, a uniform-disk wheel (``wheel_inertia = ½ m_w R²``) and every
+    other inertia zero: the paper's point masses at the link tips. The body mass sits at
+    ``body_length`` from the wheel axle, where the shoulder joint is; the mass of arm link ``i``
+    sits at the tip of link ``i``.
+    
+    Every field is validated when set: masses, lengths and the radius must be finite and > 0,
+    gravity and the inertias finite and >= 0; otherwise ``ValueError`` names the field and the
+    value. Array fields are returned as tuples (assign a whole new sequence to change them).
+    
+    Parameters
+    ----------
+    wheel_mass : float
+        m_w, kg. The lumped wheel(s); translates with the axle.
+    body_mass : float
+        m0, kg. Point mass at ``body_length`` from the axle.
+    link_masses : array_like, shape (3,)
+        m1..m3, kg, at the link tips.
+    wheel_radius : float
+        R, m.
+    body_length : float
+        l0, m, axle to body mass and shoulder joint.
+    link_lengths : array_like, shape (3,)
+        l1..l3, m.
+    gravity : float
+        g, m/s², magnitude of gravity along -Z.
+    wheel_inertia : float or None
+        I_w, kg·m², about the axle. None (default) means a uniform disk, ½ m_w R², computed from
+        the ``wheel_mass`` and ``wheel_radius`` given here.
+    body_inertia : float
+        I0, kg·m², of the body about its mass point.
+    link_inertias : array_like, shape (3,)
+        I1..I3, kg·m², about the link tips.
+    rotor_inertias : array_like, shape (4,)
+        Reflected rotor inertia J·N², kg·m², of the wheel motor and the three arm motors, added to
+        the diagonal of M at (θw, θ1, θ2, θ3) ("armature" in Pinocchio and MuJoCo).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def paper() -> RobotParams:
+        """
+        The paper's Table 6 (the defaults).
+        """
+    def __copy__(self) -> RobotParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> RobotParams:
+        ...
+    def __eq__(self, arg0: RobotParams) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, wheel_mass: typing.SupportsFloat | typing.SupportsIndex = 8.5, body_mass: typing.SupportsFloat | typing.SupportsIndex = 13.0, link_masses: numpy.typing.ArrayLike = (1.06, 0.84, 0.5), wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, link_lengths: numpy.typing.ArrayLike = (0.2, 0.2, 0.18), gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81, wheel_inertia: typing.SupportsFloat | typing.SupportsIndex | None = None, body_inertia: typing.SupportsFloat | typing.SupportsIndex = 0.0, link_inertias: numpy.typing.ArrayLike = (0.0, 0.0, 0.0), rotor_inertias: numpy.typing.ArrayLike = (0.0, 0.0, 0.0, 0.0)) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, **kwargs) -> RobotParams:
+        """
+        A copy with the given fields changed, e.g. ``p.replace(body_mass=10.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict; ``RobotParams(**d)`` rebuilds it.
+        """
+    @property
+    def body_inertia(self) -> float:
+        """
+        I0, kg·m².
+        """
+    @body_inertia.setter
+    def body_inertia(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def body_length(self) -> float:
+        """
+        l0, m.
+        """
+    @body_length.setter
+    def body_length(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def body_mass(self) -> float:
+        """
+        m0, kg.
+        """
+    @body_mass.setter
+    def body_mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gravity(self) -> float:
+        """
+        g, m/s².
+        """
+    @gravity.setter
+    def gravity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def link_inertias(self) -> tuple:
+        """
+        (I1, I2, I3), kg·m².
+        """
+    @link_inertias.setter
+    def link_inertias(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def link_lengths(self) -> tuple:
+        """
+        (l1, l2, l3), m.
+        """
+    @link_lengths.setter
+    def link_lengths(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def link_masses(self) -> tuple:
+        """
+        (m1, m2, m3), kg.
+        """
+    @link_masses.setter
+    def link_masses(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def rotor_inertias(self) -> tuple:
+        """
+        Reflected rotor inertias of the wheel and arm motors (4,), kg·m².
+        """
+    @rotor_inertias.setter
+    def rotor_inertias(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def total_mass(self) -> float:
+        """
+        Sum of all masses, kg.
+        """
+    @property
+    def wheel_inertia(self) -> float:
+        """
+        I_w about the axle, kg·m².
+        """
+    @wheel_inertia.setter
+    def wheel_inertia(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_mass(self) -> float:
+        """
+        m_w, kg.
+        """
+    @wheel_mass.setter
+    def wheel_mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_radius(self) -> float:
+        """
+        R, m.
+        """
+    @wheel_radius.setter
+    def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RobotModel:
+    """
+    Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot on a flat
+    floor, rolling without slip (paper eq. (1)-(4)).
+    
+    Coordinates ``q = (θw, θ0, θ1, θ2, θ3)``, rad: θw the wheel angle relative to the body (the
+    motor's encoder), θ0 the passive body angle from the vertical, θ1..θ3 the arm joints each
+    relative to the previous link. Angles are positive clockwise as the paper draws them (a positive
+    angle tilts a link from +Z towards +X); the axle travels ``x = R (θw + θ0)``. Generalized forces
+    ``tau = (τw, 0, τ1, τ2, τ3)``, N·m: the body joint is passive.
+    
+    The model is immutable and thread-safe. Every method accepts any array-like of the right
+    length: a wrong length raises ``ValueError`` ("q must have 5 elements, got 4"), a NaN or
+    infinity ``ValueError``, a non-numeric object ``TypeError``. Arrays returned are new float64
+    arrays owned by the caller.
+    
+    Parameters
+    ----------
+    params : RobotParams, optional
+        Physical parameters; the paper's Table 6 by default.
+    """
+    def __getstate__(self) -> tuple[RobotParams]:
+        ...
+    def __init__(self, params: RobotParams | None = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Centre of gravity relative to the wheel axle (paper eq. (5)-(6), corrected).
+        
+        ``Σ m_i p_i / Σ m_i`` over the body and the three arm masses, the masses the wheel carries
+        (the paper's denominator); the printed equations shift the mass indices and drop the
+        cumulative link sums.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        include_wheel : bool, optional
+            Also average in the wheel's mass (at the axle): the whole robot's COG.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (2,)
+            (x, z), m.
+        """
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        Coriolis and centrifugal generalized forces H(q, dq).
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5,)
+            N·m. Quadratic in ``dq``.
+        """
+    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]]:
+        """
+        M, H and G evaluated together.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(M (5, 5) kg·m², H (5,) N·m, G (5,) N·m)``.
+        """
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        Accelerations ``ddq = M⁻¹ (tau + J_wᵀ F - H - G)``.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        tau : array_like, shape (5,)
+            Generalized forces, N·m. ``tau[1]`` is an external torque on the passive body joint, zero
+            on the real robot.
+        wheel_force : float, optional
+            Horizontal external force on the wheel centre, N, positive along +X; it enters as the
+            generalized force ``wheel_force * wheel_jacobian()``.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5,)
+            rad/s².
+        """
+    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        Gravity generalized forces G(q), the gradient of the potential energy.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5,)
+            N·m. ``G[0] = 0`` (gravity does no work on the relative wheel angle on a flat floor);
+            ``G[1] = -g Σm x_cog``: gravity tips the upright body further.
+        """
+    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        Generalized forces ``tau = M ddq + H + G`` that produce ``ddq`` with no external force.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        ddq : array_like, shape (5,)
+            rad/s².
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5,)
+            N·m (``tau[1]`` is nonzero unless ``ddq`` is one the passive joint allows).
+        """
+    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
+        """
+        Kinetic energy ``½ dqᵀ M(q) dq``, J.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        """
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+        """
+        Inertia matrix M(q).
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            Generalized coordinates, rad.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5, 5)
+            Symmetric positive definite, kg·m² (the wheel column mixes in kg·m via R).
+        """
+    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+        """
+        World positions of the wheel centre and the four point masses.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5, 2)
+            Rows: wheel centre, body mass, link 1, 2 and 3 tips; columns (x, z), m. The floor is
+            z = 0 and the axle starts at x = 0 when ``θw + θ0 = 0``.
+        """
+    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
+        """
+        Potential energy ``g Σ m_i z_i``, J, with heights measured from the floor.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        """
+    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (5,)
+            m (per rad).
+        """
+    @property
+    def params(self) -> RobotParams:
+        """
+        A copy of the model's RobotParams.
+        """
+    @property
+    def total_mass(self) -> float:
+        """
+        Total mass, kg.
+        """
+def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    One explicit Euler step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
+    
+    Parameters
+    ----------
+    f : callable
+        ``f(t, x) -> dx`` as in :func:`integrate`.
+    t : float
+        s.
+    x : array_like, shape (n,)
+    dt : float
+        s, finite and > 0.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+    """
+def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex, n_steps: typing.SupportsInt | typing.SupportsIndex, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, method: str = 'rk4') -> tuple:
+    """
+    Integrate ``dx/dt = f(t, x)`` with a fixed step.
+    
+    Parameters
+    ----------
+    f : callable
+        ``f(t, x) -> dx``: ``t`` float, s; ``x`` ndarray (n,); returns an array-like (n,).
+        Exceptions raised by ``f`` propagate unchanged.
+    x0 : array_like, shape (n,)
+        Initial state.
+    dt : float
+        Step, s; finite and > 0.
+    n_steps : int
+        Number of steps, >= 0.
+    t0 : float, optional
+        Initial time, s.
+    method : {"rk4", "euler"}, optional
+        Classical fourth-order Runge-Kutta (default) or explicit Euler.
+    
+    Returns
+    -------
+    time : numpy.ndarray, shape (n_steps + 1,)
+        ``t0 + k dt``, s.
+    states : numpy.ndarray, shape (n_steps + 1, n)
+        One row per sample, the first is ``x0``.
+    
+    Raises
+    ------
+    ValueError
+        Bad arguments, or ``f`` returning the wrong number of values.
+    SimulationError
+        The state became NaN or infinite (the message names the step and time).
+    """
+def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    One classical RK4 step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
+    
+    Parameters
+    ----------
+    f : callable
+        ``f(t, x) -> dx`` as in :func:`integrate`.
+    t : float
+        s.
+    x : array_like, shape (n,)
+    dt : float
+        s, finite and > 0.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+    """
+__version__: str = '0.1.0'
