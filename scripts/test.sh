@@ -31,8 +31,10 @@ cmake_bin="$("$python" -c 'import cmake, os; print(os.path.join(cmake.CMAKE_BIN_
 ctest_bin="$(dirname "$cmake_bin")/ctest"
 
 echo "== C++ tests (ctest) =="
+# The extension is built here too, so the bindings are held to -Wall -Wextra -Werror as well.
 "$cmake_bin" -S . -B build/cpp-tests -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
-  -DTWOWHEEL_WERROR=ON -DPython3_EXECUTABLE="$python"
+  -DTWOWHEEL_WERROR=ON -DTWOWHEEL_BUILD_PYTHON=ON -DPython3_EXECUTABLE="$python" \
+  -DPython_EXECUTABLE="$python" -Dpybind11_DIR="$("$python" -m pybind11 --cmakedir)"
 "$cmake_bin" --build build/cpp-tests -j "$(nproc)"
 "$ctest_bin" --test-dir build/cpp-tests --output-on-failure -j "$(nproc)"
 
