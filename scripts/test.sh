@@ -42,5 +42,16 @@ if [ -f pyproject.toml ]; then
   echo "== Python tests (pytest) =="
   "$python" -m pip install -q ".[test]"
   # The venv's bin first, so the tests find the installed `twowheel` console script.
-  PATH="$(dirname "$python"):$PATH" "$python" -m pytest tests/python -q
+  PATH="$(dirname "$python"):$PATH" TWOWHEEL_STRICT=1 "$python" -m pytest tests/python -q
+
+  # The package supports numpy 1.x as well as 2.x: run the suite once more against numpy 1.26
+  # (without the test-only dependencies, which may need numpy 2).
+  echo "== Python tests against numpy 1.x (pytest) =="
+  [ -x build/venv-numpy1/bin/python ] || python3 -m venv build/venv-numpy1
+  old="$root/build/venv-numpy1/bin/python"
+  "$old" -m pip install -q --upgrade pip
+  "$old" -m pip install -q "numpy>=1.26,<2" pytest hypothesis
+  "$old" -m pip install -q .
+  PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q \
+    --ignore tests/python/test_pinocchio_crosscheck.py --ignore tests/python/test_stub.py
 fi

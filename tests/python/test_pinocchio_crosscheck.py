@@ -13,7 +13,9 @@ import pytest
 
 import twowheel as tw
 
-pin = pytest.importorskip("pinocchio")
+from conftest import import_or_skip
+
+pin = import_or_skip("pinocchio")
 
 
 def build_pinocchio(params: tw.RobotParams):

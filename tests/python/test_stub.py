@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 import twowheel
+from conftest import import_or_skip
 from twowheel import _core
 
 STUB = Path(twowheel.__file__).with_name("_core.pyi")
@@ -42,7 +43,7 @@ def test_the_stub_is_installed_and_covers_every_public_name():
 
 
 def test_the_stub_matches_a_freshly_generated_one():
-    pytest.importorskip("pybind11_stubgen")
+    import_or_skip("pybind11_stubgen")
     out = Path(__import__("tempfile").mkdtemp())
     subprocess.run(
         [sys.executable, "-m", "pybind11_stubgen", "twowheel._core", "-o", str(out)],
