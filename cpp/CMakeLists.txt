@@ -1,5 +1,12 @@
 add_library(twowheel
+  src/acceleration_controller.cpp
+  src/actuator.cpp
+  src/disturbance_observer.cpp
   src/errors.cpp
+  src/friction.cpp
+  src/low_pass_filter.cpp
+  src/reaction_torque_observer.cpp
+  src/workspace_observer.cpp
   src/integrators.cpp
   src/robot_model.cpp
   src/robot_params.cpp

@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "twowheel/errors.hpp"
 
@@ -171,6 +173,15 @@ Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq,
   return require_finite_result(
       Vector5(terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity),
       "inverse_dynamics");
+}
+
+double RobotModel::interactive_torque(const Vector5& q, const Vector5& dq, const Vector5& ddq,
+                                      int joint, double nominal_inertia) const {
+  if (joint < 0 || joint >= kNumCoordinates) {
+    throw std::invalid_argument("joint must be in 0..4, got " + std::to_string(joint));
+  }
+  require_finite(nominal_inertia, "nominal_inertia");
+  return inverse_dynamics(q, dq, ddq)[joint] - nominal_inertia * ddq[joint];
 }
 
 Vector5 RobotModel::wheel_jacobian() const {

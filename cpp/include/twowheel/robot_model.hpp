@@ -64,6 +64,15 @@ class RobotModel {
   /// \param q (5,) rad  \param dq (5,) rad/s  \param ddq (5,) rad/s²
   Vector5 inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq) const;
 
+  /// Interactive torque on one joint for a reaction torque observer, N·m: what the joint's row
+  /// of the dynamics adds to the nominal motor model Mn·q̈_j,
+  ///   τ_int = [M(q) q̈ + H(q, q̇) + G(q)]_j − Mn·q̈_j,
+  /// i.e. coupling, Coriolis/centrifugal and gravity torques plus (M_jj − Mn)·q̈_j.
+  /// \param q (5,) rad \param dq (5,) rad/s \param ddq (5,) rad/s² (estimated accelerations)
+  /// \param joint index into q (0..4) \param nominal_inertia Mn, kg·m²
+  double interactive_torque(const Vector5& q, const Vector5& dq, const Vector5& ddq, int joint,
+                            double nominal_inertia) const;
+
   /// ∂x/∂q of the wheel centre's horizontal position: (5,) m, R·(1, 1, 0, 0, 0). A horizontal
   /// force F on the wheel contributes the generalized force F·wheel_jacobian().
   Vector5 wheel_jacobian() const;

@@ -1,0 +1,27 @@
+#pragma once
+/// \file actuator.hpp
+/// The plant side of one motor: ideal current driver, torque constant, limit, friction.
+
+#include "twowheel/friction.hpp"
+
+namespace twowheel {
+
+/// A motor of the plant (the truth the simulator uses; the controller has only nominal values).
+/// The ideal current driver applies the reference current (eq. (38)), clipped to
+/// ±current_limit; the joint then receives Kt·I minus its friction.
+struct ActuatorParams {
+  double torque_constant = 1.0;  ///< Kt, N·m/A, at the joint (gear ratio included)
+  double current_limit = 1e300;  ///< A, > 0; the torque limit is Kt·current_limit
+  JointFriction friction;        ///< the joint's true friction
+
+  /// Torque the motor applies for `current_reference` (A): Kt·clip(I), N·m.
+  double motor_torque(double current_reference) const;
+
+  /// Torque on the joint, N·m: motor_torque(current) − friction.torque(velocity).
+  double joint_torque(double current_reference, double velocity) const;
+
+  /// Throws std::invalid_argument naming `name`.field.
+  void validate(const char* name = "actuator") const;
+};
+
+}  // namespace twowheel
