@@ -5,6 +5,7 @@ pybind11_add_module(_core
   module.cpp
   bind_integrators.cpp
   bind_model.cpp
+  bind_observers.cpp
   bind_params.cpp
   conversions.cpp
 )

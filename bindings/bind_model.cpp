@@ -174,6 +174,39 @@ numpy.ndarray, shape (5,)
     N·m (``tau[1]`` is nonzero unless ``ddq`` is one the passive joint allows).
 )doc");
 
+  cls.def(
+      "interactive_torque",
+      [](const RobotModel& model, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& ddq,
+         int joint, double nominal_inertia) {
+        return model.interactive_torque(to_vector5(q, "q"), to_vector5(dq, "dq"),
+                                        to_vector5(ddq, "ddq"), joint, nominal_inertia);
+      },
+      py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("joint"), py::arg("nominal_inertia"),
+      R"doc(
+Interactive torque on one joint, for a :class:`ReactionTorqueObserver`.
+
+``[M q̈ + H + G]_joint − nominal_inertia · q̈_joint``: coupling, Coriolis/centrifugal and
+gravity torques plus the nominal-inertia error term.
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad.
+dq : array_like, shape (5,)
+    rad/s.
+ddq : array_like, shape (5,)
+    rad/s², estimated accelerations.
+joint : int
+    Index into q, 0..4 (0: the wheel).
+nominal_inertia : float
+    Mn of that joint's observer, kg·m².
+
+Returns
+-------
+float
+    N·m.
+)doc");
+
   cls.def("wheel_jacobian", &RobotModel::wheel_jacobian, R"doc(
 Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
 

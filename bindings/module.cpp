@@ -9,6 +9,7 @@ namespace py = pybind11;
 void bind_params(py::module_& m);
 void bind_model(py::module_& m);
 void bind_integrators(py::module_& m);
+void bind_observers(py::module_& m);
 }  // namespace twowheel::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -22,4 +23,5 @@ PYBIND11_MODULE(_core, m) {
   twowheel::bindings::bind_params(m);
   twowheel::bindings::bind_model(m);
   twowheel::bindings::bind_integrators(m);
+  twowheel::bindings::bind_observers(m);
 }

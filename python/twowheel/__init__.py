@@ -5,6 +5,11 @@ Pythonic API. Conventions (coordinates, signs, units) are in ``docs/conventions.
 """
 
 from ._core import (
+    AccelerationController,
+    ActuatorParams,
+    DisturbanceObserver,
+    JointFriction,
+    ReactionTorqueObserver,
     RobotModel,
     RobotParams,
     SimulationError,
@@ -12,9 +17,15 @@ from ._core import (
     euler_step,
     integrate,
     rk4_step,
+    WorkspaceObserver,
 )
 
 __all__ = [
+    "AccelerationController",
+    "ActuatorParams",
+    "DisturbanceObserver",
+    "JointFriction",
+    "ReactionTorqueObserver",
     "RobotModel",
     "RobotParams",
     "SimulationError",
@@ -22,4 +33,5 @@ __all__ = [
     "euler_step",
     "integrate",
     "rk4_step",
+    "WorkspaceObserver",
 ]

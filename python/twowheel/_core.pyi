@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['RobotModel', 'RobotParams', 'SimulationError', 'euler_step', 'integrate', 'rk4_step']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'DisturbanceObserver', 'JointFriction', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SimulationError', 'WorkspaceObserver', 'euler_step', 'integrate', 'rk4_step']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -290,6 +290,31 @@ class RobotModel:
             N·m. ``G[0] = 0`` (gravity does no work on the relative wheel angle on a flat floor);
             ``G[1] = -g Σm x_cog``: gravity tips the upright body further.
         """
+    def interactive_torque(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike, joint: typing.SupportsInt | typing.SupportsIndex, nominal_inertia: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Interactive torque on one joint, for a :class:`ReactionTorqueObserver`.
+        
+        ``[M q̈ + H + G]_joint − nominal_inertia · q̈_joint``: coupling, Coriolis/centrifugal and
+        gravity torques plus the nominal-inertia error term.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        ddq : array_like, shape (5,)
+            rad/s², estimated accelerations.
+        joint : int
+            Index into q, 0..4 (0: the wheel).
+        nominal_inertia : float
+            Mn of that joint's observer, kg·m².
+        
+        Returns
+        -------
+        float
+            N·m.
+        """
     def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
         Generalized forces ``tau = M ddq + H + G`` that produce ``ddq`` with no external force.
@@ -375,6 +400,467 @@ class RobotModel:
     def total_mass(self) -> float:
         """
         Total mass, kg.
+        """
+class JointFriction:
+    """
+    Coulomb + viscous joint friction with separate values per direction.
+    
+    The friction torque (a load, N·m, positive for positive velocity) is
+    ``coulomb_pos·s(v) + viscous_pos·v`` for v > 0 and ``coulomb_neg·s(v) + viscous_neg·v``
+    for v < 0, with the sign smoothed as ``s(v) = tanh(v / velocity_band)``: continuous through
+    zero, so fixed-step integration keeps its order; below about ``velocity_band`` the Coulomb part
+    fades (a regularized model, not a sticking one). Immutable.
+    
+    Parameters
+    ----------
+    coulomb_pos, coulomb_neg : float
+        Coulomb friction magnitudes F⁺, F⁻, N·m, >= 0.
+    viscous_pos, viscous_neg : float
+        Viscous coefficients D⁺, D⁻, N·m·s/rad, >= 0.
+    velocity_band : float
+        Width of the smoothed sign, rad/s, > 0.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def symmetric(coulomb: typing.SupportsFloat | typing.SupportsIndex, viscous: typing.SupportsFloat | typing.SupportsIndex, velocity_band: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> JointFriction:
+        """
+        The same Coulomb and viscous values in both directions.
+        
+        Parameters
+        ----------
+        coulomb : float
+            N·m.
+        viscous : float
+            N·m·s/rad.
+        velocity_band : float, optional
+            rad/s.
+        """
+    def __copy__(self) -> JointFriction:
+        ...
+    def __deepcopy__(self, memo: dict) -> JointFriction:
+        ...
+    def __eq__(self, arg0: JointFriction) -> bool:
+        ...
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    def __init__(self, *, coulomb_pos: typing.SupportsFloat | typing.SupportsIndex = 0.0, coulomb_neg: typing.SupportsFloat | typing.SupportsIndex = 0.0, viscous_pos: typing.SupportsFloat | typing.SupportsIndex = 0.0, viscous_neg: typing.SupportsFloat | typing.SupportsIndex = 0.0, velocity_band: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def torque(self, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+        """
+        Friction torque at ``velocity``.
+        
+        Parameters
+        ----------
+        velocity : float or array_like
+            rad/s.
+        
+        Returns
+        -------
+        float or numpy.ndarray
+            N·m, the shape of ``velocity``.
+        """
+    @property
+    def coulomb_neg(self) -> float:
+        """
+        F⁻, N·m.
+        """
+    @property
+    def coulomb_pos(self) -> float:
+        """
+        F⁺, N·m.
+        """
+    @property
+    def velocity_band(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def viscous_neg(self) -> float:
+        """
+        D⁻, N·m·s/rad.
+        """
+    @property
+    def viscous_pos(self) -> float:
+        """
+        D⁺, N·m·s/rad.
+        """
+class ActuatorParams:
+    """
+    A motor of the plant: ideal current driver (eq. (38)), torque constant, current limit, friction.
+    
+    Parameters
+    ----------
+    torque_constant : float
+        Kt, N·m/A at the joint (gear ratio included), > 0.
+    current_limit : float
+        A, > 0 (``inf``: no limit); the torque limit is ``torque_constant * current_limit``.
+    friction : JointFriction, optional
+        The joint's true friction (none by default).
+    """
+    def __copy__(self) -> ActuatorParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> ActuatorParams:
+        ...
+    def __init__(self, *, torque_constant: typing.SupportsFloat | typing.SupportsIndex = 1.0, current_limit: typing.SupportsFloat | typing.SupportsIndex = ..., friction: JointFriction | None = None) -> None:
+        ...
+    def joint_torque(self, current_reference: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Torque on the joint, motor torque minus friction, N·m.
+        
+        Parameters
+        ----------
+        current_reference : float
+            A.
+        velocity : float
+            rad/s.
+        """
+    def motor_torque(self, current_reference: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Torque the motor applies, ``Kt * clip(current_reference)``, N·m.
+        
+        Parameters
+        ----------
+        current_reference : float
+            A.
+        """
+    @property
+    def current_limit(self) -> float:
+        """
+        A.
+        """
+    @property
+    def friction(self) -> JointFriction:
+        """
+        The true JointFriction.
+        """
+    @property
+    def torque_constant(self) -> float:
+        """
+        Kt, N·m/A.
+        """
+class DisturbanceObserver:
+    """
+    Disturbance observer of one motor (paper eq. (46)-(47), Fig. 8).
+    
+    Estimates ``τ_dis = Ktn·I − Mn·q̈``, everything the nominal motor model does not explain,
+    low-passed by ``g/(s + g)``. Discrete-time: the current is held over each sample and the
+    acceleration is the backward difference of the velocity, so the raw estimate
+    ``Ktn·I[k−1] − Mn·(q̇[k] − q̇[k−1])/Ts`` is exact for the nominal plant; the low-pass uses its
+    exact pole ``exp(−g·Ts)``. A step load is estimated as ``1 − exp(−g t)`` at the samples.
+    
+    Parameters
+    ----------
+    gain : float
+        g_ob, rad/s (paper: 30). ``gain * sample_time`` must be in (0, 0.5].
+    nominal_inertia : float
+        Mn, kg·m².
+    nominal_torque_constant : float
+        Ktn, N·m/A.
+    sample_time : float
+        Ts, s.
+    """
+    def __copy__(self) -> DisturbanceObserver:
+        ...
+    def __deepcopy__(self, memo: dict) -> DisturbanceObserver:
+        ...
+    def __init__(self, gain: typing.SupportsFloat | typing.SupportsIndex, nominal_inertia: typing.SupportsFloat | typing.SupportsIndex, nominal_torque_constant: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+        """
+        Forget the history (estimate 0).
+        
+        Parameters
+        ----------
+        velocity : float, optional
+            rad/s, taken as the previous sample so that the next update already differentiates.
+        """
+    def update(self, current: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Advance one sample.
+        
+        Parameters
+        ----------
+        current : float
+            A, the current that drove the motor over the interval ending now.
+        velocity : float
+            rad/s, measured now.
+        
+        Returns
+        -------
+        float
+            The disturbance estimate, N·m. The first update after ``reset()`` only records the
+            velocity.
+        """
+    @property
+    def estimate(self) -> float:
+        """
+        τ̂_dis, N·m.
+        """
+    @property
+    def gain(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def nominal_inertia(self) -> float:
+        """
+        kg·m².
+        """
+    @property
+    def nominal_torque_constant(self) -> float:
+        """
+        N·m/A.
+        """
+    @property
+    def raw_estimate(self) -> float:
+        """
+        The unfiltered estimate of the last update, N·m.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        s.
+        """
+class ReactionTorqueObserver:
+    """
+    Reaction torque observer of one motor (paper eq. (48)-(49), Fig. 9).
+    
+    ``τ_reac = τ_dis − τ_int − (F + D·q̇)``: the disturbance minus the known interactive torque
+    (from the model, see :meth:`RobotModel.interactive_torque`) and the identified friction,
+    low-passed by ``g/(s + g)``, discretized as :class:`DisturbanceObserver`. For a horizontal
+    force F on the wheel it estimates ``−R·F``; ``environment_force(R)`` is the paper's
+    ``F_env = τ_reac / R`` (eq. (23)), the force the wheel exerts on the environment.
+    
+    Parameters
+    ----------
+    gain : float
+        g_reac, rad/s (paper: 30); ``gain * sample_time`` in (0, 0.5].
+    nominal_inertia : float
+        Mn, kg·m².
+    nominal_torque_constant : float
+        Ktn, N·m/A.
+    sample_time : float
+        Ts, s.
+    friction : JointFriction, optional
+        The identified friction to remove (none by default).
+    """
+    def __copy__(self) -> ReactionTorqueObserver:
+        ...
+    def __deepcopy__(self, memo: dict) -> ReactionTorqueObserver:
+        ...
+    def __init__(self, gain: typing.SupportsFloat | typing.SupportsIndex, nominal_inertia: typing.SupportsFloat | typing.SupportsIndex, nominal_torque_constant: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex, friction: JointFriction | None = None) -> None:
+        ...
+    def environment_force(self, lever_arm: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        ``F_env = τ̂_reac / lever_arm`` (eq. (23)), N.
+        
+        Parameters
+        ----------
+        lever_arm : float
+            m; the wheel radius R for the wheel motor.
+        """
+    def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+        """
+        Forget the history (estimate 0).
+        
+        Parameters
+        ----------
+        velocity : float, optional
+            rad/s, taken as the previous sample.
+        """
+    def update(self, current: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, interactive_torque: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        """
+        Advance one sample.
+        
+        Parameters
+        ----------
+        current : float
+            A, over the interval ending now.
+        velocity : float
+            rad/s, measured now.
+        interactive_torque : float, optional
+            τ_int over the interval, N·m (0: not compensated).
+        
+        Returns
+        -------
+        float
+            τ̂_reac, N·m.
+        """
+    @property
+    def estimate(self) -> float:
+        """
+        τ̂_reac, N·m.
+        """
+    @property
+    def friction(self) -> JointFriction:
+        """
+        The JointFriction it removes.
+        """
+    @property
+    def gain(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def nominal_inertia(self) -> float:
+        """
+        kg·m².
+        """
+    @property
+    def nominal_torque_constant(self) -> float:
+        """
+        N·m/A.
+        """
+    @property
+    def raw_estimate(self) -> float:
+        """
+        The unfiltered estimate of the last update, N·m.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        s.
+        """
+class WorkspaceObserver:
+    """
+    Workspace observer of the arm's COG task (paper Fig. 7).
+    
+    Per axis, ``ẍ_err = g/(s + g)(ẍ_ref − ẍ)`` with ẍ from pseudo-differentiation of the measured
+    workspace velocity: the acceleration the task fell short of its reference. Add it to the next
+    workspace reference. Discretized as :class:`DisturbanceObserver`.
+    
+    Parameters
+    ----------
+    gain : float
+        g_w, rad/s (paper: 60); ``gain * sample_time`` in (0, 0.5].
+    sample_time : float
+        Ts, s.
+    """
+    def __copy__(self) -> WorkspaceObserver:
+        ...
+    def __deepcopy__(self, memo: dict) -> WorkspaceObserver:
+        ...
+    def __init__(self, gain: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self, velocity: numpy.typing.ArrayLike | None = None) -> None:
+        """
+        Forget the history (estimate 0).
+        
+        Parameters
+        ----------
+        velocity : array_like, shape (2,), optional
+            m/s, taken as the previous sample.
+        """
+    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Advance one sample.
+        
+        Parameters
+        ----------
+        acceleration_reference : array_like, shape (2,)
+            m/s², the reference applied over the interval ending now.
+        velocity : array_like, shape (2,)
+            m/s, the workspace velocity measured now.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (2,)
+            ẍ_err, m/s².
+        """
+    @property
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        ẍ_err (2,), m/s².
+        """
+    @property
+    def gain(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        s.
+        """
+class AccelerationController:
+    """
+    Observer-based acceleration control of one motor (paper Fig. 5, 8).
+    
+    ``I_ref = (Mn·q̈_ref + τ̂_dis) / Ktn``, saturated to ±``current_limit``, with Mn, Ktn and
+    τ̂_dis from its disturbance observer (which is always updated, and told the saturated
+    current). With ``compensate=False`` the estimate is not fed back.
+    
+    Parameters
+    ----------
+    observer : DisturbanceObserver
+        Copied; its history is kept.
+    current_limit : float, optional
+        A, > 0 (``inf``: none).
+    compensate : bool, optional
+        Feed the disturbance estimate back.
+    """
+    def __copy__(self) -> AccelerationController:
+        ...
+    def __deepcopy__(self, memo: dict) -> AccelerationController:
+        ...
+    def __init__(self, observer: DisturbanceObserver, current_limit: typing.SupportsFloat | typing.SupportsIndex = ..., compensate: bool = True) -> None:
+        ...
+    def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+        """
+        Forget the history (current 0, estimate 0).
+        
+        Parameters
+        ----------
+        velocity : float, optional
+            rad/s, taken as the observer's previous sample.
+        """
+    def update(self, acceleration_reference: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Advance one sample.
+        
+        Parameters
+        ----------
+        acceleration_reference : float
+            q̈_ref, rad/s².
+        velocity : float
+            q̇ measured now, rad/s.
+        
+        Returns
+        -------
+        float
+            I_ref, A, to hold until the next sample.
+        """
+    @property
+    def compensate(self) -> bool:
+        """
+        Whether τ̂_dis is fed back.
+        """
+    @compensate.setter
+    def compensate(self, arg1: bool) -> None:
+        ...
+    @property
+    def current(self) -> float:
+        """
+        The current of the last update, A.
+        """
+    @property
+    def current_limit(self) -> float:
+        """
+        A.
+        """
+    @property
+    def observer(self) -> DisturbanceObserver:
+        """
+        A copy of the disturbance observer.
+        """
+    @property
+    def saturated(self) -> bool:
+        """
+        Whether the last update hit the limit.
         """
 def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
