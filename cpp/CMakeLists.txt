@@ -1,15 +1,23 @@
 add_library(twowheel
   src/acceleration_controller.cpp
   src/actuator.cpp
+  src/arm_cog_controller.cpp
+  src/balance_controller.cpp
+  src/controller.cpp
+  src/environment.cpp
   src/disturbance_observer.cpp
   src/errors.cpp
   src/friction.cpp
   src/low_pass_filter.cpp
+  src/motion_command.cpp
   src/reaction_torque_observer.cpp
   src/workspace_observer.cpp
   src/integrators.cpp
   src/robot_model.cpp
   src/robot_params.cpp
+  src/simulator.cpp
+  src/virtual_pendulum.cpp
+  src/wheel_controller.cpp
 )
 add_library(twowheel::twowheel ALIAS twowheel)
 target_include_directories(twowheel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

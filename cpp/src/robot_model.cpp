@@ -68,6 +68,7 @@ RobotModel::RobotModel(const RobotParams& params) : params_(params) {
     outboard_mass_[j] = outboard;
   }
   carried_mass_ = outboard_mass_[0];
+  arm_mass_ = outboard_mass_[1];
   total_mass_ = carried_mass_ + params_.wheel_mass;
 }
 
@@ -210,6 +211,68 @@ Vector2 RobotModel::cog(const Vector5& q, bool include_wheel) const {
     moment += mass_[k] * (p.row(1 + k) - p.row(0)).transpose();
   }
   return moment / (include_wheel ? total_mass_ : carried_mass_);
+}
+
+// cog = Σ_j (μ_j / Σm) L_j (sin α_j, cos α_j): each link vector weighted by the mass it carries.
+Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::cog_jacobian(const Vector5& q) const {
+  const Trig t = trig(q);
+  Eigen::Matrix<double, 2, kNumCoordinates> j = Eigen::Matrix<double, 2, kNumCoordinates>::Zero();
+  // α_j depends on θ_i for every i ≤ j: accumulate from the tip inwards.
+  Vector2 outward = Vector2::Zero();
+  for (int link = 3; link >= 0; --link) {
+    const double w = outboard_mass_[link] * length_[link] / carried_mass_;
+    outward += w * Vector2(t.c[link], -t.s[link]);
+    j.col(kBody + link) = outward;
+  }
+  return j;
+}
+
+Vector2 RobotModel::cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
+  const Trig t = trig(q);
+  require_finite(dq, "dq");
+  Vector2 bias = Vector2::Zero();
+  double omega = 0.0;
+  for (int link = 0; link < 4; ++link) {
+    omega += dq[kBody + link];
+    const double w = outboard_mass_[link] * length_[link] / carried_mass_;
+    bias += w * omega * omega * Vector2(-t.s[link], -t.c[link]);
+  }
+  return bias;
+}
+
+// arm_cog = Σ_{j≥1} (μ_j / M1) L_j (sin α_j, cos α_j), μ_j the arm mass at or beyond link j.
+Vector2 RobotModel::arm_cog(const Vector5& q) const {
+  const Trig t = trig(q);
+  Vector2 c = Vector2::Zero();
+  for (int link = 1; link < 4; ++link) {
+    c += (outboard_mass_[link] * length_[link] / arm_mass_) * Vector2(t.s[link], t.c[link]);
+  }
+  return c;
+}
+
+Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::arm_cog_jacobian(const Vector5& q) const {
+  const Trig t = trig(q);
+  Eigen::Matrix<double, 2, kNumCoordinates> j = Eigen::Matrix<double, 2, kNumCoordinates>::Zero();
+  Vector2 outward = Vector2::Zero();
+  for (int link = 3; link >= 1; --link) {
+    outward += (outboard_mass_[link] * length_[link] / arm_mass_) * Vector2(t.c[link], -t.s[link]);
+    j.col(kBody + link) = outward;
+  }
+  j.col(kBody) = j.col(kArm1);
+  return j;
+}
+
+Vector2 RobotModel::arm_cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
+  const Trig t = trig(q);
+  require_finite(dq, "dq");
+  Vector2 bias = Vector2::Zero();
+  double omega = dq[kBody];
+  for (int link = 1; link < 4; ++link) {
+    omega += dq[kBody + link];
+    bias += (outboard_mass_[link] * length_[link] / arm_mass_) * omega * omega *
+            Vector2(-t.s[link], -t.c[link]);
+  }
+  return bias;
 }
 
 MassPositions RobotModel::mass_positions(const Vector5& q) const {

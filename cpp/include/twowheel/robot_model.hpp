@@ -89,6 +89,24 @@ class RobotModel {
   /// the average.
   Vector2 cog(const Vector5& q, bool include_wheel = false) const;
 
+  /// ∂cog/∂q of cog(q) (include_wheel = false): (2,5) m/rad. Column kWheel is zero.
+  Eigen::Matrix<double, 2, kNumCoordinates> cog_jacobian(const Vector5& q) const;
+
+  /// J̇(q, q̇)·q̇ of the COG, (2,) m/s²: the COG acceleration when q̈ = 0.
+  Vector2 cog_acceleration_bias(const Vector5& q, const Vector5& dq) const;
+
+  /// COG of the three arm masses relative to the shoulder (the top of the body, at l0 from the
+  /// axle), in world axes: (2,) = (x, z), m. The virtual second pendulum of §2B is this vector:
+  /// l_d is its length and θ_d its absolute angle from the vertical.
+  Vector2 arm_cog(const Vector5& q) const;
+
+  /// ∂arm_cog/∂q, (2,5) m/rad. Column kWheel is zero; column kBody equals column kArm1 (the
+  /// whole arm turns with the body).
+  Eigen::Matrix<double, 2, kNumCoordinates> arm_cog_jacobian(const Vector5& q) const;
+
+  /// J̇q̇ of arm_cog, (2,) m/s².
+  Vector2 arm_cog_acceleration_bias(const Vector5& q, const Vector5& dq) const;
+
   /// World positions of the wheel centre and the four point masses (body, link 1..3 tips):
   /// (5,2) rows of (x, z), m.
   MassPositions mass_positions(const Vector5& q) const;
@@ -111,6 +129,7 @@ class RobotModel {
   double outboard_mass_[4]; // μ_j = Σ_{k ≥ j} m_k, kg: mass carried at or beyond link j
   double total_mass_;
   double carried_mass_;     // m0 + m1 + m2 + m3
+  double arm_mass_;         // m1 + m2 + m3
 };
 
 }  // namespace twowheel

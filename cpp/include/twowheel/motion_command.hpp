@@ -1,0 +1,47 @@
+#pragma once
+/// \file motion_command.hpp
+/// The straight-line trajectory the robot follows once balanced, and the outer loop that turns
+/// its tracking error into a COG command (the paper leaves this loop implicit).
+
+#include <limits>
+
+namespace twowheel {
+
+/// The reference at one instant: travel (m), velocity (m/s), acceleration (m/s²).
+struct MotionSample {
+  double position = 0.0, velocity = 0.0, acceleration = 0.0;
+};
+
+/// A trapezoidal velocity profile of the wheel's travel x (m): at rest until `start_time`,
+/// then accelerating at `acceleration` to `speed`, cruising, and decelerating to stop after
+/// `distance` (infinite: never stops).
+struct MotionProfile {
+  double start_time = 2.0;     ///< s: the robot balances in place before this (inf: always)
+  double speed = 0.1;          ///< m/s (signed: negative drives backwards)
+  double acceleration = 0.2;   ///< m/s², > 0
+  double distance = std::numeric_limits<double>::infinity();  ///< m (inf: never stops)
+
+  /// The reference at time t (s), the travel relative to the start position.
+  MotionSample evaluate(double t) const;
+  void validate() const;
+};
+
+/// Outer loop: the acceleration wanted from the tracking error,
+///   a = a_ref + k_x (x_ref − x) + k_v (ẋ_ref − ẋ), clipped to ±max_acceleration,
+/// with the profile starting from wherever the robot is at its start time; before that,
+/// a = −k_hold ẋ.
+/// realized the way an inverted pendulum accelerates: by leaning its COG forward by
+/// z_cog · a / g. The COG command goes to the arm COG task, and the body-angle command to the
+/// balance law is the lean that puts the COG there at the nominal arm posture.
+struct MotionGains {
+  double position_gain = 1.0;     ///< k_x, s⁻², while following the profile
+  double velocity_gain = 2.0;     ///< k_v, s⁻¹, while following the profile
+  /// Before the profile starts the robot only balances: the outer loop just damps its drift,
+  /// a = −k_hold ẋ, gently enough that the lean it asks for (a·z/(g·l0)) stays below ~1e-3 rad
+  /// for the drift left by a 0.05 rad start. s⁻¹.
+  double hold_velocity_gain = 0.1;
+  double max_acceleration = 1.0;  ///< m/s²
+  void validate() const;
+};
+
+}  // namespace twowheel

@@ -1,0 +1,76 @@
+#pragma once
+/// \file simulator.hpp
+/// The closed loop: a sampled controller (zero-order hold) on the continuous plant, integrated
+/// by RK4 at a finer step, with the environment acting on the wheel.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "twowheel/actuator.hpp"
+#include "twowheel/controller.hpp"
+#include "twowheel/environment.hpp"
+#include "twowheel/robot_model.hpp"
+
+namespace twowheel {
+
+/// The plant: rigid-body dynamics plus one actuator per motor (wheel, arm 1..3).
+struct PlantParams {
+  RobotParams robot;
+  std::array<ActuatorParams, 4> actuators;
+  /// The defaults of the paper scenario (docs/controller.md): Table 6 with reflected rotor
+  /// inertias (0.5, 0.05, 0.05, 0.05) kg·m²; wheel Kt = 2 N·m/A, 30 A; arm Kt = 1 N·m/A,
+  /// 20 A; wheel friction 0.96 N·m + 13.6 N·m·s/rad (eq. (54)); arm friction 0.1 + 0.1.
+  static PlantParams paper();
+  void validate() const;
+};
+
+/// Gaussian sensor noise, per coordinate, with its own seeded generator.
+struct SensorNoise {
+  Vector5 angle_std = Vector5::Zero();  ///< rad
+  Vector5 rate_std = Vector5::Zero();   ///< rad/s
+  std::uint64_t seed = 0;
+  void validate() const;
+};
+
+struct SimulationOptions {
+  double duration = 10.0;   ///< s
+  double plant_step = 1e-4; ///< RK4 step, s; the controller's sample time must be a whole
+                            ///< multiple of it
+  double fall_angle = 0.8;  ///< |θ0| beyond this (rad) is a fall and ends the run
+  Vector5 initial_q = (Vector5() << 0.0, 0.05, 0.8, -1.4, 0.6).finished();  ///< rad
+  Vector5 initial_dq = Vector5::Zero();  ///< rad/s
+  SensorNoise noise;
+  void validate(double sample_time) const;
+};
+
+/// Logs sampled at the controller's instants t_k = k·Ts, k = 0..n−1 (row k). The state is the
+/// true one (before sensor noise); the controller's view is in `measured_q`, `measured_dq`.
+struct SimulationLog {
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::VectorXd time;
+  Matrix q, dq, measured_q, measured_dq;  ///< (n,5)
+  Matrix currents;                         ///< (n,4) A, the references (held until t_{k+1})
+  Matrix motor_torques;                    ///< (n,4) N·m, Kt·clip(I)
+  Eigen::VectorXd wheel_force;             ///< (n,) N, true force on the wheel (+X), at t_k
+  Matrix cog;                              ///< (n,2) m, true COG rel. axle
+  // Controller signals (NaN for controllers that report none).
+  Eigen::VectorXd reference_position, reference_velocity, body_angle_command,
+      wheel_acceleration_command, wheel_position_command, wheel_velocity_command,
+      wheel_acceleration_reference, reaction_torque_estimate, environment_force_estimate,
+      compliance_position, pendulum_length, pendulum_angle;
+  Matrix disturbance_estimates;  ///< (n,4) N·m
+  Matrix cog_command;            ///< (n,2) m
+  bool fell = false;
+  double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< s, NaN if it did not fall
+  double sample_time = 0.0, plant_step = 0.0;
+};
+
+/// Runs `controller` against the plant in `environment`. Deterministic: the same inputs give
+/// bitwise the same log. Throws std::invalid_argument for bad options and SimulationError if a
+/// current or the state becomes non-finite (naming the step, the time and the signal). A fall
+/// is an outcome: the log ends at the first sample with |θ0| > fall_angle.
+SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
+                       const SimulationOptions& options);
+
+}  // namespace twowheel

@@ -1,0 +1,237 @@
+#include "twowheel/simulator.hpp"
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "twowheel/errors.hpp"
+#include "twowheel/integrators.hpp"
+
+namespace twowheel {
+
+PlantParams PlantParams::paper() {
+  PlantParams p;
+  p.robot.rotor_inertias = {0.5, 0.05, 0.05, 0.05};
+  p.actuators[0] = ActuatorParams{2.0, 30.0, JointFriction::symmetric(0.96, 13.6)};
+  for (int i = 1; i < 4; ++i) p.actuators[i] = ActuatorParams{1.0, 20.0, JointFriction::symmetric(0.1, 0.1)};
+  return p;
+}
+
+void PlantParams::validate() const {
+  robot.validate();
+  const char* names[4] = {"actuators[0]", "actuators[1]", "actuators[2]", "actuators[3]"};
+  for (int j = 0; j < 4; ++j) actuators[j].validate(names[j]);
+}
+
+void SensorNoise::validate() const {
+  require_finite(angle_std, "noise.angle_std");
+  require_finite(rate_std, "noise.rate_std");
+  if ((angle_std.array() < 0).any() || (rate_std.array() < 0).any()) {
+    throw std::invalid_argument("noise standard deviations must be >= 0");
+  }
+}
+
+void SimulationOptions::validate(double sample_time) const {
+  require_positive(duration, "duration");
+  require_positive(plant_step, "plant_step");
+  require_positive(fall_angle, "fall_angle");
+  require_finite(initial_q, "initial_q");
+  require_finite(initial_dq, "initial_dq");
+  noise.validate();
+  require_positive(sample_time, "sample_time");
+  const double ratio = sample_time / plant_step;
+  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    throw std::invalid_argument("sample_time must be a whole multiple of plant_step, got " +
+                                format_value(sample_time) + " s and " +
+                                format_value(plant_step) + " s (ratio " + format_value(ratio) +
+                                ")");
+  }
+  if (duration / sample_time > 1e8) {
+    throw std::invalid_argument("duration / sample_time must be <= 1e8 samples, got " +
+                                format_value(duration / sample_time));
+  }
+}
+
+namespace {
+
+// Standard normal deviates from mt19937_64 by Box–Muller: unlike std::normal_distribution,
+// whose algorithm each standard library chooses, the sequence is the same everywhere.
+class NormalSource {
+ public:
+  explicit NormalSource(std::uint64_t seed) : engine_(seed) {}
+  double next() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u1 = uniform();
+    while (u1 <= 0.0) u1 = uniform();
+    const double u2 = uniform();
+    const double radius = std::sqrt(-2.0 * std::log(u1));
+    const double angle = 6.283185307179586 * u2;
+    spare_ = radius * std::sin(angle);
+    has_spare_ = true;
+    return radius * std::cos(angle);
+  }
+
+ private:
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  std::mt19937_64 engine_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+const char* kStateNames[10] = {"q[0]", "q[1]", "q[2]", "q[3]", "q[4]",
+                               "dq[0]", "dq[1]", "dq[2]", "dq[3]", "dq[4]"};
+
+void fill_nan(Eigen::VectorXd& v, Eigen::Index n) {
+  v = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
+                       const SimulationOptions& options) {
+  plant.validate();
+  const double ts = controller.sample_time();
+  options.validate(ts);
+  const RobotModel model(plant.robot);
+  const long substeps = std::lround(ts / options.plant_step);
+  const double h = ts / static_cast<double>(substeps);
+  const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
+  const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
+
+  SimulationLog log;
+  log.sample_time = ts;
+  log.plant_step = h;
+  log.time.resize(samples);
+  for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq}) {
+    m->resize(samples, 5);
+  }
+  log.currents.resize(samples, 4);
+  log.motor_torques.resize(samples, 4);
+  log.disturbance_estimates.resize(samples, 4);
+  log.cog.resize(samples, 2);
+  log.cog_command.resize(samples, 2);
+  log.wheel_force.resize(samples);
+  for (Eigen::VectorXd* v :
+       {&log.reference_position, &log.reference_velocity, &log.body_angle_command,
+        &log.wheel_acceleration_command, &log.wheel_position_command,
+        &log.wheel_velocity_command, &log.wheel_acceleration_reference,
+        &log.reaction_torque_estimate, &log.environment_force_estimate,
+        &log.compliance_position, &log.pendulum_length, &log.pendulum_angle}) {
+    fill_nan(*v, samples);
+  }
+
+  using State = Eigen::Matrix<double, 10, 1>;
+  State x;
+  x << options.initial_q, options.initial_dq;
+  NormalSource noise(options.noise.seed);
+  const bool noisy = (options.noise.angle_std.array() > 0).any() ||
+                     (options.noise.rate_std.array() > 0).any();
+  const auto measure = [&](double t) {
+    Measurement m{t, x.head<5>(), x.tail<5>()};
+    if (noisy) {
+      for (int i = 0; i < 5; ++i) m.q[i] += options.noise.angle_std[i] * noise.next();
+      for (int i = 0; i < 5; ++i) m.dq[i] += options.noise.rate_std[i] * noise.next();
+    }
+    return m;
+  };
+
+  environment.reset();
+  Vector4 currents = Vector4::Zero();
+  const auto derivative = [&](double t, const State& s) {
+    const Vector5 q = s.head<5>(), dq = s.tail<5>();
+    Vector5 tau = Vector5::Zero();
+    for (int j = 0; j < 4; ++j) {
+      tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
+    }
+    State ds;
+    ds << dq, model.forward_dynamics(q, dq, tau, environment.wheel_force(t, q, dq));
+    return ds;
+  };
+
+  long logged = 0;
+  for (long k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * ts;
+    const Vector5 q = x.head<5>(), dq = x.tail<5>();
+    environment.sample(t, q, dq);
+    const Measurement m = measure(t);
+    if (k == 0) controller.reset(m);
+    currents = controller.update(m);
+    for (int j = 0; j < 4; ++j) {
+      if (!std::isfinite(currents[j])) {
+        throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
+                              format_value(currents[j]) + " at step " + std::to_string(k) +
+                              " (t = " + format_value(t) + " s)");
+      }
+    }
+    // Log sample k.
+    log.time[k] = t;
+    log.q.row(k) = q.transpose();
+    log.dq.row(k) = dq.transpose();
+    log.measured_q.row(k) = m.q.transpose();
+    log.measured_dq.row(k) = m.dq.transpose();
+    log.currents.row(k) = currents.transpose();
+    for (int j = 0; j < 4; ++j) log.motor_torques(k, j) = plant.actuators[j].motor_torque(currents[j]);
+    log.wheel_force[k] = environment.wheel_force(t, q, dq);
+    log.cog.row(k) = model.cog(q).transpose();
+    const ControllerSignals s = controller.signals();
+    log.reference_position[k] = s.reference_position;
+    log.reference_velocity[k] = s.reference_velocity;
+    log.body_angle_command[k] = s.body_angle_command;
+    log.wheel_acceleration_command[k] = s.wheel_acceleration_command;
+    log.wheel_position_command[k] = s.wheel_position_command;
+    log.wheel_velocity_command[k] = s.wheel_velocity_command;
+    log.wheel_acceleration_reference[k] = s.wheel_acceleration_reference;
+    log.reaction_torque_estimate[k] = s.reaction_torque_estimate;
+    log.environment_force_estimate[k] = s.environment_force_estimate;
+    log.compliance_position[k] = s.compliance_position;
+    log.pendulum_length[k] = s.pendulum_length;
+    log.pendulum_angle[k] = s.pendulum_angle;
+    log.disturbance_estimates.row(k) = s.disturbance_estimates.transpose();
+    log.cog_command.row(k) = s.cog_command.transpose();
+    logged = k + 1;
+
+    if (std::abs(q[kBody]) > options.fall_angle) {
+      log.fell = true;
+      log.fall_time = t;
+      break;
+    }
+    if (k + 1 == samples) break;
+    for (long i = 0; i < substeps; ++i) {
+      x = rk4_step(derivative, t + static_cast<double>(i) * h, x, h);
+    }
+    for (int i = 0; i < 10; ++i) {
+      if (!std::isfinite(x[i])) {
+        throw SimulationError("plant state " + std::string(kStateNames[i]) + " became " +
+                              format_value(x[i]) + " during step " + std::to_string(k) +
+                              " (t = " + format_value(t) + " s to " + format_value(t + ts) +
+                              " s)");
+      }
+    }
+  }
+  const long n = logged;
+  if (n < samples) {
+    // Trim every log to the samples taken.
+    const auto trim_v = [n](Eigen::VectorXd& v) { v.conservativeResize(n); };
+    const auto trim_m = [n](SimulationLog::Matrix& m) { m.conservativeResize(n, m.cols()); };
+    trim_v(log.time);
+    for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq,
+                                     &log.currents, &log.motor_torques, &log.cog,
+                                     &log.disturbance_estimates, &log.cog_command}) {
+      trim_m(*m);
+    }
+    for (Eigen::VectorXd* v :
+         {&log.wheel_force, &log.reference_position, &log.reference_velocity,
+          &log.body_angle_command, &log.wheel_acceleration_command, &log.wheel_position_command,
+          &log.wheel_velocity_command, &log.wheel_acceleration_reference,
+          &log.reaction_torque_estimate, &log.environment_force_estimate,
+          &log.compliance_position, &log.pendulum_length, &log.pendulum_angle}) {
+      trim_v(*v);
+    }
+  }
+  return log;
+}
+
+}  // namespace twowheel

@@ -1,0 +1,160 @@
+// The paper's controller against the full plant: balance, the printed gains, the reaction
+// torque observer on the balancing robot, the force injection, determinism.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "twowheel/simulator.hpp"
+
+namespace twowheel {
+namespace {
+
+struct ClosedLoopRun {
+  PlantParams plant = PlantParams::paper();
+  PaperControllerConfig config;
+  SimulationOptions options;
+  ClosedLoopRun() { config.model = plant.robot; }
+  SimulationLog operator()(Environment& environment) const {
+    PaperController controller(config);
+    return simulate(plant, controller, environment, options);
+  }
+  SimulationLog operator()() const {
+    FreeFloor floor;
+    return (*this)(floor);
+  }
+};
+
+double max_abs_body_angle(const SimulationLog& log, double from, double to = 1e300) {
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    if (log.time[k] >= from && log.time[k] <= to) worst = std::max(worst, std::abs(log.q(k, kBody)));
+  }
+  return worst;
+}
+
+TEST(ClosedLoop, BalancesFromATiltedStartWithinThreeSeconds) {
+  ClosedLoopRun run;
+  run.config.motion.start_time = INFINITY;  // balance in place only
+  run.options.duration = 10.0;
+  const SimulationLog log = run();
+  ASSERT_FALSE(log.fell);
+  const double after_three = max_abs_body_angle(log, 3.0);
+  std::printf("max |θ0| over 3–10 s: %.3g rad (from θ0(0) = 0.05)\n", after_three);
+  EXPECT_LT(after_three, 1e-3);
+}
+
+TEST(ClosedLoop, ThePrintedGainsCannotBalanceTheCorrectedModel) {
+  // R·Kpd = 2.1 < g: by the corrected (17) ωn² = (R Kpd − g)/l0 < 0, so the body falls.
+  const BalanceGains printed = BalanceGains::paper_printed();
+  EXPECT_LT(printed.natural_frequency_squared(0.2, 0.125, 9.81), 0.0);
+  ClosedLoopRun run;
+  run.config.balance = printed;
+  run.config.motion.start_time = INFINITY;
+  run.options.duration = 10.0;
+  const SimulationLog log = run();
+  std::printf("printed gains (Kpd = 10.5, Kvd = 27.2): fell = %d at t = %.3f s\n", log.fell,
+              log.fall_time);
+  EXPECT_TRUE(log.fell);
+  const BalanceGains response = BalanceGains::paper_response(0.2, 0.125, 9.81);
+  EXPECT_NEAR(response.kpd, (0.2 * 10.5 + 2 * 9.81) / 0.2, 1e-9);  // = 108.6: same ωn, corrected (17)
+  EXPECT_NEAR(response.kvd, 27.2, 1e-12);
+}
+
+struct ObserverRun {
+  double steady_relative_error;  // mean estimate over 8–10 s vs the true force
+  double rms_error;              // N, over 3–10 s
+};
+
+ObserverRun run_with_drag(bool interactive, bool friction) {
+  ClosedLoopRun run;
+  run.config.motion.start_time = 1.0;  // cruising at 0.1 m/s, so friction matters
+  run.config.rtob_interactive_torque = interactive;
+  if (!friction) run.config.rtob_friction = JointFriction{};
+  run.options.duration = 10.0;
+  ConstantWheelForce drag(-10.0, 3.0);
+  const SimulationLog log = run(drag);
+  EXPECT_FALSE(log.fell);
+  double steady = 0.0, squares = 0.0;
+  int n_steady = 0, n_all = 0;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    // −F_env is the RTOB's estimate of the force on the wheel.
+    const double estimate = -log.environment_force_estimate[k];
+    if (log.time[k] >= 8.0) steady += estimate, ++n_steady;
+    if (log.time[k] >= 3.0) {
+      squares += (estimate - log.wheel_force[k]) * (estimate - log.wheel_force[k]);
+      ++n_all;
+    }
+  }
+  return ObserverRun{steady / n_steady / -10.0 - 1.0, std::sqrt(squares / n_all)};
+}
+
+TEST(ReactionTorqueObserver, EstimatesAKnownForceOnTheBalancingRobot) {
+  const ObserverRun full = run_with_drag(true, true);
+  const ObserverRun no_interactive = run_with_drag(false, true);
+  const ObserverRun no_friction = run_with_drag(true, false);
+  std::printf("10 N drag on the cruising robot: steady error %.2e (full), %.3f (no τ_int), %.2f "
+              "(no friction); RMS over 3–10 s %.3f N, %.3f N, %.2f N\n",
+              full.steady_relative_error, no_interactive.steady_relative_error,
+              no_friction.steady_relative_error, full.rms_error, no_interactive.rms_error,
+              no_friction.rms_error);
+  EXPECT_LT(std::abs(full.steady_relative_error), 0.02);
+  EXPECT_GT(std::abs(no_interactive.steady_relative_error), 0.05);
+  EXPECT_GT(no_interactive.rms_error, 3.0 * full.rms_error);
+  EXPECT_GT(std::abs(no_friction.steady_relative_error), 1.0);
+  EXPECT_GT(no_friction.rms_error, 10.0 * full.rms_error);
+}
+
+TEST(ClosedLoop, SurvivesThePaperForceInjection) {
+  ClosedLoopRun run;
+  SpringDamperContact contact = SpringDamperContact::paper_injection();
+  const SimulationLog log = run(contact);
+  ASSERT_FALSE(log.fell);
+  double peak_force = 0.0;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) peak_force = std::min(peak_force, log.wheel_force[k]);
+  std::printf("force injection: peak contact force %.1f N, peak |θ0| after 4.5 s %.4f rad\n",
+              peak_force, max_abs_body_angle(log, 4.5));
+  EXPECT_LT(peak_force, -10.0) << "the wheel never pressed on the obstacle";
+}
+
+TEST(Simulator, SameScenarioAndSeedGiveBitwiseTheSameLog) {
+  ClosedLoopRun run;
+  run.options.duration = 2.0;
+  run.options.noise.angle_std = Vector5::Constant(1e-4);
+  run.options.noise.rate_std = Vector5::Constant(1e-3);
+  run.options.noise.seed = 42;
+  const SimulationLog a = run(), b = run();
+  ASSERT_EQ(a.time.size(), b.time.size());
+  EXPECT_TRUE((a.q.array() == b.q.array()).all());
+  EXPECT_TRUE((a.currents.array() == b.currents.array()).all());
+  EXPECT_TRUE((a.measured_dq.array() == b.measured_dq.array()).all());
+  run.options.noise.seed = 43;
+  const SimulationLog c = run();
+  EXPECT_FALSE((a.measured_dq.array() == c.measured_dq.array()).all());
+}
+
+TEST(Simulator, RejectsASampleTimeThatIsNotAWholeMultipleOfThePlantStep) {
+  ClosedLoopRun run;
+  run.options.plant_step = 3e-4;  // 1 ms / 0.3 ms = 3.33
+  try {
+    run();
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("whole multiple of plant_step"), std::string::npos);
+  }
+}
+
+TEST(Simulator, AFallEndsTheRunAndIsReported) {
+  ClosedLoopRun run;
+  run.options.initial_q[kBody] = 0.6;  // beyond recovery with the current limits
+  run.options.duration = 5.0;
+  const SimulationLog log = run();
+  EXPECT_TRUE(log.fell);
+  EXPECT_TRUE(std::isfinite(log.fall_time));
+  EXPECT_EQ(log.time.size(), static_cast<Eigen::Index>(std::lround(log.fall_time / 1e-3)) + 1);
+  EXPECT_GT(std::abs(log.q(log.time.size() - 1, kBody)), run.options.fall_angle);
+}
+
+}  // namespace
+}  // namespace twowheel
