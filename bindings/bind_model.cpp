@@ -272,6 +272,60 @@ numpy.ndarray, shape (2,)
 )doc");
 
   cls.def(
+      "cog_jacobian",
+      [](const RobotModel& model, const ArrayLike& q) { return model.cog_jacobian(to_vector5(q, "q")); },
+      py::arg("q"), R"doc(
+Jacobian of :meth:`cog` (include_wheel=False) with respect to q.
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad.
+
+Returns
+-------
+numpy.ndarray, shape (2, 5)
+    m/rad.
+)doc");
+
+  cls.def(
+      "arm_cog",
+      [](const RobotModel& model, const ArrayLike& q) { return model.arm_cog(to_vector5(q, "q")); },
+      py::arg("q"), R"doc(
+COG of the three arm masses relative to the shoulder, in world axes: the virtual second
+pendulum (its length is l_d, its angle from the vertical θ_d).
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad.
+
+Returns
+-------
+numpy.ndarray, shape (2,)
+    (x, z), m.
+)doc");
+
+  cls.def(
+      "arm_cog_jacobian",
+      [](const RobotModel& model, const ArrayLike& q) {
+        return model.arm_cog_jacobian(to_vector5(q, "q"));
+      },
+      py::arg("q"), R"doc(
+Jacobian of :meth:`arm_cog` with respect to q.
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad.
+
+Returns
+-------
+numpy.ndarray, shape (2, 5)
+    m/rad.
+)doc");
+
+  cls.def(
       "mass_positions",
       [](const RobotModel& model, const ArrayLike& q) {
         return model.mass_positions(to_vector5(q, "q"));

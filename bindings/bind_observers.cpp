@@ -142,6 +142,27 @@ Parameters
 current_reference : float
     A.
 )doc");
+  cls.def("__eq__", [](const ActuatorParams& a, const py::object& other) {
+    if (!py::isinstance<ActuatorParams>(other)) return false;
+    const auto& b = other.cast<const ActuatorParams&>();
+    return a.torque_constant == b.torque_constant && a.current_limit == b.current_limit &&
+           a.friction == b.friction;
+  });
+  cls.attr("__hash__") = py::none();
+  cls.def("__repr__", [](const ActuatorParams& a) {
+    return "ActuatorParams(torque_constant=" + std::string(py::repr(py::float_(a.torque_constant))) +
+           ", current_limit=" + std::string(py::repr(py::float_(a.current_limit))) +
+           ", friction=" + repr(a.friction) + ")";
+  });
+  cls.def(py::pickle(
+      [](const ActuatorParams& a) {
+        return py::make_tuple(a.torque_constant, a.current_limit, a.friction);
+      },
+      [](const py::tuple& t) {
+        ActuatorParams a{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<JointFriction>()};
+        a.validate();
+        return a;
+      }));
   cls.def("joint_torque", &ActuatorParams::joint_torque, py::arg("current_reference"),
           py::arg("velocity"), R"doc(
 Torque on the joint, motor torque minus friction, N·m.

@@ -10,6 +10,7 @@ void bind_params(py::module_& m);
 void bind_model(py::module_& m);
 void bind_integrators(py::module_& m);
 void bind_observers(py::module_& m);
+void bind_simulation(py::module_& m);
 }  // namespace twowheel::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -24,4 +25,5 @@ PYBIND11_MODULE(_core, m) {
   twowheel::bindings::bind_model(m);
   twowheel::bindings::bind_integrators(m);
   twowheel::bindings::bind_observers(m);
+  twowheel::bindings::bind_simulation(m);
 }

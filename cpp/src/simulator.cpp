@@ -112,6 +112,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   log.motor_torques.resize(samples, 4);
   log.disturbance_estimates.resize(samples, 4);
   log.cog.resize(samples, 2);
+  log.arm_cog.resize(samples, 2);
   log.cog_command.resize(samples, 2);
   log.wheel_force.resize(samples);
   for (Eigen::VectorXd* v :
@@ -176,6 +177,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     for (int j = 0; j < 4; ++j) log.motor_torques(k, j) = plant.actuators[j].motor_torque(currents[j]);
     log.wheel_force[k] = environment.wheel_force(t, q, dq);
     log.cog.row(k) = model.cog(q).transpose();
+    log.arm_cog.row(k) = model.arm_cog(q).transpose();
     const ControllerSignals s = controller.signals();
     log.reference_position[k] = s.reference_position;
     log.reference_velocity[k] = s.reference_velocity;
@@ -218,7 +220,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     const auto trim_m = [n](SimulationLog::Matrix& m) { m.conservativeResize(n, m.cols()); };
     trim_v(log.time);
     for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq,
-                                     &log.currents, &log.motor_torques, &log.cog,
+                                     &log.currents, &log.motor_torques, &log.cog, &log.arm_cog,
                                      &log.disturbance_estimates, &log.cog_command}) {
       trim_m(*m);
     }

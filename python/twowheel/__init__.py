@@ -1,37 +1,77 @@
 """twowheel: simulation and control of a two-wheel mobile manipulator.
 
-The dynamics run in a C++17 core (``twowheel._core``); this package re-exports it with a
-Pythonic API. Conventions (coordinates, signs, units) are in ``docs/conventions.md``.
+The dynamics, observers, controllers and the closed-loop simulator run in a C++17 core
+(``twowheel._core``); this package re-exports it with a Pythonic API. Conventions
+(coordinates, signs, units) are in ``docs/conventions.md``.
 """
 
 from ._core import (
     AccelerationController,
     ActuatorParams,
+    ArmCogGains,
+    BalanceGains,
+    ComplianceParams,
+    ConstantWheelForce,
+    Controller,
     DisturbanceObserver,
+    Environment,
+    FreeFloor,
     JointFriction,
+    Measurement,
+    MotionGains,
+    MotionProfile,
+    PaperController,
+    PaperControllerConfig,
+    PlantParams,
     ReactionTorqueObserver,
     RobotModel,
     RobotParams,
+    SensorNoise,
     SimulationError,
+    SimulationOptions,
+    SpringDamperContact,
+    WheelGains,
+    WorkspaceObserver,
     __version__,
     euler_step,
     integrate,
     rk4_step,
-    WorkspaceObserver,
 )
+from .simulation import Scenario, SimulationResult, paper_scenario, simulate
 
 __all__ = [
     "AccelerationController",
     "ActuatorParams",
+    "ArmCogGains",
+    "BalanceGains",
+    "ComplianceParams",
+    "ConstantWheelForce",
+    "Controller",
     "DisturbanceObserver",
+    "Environment",
+    "FreeFloor",
     "JointFriction",
+    "Measurement",
+    "MotionGains",
+    "MotionProfile",
+    "PaperController",
+    "PaperControllerConfig",
+    "PlantParams",
     "ReactionTorqueObserver",
     "RobotModel",
     "RobotParams",
+    "Scenario",
+    "SensorNoise",
     "SimulationError",
+    "SimulationOptions",
+    "SimulationResult",
+    "SpringDamperContact",
+    "WheelGains",
+    "WorkspaceObserver",
     "__version__",
     "euler_step",
     "integrate",
+    "paper_scenario",
     "rk4_step",
-    "WorkspaceObserver",
+    "simulate",
 ]

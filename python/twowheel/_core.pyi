@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'DisturbanceObserver', 'JointFriction', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SimulationError', 'WorkspaceObserver', 'euler_step', 'integrate', 'rk4_step']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogGains', 'BalanceGains', 'ComplianceParams', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'rk4_step']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -201,6 +201,35 @@ class RobotModel:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        COG of the three arm masses relative to the shoulder, in world axes: the virtual second
+        pendulum (its length is l_d, its angle from the vertical θ_d).
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (2,)
+            (x, z), m.
+        """
+    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+        """
+        Jacobian of :meth:`arm_cog` with respect to q.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (2, 5)
+            m/rad.
+        """
     def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         Centre of gravity relative to the wheel axle (paper eq. (5)-(6), corrected).
@@ -220,6 +249,20 @@ class RobotModel:
         -------
         numpy.ndarray, shape (2,)
             (x, z), m.
+        """
+    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+        """
+        Jacobian of :meth:`cog` (include_wheel=False) with respect to q.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (2, 5)
+            m/rad.
         """
     def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
@@ -501,11 +544,20 @@ class ActuatorParams:
     friction : JointFriction, optional
         The joint's true friction (none by default).
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ActuatorParams:
         ...
     def __deepcopy__(self, memo: dict) -> ActuatorParams:
         ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> tuple[float, float, JointFriction]:
+        ...
     def __init__(self, *, torque_constant: typing.SupportsFloat | typing.SupportsIndex = 1.0, current_limit: typing.SupportsFloat | typing.SupportsIndex = ..., friction: JointFriction | None = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def joint_torque(self, current_reference: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -862,6 +914,1220 @@ class AccelerationController:
         """
         Whether the last update hit the limit.
         """
+class BalanceGains:
+    """
+    Gains of the balance law (15): ``θ̈w = Kpd (θ0 − θ0_cmd) + Kvd θ̇0 − …``.
+    
+    With the sign of gravity corrected, the closed loop is
+    ``s² + (R Kvd / l0) s + (R Kpd − g) / l0`` (corrected (16)-(17)), so balance needs ``R Kpd > g``.
+    
+    Parameters
+    ----------
+    kpd : float
+        (rad/s²)/rad.
+    kvd : float
+        (rad/s²)/(rad/s).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def default_design(wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
+        """
+        The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
+        
+        Parameters
+        ----------
+        wheel_radius : float, optional
+            R, m.
+        body_length : float, optional
+            l0, m.
+        gravity : float, optional
+            g, m/s².
+        """
+    @staticmethod
+    def from_response(natural_frequency: typing.SupportsFloat | typing.SupportsIndex, damping_ratio: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
+        """
+        Gains for a natural frequency and damping ratio through the corrected (17).
+        
+        Parameters
+        ----------
+        natural_frequency : float
+            ωn, rad/s.
+        damping_ratio : float
+            ζ.
+        wheel_radius : float, optional
+            R, m.
+        body_length : float, optional
+            l0, m.
+        gravity : float, optional
+            g, m/s².
+        """
+    @staticmethod
+    def paper_printed() -> BalanceGains:
+        """
+        Table 7 as printed (Kpd = 10.5, Kvd = 27.2): they cannot balance the corrected model.
+        """
+    @staticmethod
+    def paper_response(wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
+        """
+        The (ωn ≈ 9.76 rad/s, ζ ≈ 2.23) the paper's own (17) gives its printed gains, realized on the
+        corrected model: Kpd = 108.6, Kvd = 27.2.
+        
+        Parameters
+        ----------
+        wheel_radius : float, optional
+            R, m.
+        body_length : float, optional
+            l0, m.
+        gravity : float, optional
+            g, m/s².
+        """
+    def __copy__(self) -> BalanceGains:
+        ...
+    def __deepcopy__(self, memo: dict) -> BalanceGains:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def damping_ratio(self, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> float:
+        """
+        ζ of the corrected closed loop (NaN when unstable).
+        
+        Parameters
+        ----------
+        wheel_radius : float, optional
+            R, m.
+        body_length : float, optional
+            l0, m.
+        gravity : float, optional
+            g, m/s².
+        """
+    def natural_frequency_squared(self, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> float:
+        """
+        ωn² of the corrected closed loop, rad²/s² (negative: unstable).
+        
+        Parameters
+        ----------
+        wheel_radius : float, optional
+            R, m.
+        body_length : float, optional
+            l0, m.
+        gravity : float, optional
+            g, m/s².
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def kpd(self) -> float:
+        """
+        Kpd, (rad/s²)/rad.
+        """
+    @kpd.setter
+    def kpd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kvd(self) -> float:
+        """
+        Kvd, (rad/s²)/(rad/s).
+        """
+    @kvd.setter
+    def kvd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class WheelGains:
+    """
+    Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
+    forward unless ``acceleration_feedforward`` is False (the printed (22)).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> WheelGains:
+        ...
+    def __deepcopy__(self, memo: dict) -> WheelGains:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def acceleration_feedforward(self) -> bool:
+        """
+        Add ẍ_cmd to (22).
+        """
+    @acceleration_feedforward.setter
+    def acceleration_feedforward(self, arg0: bool) -> None:
+        ...
+    @property
+    def kp(self) -> float:
+        """
+        Kp, s⁻².
+        """
+    @kp.setter
+    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kv(self) -> float:
+        """
+        Kv, s⁻¹.
+        """
+    @kv.setter
+    def kv(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ComplianceParams:
+    """
+    The compliance filter (24), ``M ẍ_e + D ẋ_e + K x_e = A F_env``; ``enabled=False`` gives the
+    experiment's conventional PD. Build it from (27) with :meth:`from_response`.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def from_response(natural_frequency: typing.SupportsFloat | typing.SupportsIndex, damping_ratio: typing.SupportsFloat | typing.SupportsIndex, compliance: typing.SupportsFloat | typing.SupportsIndex) -> ComplianceParams:
+        """
+        From (27): ω_env² = K/M, 2 ζ_env ω_env = D/M, C_env = A/K, with M = 1.
+        
+        Parameters
+        ----------
+        natural_frequency : float
+            ω_env, rad/s.
+        damping_ratio : float
+            ζ_env.
+        compliance : float
+            C_env, m/N.
+        """
+    @staticmethod
+    def off() -> ComplianceParams:
+        """
+        Switched off: the conventional PD.
+        """
+    @staticmethod
+    def paper_experiment() -> ComplianceParams:
+        """
+        Table 7: ω_env = 5 rad/s, ζ_env = 1, C_env = 5e-5 m/N.
+        """
+    @staticmethod
+    def paper_simulation() -> ComplianceParams:
+        """
+        Table 5: ω_env = 10 rad/s, ζ_env = 1, C_env = 1e-4 m/N.
+        """
+    def __copy__(self) -> ComplianceParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> ComplianceParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def compliance(self) -> float:
+        """
+        C_env, m/N.
+        """
+    @property
+    def damping(self) -> float:
+        """
+        D_env.
+        """
+    @damping.setter
+    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def damping_ratio(self) -> float:
+        """
+        ζ_env.
+        """
+    @property
+    def enabled(self) -> bool:
+        """
+        Whether the filter acts.
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
+    def force_gain(self) -> float:
+        """
+        A_env.
+        """
+    @force_gain.setter
+    def force_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mass(self) -> float:
+        """
+        M_env.
+        """
+    @mass.setter
+    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def natural_frequency(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        K_env.
+        """
+    @stiffness.setter
+    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ArmCogGains:
+    """
+    The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative to the
+    shoulder): K_hp = 900, K_hv = 60 (Table 7), the null-space terms, the projector and the
+    workspace observer (g_w = 60 rad/s).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> ArmCogGains:
+        ...
+    def __deepcopy__(self, memo: dict) -> ArmCogGains:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def khp(self) -> float:
+        """
+        K_hp, s⁻².
+        """
+    @khp.setter
+    def khp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def khv(self) -> float:
+        """
+        K_hv, s⁻¹.
+        """
+    @khv.setter
+    def khv(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def null_damping(self) -> float:
+        """
+        k_v of (36), s⁻¹.
+        """
+    @null_damping.setter
+    def null_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def null_stiffness(self) -> float:
+        """
+        Posture stiffness, s⁻².
+        """
+    @null_stiffness.setter
+    def null_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def project_null_space(self) -> bool:
+        """
+        Apply (I − J⁺J).
+        """
+    @project_null_space.setter
+    def project_null_space(self, arg0: bool) -> None:
+        ...
+    @property
+    def use_workspace_observer(self) -> bool:
+        """
+        Compensate with the workspace observer.
+        """
+    @use_workspace_observer.setter
+    def use_workspace_observer(self, arg0: bool) -> None:
+        ...
+    @property
+    def workspace_gain(self) -> float:
+        """
+        g_w, rad/s.
+        """
+    @workspace_gain.setter
+    def workspace_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MotionProfile:
+    """
+    Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
+    ``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> MotionProfile:
+        ...
+    def __deepcopy__(self, memo: dict) -> MotionProfile:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float]:
+        """
+        The reference at time ``t``.
+        
+        Parameters
+        ----------
+        t : float
+            s.
+        
+        Returns
+        -------
+        tuple of float
+            (travel m from the start, velocity m/s, acceleration m/s²).
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def acceleration(self) -> float:
+        """
+        m/s².
+        """
+    @acceleration.setter
+    def acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def distance(self) -> float:
+        """
+        m (inf: never stops).
+        """
+    @distance.setter
+    def distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        m/s.
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def start_time(self) -> float:
+        """
+        s (inf: never moves).
+        """
+    @start_time.setter
+    def start_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MotionGains:
+    """
+    The outer loop from the trajectory error to the COG lean.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> MotionGains:
+        ...
+    def __deepcopy__(self, memo: dict) -> MotionGains:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def hold_velocity_gain(self) -> float:
+        """
+        Drift damping while balancing in place, s⁻¹.
+        """
+    @hold_velocity_gain.setter
+    def hold_velocity_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_acceleration(self) -> float:
+        """
+        m/s².
+        """
+    @max_acceleration.setter
+    def max_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position_gain(self) -> float:
+        """
+        k_x, s⁻².
+        """
+    @position_gain.setter
+    def position_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def velocity_gain(self) -> float:
+        """
+        k_v, s⁻¹.
+        """
+    @velocity_gain.setter
+    def velocity_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Measurement:
+    """
+    What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
+    robot's sensors (with the scenario's noise), never the plant's true state.
+    """
+    def __init__(self, time: typing.SupportsFloat | typing.SupportsIndex, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (5,) rad/s.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (5,) rad.
+        """
+    @property
+    def time(self) -> float:
+        """
+        s.
+        """
+class PaperControllerConfig:
+    """
+    Everything the paper's controller is configured by; defaults are Tables 5-7 where the paper
+    gives a value and the documented choices elsewhere (docs/controller.md).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> PaperControllerConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> PaperControllerConfig:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first invalid field.
+        """
+    @property
+    def arm(self) -> ArmCogGains:
+        """
+        ArmCogGains.
+        """
+    @arm.setter
+    def arm(self, arg0: ArmCogGains) -> None:
+        ...
+    @property
+    def arm_cog_control(self) -> bool:
+        """
+        The arm's COG task (False: hold the joints).
+        """
+    @arm_cog_control.setter
+    def arm_cog_control(self, arg0: bool) -> None:
+        ...
+    @property
+    def balance(self) -> BalanceGains:
+        """
+        BalanceGains.
+        """
+    @balance.setter
+    def balance(self, arg0: BalanceGains) -> None:
+        ...
+    @property
+    def compliance(self) -> ComplianceParams:
+        """
+        ComplianceParams.
+        """
+    @compliance.setter
+    def compliance(self, arg0: ComplianceParams) -> None:
+        ...
+    @property
+    def current_limits(self) -> tuple:
+        """
+        A per motor.
+        """
+    @current_limits.setter
+    def current_limits(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def disturbance_compensation(self) -> bool:
+        """
+        Feed the DOB estimates back.
+        """
+    @disturbance_compensation.setter
+    def disturbance_compensation(self, arg0: bool) -> None:
+        ...
+    @property
+    def dob_gain(self) -> float:
+        """
+        g_ob, rad/s.
+        """
+    @dob_gain.setter
+    def dob_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def model(self) -> RobotParams:
+        """
+        The controller's nominal RobotParams.
+        """
+    @model.setter
+    def model(self, arg0: RobotParams) -> None:
+        ...
+    @property
+    def motion(self) -> MotionProfile:
+        """
+        MotionProfile.
+        """
+    @motion.setter
+    def motion(self, arg0: MotionProfile) -> None:
+        ...
+    @property
+    def motion_gains(self) -> MotionGains:
+        """
+        MotionGains.
+        """
+    @motion_gains.setter
+    def motion_gains(self, arg0: MotionGains) -> None:
+        ...
+    @property
+    def nominal_inertias(self) -> tuple:
+        """
+        Mn per motor (wheel, arm 1-3), kg·m²; 0: automatic.
+        """
+    @nominal_inertias.setter
+    def nominal_inertias(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def nominal_torque_constants(self) -> tuple:
+        """
+        Ktn per motor, N·m/A.
+        """
+    @nominal_torque_constants.setter
+    def nominal_torque_constants(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def pendulum_interaction(self) -> bool:
+        """
+        The θ̈_d term of (15).
+        """
+    @pendulum_interaction.setter
+    def pendulum_interaction(self, arg0: bool) -> None:
+        ...
+    @property
+    def rtob_friction(self) -> JointFriction:
+        """
+        The identified wheel friction the RTOB removes.
+        """
+    @rtob_friction.setter
+    def rtob_friction(self, arg0: JointFriction) -> None:
+        ...
+    @property
+    def rtob_gain(self) -> float:
+        """
+        g_reac, rad/s.
+        """
+    @rtob_gain.setter
+    def rtob_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rtob_interactive_torque(self) -> bool:
+        """
+        Remove τ_int (from the model) in the RTOB.
+        """
+    @rtob_interactive_torque.setter
+    def rtob_interactive_torque(self, arg0: bool) -> None:
+        ...
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
+    @sample_time.setter
+    def sample_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel(self) -> WheelGains:
+        """
+        WheelGains.
+        """
+    @wheel.setter
+    def wheel(self, arg0: WheelGains) -> None:
+        ...
+class Controller:
+    """
+    A sampled controller the simulator runs. Subclass it in Python and define
+    ``sample_time()`` (s), ``reset(measurement)`` and ``update(measurement)`` returning the four
+    motor currents (A: wheel, arm 1-3). Each call into Python costs a GIL round trip per sample.
+    """
+    def __init__(self) -> None:
+        ...
+    def reset(self, measurement: Measurement) -> None:
+        """
+        Called once with the first measurement.
+        
+        Parameters
+        ----------
+        measurement : Measurement
+        """
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
+    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        """
+        One sample.
+        
+        Parameters
+        ----------
+        measurement : Measurement
+        
+        Returns
+        -------
+        numpy.ndarray, shape (4,)
+            Current references, A.
+        """
+class PaperController(Controller):
+    """
+    The paper's controller (Fig. 5-6): balance (15), compliant wheel PD (25) with the RTOB,
+    the arm COG task (32)-(36) with the workspace observer, the motion loop, DOB acceleration
+    control of every motor.
+    
+    Parameters
+    ----------
+    config : PaperControllerConfig, optional
+    """
+    def __init__(self, config: PaperControllerConfig | None = None) -> None:
+        ...
+    @property
+    def config(self) -> PaperControllerConfig:
+        """
+        A copy of the configuration.
+        """
+    @property
+    def nominal_inertias(self) -> tuple[float, float, float, float]:
+        """
+        Mn per motor in use after reset, kg·m².
+        """
+class Environment:
+    """
+    What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
+    called at every integrator stage, so it must depend only on its arguments and on state set in
+    ``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
+    """
+    def __init__(self) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Called before a run.
+        """
+    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
+        """
+        Called at each controller sample with the true state.
+        
+        Parameters
+        ----------
+        time : float
+            s.
+        q : numpy.ndarray, shape (5,)
+            rad.
+        dq : numpy.ndarray, shape (5,)
+            rad/s.
+        """
+    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> float:
+        """
+        Horizontal force on the wheel centre.
+        
+        Parameters
+        ----------
+        time : float
+            s.
+        q : numpy.ndarray, shape (5,)
+            rad.
+        dq : numpy.ndarray, shape (5,)
+            rad/s.
+        
+        Returns
+        -------
+        float
+            N, +X.
+        """
+class FreeFloor(Environment):
+    """
+    A flat floor with nothing on it.
+    """
+    def __getstate__(self) -> tuple:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+class ConstantWheelForce(Environment):
+    """
+    A known horizontal force on the wheel during ``[start_time, end_time)``.
+    
+    Parameters
+    ----------
+    force : float
+        N, +X.
+    start_time : float
+        s.
+    end_time : float, optional
+        s (inf by default).
+    """
+    def __getstate__(self) -> tuple[float, float, float]:
+        ...
+    def __init__(self, force: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def force(self) -> float:
+        """
+        N.
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+class SpringDamperContact(Environment):
+    """
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+    front passes the surface by p > 0, ``F = −(K_e p + D_e ṗ)``, clipped to push only.
+    
+    Parameters
+    ----------
+    stiffness : float
+        K_e, N/m (Table 5: 6000).
+    damping : float
+        D_e, N·s/m (Table 5: 600).
+    radius : float
+        Wheel radius R, m.
+    start_time, end_time : float
+        The contact exists in ``[start_time, end_time)``, s.
+    surface : float, optional
+        Surface position, m; by default where the wheel's front is at ``start_time``.
+    """
+    @staticmethod
+    def paper_injection(radius: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> SpringDamperContact:
+        """
+        The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s.
+        
+        Parameters
+        ----------
+        radius : float, optional
+            Wheel radius, m.
+        """
+    def __getstate__(self) -> tuple[float, float, float, float, float, float]:
+        ...
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def damping(self) -> float:
+        """
+        N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def radius(self) -> float:
+        """
+        m.
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position in use, m (NaN until placed).
+        """
+class PlantParams:
+    """
+    The plant: the robot's rigid-body parameters and one ActuatorParams per motor (wheel, arm 1-3).
+    ``PlantParams.paper()`` is the default of the paper scenario (docs/controller.md).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def paper() -> PlantParams:
+        """
+        The paper scenario's plant.
+        """
+    def __copy__(self) -> PlantParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> PlantParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def actuators(self) -> tuple[ActuatorParams, ActuatorParams, ActuatorParams, ActuatorParams]:
+        """
+        Tuple of 4 ActuatorParams (wheel, arm 1-3); assign a whole sequence.
+        """
+    @actuators.setter
+    def actuators(self, arg1: collections.abc.Sequence) -> None:
+        ...
+    @property
+    def robot(self) -> RobotParams:
+        """
+        RobotParams.
+        """
+    @robot.setter
+    def robot(self, arg0: RobotParams) -> None:
+        ...
+class SensorNoise:
+    """
+    Gaussian sensor noise per coordinate, from its own seeded generator (the same sequence on every
+    machine).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> SensorNoise:
+        ...
+    def __deepcopy__(self, memo: dict) -> SensorNoise:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def angle_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (5,) rad.
+        """
+    @angle_std.setter
+    def angle_std(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def rate_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (5,) rad/s.
+        """
+    @rate_std.setter
+    def rate_std(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        Seed of the generator.
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SimulationOptions:
+    """
+    Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
+    state and sensor noise of a run.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> SimulationOptions:
+        ...
+    def __deepcopy__(self, memo: dict) -> SimulationOptions:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    @property
+    def duration(self) -> float:
+        """
+        s.
+        """
+    @duration.setter
+    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fall_angle(self) -> float:
+        """
+        |θ0| beyond this ends the run, rad.
+        """
+    @fall_angle.setter
+    def fall_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initial_dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (5,) rad/s.
+        """
+    @initial_dq.setter
+    def initial_dq(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def initial_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (5,) rad.
+        """
+    @initial_q.setter
+    def initial_q(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def noise(self) -> SensorNoise:
+        """
+        SensorNoise.
+        """
+    @noise.setter
+    def noise(self, arg0: SensorNoise) -> None:
+        ...
+    @property
+    def plant_step(self) -> float:
+        """
+        RK4 step, s.
+        """
+    @plant_step.setter
+    def plant_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SimulationLog:
+    """
+    The raw log of a run, sampled at the controller's instants; every property returns a new
+    array. :func:`twowheel.simulate` wraps it in a SimulationResult.
+    """
+    @property
+    def arm_cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,2) m, true arm COG relative to the shoulder.
+        """
+    @property
+    def body_angle_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) rad.
+        """
+    @property
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,2) m, true COG relative to the axle.
+        """
+    @property
+    def cog_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,2) m (arm COG rel. shoulder).
+        """
+    @property
+    def compliance_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m.
+        """
+    @property
+    def currents(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,4) A.
+        """
+    @property
+    def disturbance_estimates(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,4) N·m.
+        """
+    @property
+    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,5) rad/s, true.
+        """
+    @property
+    def environment_force_estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) N, F_env (force on the environment).
+        """
+    @property
+    def fall_time(self) -> float:
+        """
+        s, NaN if it did not fall.
+        """
+    @property
+    def fell(self) -> bool:
+        """
+        Whether |θ0| passed the fall angle.
+        """
+    @property
+    def measured_dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,5) rad/s, as the controller saw it.
+        """
+    @property
+    def measured_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,5) rad, as the controller saw it.
+        """
+    @property
+    def motor_torques(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,4) N·m.
+        """
+    @property
+    def pendulum_angle(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) rad.
+        """
+    @property
+    def pendulum_length(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m.
+        """
+    @property
+    def plant_step(self) -> float:
+        """
+        s.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,5) rad, true.
+        """
+    @property
+    def reaction_torque_estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) N·m.
+        """
+    @property
+    def reference_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m.
+        """
+    @property
+    def reference_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m/s.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) s.
+        """
+    @property
+    def wheel_acceleration_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) rad/s².
+        """
+    @property
+    def wheel_acceleration_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m/s².
+        """
+    @property
+    def wheel_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) N, the true force on the wheel.
+        """
+    @property
+    def wheel_position_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m.
+        """
+    @property
+    def wheel_velocity_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) m/s.
+        """
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions) -> SimulationLog:
+    """
+    Run a controller against the plant (the GIL is released; Python overrides take it back).
+    
+    Parameters
+    ----------
+    plant : PlantParams
+    controller : Controller
+    environment : Environment
+    options : SimulationOptions
+    
+    Returns
+    -------
+    SimulationLog
+    """
 def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     One explicit Euler step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.

@@ -80,8 +80,11 @@ class SpringDamperContact : public Environment {
   double damping() const { return damping_; }
   double start_time() const { return start_time_; }
   double end_time() const { return end_time_; }
+  double radius() const { return radius_; }
   /// The surface position in use, m (NaN until placed).
   double surface() const { return placed_; }
+  /// The surface position as configured, m (NaN: placed at start_time).
+  double configured_surface() const { return surface_; }
 
  private:
   double stiffness_, damping_, radius_, start_time_, end_time_, surface_;

@@ -54,6 +54,7 @@ struct SimulationLog {
   Matrix motor_torques;                    ///< (n,4) N·m, Kt·clip(I)
   Eigen::VectorXd wheel_force;             ///< (n,) N, true force on the wheel (+X), at t_k
   Matrix cog;                              ///< (n,2) m, true COG rel. axle
+  Matrix arm_cog;                          ///< (n,2) m, true arm COG rel. shoulder
   // Controller signals (NaN for controllers that report none).
   Eigen::VectorXd reference_position, reference_velocity, body_angle_command,
       wheel_acceleration_command, wheel_position_command, wheel_velocity_command,

@@ -1,0 +1,575 @@
+// The controller's configuration, the controller and environment interfaces (subclassable from
+// Python), the plant, and simulate().
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+
+#include "conversions.hpp"
+#include "struct_binder.hpp"
+#include "twowheel/controller.hpp"
+#include "twowheel/environment.hpp"
+#include "twowheel/simulator.hpp"
+
+namespace twowheel::bindings {
+
+namespace {
+
+// Python subclasses of Controller. Each call into Python takes the GIL (simulate() runs
+// without it), so a Python controller costs a GIL round trip per sample.
+class PyController : public Controller, public py::trampoline_self_life_support {
+ public:
+  double sample_time() const override {
+    PYBIND11_OVERRIDE_PURE(double, Controller, sample_time, );
+  }
+  void reset(const Measurement& measurement) override {
+    PYBIND11_OVERRIDE_PURE(void, Controller, reset, measurement);
+  }
+  Vector4 update(const Measurement& measurement) override {
+    py::gil_scoped_acquire gil;
+    py::function override = py::get_override(static_cast<const Controller*>(this), "update");
+    if (!override) throw py::type_error("Controller subclasses must define update(measurement)");
+    py::object currents = override(measurement);
+    return to_vector(currents, "the currents returned by update", 4);
+  }
+};
+
+class PyEnvironment : public Environment, public py::trampoline_self_life_support {
+ public:
+  void reset() override { PYBIND11_OVERRIDE(void, Environment, reset, ); }
+  void sample(double time, const Vector5& q, const Vector5& dq) override {
+    PYBIND11_OVERRIDE(void, Environment, sample, time, q, dq);
+  }
+  double wheel_force(double time, const Vector5& q, const Vector5& dq) const override {
+    PYBIND11_OVERRIDE_PURE(double, Environment, wheel_force, time, q, dq);
+  }
+};
+
+void bind_gains(py::module_& m) {
+  StructBinder<BalanceGains> balance(m, "BalanceGains", R"doc(
+Gains of the balance law (15): ``θ̈w = Kpd (θ0 − θ0_cmd) + Kvd θ̇0 − …``.
+
+With the sign of gravity corrected, the closed loop is
+``s² + (R Kvd / l0) s + (R Kpd − g) / l0`` (corrected (16)-(17)), so balance needs ``R Kpd > g``.
+
+Parameters
+----------
+kpd : float
+    (rad/s²)/rad.
+kvd : float
+    (rad/s²)/(rad/s).
+)doc");
+  balance.field("kpd", &BalanceGains::kpd, "Kpd, (rad/s²)/rad.")
+      .field("kvd", &BalanceGains::kvd, "Kvd, (rad/s²)/(rad/s).")
+      .finish();
+  balance.cls()
+      .def_static("from_response", &BalanceGains::from_response, py::arg("natural_frequency"),
+                  py::arg("damping_ratio"), py::arg("wheel_radius") = 0.2,
+                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+Gains for a natural frequency and damping ratio through the corrected (17).
+
+Parameters
+----------
+natural_frequency : float
+    ωn, rad/s.
+damping_ratio : float
+    ζ.
+wheel_radius : float, optional
+    R, m.
+body_length : float, optional
+    l0, m.
+gravity : float, optional
+    g, m/s².
+)doc")
+      .def_static("paper_printed", &BalanceGains::paper_printed,
+                  "Table 7 as printed (Kpd = 10.5, Kvd = 27.2): they cannot balance the "
+                  "corrected model.")
+      .def_static("paper_response", &BalanceGains::paper_response, py::arg("wheel_radius") = 0.2,
+                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+The (ωn ≈ 9.76 rad/s, ζ ≈ 2.23) the paper's own (17) gives its printed gains, realized on the
+corrected model: Kpd = 108.6, Kvd = 27.2.
+
+Parameters
+----------
+wheel_radius : float, optional
+    R, m.
+body_length : float, optional
+    l0, m.
+gravity : float, optional
+    g, m/s².
+)doc")
+      .def_static("default_design", &BalanceGains::default_design, py::arg("wheel_radius") = 0.2,
+                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
+
+Parameters
+----------
+wheel_radius : float, optional
+    R, m.
+body_length : float, optional
+    l0, m.
+gravity : float, optional
+    g, m/s².
+)doc")
+      .def("natural_frequency_squared", &BalanceGains::natural_frequency_squared,
+           py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125,
+           py::arg("gravity") = 9.81, R"doc(
+ωn² of the corrected closed loop, rad²/s² (negative: unstable).
+
+Parameters
+----------
+wheel_radius : float, optional
+    R, m.
+body_length : float, optional
+    l0, m.
+gravity : float, optional
+    g, m/s².
+)doc")
+      .def("damping_ratio", &BalanceGains::damping_ratio, py::arg("wheel_radius") = 0.2,
+           py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+ζ of the corrected closed loop (NaN when unstable).
+
+Parameters
+----------
+wheel_radius : float, optional
+    R, m.
+body_length : float, optional
+    l0, m.
+gravity : float, optional
+    g, m/s².
+)doc");
+
+  StructBinder<WheelGains>(m, "WheelGains", R"doc(
+Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
+forward unless ``acceleration_feedforward`` is False (the printed (22)).
+)doc")
+      .field("kp", &WheelGains::kp, "Kp, s⁻².")
+      .field("kv", &WheelGains::kv, "Kv, s⁻¹.")
+      .field("acceleration_feedforward", &WheelGains::acceleration_feedforward,
+             "Add ẍ_cmd to (22).")
+      .finish();
+
+  StructBinder<ComplianceParams> compliance(m, "ComplianceParams", R"doc(
+The compliance filter (24), ``M ẍ_e + D ẋ_e + K x_e = A F_env``; ``enabled=False`` gives the
+experiment's conventional PD. Build it from (27) with :meth:`from_response`.
+)doc");
+  compliance.field("enabled", &ComplianceParams::enabled, "Whether the filter acts.")
+      .field("mass", &ComplianceParams::mass, "M_env.")
+      .field("damping", &ComplianceParams::damping, "D_env.")
+      .field("stiffness", &ComplianceParams::stiffness, "K_env.")
+      .field("force_gain", &ComplianceParams::force_gain, "A_env.")
+      .finish();
+  compliance.cls()
+      .def_static("from_response", &ComplianceParams::from_response,
+                  py::arg("natural_frequency"), py::arg("damping_ratio"), py::arg("compliance"),
+                  R"doc(
+From (27): ω_env² = K/M, 2 ζ_env ω_env = D/M, C_env = A/K, with M = 1.
+
+Parameters
+----------
+natural_frequency : float
+    ω_env, rad/s.
+damping_ratio : float
+    ζ_env.
+compliance : float
+    C_env, m/N.
+)doc")
+      .def_static("paper_simulation", &ComplianceParams::paper_simulation,
+                  "Table 5: ω_env = 10 rad/s, ζ_env = 1, C_env = 1e-4 m/N.")
+      .def_static("paper_experiment", &ComplianceParams::paper_experiment,
+                  "Table 7: ω_env = 5 rad/s, ζ_env = 1, C_env = 5e-5 m/N.")
+      .def_static("off", &ComplianceParams::off, "Switched off: the conventional PD.")
+      .def_property_readonly("natural_frequency", &ComplianceParams::natural_frequency, "rad/s.")
+      .def_property_readonly("damping_ratio", &ComplianceParams::damping_ratio, "ζ_env.")
+      .def_property_readonly("compliance", &ComplianceParams::compliance, "C_env, m/N.");
+
+  StructBinder<ArmCogGains>(m, "ArmCogGains", R"doc(
+The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative to the
+shoulder): K_hp = 900, K_hv = 60 (Table 7), the null-space terms, the projector and the
+workspace observer (g_w = 60 rad/s).
+)doc")
+      .field("khp", &ArmCogGains::khp, "K_hp, s⁻².")
+      .field("khv", &ArmCogGains::khv, "K_hv, s⁻¹.")
+      .field("null_damping", &ArmCogGains::null_damping, "k_v of (36), s⁻¹.")
+      .field("null_stiffness", &ArmCogGains::null_stiffness, "Posture stiffness, s⁻².")
+      .field("project_null_space", &ArmCogGains::project_null_space, "Apply (I − J⁺J).")
+      .field("use_workspace_observer", &ArmCogGains::use_workspace_observer,
+             "Compensate with the workspace observer.")
+      .field("workspace_gain", &ArmCogGains::workspace_gain, "g_w, rad/s.")
+      .finish();
+
+  StructBinder<MotionProfile> motion(m, "MotionProfile", R"doc(
+Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
+``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
+)doc");
+  motion.field("start_time", &MotionProfile::start_time, "s (inf: never moves).")
+      .field("speed", &MotionProfile::speed, "m/s.")
+      .field("acceleration", &MotionProfile::acceleration, "m/s².")
+      .field("distance", &MotionProfile::distance, "m (inf: never stops).")
+      .finish();
+  motion.cls().def(
+      "evaluate",
+      [](const MotionProfile& self, double t) {
+        const MotionSample s = self.evaluate(t);
+        return py::make_tuple(s.position, s.velocity, s.acceleration);
+      },
+      py::arg("t"), R"doc(
+The reference at time ``t``.
+
+Parameters
+----------
+t : float
+    s.
+
+Returns
+-------
+tuple of float
+    (travel m from the start, velocity m/s, acceleration m/s²).
+)doc");
+
+  StructBinder<MotionGains>(m, "MotionGains", R"doc(
+The outer loop from the trajectory error to the COG lean.
+)doc")
+      .field("position_gain", &MotionGains::position_gain, "k_x, s⁻².")
+      .field("velocity_gain", &MotionGains::velocity_gain, "k_v, s⁻¹.")
+      .field("hold_velocity_gain", &MotionGains::hold_velocity_gain,
+             "Drift damping while balancing in place, s⁻¹.")
+      .field("max_acceleration", &MotionGains::max_acceleration, "m/s².")
+      .finish();
+}
+
+void bind_controllers(py::module_& m) {
+  py::class_<Measurement>(m, "Measurement", R"doc(
+What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
+robot's sensors (with the scenario's noise), never the plant's true state.
+)doc")
+      .def(py::init([](double time, const ArrayLike& q, const ArrayLike& dq) {
+             return Measurement{time, to_vector5(q, "q"), to_vector5(dq, "dq")};
+           }),
+           py::arg("time"), py::arg("q"), py::arg("dq"))
+      .def_readonly("time", &Measurement::time, "s.")
+      .def_property_readonly(
+          "q", [](const Measurement& self) { return Vector5(self.q); }, "(5,) rad.")
+      .def_property_readonly(
+          "dq", [](const Measurement& self) { return Vector5(self.dq); }, "(5,) rad/s.");
+
+  StructBinder<PaperControllerConfig> config(m, "PaperControllerConfig", R"doc(
+Everything the paper's controller is configured by; defaults are Tables 5-7 where the paper
+gives a value and the documented choices elsewhere (docs/controller.md).
+)doc");
+  config.field("sample_time", &PaperControllerConfig::sample_time, "Ts, s.")
+      .field("model", &PaperControllerConfig::model, "The controller's nominal RobotParams.")
+      .field("balance", &PaperControllerConfig::balance, "BalanceGains.")
+      .field("wheel", &PaperControllerConfig::wheel, "WheelGains.")
+      .field("compliance", &PaperControllerConfig::compliance, "ComplianceParams.")
+      .field("arm", &PaperControllerConfig::arm, "ArmCogGains.")
+      .field("motion", &PaperControllerConfig::motion, "MotionProfile.")
+      .field("motion_gains", &PaperControllerConfig::motion_gains, "MotionGains.")
+      .field("dob_gain", &PaperControllerConfig::dob_gain, "g_ob, rad/s.")
+      .field("rtob_gain", &PaperControllerConfig::rtob_gain, "g_reac, rad/s.")
+      .array("nominal_inertias", &PaperControllerConfig::nominal_inertias,
+             "Mn per motor (wheel, arm 1-3), kg·m²; 0: automatic.")
+      .array("nominal_torque_constants", &PaperControllerConfig::nominal_torque_constants,
+             "Ktn per motor, N·m/A.")
+      .array("current_limits", &PaperControllerConfig::current_limits, "A per motor.")
+      .field("disturbance_compensation", &PaperControllerConfig::disturbance_compensation,
+             "Feed the DOB estimates back.")
+      .field("rtob_friction", &PaperControllerConfig::rtob_friction,
+             "The identified wheel friction the RTOB removes.")
+      .field("rtob_interactive_torque", &PaperControllerConfig::rtob_interactive_torque,
+             "Remove τ_int (from the model) in the RTOB.")
+      .field("pendulum_interaction", &PaperControllerConfig::pendulum_interaction,
+             "The θ̈_d term of (15).")
+      .field("arm_cog_control", &PaperControllerConfig::arm_cog_control,
+             "The arm's COG task (False: hold the joints).")
+      .finish();
+  config.cls().def("validate", &PaperControllerConfig::validate,
+                   "Raise ValueError naming the first invalid field.");
+
+  py::classh<Controller, PyController>(m, "Controller", R"doc(
+A sampled controller the simulator runs. Subclass it in Python and define
+``sample_time()`` (s), ``reset(measurement)`` and ``update(measurement)`` returning the four
+motor currents (A: wheel, arm 1-3). Each call into Python costs a GIL round trip per sample.
+)doc")
+      .def(py::init<>())
+      .def("sample_time", &Controller::sample_time, "Ts, s.")
+      .def("reset", &Controller::reset, py::arg("measurement"), R"doc(
+Called once with the first measurement.
+
+Parameters
+----------
+measurement : Measurement
+)doc")
+      .def("update", &Controller::update, py::arg("measurement"), R"doc(
+One sample.
+
+Parameters
+----------
+measurement : Measurement
+
+Returns
+-------
+numpy.ndarray, shape (4,)
+    Current references, A.
+)doc");
+
+  py::classh<PaperController, Controller>(m, "PaperController", R"doc(
+The paper's controller (Fig. 5-6): balance (15), compliant wheel PD (25) with the RTOB,
+the arm COG task (32)-(36) with the workspace observer, the motion loop, DOB acceleration
+control of every motor.
+
+Parameters
+----------
+config : PaperControllerConfig, optional
+)doc")
+      .def(py::init([](const std::optional<PaperControllerConfig>& configuration) {
+             return PaperController(configuration.value_or(PaperControllerConfig{}));
+           }),
+           py::arg("config") = py::none())
+      .def_property_readonly(
+          "config", [](const PaperController& self) { return self.config(); },
+          "A copy of the configuration.")
+      .def_property_readonly(
+          "nominal_inertias",
+          [](const PaperController& self) {
+            const auto& n = self.nominal_inertias();
+            return py::make_tuple(n[0], n[1], n[2], n[3]);
+          },
+          "Mn per motor in use after reset, kg·m².");
+}
+
+void bind_environments(py::module_& m) {
+  py::classh<Environment, PyEnvironment>(m, "Environment", R"doc(
+What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
+called at every integrator stage, so it must depend only on its arguments and on state set in
+``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
+)doc")
+      .def(py::init<>())
+      .def("reset", &Environment::reset, "Called before a run.")
+      .def("sample", &Environment::sample, py::arg("time"), py::arg("q"), py::arg("dq"), R"doc(
+Called at each controller sample with the true state.
+
+Parameters
+----------
+time : float
+    s.
+q : numpy.ndarray, shape (5,)
+    rad.
+dq : numpy.ndarray, shape (5,)
+    rad/s.
+)doc")
+      .def("wheel_force", &Environment::wheel_force, py::arg("time"), py::arg("q"), py::arg("dq"),
+           R"doc(
+Horizontal force on the wheel centre.
+
+Parameters
+----------
+time : float
+    s.
+q : numpy.ndarray, shape (5,)
+    rad.
+dq : numpy.ndarray, shape (5,)
+    rad/s.
+
+Returns
+-------
+float
+    N, +X.
+)doc");
+
+  py::classh<FreeFloor, Environment>(m, "FreeFloor", "A flat floor with nothing on it.")
+      .def(py::init<>())
+      .def(py::pickle([](const FreeFloor&) { return py::tuple(); },
+                      [](const py::tuple&) { return FreeFloor(); }));
+
+  py::classh<ConstantWheelForce, Environment>(m, "ConstantWheelForce", R"doc(
+A known horizontal force on the wheel during ``[start_time, end_time)``.
+
+Parameters
+----------
+force : float
+    N, +X.
+start_time : float
+    s.
+end_time : float, optional
+    s (inf by default).
+)doc")
+      .def(py::init<double, double, double>(), py::arg("force"), py::arg("start_time"),
+           py::arg("end_time") = py::float_(INFINITY))
+      .def_property_readonly("force", &ConstantWheelForce::force, "N.")
+      .def_property_readonly("start_time", &ConstantWheelForce::start_time, "s.")
+      .def_property_readonly("end_time", &ConstantWheelForce::end_time, "s.")
+      .def(py::pickle(
+          [](const ConstantWheelForce& e) {
+            return py::make_tuple(e.force(), e.start_time(), e.end_time());
+          },
+          [](const py::tuple& t) {
+            return ConstantWheelForce(t[0].cast<double>(), t[1].cast<double>(),
+                                      t[2].cast<double>());
+          }));
+
+  py::classh<SpringDamperContact, Environment>(m, "SpringDamperContact", R"doc(
+Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+front passes the surface by p > 0, ``F = −(K_e p + D_e ṗ)``, clipped to push only.
+
+Parameters
+----------
+stiffness : float
+    K_e, N/m (Table 5: 6000).
+damping : float
+    D_e, N·s/m (Table 5: 600).
+radius : float
+    Wheel radius R, m.
+start_time, end_time : float
+    The contact exists in ``[start_time, end_time)``, s.
+surface : float, optional
+    Surface position, m; by default where the wheel's front is at ``start_time``.
+)doc")
+      .def(py::init<double, double, double, double, double, double>(), py::arg("stiffness"),
+           py::arg("damping"), py::arg("radius"), py::arg("start_time"), py::arg("end_time"),
+           py::arg("surface") = py::float_(NAN))
+      .def_static("paper_injection", &SpringDamperContact::paper_injection,
+                  py::arg("radius") = 0.2, R"doc(
+The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s.
+
+Parameters
+----------
+radius : float, optional
+    Wheel radius, m.
+)doc")
+      .def_property_readonly("stiffness", &SpringDamperContact::stiffness, "N/m.")
+      .def_property_readonly("damping", &SpringDamperContact::damping, "N·s/m.")
+      .def_property_readonly("start_time", &SpringDamperContact::start_time, "s.")
+      .def_property_readonly("end_time", &SpringDamperContact::end_time, "s.")
+      .def_property_readonly("surface", &SpringDamperContact::surface,
+                             "Surface position in use, m (NaN until placed).")
+      .def_property_readonly("radius", &SpringDamperContact::radius, "m.")
+      .def(py::pickle(
+          [](const SpringDamperContact& e) {
+            return py::make_tuple(e.stiffness(), e.damping(), e.radius(), e.start_time(),
+                                  e.end_time(), e.configured_surface());
+          },
+          [](const py::tuple& t) {
+            return SpringDamperContact(t[0].cast<double>(), t[1].cast<double>(),
+                                       t[2].cast<double>(), t[3].cast<double>(),
+                                       t[4].cast<double>(), t[5].cast<double>());
+          }));
+}
+
+void bind_plant_and_run(py::module_& m) {
+  StructBinder<PlantParams> plant(m, "PlantParams", R"doc(
+The plant: the robot's rigid-body parameters and one ActuatorParams per motor (wheel, arm 1-3).
+``PlantParams.paper()`` is the default of the paper scenario (docs/controller.md).
+)doc");
+  plant.field("robot", &PlantParams::robot, "RobotParams.")
+      .property(
+          "actuators",
+          [](const PlantParams& self) {
+            return py::make_tuple(self.actuators[0], self.actuators[1], self.actuators[2],
+                                  self.actuators[3]);
+          },
+          [](PlantParams& self, const py::sequence& value) {
+            if (value.size() != 4) {
+              throw py::value_error("actuators must have 4 elements, got " +
+                                    std::to_string(value.size()));
+            }
+            for (int j = 0; j < 4; ++j) self.actuators[j] = value[j].cast<ActuatorParams>();
+          },
+          "Tuple of 4 ActuatorParams (wheel, arm 1-3); assign a whole sequence.")
+      .finish();
+  plant.cls()
+      .def_static("paper", &PlantParams::paper, "The paper scenario's plant.");
+
+  StructBinder<SensorNoise>(m, "SensorNoise", R"doc(
+Gaussian sensor noise per coordinate, from its own seeded generator (the same sequence on every
+machine).
+)doc")
+      .vector("angle_std", &SensorNoise::angle_std, "(5,) rad.")
+      .vector("rate_std", &SensorNoise::rate_std, "(5,) rad/s.")
+      .field("seed", &SensorNoise::seed, "Seed of the generator.")
+      .finish();
+
+  StructBinder<SimulationOptions>(m, "SimulationOptions", R"doc(
+Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
+state and sensor noise of a run.
+)doc")
+      .field("duration", &SimulationOptions::duration, "s.")
+      .field("plant_step", &SimulationOptions::plant_step, "RK4 step, s.")
+      .field("fall_angle", &SimulationOptions::fall_angle, "|θ0| beyond this ends the run, rad.")
+      .vector("initial_q", &SimulationOptions::initial_q, "(5,) rad.")
+      .vector("initial_dq", &SimulationOptions::initial_dq, "(5,) rad/s.")
+      .field("noise", &SimulationOptions::noise, "SensorNoise.")
+      .finish();
+
+  py::class_<SimulationLog> log(m, "SimulationLog", R"doc(
+The raw log of a run, sampled at the controller's instants; every property returns a new
+array. :func:`twowheel.simulate` wraps it in a SimulationResult.
+)doc");
+#define TWOWHEEL_LOG_FIELD(name, doc)                                                      \
+  log.def_property_readonly(                                                               \
+      #name, [](const SimulationLog& self) { return Eigen::MatrixXd(self.name); }, doc)
+#define TWOWHEEL_LOG_VECTOR(name, doc)                                                     \
+  log.def_property_readonly(                                                               \
+      #name, [](const SimulationLog& self) { return Eigen::VectorXd(self.name); }, doc)
+  TWOWHEEL_LOG_VECTOR(time, "(n,) s.");
+  TWOWHEEL_LOG_FIELD(q, "(n,5) rad, true.");
+  TWOWHEEL_LOG_FIELD(dq, "(n,5) rad/s, true.");
+  TWOWHEEL_LOG_FIELD(measured_q, "(n,5) rad, as the controller saw it.");
+  TWOWHEEL_LOG_FIELD(measured_dq, "(n,5) rad/s, as the controller saw it.");
+  TWOWHEEL_LOG_FIELD(currents, "(n,4) A.");
+  TWOWHEEL_LOG_FIELD(motor_torques, "(n,4) N·m.");
+  TWOWHEEL_LOG_VECTOR(wheel_force, "(n,) N, the true force on the wheel.");
+  TWOWHEEL_LOG_FIELD(cog, "(n,2) m, true COG relative to the axle.");
+  TWOWHEEL_LOG_FIELD(arm_cog, "(n,2) m, true arm COG relative to the shoulder.");
+  TWOWHEEL_LOG_VECTOR(reference_position, "(n,) m.");
+  TWOWHEEL_LOG_VECTOR(reference_velocity, "(n,) m/s.");
+  TWOWHEEL_LOG_VECTOR(body_angle_command, "(n,) rad.");
+  TWOWHEEL_LOG_VECTOR(wheel_acceleration_command, "(n,) rad/s².");
+  TWOWHEEL_LOG_VECTOR(wheel_position_command, "(n,) m.");
+  TWOWHEEL_LOG_VECTOR(wheel_velocity_command, "(n,) m/s.");
+  TWOWHEEL_LOG_VECTOR(wheel_acceleration_reference, "(n,) m/s².");
+  TWOWHEEL_LOG_VECTOR(reaction_torque_estimate, "(n,) N·m.");
+  TWOWHEEL_LOG_VECTOR(environment_force_estimate, "(n,) N, F_env (force on the environment).");
+  TWOWHEEL_LOG_VECTOR(compliance_position, "(n,) m.");
+  TWOWHEEL_LOG_VECTOR(pendulum_length, "(n,) m.");
+  TWOWHEEL_LOG_VECTOR(pendulum_angle, "(n,) rad.");
+  TWOWHEEL_LOG_FIELD(disturbance_estimates, "(n,4) N·m.");
+  TWOWHEEL_LOG_FIELD(cog_command, "(n,2) m (arm COG rel. shoulder).");
+#undef TWOWHEEL_LOG_FIELD
+#undef TWOWHEEL_LOG_VECTOR
+  log.def_readonly("fell", &SimulationLog::fell, "Whether |θ0| passed the fall angle.");
+  log.def_readonly("fall_time", &SimulationLog::fall_time, "s, NaN if it did not fall.");
+  log.def_readonly("sample_time", &SimulationLog::sample_time, "s.");
+  log.def_readonly("plant_step", &SimulationLog::plant_step, "s.");
+
+  m.def("_simulate", &simulate, py::arg("plant"), py::arg("controller"), py::arg("environment"),
+        py::arg("options"), py::call_guard<py::gil_scoped_release>(), R"doc(
+Run a controller against the plant (the GIL is released; Python overrides take it back).
+
+Parameters
+----------
+plant : PlantParams
+controller : Controller
+environment : Environment
+options : SimulationOptions
+
+Returns
+-------
+SimulationLog
+)doc");
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  bind_gains(m);
+  bind_controllers(m);
+  bind_environments(m);
+  bind_plant_and_run(m);
+}
+
+}  // namespace twowheel::bindings

@@ -1,0 +1,281 @@
+"""Scenarios, the closed-loop run and its result.
+
+A :class:`Scenario` is plain data (it pickles): the plant, the controller (a
+:class:`PaperControllerConfig` or any :class:`Controller`, including a Python subclass), the
+environment and the run options. :func:`simulate` runs it in C++ with the GIL released and
+returns a :class:`SimulationResult` whose signals are owned numpy arrays sampled at the
+controller's sample time.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+from collections.abc import Iterator
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._core import (
+    Controller,
+    Environment,
+    FreeFloor,
+    PaperController,
+    PaperControllerConfig,
+    PlantParams,
+    SimulationOptions,
+    SpringDamperContact,
+)
+
+
+@dataclasses.dataclass
+class Scenario:
+    """Everything one run needs.
+
+    Attributes
+    ----------
+    plant : PlantParams
+        The true robot and motors.
+    controller : PaperControllerConfig or Controller
+        A configuration of the paper's controller, or a controller object (a fresh copy of a
+        ``PaperControllerConfig`` is built for every run, so runs never share state).
+    environment : Environment
+        What acts on the wheel (``FreeFloor()``: nothing).
+    options : SimulationOptions
+        Duration (s), plant step (s), fall angle (rad), initial state, sensor noise and seed.
+    name : str
+        A label for tables and figures.
+    """
+
+    plant: PlantParams = dataclasses.field(default_factory=PlantParams.paper)
+    controller: Any = dataclasses.field(default_factory=PaperControllerConfig)
+    environment: Environment = dataclasses.field(default_factory=FreeFloor)
+    options: SimulationOptions = dataclasses.field(default_factory=SimulationOptions)
+    name: str = "scenario"
+
+    def replace(self, **changes: Any) -> Scenario:
+        """A deep copy with top-level fields replaced."""
+        new = copy.deepcopy(self)
+        for key, value in changes.items():
+            if not hasattr(new, key) or key.startswith("_"):
+                raise TypeError(f"Scenario has no field {key!r}")
+            setattr(new, key, value)
+        return new
+
+
+def paper_scenario() -> Scenario:
+    """The paper's simulation (§6A): Tables 5-7 and the force injection.
+
+    The robot starts at rest with the body tilted 0.05 rad, balances, drives forward at
+    0.1 m/s from 2 s, and meets the spring-damper obstacle of Table 5 (K_e = 6000 N/m,
+    D_e = 600 N·s/m) from 4.5 s to 5.0 s; 10 s in all. The controller's nominal model is the
+    plant's, the compliance uses Table 5 (ω_env = 10 rad/s, ζ_env = 1, C_env = 1e-4 m/N).
+    """
+    plant = PlantParams.paper()
+    config = PaperControllerConfig()
+    config.model = plant.robot
+    options = SimulationOptions()
+    options.duration = 10.0
+    return Scenario(
+        plant=plant,
+        controller=config,
+        environment=SpringDamperContact.paper_injection(plant.robot.wheel_radius),
+        options=options,
+        name="paper",
+    )
+
+
+@dataclasses.dataclass
+class SimulationResult:
+    """Signals of one run, sampled at t_k = k·Ts (rows), as owned numpy arrays.
+
+    Attributes
+    ----------
+    time : ndarray (n,)
+        s.
+    q, dq : ndarray (n, 5)
+        True coordinates (rad) and velocities (rad/s).
+    measured_q, measured_dq : ndarray (n, 5)
+        What the controller saw (with sensor noise).
+    currents : ndarray (n, 4)
+        Current references, A (wheel, arm 1-3), held until the next sample.
+    motor_torques : ndarray (n, 4)
+        ``Kt·clip(I)``, N·m.
+    wheel_torque : ndarray (n,)
+        The wheel motor's torque, N·m.
+    wheel_position : ndarray (n,)
+        The axle's travel ``R (θw + θ0)``, m.
+    wheel_force : ndarray (n,)
+        The true environment force on the wheel, N (+X).
+    wheel_force_estimate : ndarray (n,)
+        The RTOB's estimate of that force, ``−τ̂_reac / R``, N.
+    environment_force_estimate : ndarray (n,)
+        The paper's ``F_env = τ̂_reac / R`` (the force on the environment), N.
+    reaction_torque_estimate : ndarray (n,)
+        τ̂_reac of the wheel motor, N·m.
+    disturbance_estimates : ndarray (n, 4)
+        τ̂_dis per motor, N·m.
+    cog : ndarray (n, 2)
+        True COG of body and arm relative to the axle, m.
+    arm_cog, arm_cog_command : ndarray (n, 2)
+        The virtual second pendulum (arm COG relative to the shoulder) and its command, m.
+    pendulum_length, pendulum_angle : ndarray (n,)
+        l_d (m) and θ_d (rad, absolute) of the virtual double pendulum.
+    body_angle_command, reference_position, wheel_position_command : ndarray (n,)
+        θ0_cmd (rad), the motion profile's x_ref (m, NaN before it starts), x_cmd (m).
+    compliance_position : ndarray (n,)
+        x_e of the compliance filter, m.
+    fell : bool
+        Whether |θ0| passed the fall angle (the run then ends there).
+    fall_time : float or None
+        s.
+    sample_time, plant_step : float
+        s.
+    name : str
+    """
+
+    time: np.ndarray
+    q: np.ndarray
+    dq: np.ndarray
+    measured_q: np.ndarray
+    measured_dq: np.ndarray
+    currents: np.ndarray
+    motor_torques: np.ndarray
+    wheel_position: np.ndarray
+    wheel_force: np.ndarray
+    wheel_force_estimate: np.ndarray
+    environment_force_estimate: np.ndarray
+    reaction_torque_estimate: np.ndarray
+    disturbance_estimates: np.ndarray
+    cog: np.ndarray
+    arm_cog: np.ndarray
+    arm_cog_command: np.ndarray
+    pendulum_length: np.ndarray
+    pendulum_angle: np.ndarray
+    body_angle_command: np.ndarray
+    reference_position: np.ndarray
+    wheel_position_command: np.ndarray
+    compliance_position: np.ndarray
+    fell: bool
+    fall_time: float | None
+    sample_time: float
+    plant_step: float
+    name: str = "scenario"
+
+    @property
+    def wheel_torque(self) -> np.ndarray:
+        """The wheel motor's torque, N·m, (n,)."""
+        return self.motor_torques[:, 0]
+
+    @property
+    def body_angle(self) -> np.ndarray:
+        """θ0, rad, (n,)."""
+        return self.q[:, 1]
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        """``t, q = result``, as python-control's responses unpack."""
+        return iter((self.time, self.q))
+
+    def to_pandas(self):
+        """The signals as a pandas DataFrame indexed by time (one column per component)."""
+        import pandas as pd
+
+        columns: dict[str, np.ndarray] = {}
+        names = {"q": ["theta_w", "theta_0", "theta_1", "theta_2", "theta_3"]}
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if field.name == "time" or not isinstance(value, np.ndarray):
+                continue
+            if value.ndim == 1:
+                columns[field.name] = value
+            else:
+                labels = names.get(field.name) or [str(i) for i in range(value.shape[1])]
+                for i, label in enumerate(labels):
+                    columns[f"{field.name}[{label}]" if field.name != "q" else label] = value[:, i]
+        frame = pd.DataFrame(columns, index=pd.Index(self.time, name="time (s)"))
+        return frame
+
+    def plot(self, ax=None):
+        """Body angle (rad), wheel torque (N·m) and wheel force with its estimate (N) against
+        time (s), on three stacked axes (created if ``ax`` is None). Returns the axes."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7), constrained_layout=True)
+        ax[0].plot(self.time, self.body_angle, label="θ0")
+        ax[0].plot(self.time, self.body_angle_command, "--", label="θ0 command")
+        ax[0].set_ylabel("body angle (rad)")
+        ax[1].plot(self.time, self.wheel_torque)
+        ax[1].set_ylabel("wheel torque (N·m)")
+        ax[2].plot(self.time, self.wheel_force, label="true")
+        ax[2].plot(self.time, self.wheel_force_estimate, "--", label="RTOB estimate")
+        ax[2].set_ylabel("force on the wheel (N)")
+        ax[2].set_xlabel("time (s)")
+        for a in ax:
+            a.legend(loc="best") if a.get_legend_handles_labels()[0] else None
+        ax[0].set_title(self.name)
+        return ax
+
+
+def _controller_for(scenario: Scenario) -> Controller:
+    controller = scenario.controller
+    if isinstance(controller, PaperControllerConfig):
+        return PaperController(controller)
+    if isinstance(controller, Controller):
+        return controller
+    raise TypeError(
+        "scenario.controller must be a PaperControllerConfig or a Controller, "
+        f"got {type(controller).__name__}"
+    )
+
+
+def simulate(scenario: Scenario | None = None) -> SimulationResult:
+    """Run a scenario (the paper's by default) and return its result.
+
+    Raises
+    ------
+    ValueError
+        An invalid parameter (named in the message).
+    SimulationError
+        A non-finite current or state during the run (the message names the step and time).
+        A fall is not an error: ``result.fell`` reports it.
+    """
+    scenario = paper_scenario() if scenario is None else scenario
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"scenario must be a Scenario, got {type(scenario).__name__}")
+    controller = _controller_for(scenario)
+    log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options)
+    radius = scenario.plant.robot.wheel_radius
+    q = log.q
+    env_force = log.environment_force_estimate
+    return SimulationResult(
+        time=log.time,
+        q=q,
+        dq=log.dq,
+        measured_q=log.measured_q,
+        measured_dq=log.measured_dq,
+        currents=log.currents,
+        motor_torques=log.motor_torques,
+        wheel_position=radius * (q[:, 0] + q[:, 1]),
+        wheel_force=log.wheel_force,
+        wheel_force_estimate=-env_force,
+        environment_force_estimate=env_force,
+        reaction_torque_estimate=log.reaction_torque_estimate,
+        disturbance_estimates=log.disturbance_estimates,
+        cog=log.cog,
+        arm_cog=log.arm_cog,
+        arm_cog_command=log.cog_command,
+        pendulum_length=log.pendulum_length,
+        pendulum_angle=log.pendulum_angle,
+        body_angle_command=log.body_angle_command,
+        reference_position=log.reference_position,
+        wheel_position_command=log.wheel_position_command,
+        compliance_position=log.compliance_position,
+        fell=bool(log.fell),
+        fall_time=None if math.isnan(log.fall_time) else float(log.fall_time),
+        sample_time=log.sample_time,
+        plant_step=log.plant_step,
+        name=scenario.name,
+    )

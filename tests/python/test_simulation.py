@@ -1,0 +1,167 @@
+"""The closed-loop simulator from Python: scenarios, results, subclassing, errors, determinism."""
+
+import pickle
+import traceback
+
+import numpy as np
+import pytest
+
+import twowheel as tw
+
+
+@pytest.fixture(scope="module")
+def paper_result():
+    return tw.simulate(tw.paper_scenario())
+
+
+def test_paper_scenario_runs_and_the_robot_stays_up(paper_result):
+    r = paper_result
+    n = round(10.0 / 1e-3) + 1
+    assert not r.fell and r.fall_time is None
+    for name in ("time", "wheel_force", "wheel_force_estimate", "wheel_torque", "body_angle"):
+        value = getattr(r, name)
+        assert value.shape == (n,) and value.dtype == np.float64, name
+    assert r.q.shape == (n, 5) and r.currents.shape == (n, 4) and r.cog.shape == (n, 2)
+    contact = (r.time >= 4.5) & (r.time < 5.0)
+    assert r.wheel_force[contact].min() < -10.0  # the wheel did press on the obstacle
+    assert np.all(r.wheel_force[~contact] == 0.0)
+
+
+def first_order_lag(signal, gain, dt):
+    """The true signal through the observers' g/(s+g), discretized like them."""
+    a = np.exp(-gain * dt)
+    out = np.zeros_like(signal)
+    for k in range(1, signal.size):
+        out[k] = a * out[k - 1] + (1 - a) * signal[k]
+    return out
+
+
+def test_rtob_follows_the_true_environment_torque_during_contact(paper_result):
+    r = paper_result
+    true_torque = 0.2 * r.wheel_force  # R·F, N·m
+    lagged = first_order_lag(true_torque, 30.0, r.sample_time)
+    window = (r.time >= 4.5) & (r.time < 5.5)
+    estimate = -r.reaction_torque_estimate  # τ̂_reac ≈ −R·F
+    peak = np.max(np.abs(true_torque[window]))
+    rms = np.sqrt(np.mean((estimate[window] - lagged[window]) ** 2))
+    print(f"RTOB vs lagged true torque over 4.5-5.5 s: RMS {rms:.4f} N·m, {rms / peak:.2%} of the peak {peak:.2f} N·m")
+    assert rms < 0.05 * peak
+
+
+def test_same_scenario_gives_bitwise_the_same_result_also_after_pickling(paper_result):
+    scenario = tw.paper_scenario()
+    again = tw.simulate(scenario)
+    clone = tw.simulate(pickle.loads(pickle.dumps(scenario)))
+    for other in (again, clone):
+        np.testing.assert_array_equal(other.q, paper_result.q)
+        np.testing.assert_array_equal(other.currents, paper_result.currents)
+
+
+def test_seeded_noise_is_reproducible_and_the_seed_matters():
+    scenario = tw.paper_scenario()
+    scenario.options.duration = 1.0
+    scenario.options.noise.angle_std = [1e-4] * 5
+    scenario.options.noise.rate_std = [1e-3] * 5
+    scenario.options.noise.seed = 7
+    a, b = tw.simulate(scenario), tw.simulate(scenario)
+    np.testing.assert_array_equal(a.measured_dq, b.measured_dq)
+    scenario.options.noise.seed = 8
+    assert not np.array_equal(a.measured_dq, tw.simulate(scenario).measured_dq)
+
+
+class PythonDrag(tw.Environment):
+    def wheel_force(self, time, q, dq):
+        return -10.0 if time >= 3.0 else 0.0
+
+
+def test_a_python_environment_equals_its_cpp_twin():
+    base = tw.paper_scenario().replace(environment=tw.ConstantWheelForce(-10.0, 3.0))
+    base.options.duration = 4.0
+    cpp = tw.simulate(base)
+    py = tw.simulate(base.replace(environment=PythonDrag()))
+    np.testing.assert_array_equal(cpp.q, py.q)
+
+
+class OpenLoop(tw.Controller):
+    def __init__(self, fail_at=None, value=0.0):
+        super().__init__()
+        self.fail_at, self.value, self.calls = fail_at, value, 0
+
+    def sample_time(self):
+        return 1e-3
+
+    def reset(self, measurement):
+        self.calls = 0
+
+    def update(self, measurement):
+        self.calls += 1
+        if self.fail_at is not None and measurement.time >= self.fail_at:
+            raise KeyError("controller gave up")
+        return [self.value, 0.0, 0.0, 0.0]
+
+
+def test_a_python_controller_runs_and_an_unactuated_robot_falls():
+    scenario = tw.paper_scenario().replace(controller=OpenLoop())
+    result = tw.simulate(scenario)
+    assert result.fell and 0.1 < result.fall_time < 3.0
+    assert result.time[-1] == pytest.approx(result.fall_time)
+    assert scenario.controller.calls == result.time.size
+    assert np.all(np.isnan(result.body_angle_command))  # no signals from a Python controller
+
+
+def test_a_python_controllers_exception_reaches_the_caller_with_its_traceback():
+    controller = OpenLoop(fail_at=0.05)
+    scenario = tw.paper_scenario().replace(controller=controller)
+    with pytest.raises(KeyError, match="controller gave up") as info:
+        tw.simulate(scenario)
+    assert "update" in [frame.name for frame in traceback.extract_tb(info.value.__traceback__)]
+    controller.fail_at = None  # the objects stay usable
+    scenario.options.duration = 0.1
+    assert tw.simulate(scenario).time.size == 101
+
+
+def test_non_finite_currents_raise_simulation_error_naming_the_step():
+    scenario = tw.paper_scenario().replace(controller=OpenLoop(value=np.nan))
+    with pytest.raises(tw.SimulationError, match=r"current\[0\] = nan at step 0 \(t = 0 s\)"):
+        tw.simulate(scenario)
+
+
+def test_bad_scenarios_are_rejected_up_front():
+    scenario = tw.paper_scenario()
+    scenario.options.plant_step = 3e-4
+    with pytest.raises(ValueError, match="sample_time must be a whole multiple of plant_step"):
+        tw.simulate(scenario)
+    with pytest.raises(TypeError, match="scenario.controller must be a PaperControllerConfig or a Controller"):
+        tw.simulate(tw.paper_scenario().replace(controller="paper"))
+    with pytest.raises(TypeError, match="Scenario has no field 'robot'"):
+        tw.paper_scenario().replace(robot=tw.RobotParams())
+    config = tw.PaperControllerConfig()
+    config.dob_gain = -1.0
+    with pytest.raises(ValueError, match="dob_gain must be a finite number > 0, got -1"):
+        tw.simulate(tw.paper_scenario().replace(controller=config))
+    with pytest.raises(TypeError, match="unexpected keyword argument 'kd'"):
+        tw.BalanceGains(kd=1.0)
+
+
+def test_configs_round_trip_and_compare():
+    config = tw.PaperControllerConfig()
+    config.balance = tw.BalanceGains.paper_printed()
+    config.nominal_inertias = (0.6, 0.15, 0.1, 0.06)
+    assert pickle.loads(pickle.dumps(config)) == config
+    assert config != tw.PaperControllerConfig()
+    config.balance.kpd = 5.0  # nested fields are live references
+    assert config.balance.kpd == 5.0
+    assert "kpd=5.0" in repr(config)
+
+
+def test_result_tables_and_figures(paper_result, tmp_path):
+    frame = paper_result.to_pandas()
+    assert frame.index.name == "time (s)" and "theta_0" in frame and "wheel_force" in frame
+    import matplotlib
+
+    matplotlib.use("Agg")
+    axes = paper_result.plot()
+    assert [a.get_ylabel() for a in axes] == ["body angle (rad)", "wheel torque (N·m)", "force on the wheel (N)"]
+    assert axes[-1].get_xlabel() == "time (s)"
+    t, q = paper_result
+    assert t is paper_result.time and q is paper_result.q
