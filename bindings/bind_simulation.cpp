@@ -493,10 +493,11 @@ machine).
       .field("seed", &SensorNoise::seed, "Seed of the generator.")
       .finish();
 
-  StructBinder<SimulationOptions>(m, "SimulationOptions", R"doc(
+  StructBinder<SimulationOptions> options(m, "SimulationOptions", R"doc(
 Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
 state and sensor noise of a run.
-)doc")
+)doc");
+  options
       .field("duration", &SimulationOptions::duration, "s.")
       .field("plant_step", &SimulationOptions::plant_step, "RK4 step, s.")
       .field("fall_angle", &SimulationOptions::fall_angle, "|θ0| beyond this ends the run, rad.")
@@ -504,6 +505,14 @@ state and sensor noise of a run.
       .vector("initial_dq", &SimulationOptions::initial_dq, "(5,) rad/s.")
       .field("noise", &SimulationOptions::noise, "SensorNoise.")
       .finish();
+  options.cls().def("validate", &SimulationOptions::validate, py::arg("sample_time"), R"doc(
+Raise ValueError naming the first invalid option.
+
+Parameters
+----------
+sample_time : float
+    The controller's sample time, s (must be a whole multiple of plant_step).
+)doc");
 
   py::class_<SimulationLog> log(m, "SimulationLog", R"doc(
 The raw log of a run, sampled at the controller's instants; every property returns a new

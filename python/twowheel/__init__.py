@@ -37,6 +37,7 @@ from ._core import (
     integrate,
     rk4_step,
 )
+from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, simulate
 
 __all__ = [
@@ -61,6 +62,7 @@ __all__ = [
     "RobotModel",
     "RobotParams",
     "Scenario",
+    "ScenarioFileError",
     "SensorNoise",
     "SimulationError",
     "SimulationOptions",
@@ -71,6 +73,7 @@ __all__ = [
     "__version__",
     "euler_step",
     "integrate",
+    "load_scenario",
     "paper_scenario",
     "rk4_step",
     "simulate",

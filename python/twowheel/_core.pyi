@@ -1920,6 +1920,15 @@ class SimulationOptions:
         """
         The fields as a dict (nested structs as objects).
         """
+    def validate(self, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Raise ValueError naming the first invalid option.
+        
+        Parameters
+        ----------
+        sample_time : float
+            The controller's sample time, s (must be a whole multiple of plant_step).
+        """
     @property
     def duration(self) -> float:
         """

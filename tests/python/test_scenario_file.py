@@ -1,0 +1,114 @@
+"""TOML scenarios: the examples load, defaults are the paper's, and every error names the file,
+the line and the key."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import twowheel as tw
+
+EXAMPLES = sorted((Path(__file__).parents[2] / "scenarios").glob("*.toml"))
+
+
+def test_there_are_example_scenarios():
+    assert len(EXAMPLES) >= 2
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+def test_every_example_loads_and_runs(path):
+    scenario = tw.load_scenario(path)
+    scenario.options.duration = 0.5
+    result = tw.simulate(scenario)
+    assert result.time.size == 501 and not result.fell
+
+
+def test_an_empty_file_is_the_paper_scenario(tmp_path):
+    path = tmp_path / "empty.toml"
+    path.write_text("")
+    scenario = tw.load_scenario(path)
+    paper = tw.paper_scenario()
+    assert scenario.plant == paper.plant and scenario.controller == paper.controller
+    assert scenario.options == paper.options and scenario.name == "empty"
+
+
+def test_values_reach_the_objects(tmp_path):
+    path = tmp_path / "custom.toml"
+    path.write_text(
+        """
+name = "custom"
+[robot]
+body_mass = 12.0
+[actuators.wheel]
+current_limit = 25.0
+friction = { coulomb = 0.5, viscous = 2.0 }
+[controller]
+dob_gain = 40.0
+nominal_inertias = [0.6, 0.0, 0.0, 0.0]
+[controller.balance]
+natural_frequency = 8.0
+damping_ratio = 1.0
+[controller.compliance]
+preset = "paper_experiment"
+[controller.motion]
+speed = -0.05
+distance = inf
+[environment]
+type = "constant_force"
+force = 3.0
+start_time = 1.0
+[simulation]
+duration = 2.0
+initial_q = [0, 0.02, 0.8, -1.4, 0.6]
+[noise]
+seed = 5
+"""
+    )
+    s = tw.load_scenario(path)
+    assert s.name == "custom" and s.plant.robot.body_mass == 12.0
+    assert s.controller.model.body_mass == 12.0  # the controller's model follows the plant
+    assert s.plant.actuators[0].current_limit == 25.0
+    assert s.plant.actuators[0].friction == tw.JointFriction.symmetric(0.5, 2.0)
+    assert s.controller.dob_gain == 40.0 and s.controller.nominal_inertias == (0.6, 0.0, 0.0, 0.0)
+    expected = tw.BalanceGains.from_response(8.0, 1.0, 0.2, 0.125, 9.81)
+    assert s.controller.balance == expected
+    assert s.controller.compliance == tw.ComplianceParams.paper_experiment()
+    assert s.controller.motion.speed == -0.05
+    assert isinstance(s.environment, tw.ConstantWheelForce) and s.environment.force == 3.0
+    np.testing.assert_array_equal(s.options.initial_q, [0, 0.02, 0.8, -1.4, 0.6])
+    assert s.options.noise.seed == 5
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[robot]\nbody_weight = 3.0\n", r"bad.toml, line 2: robot.body_weight: unknown key"),
+        ("[robot]\n\nbody_mass = -3.0\n", r"bad.toml, line 3: robot.body_mass: body_mass must be a finite number > 0, got -3"),
+        ("[robot]\nlink_masses = [1.0, 2.0]\n", r"line 2: robot.link_masses: link_masses must have 3 elements, got 2"),
+        ("[robot]\nbody_mass = \"heavy\"\n", r"line 2: robot.body_mass: "),
+        ("[controller]\ndob_gain = nan\n", r"line 2: controller.dob_gain: .*got nan|controller: dob_gain must be"),
+        ("[controller.balance]\npreset = \"fast\"\n", r"line 2: controller.balance.preset: must be one of"),
+        ("[controller.balance]\nnatural_frequency = 8.0\n", r"controller.balance.damping_ratio: missing"),
+        ("[controller.motion]\nsped = 0.1\n", r"line 2: controller.motion.sped: unknown key"),
+        ("[actuators.leg]\ncurrent_limit = 1.0\n", r"actuators.leg: unknown motor"),
+        ("[actuators.wheel]\nfriction = { coulomb = 1.0, coulomb_pos = 2.0 }\n", r"give either coulomb or coulomb_pos"),
+        ("[environment]\ntype = \"lava\"\n", r"line 2: environment.type: must be one of"),
+        ("[environment]\ntype = \"constant_force\"\nstiffness = 1.0\n", r"line 3: environment.stiffness: unknown key for type 'constant_force'"),
+        ("[simulation]\nplant_step = 0.0\n", r"line 2: simulation.plant_step: "),
+        ("[simulation]\ninitial_q = [0, 0, 0]\n", r"simulation.initial_q: initial_q must have 5 elements, got 3"),
+        ("[plant]\nx = 1\n", r"plant: unknown key"),
+        ("robot = 3\n", r"robot: must be a table"),
+        ("[robot\nbody_mass = 1\n", r"bad.toml: not valid TOML: .*line 1"),
+    ],
+)
+def test_errors_name_the_file_line_and_key(tmp_path, text, message):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    with pytest.raises(tw.ScenarioFileError, match=message):
+        tw.load_scenario(path)
+
+
+def test_a_missing_file_is_named(tmp_path):
+    with pytest.raises(tw.ScenarioFileError, match=r"nowhere.toml: cannot read the scenario file"):
+        tw.load_scenario(tmp_path / "nowhere.toml")
+    assert issubclass(tw.ScenarioFileError, ValueError)
