@@ -50,7 +50,7 @@ if [ -f pyproject.toml ]; then
   [ -x build/venv-numpy1/bin/python ] || python3 -m venv build/venv-numpy1
   old="$root/build/venv-numpy1/bin/python"
   "$old" -m pip install -q --upgrade pip
-  "$old" -m pip install -q "numpy>=1.26,<2" pytest hypothesis
+  "$old" -m pip install -q "numpy>=1.26,<2" scipy pandas pytest hypothesis
   "$old" -m pip install -q .
   PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q \
     --ignore tests/python/test_pinocchio_crosscheck.py --ignore tests/python/test_stub.py
