@@ -58,7 +58,11 @@ double SpringDamperContact::wheel_force(double time, const Vector5& q, const Vec
   const double penetration = radius_ * (q[kWheel] + q[kBody]) + radius_ - placed_;
   if (penetration <= 0.0) return 0.0;
   const double rate = radius_ * (dq[kWheel] + dq[kBody]);
-  return std::min(0.0, -(stiffness_ * penetration + damping_ * rate));
+  // The damper engages over the first kDampingDepth of penetration: (52) as printed jumps by
+  // −D·ṗ at first touch, a discontinuity in the state that no fixed-step integrator converges
+  // through (RK4 dropped to first order); the ramp keeps the force continuous.
+  const double damping = damping_ * std::min(1.0, penetration / kDampingDepth);
+  return std::min(0.0, -(stiffness_ * penetration + damping * rate));
 }
 
 }  // namespace twowheel

@@ -118,6 +118,19 @@ TEST(ClosedLoop, SurvivesThePaperForceInjection) {
   EXPECT_LT(peak_force, -10.0) << "the wheel never pressed on the obstacle";
 }
 
+TEST(Simulator, HalvingThePlantStepChangesThePaperScenarioByLessThanAMicroradian) {
+  ClosedLoopRun coarse, fine;
+  fine.options.plant_step = coarse.options.plant_step / 2;
+  SpringDamperContact contact_a = SpringDamperContact::paper_injection();
+  SpringDamperContact contact_b = SpringDamperContact::paper_injection();
+  const SimulationLog a = coarse(contact_a), b = fine(contact_b);
+  ASSERT_EQ(a.time.size(), b.time.size());
+  const double change = (a.q - b.q).cwiseAbs().maxCoeff();
+  std::printf("plant step %.3g s → %.3g s: max |Δq| = %.3g rad over 10 s\n",
+              coarse.options.plant_step, fine.options.plant_step, change);
+  EXPECT_LT(change, 1e-6);
+}
+
 TEST(Simulator, SameScenarioAndSeedGiveBitwiseTheSameLog) {
   ClosedLoopRun run;
   run.options.duration = 2.0;

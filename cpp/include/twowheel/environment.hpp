@@ -50,7 +50,8 @@ class ConstantWheelForce : public Environment {
 
 /// Spring–damper contact (52): while the wheel's front x + R is past the surface at x_s,
 /// penetration p = x + R − x_s > 0, the surface pushes back with
-///   F = −(K_e p + D_e ṗ), clipped to F ≤ 0 (a contact pushes, never pulls).
+///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ), clipped to F ≤ 0 (a contact pushes, never pulls);
+/// the damping ramps in over the first millimetre so that F is continuous at first touch.
 /// The paper's (53) measures Δx from the controller's reference x^ref; a physical surface acts
 /// on the wheel's actual position (errata 9), as here. K_e is a stiffness (N/m) and D_e a
 /// damping (N·s/m), though the paper calls them damping and viscosity.
@@ -61,6 +62,9 @@ class ConstantWheelForce : public Environment {
 class SpringDamperContact : public Environment {
  public:
   static constexpr double kPlaceAtStart = std::numeric_limits<double>::quiet_NaN();
+  /// Penetration (m) over which the damping engages linearly, so that the force is
+  /// continuous at first touch (the printed (52) jumps by −D_e·ṗ there).
+  static constexpr double kDampingDepth = 1e-3;
 
   /// \param stiffness K_e, N/m (Table 5: 6000) \param damping D_e, N·s/m (Table 5: 600)
   /// \param radius wheel radius R, m \param start_time, end_time s

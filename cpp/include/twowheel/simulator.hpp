@@ -35,8 +35,9 @@ struct SensorNoise {
 
 struct SimulationOptions {
   double duration = 10.0;   ///< s
-  double plant_step = 1e-4; ///< RK4 step, s; the controller's sample time must be a whole
-                            ///< multiple of it
+  double plant_step = 2.5e-4;  ///< RK4 step, s; the controller's sample time must be a whole
+                            ///< multiple of it. 2.5e-4 s (Ts/4): halving it changes the
+                            ///< paper scenario's q by < 1e-7 rad (tests/cpp/closed_loop_test)
   double fall_angle = 0.8;  ///< |θ0| beyond this (rad) is a fall and ends the run
   Vector5 initial_q = (Vector5() << 0.0, 0.05, 0.8, -1.4, 0.6).finished();  ///< rad
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
