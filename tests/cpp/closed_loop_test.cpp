@@ -106,6 +106,36 @@ TEST(ReactionTorqueObserver, EstimatesAKnownForceOnTheBalancingRobot) {
   EXPECT_GT(no_friction.rms_error, 10.0 * full.rms_error);
 }
 
+double steady_cog_error(bool projector, bool observer) {
+  ClosedLoopRun run;
+  run.config.motion.start_time = INFINITY;
+  run.config.arm.null_stiffness = 25.0;  // a posture pull that conflicts with the COG task
+  run.config.arm.project_null_space = projector;
+  run.config.arm.use_workspace_observer = observer;
+  run.options.duration = 6.0;
+  const SimulationLog log = run();
+  EXPECT_FALSE(log.fell);
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    if (log.time[k] >= 4.0) worst = std::max(worst, (log.arm_cog.row(k) - log.cog_command.row(k)).norm());
+  }
+  return worst;
+}
+
+TEST(ClosedLoop, TheArmHoldsItsCogWhileTheBodyBalances) {
+  const double both = steady_cog_error(true, true);
+  const double observer_only = steady_cog_error(false, true);
+  const double projector_only = steady_cog_error(true, false);
+  const double neither = steady_cog_error(false, false);
+  std::printf("steady COG error (4–6 s): %.2e m (projector + observer), %.2e (observer only), "
+              "%.2e (projector only), %.2e (neither)\n",
+              both, observer_only, projector_only, neither);
+  EXPECT_LT(both, 1e-3);
+  EXPECT_LT(observer_only, 1e-3);   // the observer absorbs the un-projected null motion
+  EXPECT_LT(projector_only, 1e-3);
+  EXPECT_GT(neither, 1e-3);         // without both, the posture pull leaks into the task
+}
+
 TEST(ClosedLoop, SurvivesThePaperForceInjection) {
   ClosedLoopRun run;
   SpringDamperContact contact = SpringDamperContact::paper_injection();
