@@ -49,6 +49,11 @@ class PyEnvironment : public Environment, public py::trampoline_self_life_suppor
   }
 };
 
+// The parameters shared by the BalanceGains design functions, appended to their docstrings.
+#define TWOWHEEL_GEOMETRY_DOC \
+  "wheel_radius : float, optional\n    R, m.\nbody_length : float, optional\n    l0, m.\n" \
+  "gravity : float, optional\n    g, m/s².\n"
+
 void bind_gains(py::module_& m) {
   StructBinder<BalanceGains> balance(m, "BalanceGains", R"doc(
 Gains of the balance law (15): ``θ̈w = Kpd (θ0 − θ0_cmd) + Kvd θ̇0 − …``.
@@ -78,13 +83,7 @@ natural_frequency : float
     ωn, rad/s.
 damping_ratio : float
     ζ.
-wheel_radius : float, optional
-    R, m.
-body_length : float, optional
-    l0, m.
-gravity : float, optional
-    g, m/s².
-)doc")
+)doc" TWOWHEEL_GEOMETRY_DOC)
       .def_static("paper_printed", &BalanceGains::paper_printed,
                   "Table 7 as printed (Kpd = 10.5, Kvd = 27.2): they cannot balance the "
                   "corrected model.")
@@ -95,26 +94,14 @@ corrected model: Kpd = 108.6, Kvd = 27.2.
 
 Parameters
 ----------
-wheel_radius : float, optional
-    R, m.
-body_length : float, optional
-    l0, m.
-gravity : float, optional
-    g, m/s².
-)doc")
+)doc" TWOWHEEL_GEOMETRY_DOC)
       .def_static("default_design", &BalanceGains::default_design, py::arg("wheel_radius") = 0.2,
                   py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
 The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
 
 Parameters
 ----------
-wheel_radius : float, optional
-    R, m.
-body_length : float, optional
-    l0, m.
-gravity : float, optional
-    g, m/s².
-)doc")
+)doc" TWOWHEEL_GEOMETRY_DOC)
       .def("natural_frequency_squared", &BalanceGains::natural_frequency_squared,
            py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125,
            py::arg("gravity") = 9.81, R"doc(
@@ -122,26 +109,14 @@ gravity : float, optional
 
 Parameters
 ----------
-wheel_radius : float, optional
-    R, m.
-body_length : float, optional
-    l0, m.
-gravity : float, optional
-    g, m/s².
-)doc")
+)doc" TWOWHEEL_GEOMETRY_DOC)
       .def("damping_ratio", &BalanceGains::damping_ratio, py::arg("wheel_radius") = 0.2,
            py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
 ζ of the corrected closed loop (NaN when unstable).
 
 Parameters
 ----------
-wheel_radius : float, optional
-    R, m.
-body_length : float, optional
-    l0, m.
-gravity : float, optional
-    g, m/s².
-)doc");
+)doc" TWOWHEEL_GEOMETRY_DOC);
 
   StructBinder<WheelGains>(m, "WheelGains", R"doc(
 Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
@@ -459,6 +434,8 @@ radius : float, optional
                                        t[4].cast<double>(), t[5].cast<double>());
           }));
 }
+
+#undef TWOWHEEL_GEOMETRY_DOC
 
 void bind_plant_and_run(py::module_& m) {
   StructBinder<PlantParams> plant(m, "PlantParams", R"doc(

@@ -84,9 +84,34 @@ class NormalSource {
 const char* kStateNames[10] = {"q[0]", "q[1]", "q[2]", "q[3]", "q[4]",
                                "dq[0]", "dq[1]", "dq[2]", "dq[3]", "dq[4]"};
 
-void fill_nan(Eigen::VectorXd& v, Eigen::Index n) {
-  v = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
-}
+// The controller's scalar signals and the log columns they fill.
+struct SignalColumn {
+  Eigen::VectorXd SimulationLog::*column;
+  double ControllerSignals::*signal;
+};
+constexpr SignalColumn kSignalColumns[] = {
+    {&SimulationLog::reference_position, &ControllerSignals::reference_position},
+    {&SimulationLog::reference_velocity, &ControllerSignals::reference_velocity},
+    {&SimulationLog::body_angle_command, &ControllerSignals::body_angle_command},
+    {&SimulationLog::wheel_acceleration_command, &ControllerSignals::wheel_acceleration_command},
+    {&SimulationLog::wheel_position_command, &ControllerSignals::wheel_position_command},
+    {&SimulationLog::wheel_velocity_command, &ControllerSignals::wheel_velocity_command},
+    {&SimulationLog::wheel_acceleration_reference,
+     &ControllerSignals::wheel_acceleration_reference},
+    {&SimulationLog::reaction_torque_estimate, &ControllerSignals::reaction_torque_estimate},
+    {&SimulationLog::environment_force_estimate, &ControllerSignals::environment_force_estimate},
+    {&SimulationLog::compliance_position, &ControllerSignals::compliance_position},
+    {&SimulationLog::pendulum_length, &ControllerSignals::pendulum_length},
+    {&SimulationLog::pendulum_angle, &ControllerSignals::pendulum_angle},
+};
+// Every vector and matrix of the log, for sizing and trimming.
+constexpr Eigen::VectorXd SimulationLog::*kVectors[] = {&SimulationLog::time,
+                                                        &SimulationLog::wheel_force};
+constexpr SimulationLog::Matrix SimulationLog::*kMatrices[] = {
+    &SimulationLog::q,        &SimulationLog::dq,           &SimulationLog::measured_q,
+    &SimulationLog::measured_dq, &SimulationLog::currents,  &SimulationLog::motor_torques,
+    &SimulationLog::cog,      &SimulationLog::arm_cog,      &SimulationLog::disturbance_estimates,
+    &SimulationLog::cog_command};
 
 }  // namespace
 
@@ -105,6 +130,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   log.sample_time = ts;
   log.plant_step = h;
   log.time.resize(samples);
+  log.wheel_force.resize(samples);
   for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq}) {
     m->resize(samples, 5);
   }
@@ -114,14 +140,8 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   log.cog.resize(samples, 2);
   log.arm_cog.resize(samples, 2);
   log.cog_command.resize(samples, 2);
-  log.wheel_force.resize(samples);
-  for (Eigen::VectorXd* v :
-       {&log.reference_position, &log.reference_velocity, &log.body_angle_command,
-        &log.wheel_acceleration_command, &log.wheel_position_command,
-        &log.wheel_velocity_command, &log.wheel_acceleration_reference,
-        &log.reaction_torque_estimate, &log.environment_force_estimate,
-        &log.compliance_position, &log.pendulum_length, &log.pendulum_angle}) {
-    fill_nan(*v, samples);
+  for (const SignalColumn& c : kSignalColumns) {
+    log.*c.column = Eigen::VectorXd::Constant(samples, std::numeric_limits<double>::quiet_NaN());
   }
 
   using State = Eigen::Matrix<double, 10, 1>;
@@ -179,18 +199,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     log.cog.row(k) = model.cog(q).transpose();
     log.arm_cog.row(k) = model.arm_cog(q).transpose();
     const ControllerSignals s = controller.signals();
-    log.reference_position[k] = s.reference_position;
-    log.reference_velocity[k] = s.reference_velocity;
-    log.body_angle_command[k] = s.body_angle_command;
-    log.wheel_acceleration_command[k] = s.wheel_acceleration_command;
-    log.wheel_position_command[k] = s.wheel_position_command;
-    log.wheel_velocity_command[k] = s.wheel_velocity_command;
-    log.wheel_acceleration_reference[k] = s.wheel_acceleration_reference;
-    log.reaction_torque_estimate[k] = s.reaction_torque_estimate;
-    log.environment_force_estimate[k] = s.environment_force_estimate;
-    log.compliance_position[k] = s.compliance_position;
-    log.pendulum_length[k] = s.pendulum_length;
-    log.pendulum_angle[k] = s.pendulum_angle;
+    for (const SignalColumn& c : kSignalColumns) (log.*c.column)[k] = s.*c.signal;
     log.disturbance_estimates.row(k) = s.disturbance_estimates.transpose();
     log.cog_command.row(k) = s.cog_command.transpose();
     logged = k + 1;
@@ -214,24 +223,10 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     }
   }
   const long n = logged;
-  if (n < samples) {
-    // Trim every log to the samples taken.
-    const auto trim_v = [n](Eigen::VectorXd& v) { v.conservativeResize(n); };
-    const auto trim_m = [n](SimulationLog::Matrix& m) { m.conservativeResize(n, m.cols()); };
-    trim_v(log.time);
-    for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq,
-                                     &log.currents, &log.motor_torques, &log.cog, &log.arm_cog,
-                                     &log.disturbance_estimates, &log.cog_command}) {
-      trim_m(*m);
-    }
-    for (Eigen::VectorXd* v :
-         {&log.wheel_force, &log.reference_position, &log.reference_velocity,
-          &log.body_angle_command, &log.wheel_acceleration_command, &log.wheel_position_command,
-          &log.wheel_velocity_command, &log.wheel_acceleration_reference,
-          &log.reaction_torque_estimate, &log.environment_force_estimate,
-          &log.compliance_position, &log.pendulum_length, &log.pendulum_angle}) {
-      trim_v(*v);
-    }
+  if (n < samples) {  // a fall: keep the samples taken
+    for (auto column : kVectors) (log.*column).conservativeResize(n);
+    for (const SignalColumn& c : kSignalColumns) (log.*c.column).conservativeResize(n);
+    for (auto matrix : kMatrices) (log.*matrix).conservativeResize(n, (log.*matrix).cols());
   }
   return log;
 }
