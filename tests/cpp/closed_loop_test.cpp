@@ -136,6 +136,27 @@ TEST(ClosedLoop, TheArmHoldsItsCogWhileTheBodyBalances) {
   EXPECT_GT(neither, 1e-3);         // without both, the posture pull leaks into the task
 }
 
+TEST(ClosedLoop, FollowsAStraightLineOnceBalanced) {
+  ClosedLoopRun run;
+  run.config.motion.distance = 0.5;  // from 2 s: 0.1 m/s, stop after 0.5 m
+  run.options.duration = 15.0;
+  const SimulationLog log = run();
+  ASSERT_FALSE(log.fell);
+  const double r = run.plant.robot.wheel_radius;
+  const Eigen::Index start = 2000, end = log.time.size() - 1;
+  const double travel = r * (log.q(end, kWheel) + log.q(end, kBody)) -
+                        r * (log.q(start, kWheel) + log.q(start, kBody));
+  double worst = 0.0;
+  for (Eigen::Index k = start; k <= end; ++k) {
+    worst = std::max(worst, std::abs(log.reference_position[k] -
+                                     r * (log.q(k, kWheel) + log.q(k, kBody))));
+  }
+  std::printf("0.5 m line: travelled %.4f m by 15 s, largest tracking error %.4f m\n", travel,
+              worst);
+  EXPECT_NEAR(travel, 0.5, 0.01);
+  EXPECT_LT(worst, 0.07);
+}
+
 TEST(ClosedLoop, SurvivesThePaperForceInjection) {
   ClosedLoopRun run;
   SpringDamperContact contact = SpringDamperContact::paper_injection();
