@@ -37,6 +37,7 @@ from ._core import (
     integrate,
     rk4_step,
 )
+from . import friction
 from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, simulate
 
@@ -72,6 +73,7 @@ __all__ = [
     "WorkspaceObserver",
     "__version__",
     "euler_step",
+    "friction",
     "integrate",
     "load_scenario",
     "paper_scenario",

@@ -1,0 +1,249 @@
+"""Least-squares fits of Coulomb + viscous friction per direction."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from .._core import JointFriction
+
+#: Huber's tuning constant: 95 % efficiency for Gaussian residuals, bounded influence beyond.
+HUBER_K = 1.345
+
+
+@dataclasses.dataclass(frozen=True)
+class FrictionFit:
+    """Fitted friction, as a load torque (positive for positive velocity).
+
+    For v > 0: ``τ = coulomb_pos + viscous_pos·v``; for v < 0: ``τ = −coulomb_neg + viscous_neg·v``
+    (coulomb values are magnitudes). With a Stribeck term the Coulomb part is
+    ``F_c + (F_s − F_c)·exp(−(v/v_s)²)`` in each direction.
+
+    Attributes
+    ----------
+    coulomb_pos, viscous_pos, coulomb_neg, viscous_neg : float
+        N·m and N·m·s/rad (NaN for a direction not fitted).
+    stderr : dict
+        Standard error of each parameter (same keys), N·m or N·m·s/rad.
+    r2 : float
+        Coefficient of determination over all samples used.
+    n_samples : int
+    loss : str
+        ``"linear"`` (ordinary least squares) or ``"huber"``.
+    stribeck : dict or None
+        ``{"static_pos", "static_neg", "velocity"}`` (N·m, N·m, rad/s) when fitted.
+    """
+
+    coulomb_pos: float
+    viscous_pos: float
+    coulomb_neg: float
+    viscous_neg: float
+    stderr: dict
+    r2: float
+    n_samples: int
+    loss: str
+    stribeck: dict | None = None
+
+    def torque(self, velocity):
+        """Predicted friction torque (N·m) at ``velocity`` (rad/s, scalar or array)."""
+        v = np.asarray(velocity, dtype=float)
+        pos = self.coulomb_pos + self.viscous_pos * v
+        neg = -self.coulomb_neg + self.viscous_neg * v
+        if self.stribeck is not None:
+            bump = np.exp(-((v / self.stribeck["velocity"]) ** 2))
+            pos = pos + (self.stribeck["static_pos"] - self.coulomb_pos) * bump
+            neg = neg - (self.stribeck["static_neg"] - self.coulomb_neg) * bump
+        out = np.where(v > 0, pos, np.where(v < 0, neg, 0.0))
+        return float(out) if out.ndim == 0 else out
+
+    def to_joint_friction(self, velocity_band: float = 0.01) -> JointFriction:
+        """The fit as the simulator's JointFriction (Stribeck term dropped), e.g. for
+        ``PaperControllerConfig.rtob_friction``. A direction not fitted takes the other's values."""
+        values = [self.coulomb_pos, self.coulomb_neg, self.viscous_pos, self.viscous_neg]
+        cp, cn, vp, vn = values
+        if math.isnan(cp):
+            cp, vp = cn, vn
+        if math.isnan(cn):
+            cn, vn = cp, vp
+        return JointFriction(
+            coulomb_pos=max(cp, 0.0), coulomb_neg=max(cn, 0.0),
+            viscous_pos=max(vp, 0.0), viscous_neg=max(vn, 0.0), velocity_band=velocity_band,
+        )
+
+    def to_dict(self) -> dict:
+        """JSON-ready: the four parameters, ``stderr_<name>`` for each, ``r2`` and the rest."""
+        d = {k: getattr(self, k) for k in ("coulomb_pos", "viscous_pos", "coulomb_neg", "viscous_neg")}
+        d.update({f"stderr_{k}": v for k, v in self.stderr.items()})
+        d.update(r2=self.r2, n_samples=self.n_samples, loss=self.loss)
+        if self.stribeck is not None:
+            d["stribeck"] = dict(self.stribeck)
+        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in d.items()}
+
+
+def _robust_lstsq(x: np.ndarray, y: np.ndarray, loss: str):
+    """Coefficients, residuals and weights of an OLS or Huber (IRLS) fit of y ≈ x·b."""
+    weights = np.ones_like(y)
+    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    if loss == "huber":
+        for _ in range(100):
+            residual = y - x @ coef
+            # Scale from the median absolute deviation (robust to the outliers being down-weighted).
+            scale = 1.4826 * np.median(np.abs(residual - np.median(residual)))
+            if scale <= 1e-15 * (1.0 + np.max(np.abs(y))):
+                break  # an exact fit: nothing to down-weight
+            u = np.abs(residual) / (HUBER_K * scale)
+            new_weights = np.where(u <= 1.0, 1.0, 1.0 / u)
+            sw = np.sqrt(new_weights)
+            new_coef, *_ = np.linalg.lstsq(x * sw[:, None], y * sw, rcond=None)
+            converged = np.allclose(new_coef, coef, rtol=1e-12, atol=1e-14)
+            coef, weights = new_coef, new_weights
+            if converged:
+                break
+    return coef, y - x @ coef, weights
+
+
+def _stderr(x: np.ndarray, residual: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    n, p = x.shape
+    if n <= p:
+        return np.full(p, np.nan)
+    xw = x * np.sqrt(weights)[:, None]
+    sigma2 = float(np.sum(weights * residual**2) / (n - p))
+    try:
+        cov = sigma2 * np.linalg.inv(xw.T @ xw)
+    except np.linalg.LinAlgError:
+        return np.full(p, np.nan)
+    return np.sqrt(np.maximum(np.diag(cov), 0.0))
+
+
+def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "both",
+                 loss: str = "huber", stribeck: bool = False, source: str = "data") -> FrictionFit:
+    """Fit Coulomb + viscous friction per direction by least squares.
+
+    Parameters
+    ----------
+    data : FrictionData, optional
+        Samples (or per-test averages); alternatively pass ``velocity`` and ``torque``.
+    velocity, torque : array_like, optional
+        rad/s and N·m, same length.
+    directions : {"both", "positive", "negative"}
+        Which directions to fit; each needs at least two distinct velocities.
+    loss : {"huber", "linear"}
+        ``"huber"`` (default) down-weights residuals beyond 1.345 robust standard deviations
+        (iteratively reweighted least squares, scale from the MAD): a few bad readings, such as
+        a test logged before the transient ended, barely move the fit, while clean Gaussian data
+        lose only 5 % efficiency. ``"linear"``: ordinary least squares.
+    stribeck : bool
+        Also fit a Stribeck term (static friction and its velocity scale; nonlinear least
+        squares, needs at least four distinct speeds per direction).
+    source : str
+        Named in error messages (a file name).
+
+    Raises
+    ------
+    FrictionDataError
+        Too few distinct velocities in a fitted direction, only one sign when both are asked,
+        no samples, non-finite values, or unknown options.
+    """
+    from .data import FrictionData, FrictionDataError
+
+    if data is not None:
+        if velocity is not None or torque is not None:
+            raise TypeError("give either data or velocity and torque, not both")
+        v, t, source = data.velocity, data.torque, data.source
+    else:
+        if velocity is None or torque is None:
+            raise TypeError("fit_friction needs data, or velocity and torque")
+        v = np.asarray(velocity, dtype=float).ravel()
+        t = np.asarray(torque, dtype=float).ravel()
+        if v.shape != t.shape:
+            raise FrictionDataError(f"{source}: velocity and torque must have the same length, got {v.size} and {t.size}")
+    if directions not in ("both", "positive", "negative"):
+        raise FrictionDataError(f"directions must be 'both', 'positive' or 'negative', got {directions!r}")
+    if loss not in ("huber", "linear"):
+        raise FrictionDataError(f"loss must be 'huber' or 'linear', got {loss!r}")
+    if v.size == 0:
+        raise FrictionDataError(f"{source}: no samples")
+    if not (np.all(np.isfinite(v)) and np.all(np.isfinite(t))):
+        bad = int(np.flatnonzero(~(np.isfinite(v) & np.isfinite(t)))[0])
+        raise FrictionDataError(f"{source}: sample {bad} is not finite")
+
+    wanted = {"both": ("positive", "negative"), "positive": ("positive",), "negative": ("negative",)}[directions]
+    masks = {"positive": v > 0, "negative": v < 0}
+    if directions == "both":
+        missing = [d for d in wanted if not masks[d].any()]
+        if missing:
+            raise FrictionDataError(
+                f"{source}: only {'positive' if missing == ['negative'] else 'negative'} velocities, "
+                f"but both directions are to be fitted (use directions='{'positive' if missing == ['negative'] else 'negative'}')"
+            )
+    needed = 4 if stribeck else 2
+    params = {"coulomb_pos": math.nan, "viscous_pos": math.nan, "coulomb_neg": math.nan, "viscous_neg": math.nan}
+    errors = dict.fromkeys(params, math.nan)
+    fitted_parts, stribeck_params = [], {}
+    for direction in wanted:
+        mask = masks[direction]
+        distinct = np.unique(v[mask]).size
+        if distinct < needed:
+            raise FrictionDataError(
+                f"{source}: {distinct} distinct {direction} velocit{'y' if distinct == 1 else 'ies'}; "
+                f"fitting the {direction} direction needs at least {needed}"
+            )
+        vv, tt = v[mask], t[mask]
+        sign = 1.0 if direction == "positive" else -1.0
+        suffix = "pos" if direction == "positive" else "neg"
+        x = np.column_stack((np.full(vv.size, sign), vv))
+        coef, residual, weights = _robust_lstsq(x, tt, loss)
+        se = _stderr(x, residual, weights)
+        if stribeck:
+            coef, se, residual, extra = _fit_stribeck(vv, tt, sign, coef, loss)
+            stribeck_params[f"static_{suffix}"] = extra[0]
+            stribeck_params.setdefault("velocities", []).append(extra[1])
+        params[f"coulomb_{suffix}"], params[f"viscous_{suffix}"] = float(coef[0]), float(coef[1])
+        errors[f"coulomb_{suffix}"], errors[f"viscous_{suffix}"] = float(se[0]), float(se[1])
+        fitted_parts.append((tt, residual))
+    all_t = np.concatenate([p[0] for p in fitted_parts])
+    all_r = np.concatenate([p[1] for p in fitted_parts])
+    total = float(np.sum((all_t - all_t.mean()) ** 2))
+    r2 = 1.0 - float(np.sum(all_r**2)) / total if total > 0 else 1.0
+    strib = None
+    if stribeck:
+        strib = {
+            "static_pos": stribeck_params.get("static_pos", math.nan),
+            "static_neg": stribeck_params.get("static_neg", math.nan),
+            "velocity": float(np.mean(stribeck_params["velocities"])),
+        }
+    return FrictionFit(**params, stderr=errors, r2=r2, n_samples=int(all_t.size), loss=loss, stribeck=strib)
+
+
+def _fit_stribeck(v, t, sign, start, loss):
+    """τ = sign·(F_c + (F_s − F_c) e^{−(v/v_s)²}) + D v by nonlinear least squares."""
+    from scipy.optimize import least_squares
+
+    def model(p):
+        fc, d, fs, vs = p
+        return sign * (fc + (fs - fc) * np.exp(-((v / vs) ** 2))) + d * v
+
+    vs0 = max(np.min(np.abs(v)), 1e-3)
+    p0 = np.array([start[0], start[1], start[0] * 1.2, vs0])
+    linear_residual = t - (sign * start[0] + start[1] * v)
+    scale = 1.4826 * np.median(np.abs(linear_residual - np.median(linear_residual)))
+    robust = loss == "huber" and scale > 1e-12
+    result = least_squares(
+        lambda p: model(p) - t, p0, loss="huber" if robust else "linear",
+        f_scale=HUBER_K * scale if robust else 1.0,
+        bounds=([-np.inf, -np.inf, -np.inf, 1e-6], np.inf), xtol=1e-15, ftol=1e-15, gtol=1e-15,
+    )
+    p = result.x
+    residual = t - model(p)
+    n, k = v.size, 4
+    jac = result.jac
+    se = np.full(4, np.nan)
+    if n > k:
+        try:
+            cov = np.sum(residual**2) / (n - k) * np.linalg.inv(jac.T @ jac)
+            se = np.sqrt(np.maximum(np.diag(cov), 0.0))
+        except np.linalg.LinAlgError:
+            pass
+    return p[:2], se[:2], residual, (float(p[2]), float(p[3]))
