@@ -165,3 +165,35 @@ def test_result_tables_and_figures(paper_result, tmp_path):
     assert axes[-1].get_xlabel() == "time (s)"
     t, q = paper_result
     assert t is paper_result.time and q is paper_result.q
+
+
+def compliance_tracking_error(compliance, force):
+    """Largest |x − (x_cmd − x_e)| after a force step, with x_e = (27)'s response to F_env."""
+    from scipy import signal
+
+    scenario = tw.paper_scenario().replace(environment=tw.ConstantWheelForce(-force, 3.0))
+    scenario.controller.motion.start_time = float("inf")
+    scenario.controller.compliance = tw.ComplianceParams.from_response(10.0, 1.0, compliance)
+    scenario.options.duration = 6.0
+    r = tw.simulate(scenario)
+    assert not r.fell
+    w, z = 10.0, 1.0
+    _, x_e, _ = signal.lsim(signal.lti([compliance * w * w], [1.0, 2 * z * w, w * w]), r.environment_force_estimate, r.time)
+    window = r.time >= 3.0
+    error = np.max(np.abs(r.wheel_position[window] - (r.wheel_position_command[window] - x_e[window])))
+    return error, np.max(x_e[window])
+
+
+def test_the_wheel_yields_to_a_force_step_as_26_27_say():
+    # (26): x = PD-tracking of x_cmd − ω²/(s² + 2ζωs + ω²)·C·F_env. The position loop is not
+    # ideal: the force step itself is rejected by the DOB within ~1/g_ob, leaving a transient
+    # tracking error of ~0.4 mm for 5 N. The compliance's deflection must dominate that error for
+    # (26) to describe the response, so the test uses C = 1e-2 m/N (50 mm at 5 N).
+    error, deflection = compliance_tracking_error(1e-2, 5.0)
+    table5_error, table5_deflection = compliance_tracking_error(1e-4, 5.0)
+    print(
+        f"C = 1e-2 m/N: deflection {deflection * 1e3:.2f} mm, largest deviation from (26)-(27) "
+        f"{error * 1e3:.3f} mm ({error / deflection:.1%}); Table 5's C = 1e-4: "
+        f"{table5_deflection * 1e3:.3f} mm, deviation {table5_error * 1e3:.3f} mm"
+    )
+    assert error < 0.05 * deflection
