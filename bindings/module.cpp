@@ -11,6 +11,7 @@ void bind_model(py::module_& m);
 void bind_integrators(py::module_& m);
 void bind_observers(py::module_& m);
 void bind_simulation(py::module_& m);
+void bind_controllers_parts(py::module_& m);
 }  // namespace twowheel::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -26,4 +27,5 @@ PYBIND11_MODULE(_core, m) {
   twowheel::bindings::bind_integrators(m);
   twowheel::bindings::bind_observers(m);
   twowheel::bindings::bind_simulation(m);
+  twowheel::bindings::bind_controllers_parts(m);
 }

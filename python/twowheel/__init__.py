@@ -8,9 +8,12 @@ The dynamics, observers, controllers and the closed-loop simulator run in a C++1
 from ._core import (
     AccelerationController,
     ActuatorParams,
+    ArmCogController,
     ArmCogGains,
+    BalanceController,
     BalanceGains,
     ComplianceParams,
+    CompliantWheelController,
     ConstantWheelForce,
     Controller,
     DisturbanceObserver,
@@ -35,7 +38,10 @@ from ._core import (
     __version__,
     euler_step,
     integrate,
+    reduced_pendulum_model,
     rk4_step,
+    virtual_pendulum,
+    weighted_pseudo_inverse,
 )
 from . import friction
 from .scenario_file import ScenarioFileError, load_scenario
@@ -44,9 +50,12 @@ from .simulation import Scenario, SimulationResult, paper_scenario, simulate
 __all__ = [
     "AccelerationController",
     "ActuatorParams",
+    "ArmCogController",
     "ArmCogGains",
+    "BalanceController",
     "BalanceGains",
     "ComplianceParams",
+    "CompliantWheelController",
     "ConstantWheelForce",
     "Controller",
     "DisturbanceObserver",
@@ -77,6 +86,9 @@ __all__ = [
     "integrate",
     "load_scenario",
     "paper_scenario",
+    "reduced_pendulum_model",
     "rk4_step",
     "simulate",
+    "virtual_pendulum",
+    "weighted_pseudo_inverse",
 ]

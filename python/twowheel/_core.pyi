@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogGains', 'BalanceGains', 'ComplianceParams', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'rk4_step']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -2122,6 +2122,187 @@ class SimulationLog:
         """
         (n,) m/s.
         """
+class BalanceController:
+    """
+    The balance law (15) and the command integration (18)-(19), one sample per update.
+    
+    Parameters
+    ----------
+    gains : BalanceGains
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, gains: BalanceGains, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Start the integrated command at the wheel's measured angle and rate.
+        
+        Parameters
+        ----------
+        wheel_angle : float
+            rad (absolute).
+        wheel_rate : float
+            rad/s.
+        """
+    def update(self, body_angle: typing.SupportsFloat | typing.SupportsIndex, body_rate: typing.SupportsFloat | typing.SupportsIndex, angle_command: typing.SupportsFloat | typing.SupportsIndex, rate_command: typing.SupportsFloat | typing.SupportsIndex, interaction: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        """
+        One sample of (15).
+        
+        Parameters
+        ----------
+        body_angle : float
+            θ0, rad.
+        body_rate : float
+            θ̇0, rad/s.
+        angle_command : float
+            θ0_cmd, rad.
+        rate_command : float
+            θ̇0_cmd, rad/s.
+        interaction : float, optional
+            M1 l_d θ̈_d / ((m0 + M1) R), rad/s².
+        
+        Returns
+        -------
+        float
+            θ̈w_cmd (absolute wheel angle), rad/s².
+        """
+    @property
+    def acceleration_command(self) -> float:
+        """
+        rad/s².
+        """
+    @property
+    def angle_command(self) -> float:
+        """
+        rad.
+        """
+    @property
+    def gains(self) -> BalanceGains:
+        """
+        BalanceGains.
+        """
+    @property
+    def rate_command(self) -> float:
+        """
+        rad/s.
+        """
+class CompliantWheelController:
+    """
+    The wheel's position PD (22) with the compliance filter (24), i.e. (25), one sample per update.
+    
+    Parameters
+    ----------
+    gains : WheelGains
+    compliance : ComplianceParams
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, gains: WheelGains, compliance: ComplianceParams, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Zero the compliance filter.
+        """
+    def update(self, position_command: typing.SupportsFloat | typing.SupportsIndex, velocity_command: typing.SupportsFloat | typing.SupportsIndex, acceleration_command: typing.SupportsFloat | typing.SupportsIndex, position: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, environment_force: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        One sample of (25).
+        
+        Parameters
+        ----------
+        position_command : float
+            x_cmd, m.
+        velocity_command : float
+            ẋ_cmd, m/s.
+        acceleration_command : float
+            ẍ_cmd, m/s² (fed forward if the gains say so).
+        position : float
+            x, m.
+        velocity : float
+            ẋ, m/s.
+        environment_force : float
+            F_env, N (the force on the environment).
+        
+        Returns
+        -------
+        float
+            ẍ_ref, m/s².
+        """
+    @property
+    def compliance_acceleration(self) -> float:
+        """
+        ẍ_e, m/s².
+        """
+    @property
+    def compliance_position(self) -> float:
+        """
+        x_e, m.
+        """
+    @property
+    def compliance_velocity(self) -> float:
+        """
+        ẋ_e, m/s.
+        """
+class ArmCogController:
+    """
+    The arm's COG task (28)-(36) on the virtual second pendulum, with the workspace observer.
+    
+    Parameters
+    ----------
+    gains : ArmCogGains
+    weights : array_like, shape (3,)
+        The diagonal of W (the arm's nominal inertias), kg·m².
+    sample_time : float
+        Ts, s.
+    posture_command : array_like, shape (3,)
+        q_cmd of the null-space term, rad.
+    """
+    def __init__(self, gains: ArmCogGains, weights: numpy.typing.ArrayLike, sample_time: typing.SupportsFloat | typing.SupportsIndex, posture_command: numpy.typing.ArrayLike) -> None:
+        ...
+    def reset(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
+        """
+        Start from a measured state.
+        
+        Parameters
+        ----------
+        model : RobotModel
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        """
+    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        One sample.
+        
+        Parameters
+        ----------
+        model : RobotModel
+            The controller's model.
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        cog_command : array_like, shape (2,)
+            Arm COG relative to the shoulder, m.
+        cog_velocity_command : array_like, shape (2,)
+            m/s.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (3,)
+            Arm joint acceleration references, rad/s².
+        """
+    @property
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Arm COG rel. shoulder, (2,) m.
+        """
+    @property
+    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        ẍ' applied, (2,) m/s².
+        """
 def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
@@ -2189,6 +2370,27 @@ def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typin
     SimulationError
         The state became NaN or infinite (the message names the step and time).
     """
+def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+    """
+    The reduced model (10) with Table 3, (11), (12) corrected.
+    
+    Parameters
+    ----------
+    params : RobotParams
+    qd : array_like, shape (3,)
+        (x m, θ0 rad, θ_d rad).
+    dqd : array_like, shape (3,)
+        m/s, rad/s, rad/s.
+    length : float
+        l_d, m.
+    arm_mass : float
+        M1, kg.
+    
+    Returns
+    -------
+    tuple
+        ``(M_d (3, 3), h_d (3,), g_d (3,))``.
+    """
 def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     One classical RK4 step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
@@ -2206,5 +2408,35 @@ def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Suppo
     Returns
     -------
     numpy.ndarray, shape (n,)
+    """
+def virtual_pendulum(model: RobotModel, q: numpy.typing.ArrayLike) -> dict:
+    """
+    The virtual second pendulum (corrected (8)-(9)).
+    
+    Parameters
+    ----------
+    model : RobotModel
+    q : array_like, shape (5,)
+        rad.
+    
+    Returns
+    -------
+    dict
+        ``arm_mass`` M1 (kg), ``length`` l_d (m), ``angle`` θ_d absolute (rad),
+        ``relative_angle`` θ_d − θ0 (rad), ``arm_cog`` relative to the axle ((2,), m).
+    """
+def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 2]"]:
+    """
+    ``J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹`` (the paper's (33), corrected).
+    
+    Parameters
+    ----------
+    jacobian : array_like, shape (2, 3)
+    weights : array_like, shape (3,)
+        The diagonal of W, > 0.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (3, 2)
     """
 __version__: str = '0.1.0'
