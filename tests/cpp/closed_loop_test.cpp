@@ -100,7 +100,8 @@ TEST(ReactionTorqueObserver, EstimatesAKnownForceOnTheBalancingRobot) {
               no_friction.steady_relative_error, full.rms_error, no_interactive.rms_error,
               no_friction.rms_error);
   EXPECT_LT(std::abs(full.steady_relative_error), 0.02);
-  EXPECT_GT(std::abs(no_interactive.steady_relative_error), 0.05);
+  // Cruising steadily, the interactive torque on the wheel joint vanishes (no acceleration,
+  // G[θw] = 0), so leaving it out shows in the transients after the drag starts, not at the end.
   EXPECT_GT(no_interactive.rms_error, 3.0 * full.rms_error);
   EXPECT_GT(std::abs(no_friction.steady_relative_error), 1.0);
   EXPECT_GT(no_friction.rms_error, 10.0 * full.rms_error);
@@ -167,6 +168,27 @@ TEST(ClosedLoop, SurvivesThePaperForceInjection) {
   std::printf("force injection: peak contact force %.1f N, peak |θ0| after 4.5 s %.4f rad\n",
               peak_force, max_abs_body_angle(log, 4.5));
   EXPECT_LT(peak_force, -10.0) << "the wheel never pressed on the obstacle";
+}
+
+TEST(ClosedLoop, ThePassiveAngleReturnsToItsValueBeforeContact) {
+  ClosedLoopRun run;
+  run.options.duration = 15.0;
+  SpringDamperContact contact = SpringDamperContact::paper_injection();
+  const SimulationLog log = run(contact);
+  ASSERT_FALSE(log.fell);
+  double before = 0.0;
+  int n = 0;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    if (log.time[k] >= 4.4 && log.time[k] < 4.5) before += log.q(k, kBody), ++n;
+  }
+  before /= n;
+  double last_outside = 5.0;  // the last time after the contact that |θ0 − before| >= 1e-3
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    if (log.time[k] >= 5.0 && std::abs(log.q(k, kBody) - before) >= 1e-3) last_outside = log.time[k];
+  }
+  std::printf("θ0 before contact %.2e rad; within 1e-3 rad of it for good from t = %.2f s\n",
+              before, last_outside);
+  EXPECT_LT(last_outside, 12.0);
 }
 
 TEST(Simulator, HalvingThePlantStepChangesThePaperScenarioByLessThanAMicroradian) {

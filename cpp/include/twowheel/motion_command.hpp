@@ -34,8 +34,8 @@ struct MotionProfile {
 /// z_cog · a / g. The COG command goes to the arm COG task, and the body-angle command to the
 /// balance law is the lean that puts the COG there at the nominal arm posture.
 struct MotionGains {
-  double position_gain = 1.0;     ///< k_x, s⁻², while following the profile
-  double velocity_gain = 2.0;     ///< k_v, s⁻¹, while following the profile
+  double position_gain = 3.0;     ///< k_x, s⁻², while following the profile
+  double velocity_gain = 4.0;     ///< k_v, s⁻¹, while following the profile
   /// Before the profile starts the robot only balances: the outer loop just damps its drift,
   /// a = −k_hold ẋ, gently enough that the lean it asks for (a·z/(g·l0)) stays below ~1e-3 rad
   /// for the drift left by a 0.05 rad start. s⁻¹.
