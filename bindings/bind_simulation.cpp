@@ -13,6 +13,7 @@
 #include "struct_binder.hpp"
 #include "twowheel/controller.hpp"
 #include "twowheel/environment.hpp"
+#include "twowheel/robot_model.hpp"
 #include "twowheel/simulator.hpp"
 
 namespace twowheel::bindings {
@@ -102,6 +103,29 @@ The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
 Parameters
 ----------
 )doc" TWOWHEEL_GEOMETRY_DOC)
+      .def_static(
+          "for_robot",
+          [](const RobotModel& model, const ArrayLike& posture, double natural_frequency,
+             double damping_ratio) {
+            return BalanceGains::for_robot(model, to_vector5(posture, "posture"),
+                                           natural_frequency, damping_ratio);
+          },
+          py::arg("model"), py::arg("posture"), py::arg("natural_frequency"),
+          py::arg("damping_ratio"), R"doc(
+Gains for (ωn, ζ) on the actual robot's body equation, with the wheel motor's reaction torque
+that the paper's (13) leaves out (docs/errata.md): from the θ0 row of the full model, the arm
+joints held, ``(M11 − M10) θ̈0 = k θ0 − (M10/R) ẍ``.
+
+Parameters
+----------
+model : RobotModel
+posture : array_like, shape (5,)
+    rad; θ0 is taken as 0.
+natural_frequency : float
+    ωn, rad/s.
+damping_ratio : float
+    ζ.
+)doc")
       .def("natural_frequency_squared", &BalanceGains::natural_frequency_squared,
            py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125,
            py::arg("gravity") = 9.81, R"doc(

@@ -37,6 +37,23 @@ BalanceGains BalanceGains::default_design(double wheel_radius, double body_lengt
   return from_response(omega, 1.0, wheel_radius, body_length, gravity);
 }
 
+BalanceGains BalanceGains::for_robot(const RobotModel& model, const Vector5& posture,
+                                     double natural_frequency, double damping_ratio) {
+  require_positive(natural_frequency, "natural_frequency");
+  require_positive(damping_ratio, "damping_ratio");
+  Vector5 q = posture;
+  q[kBody] = 0.0;
+  const Matrix5 m = model.mass_matrix(q);
+  const double h = 1e-7;
+  Vector5 tilted = q;
+  tilted[kBody] = h;
+  const double stiffness = -(model.gravity(tilted)[kBody] - model.gravity(q)[kBody]) / h;
+  const double inertia = m(kBody, kBody) - m(kBody, kWheel);
+  const double coupling = m(kBody, kWheel);  // M10 = (M10/R)·R
+  return BalanceGains{(inertia * natural_frequency * natural_frequency + stiffness) / coupling,
+                      2.0 * damping_ratio * natural_frequency * inertia / coupling};
+}
+
 double BalanceGains::natural_frequency_squared(double r, double l0, double g) const {
   return (r * kpd - g) / l0;
 }

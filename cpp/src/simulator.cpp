@@ -167,8 +167,13 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     for (int j = 0; j < 4; ++j) {
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
+    const double force = environment.wheel_force(t, q, dq);
+    if (!std::isfinite(force)) {
+      throw SimulationError("environment returned wheel_force = " + format_value(force) +
+                            " at t = " + format_value(t) + " s");
+    }
     State ds;
-    ds << dq, model.forward_dynamics(q, dq, tau, environment.wheel_force(t, q, dq));
+    ds << dq, model.forward_dynamics(q, dq, tau, force);
     return ds;
   };
 

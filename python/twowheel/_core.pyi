@@ -944,6 +944,23 @@ class BalanceGains:
             g, m/s².
         """
     @staticmethod
+    def for_robot(model: RobotModel, posture: numpy.typing.ArrayLike, natural_frequency: typing.SupportsFloat | typing.SupportsIndex, damping_ratio: typing.SupportsFloat | typing.SupportsIndex) -> BalanceGains:
+        """
+        Gains for (ωn, ζ) on the actual robot's body equation, with the wheel motor's reaction torque
+        that the paper's (13) leaves out (docs/errata.md): from the θ0 row of the full model, the arm
+        joints held, ``(M11 − M10) θ̈0 = k θ0 − (M10/R) ẍ``.
+        
+        Parameters
+        ----------
+        model : RobotModel
+        posture : array_like, shape (5,)
+            rad; θ0 is taken as 0.
+        natural_frequency : float
+            ωn, rad/s.
+        damping_ratio : float
+            ζ.
+        """
+    @staticmethod
     def from_response(natural_frequency: typing.SupportsFloat | typing.SupportsIndex, damping_ratio: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
         """
         Gains for a natural frequency and damping ratio through the corrected (17).

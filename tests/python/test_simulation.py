@@ -126,6 +126,17 @@ def test_non_finite_currents_raise_simulation_error_naming_the_step():
         tw.simulate(scenario)
 
 
+class BrokenFloor(tw.Environment):
+    def wheel_force(self, time, q, dq):
+        return float("nan") if time > 0.02 else 0.0
+
+
+def test_a_non_finite_environment_force_raises_simulation_error():
+    scenario = tw.paper_scenario().replace(environment=BrokenFloor())
+    with pytest.raises(tw.SimulationError, match=r"environment returned wheel_force = nan at t = 0.02"):
+        tw.simulate(scenario)
+
+
 def test_bad_scenarios_are_rejected_up_front():
     scenario = tw.paper_scenario()
     scenario.options.plant_step = 3e-4
@@ -197,3 +208,49 @@ def test_the_wheel_yields_to_a_force_step_as_26_27_say():
         f"{table5_deflection * 1e3:.3f} mm, deviation {table5_error * 1e3:.3f} mm"
     )
     assert error < 0.05 * deflection
+
+
+def body_angle_deviation(gains, natural_frequency, damping_ratio, dob_gain):
+    """Largest |θ0 − (the second-order response with ωn, ζ)| from θ0(0) = 0.01 rad, as a fraction
+    of θ0(0), for the robot where (16)-(17)'s assumptions hold: a single pendulum (1 g arm links
+    held rigid), the wheel's acceleration imposed (DOB at `dob_gain`), no position loop."""
+    from scipy import signal
+
+    robot = tw.RobotParams(link_masses=(1e-3, 1e-3, 1e-3), rotor_inertias=(0.5, 0.05, 0.05, 0.05))
+    scenario = tw.paper_scenario().replace(environment=tw.FreeFloor())
+    scenario.plant.robot = robot
+    config = scenario.controller
+    config.model = robot
+    config.arm_cog_control = False
+    config.pendulum_interaction = False
+    config.dob_gain = dob_gain
+    config.motion.start_time = float("inf")
+    config.motion_gains.hold_velocity_gain = 0.0
+    config.balance = gains
+    scenario.options.duration = 2.0
+    scenario.options.initial_q = [0.0, 0.01, 0.8, -1.4, 0.6]
+    r = tw.simulate(scenario)
+    assert not r.fell
+    w, z = natural_frequency, damping_ratio
+    a = np.array([[0.0, 1.0], [-w * w, -2 * z * w]])
+    system = signal.StateSpace(a, np.zeros((2, 1)), np.array([[1.0, 0.0]]), np.zeros((1, 1)))
+    _, expected, _ = signal.lsim(system, np.zeros_like(r.time), r.time, X0=[0.01, 0.0])
+    return float(np.max(np.abs(r.body_angle - expected)) / 0.01)
+
+
+def test_the_body_angle_follows_the_corrected_16_17_where_its_assumptions_hold():
+    # (13) models a cart pushed by a force; the wheel motor also pushes back on the body. With
+    # that reaction included (BalanceGains.for_robot) and the wheel's acceleration imposed by a
+    # fast DOB, the closed loop is the designed second-order system.
+    robot = tw.RobotParams(link_masses=(1e-3, 1e-3, 1e-3), rotor_inertias=(0.5, 0.05, 0.05, 0.05))
+    posture = [0.0, 0.0, 0.8, -1.4, 0.6]
+    results = {}
+    for w, z in ((9.76, 1.0), (6.0, 1.0), (9.76, 0.7)):
+        gains = tw.BalanceGains.for_robot(tw.RobotModel(robot), posture, w, z)
+        results[(w, z)] = body_angle_deviation(gains, w, z, dob_gain=300.0)
+    paper_formula = body_angle_deviation(tw.BalanceGains.from_response(9.76, 1.0), 9.76, 1.0, dob_gain=300.0)
+    slow_dob = body_angle_deviation(tw.BalanceGains.for_robot(tw.RobotModel(robot), posture, 9.76, 1.0), 9.76, 1.0, dob_gain=30.0)
+    print(f"deviation from the designed response: {results} with the wheel's reaction and a 300 rad/s DOB; "
+          f"{paper_formula:.1%} for (17) with l0 alone; {slow_dob:.1%} with the paper's 30 rad/s DOB")
+    assert all(value < 0.05 for value in results.values())
+    assert paper_formula > 0.2  # (13) without the reaction torque does not describe the robot

@@ -2,6 +2,8 @@
 /// \file balance_controller.hpp
 /// Balance of the passive body through the wheel's acceleration, paper eq. (13)–(19).
 
+#include "twowheel/robot_model.hpp"
+
 namespace twowheel {
 
 /// Gains of the balance law (15), rad/s² per rad and per rad/s.
@@ -29,6 +31,16 @@ struct BalanceGains {
   /// Kvd ≈ 12.2. The printed Kvd's ζ ≈ 2.23 leaves a slow pole at −2.3 rad/s that caps any
   /// position loop around it at −0.76 rad/s; ζ = 1 allows −2.7 (docs/controller.md).
   static BalanceGains default_design(double wheel_radius, double body_length, double gravity);
+
+  /// Gains for (ωn, ζ) on the body's equation of the actual robot, with the wheel motor's
+  /// reaction torque on the body that (13) leaves out. From the θ0 row of the full model (the
+  /// angular momentum about the contact point), the arm joints held and the wheel's travel
+  /// acceleration ẍ imposed: (M11 − M10) θ̈0 = k θ0 − (M10/R) ẍ, with M the mass matrix and
+  /// k = −∂G1/∂θ0 at `posture` (θ0 = 0 there). With ẍ = R θ̈w_cmd from (15):
+  /// Kpd = ((M11 − M10) ωn² + k) / M10, Kvd = 2 ζ ωn (M11 − M10) / M10.
+  /// \param posture (5,) rad; its θ0 is ignored (upright)
+  static BalanceGains for_robot(const RobotModel& model, const Vector5& posture,
+                                double natural_frequency, double damping_ratio);
 
   /// ωn², rad²/s², of the corrected closed loop (negative: unstable).
   double natural_frequency_squared(double wheel_radius, double body_length, double gravity) const;
