@@ -6,25 +6,67 @@ import argparse
 import sys
 from pathlib import Path
 
+from .simulation import paper_scenario
+
 
 def _demo(args: argparse.Namespace) -> int:
     from .demo import free_fall, plot_free_fall
 
+    out = Path(args.out)
+    _run_and_report(paper_scenario(), out, "demo_paper_scenario")
     result = free_fall(tilt=args.tilt, duration=args.duration)
-    print(f"Unactuated robot (paper Table 6) released at rest with the body tilted {args.tilt} rad:")
-    print(f"{'t (s)':>7} {'θ0 (rad)':>10} {'axle x (m)':>11} {'energy (J)':>11}")
-    stride = max(1, len(result.time) // 10)
-    for k in list(range(0, len(result.time), stride)) + [len(result.time) - 1]:
-        print(
-            f"{result.time[k]:7.3f} {result.q[k, 1]:10.4f} {result.axle_x[k]:11.4f} {result.total_energy[k]:11.6f}"
-        )
+    print()
+    print(f"Without control: the robot released at rest with the body tilted {args.tilt} rad")
     if result.fall_time is None:
-        print(f"The body did not reach the horizontal within {args.duration} s.")
+        print(f"  did not reach the horizontal within {args.duration} s.")
     else:
-        print(f"The body reached the horizontal at t = {result.fall_time:.3f} s: with no control it falls.")
-    print(f"Largest energy error (RK4, dt = 1 ms), relative to the peak kinetic energy: {result.max_energy_error:.2e}")
-    figure = plot_free_fall(result, Path(args.out) / "demo_free_fall.png")
-    print(f"Figure: {figure}")
+        print(f"  reaches the horizontal at t = {result.fall_time:.3f} s.")
+    print(f"  Largest energy error (RK4, dt = 1 ms), relative to the peak kinetic energy: {result.max_energy_error:.2e}")
+    print(f"  Figure: {plot_free_fall(result, out / 'demo_free_fall.png')}")
+    return 0
+
+
+def _run_and_report(scenario, out: Path, stem: str) -> None:
+    """Simulate, print the outcome, write a figure and a JSON summary (atomically)."""
+    import json
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ._files import atomic_path
+    from .simulation import simulate
+
+    result = simulate(scenario)
+    summary = {
+        "scenario": scenario.name,
+        "duration_s": float(result.time[-1]),
+        "fell": result.fell,
+        "fall_time_s": result.fall_time,
+        "peak_body_angle_rad": float(abs(result.body_angle).max()),
+        "peak_wheel_force_N": float(abs(result.wheel_force).max()),
+        "peak_wheel_torque_Nm": float(abs(result.wheel_torque).max()),
+        "travel_m": float(result.wheel_position[-1] - result.wheel_position[0]),
+    }
+    print(f"Scenario {scenario.name!r}: {summary['duration_s']:.2f} s simulated, "
+          + (f"the robot FELL at {result.fall_time:.3f} s." if result.fell else "the robot stayed up."))
+    print(f"  peak |θ0| {summary['peak_body_angle_rad']:.4f} rad; "
+          f"peak contact force {summary['peak_wheel_force_N']:.1f} N; travel {summary['travel_m']:.3f} m")
+    axes = result.plot()
+    with atomic_path(out / f"{stem}.png") as tmp:
+        axes[0].figure.savefig(tmp, format="png", dpi=120)
+    plt.close(axes[0].figure)
+    with atomic_path(out / f"{stem}.json") as tmp:
+        tmp.write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    print(f"  Figure: {out / (stem + '.png')}; summary: {out / (stem + '.json')}")
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    from .scenario_file import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    _run_and_report(scenario, Path(args.out), Path(args.scenario).stem)
     return 0
 
 
@@ -84,11 +126,15 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="twowheel", description="Two-wheel mobile manipulator simulator.")
     parser.add_argument("--version", action="version", version=f"twowheel {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    demo = commands.add_parser("demo", help="the unactuated robot falling from a tilt (dynamics demo)")
+    demo = commands.add_parser("demo", help="the paper's scenario, and the robot falling without control")
     demo.add_argument("--out", default="twowheel-demo", help="folder for the figure (default: %(default)s)")
     demo.add_argument("--tilt", type=float, default=0.05, help="initial body angle, rad (default: %(default)s)")
     demo.add_argument("--duration", type=float, default=3.0, help="longest run, s (default: %(default)s)")
     demo.set_defaults(handler=_demo)
+    sim = commands.add_parser("simulate", help="run a TOML scenario (see scenarios/)")
+    sim.add_argument("scenario", help="a TOML scenario file")
+    sim.add_argument("--out", default="twowheel-out", help="folder for the figure and summary (default: %(default)s)")
+    sim.set_defaults(handler=_simulate)
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")
     fit.add_argument("--json", action="store_true", help="print the fit as JSON")

@@ -1,18 +1,34 @@
-"""The command line: the demo runs, writes its figure and reports the fall."""
+"""The command line: demo, simulate, errors."""
 
+import json
 import shutil
 import subprocess
 
 from twowheel.cli import main
 
 
-def test_demo_writes_its_figure_and_reports_the_fall(tmp_path, capsys):
+def test_demo_runs_the_paper_scenario_and_the_fall(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--tilt", "0.05"]) == 0
     out = capsys.readouterr().out
-    assert "reached the horizontal at t =" in out
-    figure = tmp_path / "demo_free_fall.png"
-    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "Scenario 'paper'" in out and "the robot stayed up" in out
+    assert "reaches the horizontal at t =" in out
+    for name in ("demo_free_fall.png", "demo_paper_scenario.png"):
+        assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    summary = json.loads((tmp_path / "demo_paper_scenario.json").read_text())
+    assert summary["fell"] is False and summary["peak_wheel_force_N"] > 10
     assert not list(tmp_path.glob(".*.tmp")), "a temporary file was left behind"
+
+
+def test_simulate_runs_a_scenario_file(tmp_path, capsys):
+    scenario = tmp_path / "short.toml"
+    scenario.write_text("[simulation]\nduration = 0.5\n")
+    assert main(["simulate", str(scenario), "--out", str(tmp_path / "out")]) == 0
+    assert "Scenario 'short'" in capsys.readouterr().out
+    assert json.loads((tmp_path / "out" / "short.json").read_text())["duration_s"] == 0.5
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[robot]\nbody_mass = -1\n")
+    assert main(["simulate", str(bad)]) == 2
+    assert "bad.toml, line 2: robot.body_mass" in capsys.readouterr().err
 
 
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
