@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <deque>
 
 #include "conversions.hpp"
 #include "twowheel/integrators.hpp"
@@ -35,6 +36,35 @@ Eigen::VectorXd step_py(py::function f, double t, const ArrayLike& x, double dt,
   const Trajectory trajectory =
       integrate(wrap_derivative(std::move(f)), to_vector(x, "x"), dt, 1, t, method);
   return trajectory.states.row(1).transpose();
+}
+
+// rk4_step and euler_step differ only in the method and the first words of their docstring.
+void def_step(py::module_& m, const char* name, IntegrationMethod method, const char* summary) {
+  static const std::string body = R"doc( of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
+
+Parameters
+----------
+f : callable
+    ``f(t, x) -> dx`` as in :func:`integrate`.
+t : float
+    s.
+x : array_like, shape (n,)
+dt : float
+    s, finite and > 0.
+
+Returns
+-------
+numpy.ndarray, shape (n,)
+)doc";
+  // Kept for the module's lifetime in a container whose elements never move.
+  static std::deque<std::string> docs;
+  docs.push_back(std::string(summary) + body);
+  m.def(
+      name,
+      [method](py::function f, double t, const ArrayLike& x, double dt) {
+        return step_py(std::move(f), t, x, dt, method);
+      },
+      py::arg("f"), py::arg("t"), py::arg("x"), py::arg("dt"), docs.back().c_str());
 }
 
 }  // namespace
@@ -76,51 +106,8 @@ SimulationError
     The state became NaN or infinite (the message names the step and time).
 )doc");
 
-  m.def(
-      "rk4_step",
-      [](py::function f, double t, const ArrayLike& x, double dt) {
-        return step_py(std::move(f), t, x, dt, IntegrationMethod::kRk4);
-      },
-      py::arg("f"), py::arg("t"), py::arg("x"), py::arg("dt"), R"doc(
-One classical RK4 step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
-
-Parameters
-----------
-f : callable
-    ``f(t, x) -> dx`` as in :func:`integrate`.
-t : float
-    s.
-x : array_like, shape (n,)
-dt : float
-    s, finite and > 0.
-
-Returns
--------
-numpy.ndarray, shape (n,)
-)doc");
-
-  m.def(
-      "euler_step",
-      [](py::function f, double t, const ArrayLike& x, double dt) {
-        return step_py(std::move(f), t, x, dt, IntegrationMethod::kEuler);
-      },
-      py::arg("f"), py::arg("t"), py::arg("x"), py::arg("dt"), R"doc(
-One explicit Euler step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
-
-Parameters
-----------
-f : callable
-    ``f(t, x) -> dx`` as in :func:`integrate`.
-t : float
-    s.
-x : array_like, shape (n,)
-dt : float
-    s, finite and > 0.
-
-Returns
--------
-numpy.ndarray, shape (n,)
-)doc");
+  def_step(m, "rk4_step", IntegrationMethod::kRk4, "One classical RK4 step");
+  def_step(m, "euler_step", IntegrationMethod::kEuler, "One explicit Euler step");
 }
 
 }  // namespace twowheel::bindings

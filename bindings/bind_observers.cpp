@@ -29,6 +29,18 @@ std::string repr(const JointFriction& f) {
          ", velocity_band=" + py::repr(py::float_(f.velocity_band)).cast<std::string>() + ")";
 }
 
+// reset(velocity=None) of the one-motor components: forget the history, optionally taking the
+// given velocity (rad/s) as the previous sample.
+template <class T>
+void def_scalar_reset(py::class_<T>& cls, const char* doc) {
+  cls.def(
+      "reset",
+      [](T& self, std::optional<double> velocity) {
+        velocity ? self.reset(*velocity) : self.reset();
+      },
+      py::arg("velocity") = py::none(), doc);
+}
+
 template <class T>
 void def_copy(py::class_<T>& cls) {
   cls.def("__copy__", [](const T& self) { return T(self); });
@@ -219,12 +231,7 @@ float
   cls.def_property_readonly("estimate", &DisturbanceObserver::estimate, "τ̂_dis, N·m.");
   cls.def_property_readonly("raw_estimate", &DisturbanceObserver::raw_estimate,
                             "The unfiltered estimate of the last update, N·m.");
-  cls.def(
-      "reset",
-      [](DisturbanceObserver& self, std::optional<double> velocity) {
-        velocity ? self.reset(*velocity) : self.reset();
-      },
-      py::arg("velocity") = py::none(), R"doc(
+  def_scalar_reset(cls, R"doc(
 Forget the history (estimate 0).
 
 Parameters
@@ -300,12 +307,7 @@ Parameters
 lever_arm : float
     m; the wheel radius R for the wheel motor.
 )doc");
-  cls.def(
-      "reset",
-      [](ReactionTorqueObserver& self, std::optional<double> velocity) {
-        velocity ? self.reset(*velocity) : self.reset();
-      },
-      py::arg("velocity") = py::none(), R"doc(
+  def_scalar_reset(cls, R"doc(
 Forget the history (estimate 0).
 
 Parameters
@@ -426,12 +428,7 @@ float
   cls.def_property_readonly("current_limit", &AccelerationController::current_limit, "A.");
   cls.def_property("compensate", &AccelerationController::compensate,
                    &AccelerationController::set_compensate, "Whether τ̂_dis is fed back.");
-  cls.def(
-      "reset",
-      [](AccelerationController& self, std::optional<double> velocity) {
-        velocity ? self.reset(*velocity) : self.reset();
-      },
-      py::arg("velocity") = py::none(), R"doc(
+  def_scalar_reset(cls, R"doc(
 Forget the history (current 0, estimate 0).
 
 Parameters
