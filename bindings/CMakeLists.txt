@@ -9,6 +9,7 @@ pybind11_add_module(_core
   bind_observers.cpp
   bind_params.cpp
   bind_simulation.cpp
+  bind_terrain.cpp
   conversions.cpp
 )
 target_link_libraries(_core PRIVATE twowheel::twowheel twowheel_warnings)

@@ -207,7 +207,7 @@ float
     N·m.
 )doc");
 
-  cls.def("wheel_jacobian", &RobotModel::wheel_jacobian, R"doc(
+  cls.def("wheel_jacobian", static_cast<Vector5 (RobotModel::*)() const>(&RobotModel::wheel_jacobian), R"doc(
 Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
 
 Returns

@@ -533,6 +533,12 @@ array. :func:`twowheel.simulate` wraps it in a SimulationResult.
   TWOWHEEL_LOG_FIELD(currents, "(n,4) A.");
   TWOWHEEL_LOG_FIELD(motor_torques, "(n,4) N·m.");
   TWOWHEEL_LOG_VECTOR(wheel_force, "(n,) N, the true force on the wheel.");
+  TWOWHEEL_LOG_FIELD(wheel_centre, "(n,2) m, the axle's (x, z).");
+  TWOWHEEL_LOG_FIELD(floor_force, "(n,2) N, the floor's reaction on the wheel, (x, z).");
+  TWOWHEEL_LOG_VECTOR(floor_normal_force, "(n,) N.");
+  TWOWHEEL_LOG_VECTOR(floor_tangential_force, "(n,) N.");
+  TWOWHEEL_LOG_VECTOR(floor_axle_torque, "(n,) N·m, the floor's torque on the wheel about the axle.");
+  TWOWHEEL_LOG_VECTOR(wedged, "(n,) 1 where the wheel sits in a kink (against a step), else 0.");
   TWOWHEEL_LOG_FIELD(cog, "(n,2) m, true COG relative to the axle.");
   TWOWHEEL_LOG_FIELD(arm_cog, "(n,2) m, true arm COG relative to the shoulder.");
   TWOWHEEL_LOG_VECTOR(reference_position, "(n,) m.");
@@ -553,11 +559,18 @@ array. :func:`twowheel.simulate` wraps it in a SimulationResult.
 #undef TWOWHEEL_LOG_VECTOR
   log.def_readonly("fell", &SimulationLog::fell, "Whether |θ0| passed the fall angle.");
   log.def_readonly("fall_time", &SimulationLog::fall_time, "s, NaN if it did not fall.");
+  log.def_readonly("left_floor", &SimulationLog::left_floor,
+                   "Whether the floor's normal force went negative (the run ends there).");
+  log.def_readonly("left_floor_time", &SimulationLog::left_floor_time, "s, NaN if it did not.");
+  log.def_readonly("impact_count", &SimulationLog::impact_count, "Kinks crossed.");
+  log.def_readonly("impact_energy_loss", &SimulationLog::impact_energy_loss,
+                   "J, kinetic energy removed by the impacts.");
   log.def_readonly("sample_time", &SimulationLog::sample_time, "s.");
   log.def_readonly("plant_step", &SimulationLog::plant_step, "s.");
 
   m.def("_simulate", &simulate, py::arg("plant"), py::arg("controller"), py::arg("environment"),
-        py::arg("options"), py::call_guard<py::gil_scoped_release>(), R"doc(
+        py::arg("options"), py::arg("floor") = FloorProfile(),
+        py::call_guard<py::gil_scoped_release>(), R"doc(
 Run a controller against the plant (the GIL is released; Python overrides take it back).
 
 Parameters
@@ -566,6 +579,8 @@ plant : PlantParams
 controller : Controller
 environment : Environment
 options : SimulationOptions
+floor : FloorProfile, optional
+    The floor the wheel rolls on (flat by default).
 
 Returns
 -------

@@ -8,6 +8,7 @@ namespace twowheel::bindings {
 namespace py = pybind11;
 void bind_params(py::module_& m);
 void bind_model(py::module_& m);
+void bind_terrain(py::module_& m);
 void bind_integrators(py::module_& m);
 void bind_observers(py::module_& m);
 void bind_simulation(py::module_& m);
@@ -24,6 +25,7 @@ PYBIND11_MODULE(_core, m) {
       "the time and the signal.";
   twowheel::bindings::bind_params(m);
   twowheel::bindings::bind_model(m);
+  twowheel::bindings::bind_terrain(m);
   twowheel::bindings::bind_integrators(m);
   twowheel::bindings::bind_observers(m);
   twowheel::bindings::bind_simulation(m);

@@ -4,7 +4,10 @@ add_library(twowheel
   src/arm_cog_controller.cpp
   src/balance_controller.cpp
   src/controller.cpp
+  src/centre_path.cpp
   src/environment.cpp
+  src/floor_contact.cpp
+  src/floor_profile.cpp
   src/disturbance_observer.cpp
   src/errors.cpp
   src/friction.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "twowheel/errors.hpp"
+#include "twowheel/floor_contact.hpp"
 #include "twowheel/integrators.hpp"
 
 namespace twowheel {
@@ -105,18 +106,20 @@ constexpr SignalColumn kSignalColumns[] = {
     {&SimulationLog::pendulum_angle, &ControllerSignals::pendulum_angle},
 };
 // Every vector and matrix of the log, for sizing and trimming.
-constexpr Eigen::VectorXd SimulationLog::*kVectors[] = {&SimulationLog::time,
-                                                        &SimulationLog::wheel_force};
+constexpr Eigen::VectorXd SimulationLog::*kVectors[] = {
+    &SimulationLog::time,          &SimulationLog::wheel_force,
+    &SimulationLog::floor_normal_force, &SimulationLog::floor_tangential_force,
+    &SimulationLog::floor_axle_torque,  &SimulationLog::wedged};
 constexpr SimulationLog::Matrix SimulationLog::*kMatrices[] = {
     &SimulationLog::q,        &SimulationLog::dq,           &SimulationLog::measured_q,
     &SimulationLog::measured_dq, &SimulationLog::currents,  &SimulationLog::motor_torques,
     &SimulationLog::cog,      &SimulationLog::arm_cog,      &SimulationLog::disturbance_estimates,
-    &SimulationLog::cog_command};
+    &SimulationLog::cog_command, &SimulationLog::wheel_centre, &SimulationLog::floor_force};
 
 }  // namespace
 
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
-                       const SimulationOptions& options) {
+                       const SimulationOptions& options, const FloorProfile& floor) {
   plant.validate();
   const double ts = controller.sample_time();
   options.validate(ts);
@@ -129,22 +132,22 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   SimulationLog log;
   log.sample_time = ts;
   log.plant_step = h;
-  log.time.resize(samples);
-  log.wheel_force.resize(samples);
+  for (auto column : kVectors) (log.*column).resize(samples);
   for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq}) {
     m->resize(samples, 5);
   }
   log.currents.resize(samples, 4);
   log.motor_torques.resize(samples, 4);
   log.disturbance_estimates.resize(samples, 4);
-  log.cog.resize(samples, 2);
-  log.arm_cog.resize(samples, 2);
-  log.cog_command.resize(samples, 2);
+  for (SimulationLog::Matrix* m : {&log.cog, &log.arm_cog, &log.cog_command, &log.wheel_centre,
+                                   &log.floor_force}) {
+    m->resize(samples, 2);
+  }
   for (const SignalColumn& c : kSignalColumns) {
     log.*c.column = Eigen::VectorXd::Constant(samples, std::numeric_limits<double>::quiet_NaN());
   }
 
-  using State = Eigen::Matrix<double, 10, 1>;
+  using State = FloorContact::State;
   State x;
   x << options.initial_q, options.initial_dq;
   NormalSource noise(options.noise.seed);
@@ -160,21 +163,16 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   };
 
   environment.reset();
+  FloorContact contact(model, floor);
+  contact.reset(options.initial_q);
   Vector4 currents = Vector4::Zero();
-  const auto derivative = [&](double t, const State& s) {
-    const Vector5 q = s.head<5>(), dq = s.tail<5>();
-    Vector5 tau = Vector5::Zero();
+  const FloorContact::Forces forces = [&](double t, const Vector5& q, const Vector5& dq,
+                                          Vector5& tau, double& force) {
+    tau.setZero();
     for (int j = 0; j < 4; ++j) {
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
-    const double force = environment.wheel_force(t, q, dq);
-    if (!std::isfinite(force)) {
-      throw SimulationError("environment returned wheel_force = " + format_value(force) +
-                            " at t = " + format_value(t) + " s");
-    }
-    State ds;
-    ds << dq, model.forward_dynamics(q, dq, tau, force);
-    return ds;
+    force = environment.wheel_force(t, q, dq);
   };
 
   long logged = 0;
@@ -200,7 +198,17 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     log.measured_dq.row(k) = m.dq.transpose();
     log.currents.row(k) = currents.transpose();
     for (int j = 0; j < 4; ++j) log.motor_torques(k, j) = plant.actuators[j].motor_torque(currents[j]);
-    log.wheel_force[k] = environment.wheel_force(t, q, dq);
+    Vector5 tau;
+    double force = 0.0;
+    forces(t, q, dq, tau, force);
+    log.wheel_force[k] = force;
+    const FloorReaction reaction = contact.reaction(q, dq, tau, force);
+    log.wheel_centre.row(k) = contact.path_point(q).position.transpose();
+    log.floor_force.row(k) = reaction.force.transpose();
+    log.floor_normal_force[k] = reaction.normal;
+    log.floor_tangential_force[k] = reaction.tangential;
+    log.floor_axle_torque[k] = reaction.axle_torque;
+    log.wedged[k] = contact.wedged() ? 1.0 : 0.0;
     log.cog.row(k) = model.cog(q).transpose();
     log.arm_cog.row(k) = model.arm_cog(q).transpose();
     const ControllerSignals s = controller.signals();
@@ -214,9 +222,14 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
       log.fall_time = t;
       break;
     }
+    if ((contact.wedged() ? reaction.force.y() : reaction.normal) < 0.0) {
+      log.left_floor = true;
+      log.left_floor_time = t;
+      break;
+    }
     if (k + 1 == samples) break;
     for (long i = 0; i < substeps; ++i) {
-      x = rk4_step(derivative, t + static_cast<double>(i) * h, x, h);
+      contact.step(t + static_cast<double>(i) * h, x, h, forces);
     }
     for (int i = 0; i < 10; ++i) {
       if (!std::isfinite(x[i])) {
@@ -227,6 +240,8 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
       }
     }
   }
+  log.impact_count = contact.impact_count();
+  log.impact_energy_loss = contact.impact_energy_loss();
   const long n = logged;
   if (n < samples) {  // a fall: keep the samples taken
     for (auto column : kVectors) (log.*column).conservativeResize(n);

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -264,6 +264,7 @@ class RobotModel:
         numpy.ndarray, shape (2, 5)
             m/rad.
         """
+    @typing.overload
     def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
         Coriolis and centrifugal generalized forces H(q, dq).
@@ -279,6 +280,11 @@ class RobotModel:
         -------
         numpy.ndarray, shape (5,)
             N·m. Quadratic in ``dq``.
+        """
+    @typing.overload
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        H(q, dq) on `path`, (5,) N·m.
         """
     def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]]:
         """
@@ -296,6 +302,24 @@ class RobotModel:
         tuple of numpy.ndarray
             ``(M (5, 5) kg·m², H (5,) N·m, G (5,) N·m)``.
         """
+    def floor_reaction(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> FloorReaction:
+        """
+        The floor's reaction on the wheel for a motion: a FloorReaction.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        ddq : array_like, shape (5,)
+            rad/s².
+        wheel_force : float
+            The environment's horizontal force on the axle, N (+X).
+        path : CentrePathPoint
+            The centre path at φ = q[0] + q[1].
+        """
+    @typing.overload
     def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
         Accelerations ``ddq = M⁻¹ (tau + J_wᵀ F - H - G)``.
@@ -318,6 +342,12 @@ class RobotModel:
         numpy.ndarray, shape (5,)
             rad/s².
         """
+    @typing.overload
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        ddq on `path`, (5,) rad/s².
+        """
+    @typing.overload
     def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
         Gravity generalized forces G(q), the gradient of the potential energy.
@@ -332,6 +362,25 @@ class RobotModel:
         numpy.ndarray, shape (5,)
             N·m. ``G[0] = 0`` (gravity does no work on the relative wheel angle on a flat floor);
             ``G[1] = -g Σm x_cog``: gravity tips the upright body further.
+        """
+    @typing.overload
+    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        G(q) on `path`, (5,) N·m; G[0] = g m c'_z.
+        """
+    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+        """
+        The momentum map N (5, 5) of a plastic impact: the velocity after solves
+        ``M(q, after) dq⁺ = N dq⁻``.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad.
+        tangent_before : array_like, shape (2,)
+            dc/dφ before the kink, m/rad.
+        tangent_after : array_like, shape (2,)
+            dc/dφ after it, m/rad.
         """
     def interactive_torque(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike, joint: typing.SupportsInt | typing.SupportsIndex, nominal_inertia: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -376,6 +425,7 @@ class RobotModel:
         numpy.ndarray, shape (5,)
             N·m (``tau[1]`` is nonzero unless ``ddq`` is one the passive joint allows).
         """
+    @typing.overload
     def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
         """
         Kinetic energy ``½ dqᵀ M(q) dq``, J.
@@ -387,6 +437,12 @@ class RobotModel:
         dq : array_like, shape (5,)
             rad/s.
         """
+    @typing.overload
+    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> float:
+        """
+        J.
+        """
+    @typing.overload
     def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
         """
         Inertia matrix M(q).
@@ -401,6 +457,12 @@ class RobotModel:
         numpy.ndarray, shape (5, 5)
             Symmetric positive definite, kg·m² (the wheel column mixes in kg·m via R).
         """
+    @typing.overload
+    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+        """
+        M(q) with the axle on `path`, (5, 5).
+        """
+    @typing.overload
     def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
         """
         World positions of the wheel centre and the four point masses.
@@ -416,6 +478,12 @@ class RobotModel:
             Rows: wheel centre, body mass, link 1, 2 and 3 tips; columns (x, z), m. The floor is
             z = 0 and the axle starts at x = 0 when ``θw + θ0 = 0``.
         """
+    @typing.overload
+    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+        """
+        (5, 2) m, the axle at path.position.
+        """
+    @typing.overload
     def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
         """
         Potential energy ``g Σ m_i z_i``, J, with heights measured from the floor.
@@ -424,6 +492,11 @@ class RobotModel:
         ----------
         q : array_like, shape (5,)
             rad.
+        """
+    @typing.overload
+    def potential_energy(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> float:
+        """
+        J, the axle at path.position.
         """
     def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
@@ -443,6 +516,252 @@ class RobotModel:
     def total_mass(self) -> float:
         """
         Total mass, kg.
+        """
+class FloorProfile:
+    """
+    The floor under the wheel, z(x) in m: flat (z = 0) by default, or a chain of features laid out
+    left to right: steps, ramps, smooth bumps and seeded random roughness. Each ``add_*`` returns the
+    profile, so calls chain::
+    
+        floor = FloorProfile().add_step(1.0, 0.02).add_step(1.6, -0.02)
+    
+    A profile pickles, compares by its features and round-trips through :attr:`features` (a list of
+    dicts, the form scenario files use).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def bump_radius(width: typing.SupportsFloat | typing.SupportsIndex, height: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The radius of add_bump's arcs, m.
+        
+        Parameters
+        ----------
+        width : float
+            m.
+        height : float
+            m.
+        """
+    def __eq__(self, arg0: FloorProfile) -> bool:
+        ...
+    def __getstate__(self) -> tuple[list]:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, features: collections.abc.Iterable) -> None:
+        """
+        A profile from a list of feature dicts (see :attr:`features`).
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def add_bump(self, start: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, height: typing.SupportsFloat | typing.SupportsIndex) -> FloorProfile:
+        """
+        A smooth bump: four tangent arcs of radius ``bump_radius(width, height) = (w² + 4h²)/(16|h|)``.
+        
+        Parameters
+        ----------
+        start : float
+            x where it begins, m.
+        width : float
+            Its extent along x, m (> 0).
+        height : float
+            Its peak, m (negative: a dip).
+        """
+    def add_ramp(self, start: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex, rise: typing.SupportsFloat | typing.SupportsIndex) -> FloorProfile:
+        """
+        A straight ramp with sharp corners.
+        
+        Parameters
+        ----------
+        start : float
+            x of its foot, m.
+        length : float
+            Its extent along x, m (> 0).
+        rise : float
+            m (negative: down).
+        """
+    def add_roughness(self, start: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex, amplitude: typing.SupportsFloat | typing.SupportsIndex, cell: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> FloorProfile:
+        """
+        Seeded random roughness: heights uniform in [-amplitude, amplitude] joined by straight pieces
+        (the same profile on every machine for the same seed).
+        
+        Parameters
+        ----------
+        start : float
+            x where it begins, m.
+        length : float
+            Its extent along x, m (> 0).
+        amplitude : float
+            m (>= 0).
+        cell : float
+            Spacing of the random heights, m (> 0).
+        seed : int
+            Seed of the generator.
+        """
+    def add_step(self, position: typing.SupportsFloat | typing.SupportsIndex, height: typing.SupportsFloat | typing.SupportsIndex) -> FloorProfile:
+        """
+        A vertical step.
+        
+        Parameters
+        ----------
+        position : float
+            x of the edge, m.
+        height : float
+            Rise, m (negative: a step down).
+        """
+    def height(self, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The floor's height, m (the top where a step is vertical).
+        
+        Parameters
+        ----------
+        x : float or array_like
+            m.
+        """
+    @property
+    def end(self) -> float:
+        """
+        x where the last feature ends, m (-inf when flat).
+        """
+    @property
+    def features(self) -> list:
+        """
+        The features, a list of dicts.
+        """
+    @property
+    def final_height(self) -> float:
+        """
+        z after the last feature, m.
+        """
+    @property
+    def is_flat(self) -> bool:
+        """
+        No features.
+        """
+class CentrePathPoint:
+    """
+    The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
+    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²).
+    """
+    @staticmethod
+    def flat(radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
+        """
+        The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
+        
+        Parameters
+        ----------
+        radius : float
+            R, m.
+        wheel_angle : float
+            φ = θw + θ0, rad.
+        """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/rad².
+        """
+    @curvature.setter
+    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) (x, z), m.
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/rad.
+        """
+    @tangent.setter
+    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class CentrePath:
+    """
+    The path of the centre of a wheel of radius R rolling on a floor profile: the floor offset by R,
+    arcs of radius R about convex corners, kinks where the wheel touches two points at once (the
+    foot of a step). The arc length along it is R·φ, and equals x on the level floor before the
+    first feature.
+    
+    Parameters
+    ----------
+    profile : FloorProfile
+    wheel_radius : float
+        R, m (0 < R <= 2).
+    """
+    def __init__(self, profile: FloorProfile, wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def at(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
+        """
+        The CentrePathPoint at a wheel angle.
+        
+        Parameters
+        ----------
+        wheel_angle : float
+            φ = θw + θ0, rad.
+        """
+    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        Axle positions along the path, for drawing: an (n, 2) array of (x, z), m.
+        
+        Parameters
+        ----------
+        arc_length : array_like
+            σ = R φ, m.
+        """
+    def kink_angle(self, kink: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        The turn of the path's tangent at a kink, rad (> 0: the path turns up).
+        
+        Parameters
+        ----------
+        kink : int
+            Index into :attr:`kinks`.
+        """
+    @property
+    def kinks(self) -> list[float]:
+        """
+        Arc lengths of the kinks, m.
+        """
+    @property
+    def radius(self) -> float:
+        """
+        R, m.
+        """
+class FloorReaction:
+    """
+    The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
+    parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
+    """
+    @property
+    def axle_torque(self) -> float:
+        """
+        N·m.
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) N.
+        """
+    @property
+    def normal(self) -> float:
+        """
+        N.
+        """
+    @property
+    def tangential(self) -> float:
+        """
+        N.
         """
 class JointFriction:
     """
@@ -2055,6 +2374,46 @@ class SimulationLog:
         Whether |θ0| passed the fall angle.
         """
     @property
+    def floor_axle_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) N·m, the floor's torque on the wheel about the axle.
+        """
+    @property
+    def floor_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,2) N, the floor's reaction on the wheel, (x, z).
+        """
+    @property
+    def floor_normal_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) N.
+        """
+    @property
+    def floor_tangential_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) N.
+        """
+    @property
+    def impact_count(self) -> int:
+        """
+        Kinks crossed.
+        """
+    @property
+    def impact_energy_loss(self) -> float:
+        """
+        J, kinetic energy removed by the impacts.
+        """
+    @property
+    def left_floor(self) -> bool:
+        """
+        Whether the floor's normal force went negative (the run ends there).
+        """
+    @property
+    def left_floor_time(self) -> float:
+        """
+        s, NaN if it did not.
+        """
+    @property
     def measured_dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (n,5) rad/s, as the controller saw it.
@@ -2115,6 +2474,11 @@ class SimulationLog:
         (n,) s.
         """
     @property
+    def wedged(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) 1 where the wheel sits in a kink (against a step), else 0.
+        """
+    @property
     def wheel_acceleration_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) rad/s².
@@ -2123,6 +2487,11 @@ class SimulationLog:
     def wheel_acceleration_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) m/s².
+        """
+    @property
+    def wheel_centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n,2) m, the axle's (x, z).
         """
     @property
     def wheel_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2320,7 +2689,7 @@ class ArmCogController:
         """
         ẍ' applied, (2,) m/s².
         """
-def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions) -> SimulationLog:
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ...) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
     
@@ -2330,6 +2699,8 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
     controller : Controller
     environment : Environment
     options : SimulationOptions
+    floor : FloorProfile, optional
+        The floor the wheel rolls on (flat by default).
     
     Returns
     -------

@@ -25,6 +25,11 @@ file only lists what differs from the paper's scenario::
     type = "spring_damper"        #        | "constant_force", with that type's parameters
     stiffness = 6000.0
 
+    [[floor]]                     # FloorProfile features, left to right: kind = "step"
+    kind = "step"                 #   (start, height), "ramp" (start, length, rise), "bump"
+    start = 1.0                   #   (start, width, height), "roughness" (start, length,
+    height = 0.02                 #   amplitude, cell, seed); m
+
     [simulation]                  # SimulationOptions: duration, plant_step, fall_angle,
     duration = 8.0                #   initial_q, initial_dq
     [noise]                       # SensorNoise: angle_std, rate_std, seed
@@ -169,7 +174,7 @@ def load_scenario(path: str | Path) -> Scenario:
     reader = _Reader(path, text)
     scenario = paper_scenario()
     scenario.name = path.stem
-    known = {"name", "robot", "actuators", "controller", "environment", "simulation", "noise"}
+    known = {"name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise"}
     for key in data:
         if key not in known:
             raise reader.error(key, f"unknown key (expected one of {sorted(known)})")
@@ -261,6 +266,9 @@ def load_scenario(path: str | Path) -> Scenario:
     if "environment" in data:
         scenario.environment = _environment(reader, reader.table(data["environment"], "environment"), robot)
 
+    if "floor" in data:
+        scenario.floor = _floor(reader, data["floor"])
+
     options = scenario.options
     if "simulation" in data:
         reader.assign(options, reader.table(data["simulation"], "simulation"), "simulation")
@@ -311,3 +319,36 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
         return build(**values)
     except (TypeError, ValueError) as error:
         raise reader.error("environment", str(error)) from None
+
+
+def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
+    if not isinstance(value, list):
+        raise reader.error("floor", "must be an array of tables ([[floor]]), one per feature")
+    floor = _core.FloorProfile()
+    for index, feature in enumerate(value):
+        feature = reader.table(feature, f"floor[{index}]")
+        try:
+            floor = _core.FloorProfile(list(floor.features) + [dict(feature)])
+        except (KeyError, TypeError, ValueError) as error:
+            message = error.args[0] if error.args else str(error)
+            named = re.search(r"key '(\w+)'|missing '(\w+)'|^(\w+) (?:height|length|start)", message)
+            key = next((g for g in named.groups() if g), None) if named else None
+            line = _line_in_array_table(reader, "floor", index, key)
+            where = f"{reader.path}, line {line}" if line else str(reader.path)
+            raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
+    return floor
+
+
+def _line_in_array_table(reader: _Reader, table: str, index: int, key: str | None) -> int | None:
+    """The line of ``key`` in the index-th ``[[table]]`` (or of its header)."""
+    header = re.compile(r"^\s*\[\[\s*" + re.escape(table) + r"\s*\]\]")
+    starts = [i for i, line in enumerate(reader.lines) if header.match(line)]
+    if index >= len(starts):
+        return None
+    end = starts[index + 1] if index + 1 < len(starts) else len(reader.lines)
+    if key:
+        pattern = re.compile(r"^\s*" + re.escape(key) + r"\s*=")
+        for i in range(starts[index], end):
+            if pattern.match(reader.lines[i]):
+                return i + 1
+    return starts[index] + 1

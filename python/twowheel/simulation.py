@@ -21,6 +21,7 @@ from . import _core
 from ._core import (
     Controller,
     Environment,
+    FloorProfile,
     FreeFloor,
     PaperController,
     PaperControllerConfig,
@@ -47,6 +48,8 @@ class Scenario:
         Duration (s), plant step (s), fall angle (rad), initial state, sensor noise and seed.
     name : str
         A label for tables and figures.
+    floor : FloorProfile
+        The floor the wheel rolls on (flat by default): steps, ramps, bumps, roughness.
     """
 
     plant: PlantParams = dataclasses.field(default_factory=PlantParams.paper)
@@ -54,6 +57,7 @@ class Scenario:
     environment: Environment = dataclasses.field(default_factory=FreeFloor)
     options: SimulationOptions = dataclasses.field(default_factory=SimulationOptions)
     name: str = "scenario"
+    floor: FloorProfile = dataclasses.field(default_factory=FloorProfile)
 
     def replace(self, **changes: Any) -> Scenario:
         """A deep copy with top-level fields replaced."""
@@ -106,7 +110,18 @@ class SimulationResult:
     wheel_torque : ndarray (n,)
         The wheel motor's torque, N·m.
     wheel_position : ndarray (n,)
-        The axle's travel ``R (θw + θ0)``, m.
+        The axle's travel ``R (θw + θ0)``, m: x on a flat floor, the arc length along the
+        wheel centre's path on a profile.
+    wheel_centre : ndarray (n, 2)
+        The axle's (x, z), m.
+    floor_force : ndarray (n, 2)
+        The floor's reaction on the wheel, (x, z), N.
+    floor_normal_force, floor_tangential_force : ndarray (n,)
+        Its components along the path's normal and tangent, N.
+    floor_axle_torque : ndarray (n,)
+        Its torque on the wheel about the axle, N·m (positive as the wheel's angle).
+    wedged : ndarray (n,) of bool
+        Where the wheel sat in a kink (against a step it could not climb).
     wheel_force : ndarray (n,)
         The true environment force on the wheel, N (+X).
     wheel_force_estimate : ndarray (n,)
@@ -131,6 +146,15 @@ class SimulationResult:
         Whether |θ0| passed the fall angle (the run then ends there).
     fall_time : float or None
         s.
+    left_floor : bool
+        Whether the floor's normal force went negative: the wheel would leave the floor (the
+        run ends there; the model has no flight phase).
+    left_floor_time : float or None
+        s.
+    impact_count : int
+        Kinks of the floor crossed (each a plastic impact).
+    impact_energy_loss : float
+        J, the kinetic energy those impacts removed.
     sample_time, plant_step : float
         s.
     name : str
@@ -144,6 +168,12 @@ class SimulationResult:
     currents: np.ndarray
     motor_torques: np.ndarray
     wheel_position: np.ndarray
+    wheel_centre: np.ndarray
+    floor_force: np.ndarray
+    floor_normal_force: np.ndarray
+    floor_tangential_force: np.ndarray
+    floor_axle_torque: np.ndarray
+    wedged: np.ndarray
     wheel_force: np.ndarray
     wheel_force_estimate: np.ndarray
     environment_force_estimate: np.ndarray
@@ -160,6 +190,10 @@ class SimulationResult:
     compliance_position: np.ndarray
     fell: bool
     fall_time: float | None
+    left_floor: bool
+    left_floor_time: float | None
+    impact_count: int
+    impact_energy_loss: float
     sample_time: float
     plant_step: float
     name: str = "scenario"
@@ -168,6 +202,11 @@ class SimulationResult:
     def wheel_torque(self) -> np.ndarray:
         """The wheel motor's torque, N·m, (n,)."""
         return self.motor_torques[:, 0]
+
+    @property
+    def outcome(self) -> str:
+        """``"fell"``, ``"left_floor"`` or ``"completed"``."""
+        return "fell" if self.fell else "left_floor" if self.left_floor else "completed"
 
     @property
     def body_angle(self) -> np.ndarray:
@@ -246,7 +285,9 @@ def simulate(scenario: Scenario | None = None) -> SimulationResult:
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario must be a Scenario, got {type(scenario).__name__}")
     controller = _controller_for(scenario)
-    log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options)
+    if not isinstance(scenario.floor, FloorProfile):
+        raise TypeError(f"scenario.floor must be a FloorProfile, got {type(scenario.floor).__name__}")
+    log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options, scenario.floor)
     radius = scenario.plant.robot.wheel_radius
     q = log.q
     env_force = log.environment_force_estimate
@@ -259,6 +300,12 @@ def simulate(scenario: Scenario | None = None) -> SimulationResult:
         currents=log.currents,
         motor_torques=log.motor_torques,
         wheel_position=radius * (q[:, 0] + q[:, 1]),
+        wheel_centre=log.wheel_centre,
+        floor_force=log.floor_force,
+        floor_normal_force=log.floor_normal_force,
+        floor_tangential_force=log.floor_tangential_force,
+        floor_axle_torque=log.floor_axle_torque,
+        wedged=log.wedged > 0.5,
         wheel_force=log.wheel_force,
         wheel_force_estimate=-env_force,
         environment_force_estimate=env_force,
@@ -275,6 +322,10 @@ def simulate(scenario: Scenario | None = None) -> SimulationResult:
         compliance_position=log.compliance_position,
         fell=bool(log.fell),
         fall_time=None if math.isnan(log.fall_time) else float(log.fall_time),
+        left_floor=bool(log.left_floor),
+        left_floor_time=None if math.isnan(log.left_floor_time) else float(log.left_floor_time),
+        impact_count=int(log.impact_count),
+        impact_energy_loss=float(log.impact_energy_loss),
         sample_time=log.sample_time,
         plant_step=log.plant_step,
         name=scenario.name,

@@ -233,13 +233,51 @@ TEST(Simulator, RejectsASampleTimeThatIsNotAWholeMultipleOfThePlantStep) {
 
 TEST(Simulator, AFallEndsTheRunAndIsReported) {
   ClosedLoopRun run;
-  run.options.initial_q[kBody] = 0.6;  // beyond recovery with the current limits
+  // Beyond recovery with a weak wheel motor. (With the paper's 60 N·m the controller swings
+  // the body back so hard that the wheel would leave the floor first: another outcome.)
+  run.options.initial_q[kBody] = 0.6;
+  run.plant.actuators[0].current_limit = 3.0;
   run.options.duration = 5.0;
   const SimulationLog log = run();
+  EXPECT_FALSE(log.left_floor);
   EXPECT_TRUE(log.fell);
   EXPECT_TRUE(std::isfinite(log.fall_time));
   EXPECT_EQ(log.time.size(), static_cast<Eigen::Index>(std::lround(log.fall_time / 1e-3)) + 1);
   EXPECT_GT(std::abs(log.q(log.time.size() - 1, kBody)), run.options.fall_angle);
+}
+
+TEST(Simulator, AWheelThatWouldLeaveTheFloorEndsTheRunAndIsReported) {
+  ClosedLoopRun run;
+  run.options.initial_q[kBody] = 0.6;  // the full motor swings the body back violently
+  run.options.duration = 5.0;
+  const SimulationLog log = run();
+  ASSERT_TRUE(log.left_floor);
+  EXPECT_FALSE(log.fell);
+  const Eigen::Index last = log.time.size() - 1;
+  EXPECT_DOUBLE_EQ(log.time[last], log.left_floor_time);
+  EXPECT_LT(log.floor_normal_force[last], 0.0);
+  EXPECT_GT(log.floor_normal_force.head(last).minCoeff(), 0.0);
+  // Until then the floor carried the weight on average over the samples (the vertical
+  // momentum changes little): a check of the reaction's scale, not only of its sign.
+  const double weight = RobotModel(run.plant.robot).total_mass() * run.plant.robot.gravity;
+  EXPECT_NEAR(log.floor_normal_force[0], weight, 0.5 * weight);
+}
+
+// A step placed far beyond where the robot goes leaves the run bitwise the same as the flat
+// floor's until the end: the terrain code adds nothing where the floor is level.
+TEST(Simulator, ALevelStretchOfAProfileGivesTheFlatFloorsRun) {
+  ClosedLoopRun run;
+  run.options.duration = 3.0;
+  SpringDamperContact flat_env = SpringDamperContact::paper_injection();
+  SpringDamperContact profile_env = SpringDamperContact::paper_injection();
+  PaperController a(run.config), b(run.config);
+  const SimulationLog flat = simulate(run.plant, a, flat_env, run.options);
+  FloorProfile far;
+  far.add_step(50.0, 0.05);
+  const SimulationLog profiled = simulate(run.plant, b, profile_env, run.options, far);
+  ASSERT_EQ(flat.time.size(), profiled.time.size());
+  EXPECT_LE((flat.q - profiled.q).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((flat.floor_force - profiled.floor_force).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 /// \file robot_model.hpp
 /// Closed-form Lagrangian dynamics τ = M(q) q̈ + H(q, q̇) + G(q) of the planar two-wheel mobile
-/// manipulator (paper eq. (1)–(4)), on a flat floor with rolling without slip.
+/// manipulator (paper eq. (1)–(4)), rolling without slip on a flat floor or, through a
+/// CentrePathPoint, on any floor profile (docs/terrain.md).
 ///
 /// Conventions (see docs/conventions.md):
 /// - planar X–Z model, X forward along the floor, Z up; every angle positive clockwise as the
@@ -17,10 +18,19 @@
 /// so large that a result overflows (say |q̇| ~ 1e160 rad/s) throw SimulationError, so no
 /// method ever returns NaN or infinity.
 
+#include "twowheel/centre_path.hpp"
 #include "twowheel/robot_params.hpp"
 #include "twowheel/types.hpp"
 
 namespace twowheel {
+
+/// The floor's reaction on the wheel at one state (what the floor must supply for the motion).
+struct FloorReaction {
+  Vector2 force = Vector2::Zero();  ///< (x, z) in the world, N
+  double normal = 0.0;      ///< component along the path's normal (away from the floor), N
+  double tangential = 0.0;  ///< component along the path's tangent (direction of travel), N
+  double axle_torque = 0.0; ///< its torque on the wheel about the axle, N·m, positive as φ
+};
 
 /// M, H and G evaluated together at one state (one set of sines and cosines).
 struct DynamicsTerms {
@@ -114,9 +124,55 @@ class RobotModel {
   /// Total mass, kg.
   double total_mass() const { return total_mass_; }
 
+  // On a floor profile: the same quantities with the wheel centre on a path c(φ) instead of the
+  // level floor's (R φ, R). `path` is the centre path at φ = θw + θ0 (CentrePath::at); with
+  // CentrePathPoint::flat each equals its flat-floor version. In absolute coordinates the path
+  // enters only as Ma(φ,φ) = m|c'|² + I_w, Ma(φ,α_j) = μ_j L_j (c'_x cos α_j − c'_z sin α_j),
+  // h_φ += m (c'·c'') φ̇², h_αj += μ_j L_j (c''_x cos α_j − c''_z sin α_j) φ̇², g_φ = g m c'_z
+  // (docs/terrain.md derives them).
+
+  /// M(q) on the path: (5,5) kg·m². \param q (5,) rad \param path at φ = q[0] + q[1]
+  Matrix5 mass_matrix(const Vector5& q, const CentrePathPoint& path) const;
+  /// H(q, q̇) on the path: (5,) N·m.
+  Vector5 coriolis_centrifugal(const Vector5& q, const Vector5& dq,
+                               const CentrePathPoint& path) const;
+  /// G(q) on the path: (5,) N·m.
+  Vector5 gravity(const Vector5& q, const CentrePathPoint& path) const;
+  DynamicsTerms dynamics_terms(const Vector5& q, const Vector5& dq,
+                               const CentrePathPoint& path) const;
+  /// q̈ on the path: (5,) rad/s²; `wheel_force` (N, +X) acts on the axle.
+  Vector5 forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
+                           double wheel_force, const CentrePathPoint& path) const;
+  Vector5 inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq,
+                           const CentrePathPoint& path) const;
+  /// ∂x_axle/∂q on the path: (5,) m, c'_x (1, 1, 0, 0, 0).
+  Vector5 wheel_jacobian(const CentrePathPoint& path) const;
+  double kinetic_energy(const Vector5& q, const Vector5& dq, const CentrePathPoint& path) const;
+  /// g Σ m_i z_i with the axle at path.position, J.
+  double potential_energy(const Vector5& q, const CentrePathPoint& path) const;
+  /// (5,2) rows of (x, z), m, the axle at path.position.
+  MassPositions mass_positions(const Vector5& q, const CentrePathPoint& path) const;
+
+  /// The generalized-momentum map of an impact that turns the centre path's tangent from
+  /// `tangent_before` to `tangent_after` (m/rad) at q: the post-impact velocity solves
+  /// M(q, after) q̇⁺ = N q̇⁻, with N = Tᵀ Na T and Na built like Ma from both tangents
+  /// (Na(φ,φ) = m c'⁺·c'⁻ + I_w, the φ row with c'⁺, the φ column with c'⁻). (5,5) kg·m².
+  /// With equal tangents N = M.
+  Matrix5 impact_momentum_map(const Vector5& q, const Vector2& tangent_before,
+                              const Vector2& tangent_after) const;
+
+  /// The floor's reaction on the wheel for the motion (q, q̇, q̈) with `wheel_force` (N, +X)
+  /// from the environment on the axle: the rate of the total momentum plus the weight, minus
+  /// the environment's force; its normal and tangential parts and its torque about the axle
+  /// (single contact at the point R below the centre, along the path's normal).
+  /// \param q (5,) rad \param dq (5,) rad/s \param ddq (5,) rad/s²
+  FloorReaction floor_reaction(const Vector5& q, const Vector5& dq, const Vector5& ddq,
+                               double wheel_force, const CentrePathPoint& path) const;
+
  private:
   struct Trig;
-  Trig trig(const Vector5& q) const;
+  Trig trig(const Vector5& q, const CentrePathPoint& path) const;
+  CentrePathPoint flat_path(const Vector5& q) const;
   Matrix5 mass_matrix(const Trig& t) const;
   Vector5 coriolis_centrifugal(const Trig& t, const Vector5& dq) const;
   Vector5 gravity(const Trig& t) const;

@@ -10,6 +10,7 @@
 #include "twowheel/actuator.hpp"
 #include "twowheel/controller.hpp"
 #include "twowheel/environment.hpp"
+#include "twowheel/floor_profile.hpp"
 #include "twowheel/robot_model.hpp"
 
 namespace twowheel {
@@ -54,6 +55,11 @@ struct SimulationLog {
   Matrix currents;                         ///< (n,4) A, the references (held until t_{k+1})
   Matrix motor_torques;                    ///< (n,4) N·m, Kt·clip(I)
   Eigen::VectorXd wheel_force;             ///< (n,) N, true force on the wheel (+X), at t_k
+  Matrix wheel_centre;                     ///< (n,2) m, the axle's (x, z)
+  Matrix floor_force;                      ///< (n,2) N, the floor's reaction on the wheel
+  Eigen::VectorXd floor_normal_force, floor_tangential_force;  ///< (n,) N
+  Eigen::VectorXd floor_axle_torque;       ///< (n,) N·m, the floor's torque about the axle
+  Eigen::VectorXd wedged;                  ///< (n,) 1 where the wheel sits in a kink, else 0
   Matrix cog;                              ///< (n,2) m, true COG rel. axle
   Matrix arm_cog;                          ///< (n,2) m, true arm COG rel. shoulder
   // Controller signals (NaN for controllers that report none).
@@ -65,14 +71,21 @@ struct SimulationLog {
   Matrix cog_command;            ///< (n,2) m
   bool fell = false;
   double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< s, NaN if it did not fall
+  /// The floor's normal force went negative: the wheel would leave the floor, and the run ends
+  /// at that sample (the model has no flight phase).
+  bool left_floor = false;
+  double left_floor_time = std::numeric_limits<double>::quiet_NaN();  ///< s
+  int impact_count = 0;             ///< kinks crossed (plastic impacts)
+  double impact_energy_loss = 0.0;  ///< J, kinetic energy the impacts removed
   double sample_time = 0.0, plant_step = 0.0;
 };
 
-/// Runs `controller` against the plant in `environment`. Deterministic: the same inputs give
-/// bitwise the same log. Throws std::invalid_argument for bad options and SimulationError if a
-/// current or the state becomes non-finite (naming the step, the time and the signal). A fall
-/// is an outcome: the log ends at the first sample with |θ0| > fall_angle.
+/// Runs `controller` against the plant in `environment`, the wheel rolling on `floor`.
+/// Deterministic: the same inputs give bitwise the same log. Throws std::invalid_argument for
+/// bad options and SimulationError if a current or the state becomes non-finite (naming the
+/// step, the time and the signal). A fall and a wheel leaving the floor are outcomes: the log
+/// ends at the first sample with |θ0| > fall_angle or a negative normal force.
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
-                       const SimulationOptions& options);
+                       const SimulationOptions& options, const FloorProfile& floor = FloorProfile());
 
 }  // namespace twowheel

@@ -1,0 +1,120 @@
+"""The paper's experiment in simulation: the balancing robot driving over carpet-like steps.
+
+The paper (§6B, Fig. 18-22) drove its robot across carpets laid on the floor: without the
+proposed controller it "failed to get over the carpets", with it it passed. These functions
+build the same situation on a :class:`FloorProfile` and judge the outcome from the run, so the
+claim can be checked as the simulation has it, for either controller and any step height.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+
+from ._core import ComplianceParams, FloorProfile, FreeFloor
+from .simulation import Scenario, SimulationResult, paper_scenario, simulate
+
+CONTROLLERS = ("pd", "compliant")
+"""``"pd"``: the conventional PD wheel control (compliance off); ``"compliant"``: the paper's
+compliance-controlled wheel with the experiment's compliance (Table 5, experiment column)."""
+
+
+def carpet_floor(height: float = 0.01, carpets: Sequence[tuple[float, float]] = ((0.5, 0.4), (1.3, 0.4))) -> FloorProfile:
+    """Carpets as steps up and down: each ``(start, length)`` in m, all ``height`` m thick."""
+    floor = FloorProfile()
+    for start, length in carpets:
+        floor.add_step(start, height).add_step(start + length, -height)
+    return floor
+
+
+def crossing_scenario(
+    controller: str = "compliant",
+    floor: FloorProfile | None = None,
+    speed: float = 0.1,
+    start_time: float = 1.0,
+    duration: float | None = None,
+) -> Scenario:
+    """The paper's robot and gains balancing, then driving at ``speed`` (m/s) from
+    ``start_time`` (s) across ``floor`` (two 1 cm carpets by default). ``duration`` (s) defaults
+    to the time the reference needs to pass the last feature by 0.5 m."""
+    if controller not in CONTROLLERS:
+        raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+    if not speed > 0:
+        raise ValueError(f"speed must be > 0 m/s, got {speed!r}")
+    floor = carpet_floor() if floor is None else floor
+    scenario = paper_scenario()
+    scenario.name = f"{controller} over the floor"
+    scenario.environment = FreeFloor()
+    scenario.floor = floor
+    config = scenario.controller
+    config.compliance = ComplianceParams.paper_experiment() if controller == "compliant" else ComplianceParams.off()
+    motion = config.motion
+    motion.start_time = start_time
+    motion.speed = speed
+    config.motion = motion
+    options = scenario.options
+    end = floor.end if not floor.is_flat else 0.0
+    options.duration = duration if duration is not None else start_time + (end + 0.5) / speed + 2.0
+    scenario.options = options
+    return scenario
+
+
+@dataclasses.dataclass
+class CrossingOutcome:
+    """How a run over a floor ended.
+
+    Attributes
+    ----------
+    passed : bool
+        The axle ended beyond the floor's last feature, the robot upright and on the floor.
+    outcome : str
+        The run's own outcome: ``"completed"``, ``"fell"`` or ``"left_floor"``.
+    end_time : float
+        s, when the run ended.
+    final_x : float
+        The axle's final x, m.
+    max_body_angle : float
+        max |θ0| over the run, rad.
+    impacts : int
+        Kinks of the floor crossed.
+    """
+
+    passed: bool
+    outcome: str
+    end_time: float
+    final_x: float
+    max_body_angle: float
+    impacts: int
+
+    def describe(self) -> str:
+        if self.passed:
+            return f"passed (max |θ0| {self.max_body_angle:.3f} rad)"
+        if self.outcome == "fell":
+            return f"fell at {self.end_time:.2f} s at x = {self.final_x:.3f} m"
+        if self.outcome == "left_floor":
+            return f"wheel left the floor at {self.end_time:.2f} s at x = {self.final_x:.3f} m"
+        return f"did not get over (stuck at x = {self.final_x:.3f} m)"
+
+
+def crossing_outcome(result: SimulationResult, floor: FloorProfile) -> CrossingOutcome:
+    """Judge a run over ``floor``: passed if it ended upright, on the floor, past the last
+    feature."""
+    final_x = float(result.wheel_centre[-1, 0])
+    end = floor.end if not floor.is_flat else -np.inf
+    return CrossingOutcome(
+        passed=result.outcome == "completed" and final_x > end,
+        outcome=result.outcome,
+        end_time=float(result.time[-1]),
+        final_x=final_x,
+        max_body_angle=float(np.max(np.abs(result.body_angle))),
+        impacts=result.impact_count,
+    )
+
+
+def run_crossing(controller: str = "compliant", floor: FloorProfile | None = None, **kwargs) -> tuple[SimulationResult, CrossingOutcome]:
+    """:func:`crossing_scenario`, simulated and judged."""
+    scenario = crossing_scenario(controller, floor, **kwargs)
+    result = simulate(scenario)
+    return result, crossing_outcome(result, scenario.floor)

@@ -1,0 +1,375 @@
+// The floor profile, the centre path, the dynamics on it and the hybrid contact (impacts and
+// wedging at kinks): each against geometry, a conservation law or a closed-form statics result.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Cholesky>
+
+#include "twowheel/centre_path.hpp"
+#include "twowheel/floor_contact.hpp"
+#include "twowheel/floor_profile.hpp"
+#include "twowheel/robot_model.hpp"
+
+namespace twowheel {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+RobotParams robot_with_inertias() {
+  RobotParams p;
+  p.body_inertia = 0.05;
+  p.link_inertias = {0.01, 0.01, 0.005};
+  return p;
+}
+
+// The wheel angle φ that puts the axle at arc length σ (m).
+double wheel_angle(double sigma, double radius) { return sigma / radius; }
+
+// q with the wheel at angle φ and the given absolute link angles (body, links).
+Vector5 posture(double phi, double body, double arm1 = 0.0, double arm2 = 0.0, double arm3 = 0.0) {
+  Vector5 q;
+  q << phi - body, body, arm1, arm2, arm3;
+  return q;
+}
+
+TEST(FloorProfile, HeightsOfStepsRampsAndBumps) {
+  FloorProfile floor;
+  floor.add_step(1.0, 0.03).add_ramp(2.0, 1.0, 0.1).add_bump(4.0, 1.0, 0.05).add_step(6.0, -0.13);
+  EXPECT_DOUBLE_EQ(floor.height(0.5), 0.0);
+  EXPECT_DOUBLE_EQ(floor.height(1.5), 0.03);
+  EXPECT_NEAR(floor.height(2.5), 0.08, 1e-12);
+  EXPECT_NEAR(floor.height(3.5), 0.13, 1e-12);
+  EXPECT_NEAR(floor.height(4.5), 0.18, 1e-12);  // the crest
+  EXPECT_NEAR(floor.height(5.5), 0.13, 1e-12);
+  EXPECT_NEAR(floor.height(7.0), 0.0, 1e-12);
+  EXPECT_NEAR(floor.final_height(), 0.0, 1e-15);
+  // The bump's slope is continuous: compare one-sided difference quotients along it.
+  for (double x = 4.0; x <= 5.0; x += 0.01) {
+    const double d = 1e-6;
+    const double left = (floor.height(x) - floor.height(x - d)) / d;
+    const double right = (floor.height(x + d) - floor.height(x)) / d;
+    EXPECT_NEAR(left, right, 1e-4) << "x = " << x;
+  }
+}
+
+TEST(FloorProfile, RejectsOverlapsAndBadValues) {
+  FloorProfile floor;
+  floor.add_ramp(1.0, 1.0, 0.1);
+  EXPECT_THROW(floor.add_step(1.5, 0.1), std::invalid_argument);
+  EXPECT_THROW(FloorProfile().add_step(0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(FloorProfile().add_step(std::nan(""), 0.1), std::invalid_argument);
+  EXPECT_THROW(FloorProfile().add_ramp(0.0, -1.0, 0.1), std::invalid_argument);
+  EXPECT_THROW(FloorProfile().add_bump(0.0, 0.0, 0.1), std::invalid_argument);
+  EXPECT_THROW(FloorProfile().add_roughness(0.0, 1.0, 0.01, 0.0, 1), std::invalid_argument);
+  try {
+    FloorProfile().add_step(2.0, 0.1).add_step(1.0, 0.1);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("overlaps"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FloorProfile, RoughnessIsSeeded) {
+  FloorProfile a, b, c;
+  a.add_roughness(1.0, 2.0, 0.01, 0.05, 7);
+  b.add_roughness(1.0, 2.0, 0.01, 0.05, 7);
+  c.add_roughness(1.0, 2.0, 0.01, 0.05, 8);
+  double differs = 0.0;
+  for (double x = 1.0; x < 3.0; x += 0.013) {
+    EXPECT_EQ(a.height(x), b.height(x));
+    EXPECT_LE(std::abs(a.height(x)), 0.01 + 1e-15);
+    differs = std::max(differs, std::abs(a.height(x) - c.height(x)));
+  }
+  EXPECT_GT(differs, 1e-3);
+}
+
+// The centre path of a step of height h < R: level at R, a kink where the wheel touches the
+// edge, an arc of radius R about the edge, level at R + h.
+TEST(CentrePath, StepUpIsLevelKinkArcLevel) {
+  const double r = 0.2, h = 0.05, edge = 1.0;
+  FloorProfile floor;
+  floor.add_step(edge, h);
+  const CentrePath path(floor, r);
+  ASSERT_EQ(path.kinks().size(), 1u);
+  const double reach = std::sqrt(r * r - (r - h) * (r - h));  // edge to axle, horizontally
+  const CentrePathPoint at_kink = path.at(wheel_angle(path.kinks()[0], r), 1);
+  EXPECT_NEAR(path.kinks()[0], edge - reach, 1e-12);  // σ = x on the level floor before
+  EXPECT_NEAR(at_kink.position.x(), edge - reach, 1e-12);
+  EXPECT_NEAR(at_kink.position.y(), r, 1e-12);
+  EXPECT_NEAR(path.kink_angle(0), std::asin(reach / r), 1e-9);
+  // The arc about the edge: its length is R·β, after it the level top at R + h.
+  const double top = path.kinks()[0] + r * std::asin(reach / r);
+  const CentrePathPoint on_top = path.at(wheel_angle(top + 0.3, r));
+  EXPECT_NEAR(on_top.position.y(), r + h, 1e-12);
+  EXPECT_NEAR(on_top.position.x(), edge + 0.3, 1e-9);
+  // Everywhere: rolling without slip (|dc/dφ| = R), at distance >= R from the floor, and the
+  // arc length matches the distance travelled along the path.
+  for (double sigma = 0.5; sigma < 1.6; sigma += 1e-3) {
+    const CentrePathPoint p = path.at(wheel_angle(sigma, r));
+    EXPECT_NEAR(p.tangent.norm(), r, 1e-12);
+    const double dz = p.position.y() - floor.height(p.position.x());
+    EXPECT_GE(dz, r - 1e-9);
+    if (sigma < path.kinks()[0] && sigma + 1e-3 > path.kinks()[0]) continue;  // the corner
+    const CentrePathPoint next = path.at(wheel_angle(sigma + 1e-3, r));
+    EXPECT_NEAR((next.position - p.position).norm(), 1e-3, 1e-8);
+  }
+}
+
+TEST(CentrePath, RejectsAFaceAsHighAsTheWheel) {
+  FloorProfile up, down;
+  up.add_step(1.0, 0.25);
+  down.add_step(1.0, 0.1).add_step(2.0, -0.3);
+  EXPECT_THROW(CentrePath(up, 0.2), std::invalid_argument);
+  EXPECT_THROW(CentrePath(down, 0.2), std::invalid_argument);
+  EXPECT_NO_THROW(CentrePath(up, 0.3));
+}
+
+TEST(CentrePath, SmoothBumpHasNoKinkAndAPathCloseToTheFloorOffset) {
+  FloorProfile floor;
+  floor.add_bump(1.0, 1.0, 0.05);  // arcs of 1.3 m >> R: a smooth path
+  EXPECT_NEAR(FloorProfile::bump_radius(1.0, 0.05), (1.0 + 4 * 0.0025) / (16 * 0.05), 1e-12);
+  const CentrePath path(floor, 0.2);
+  EXPECT_TRUE(path.kinks().empty());
+  // The crest: the wheel's centre is R above the top.
+  double highest = 0.0;
+  for (double sigma = 0.0; sigma < 3.0; sigma += 1e-3) {
+    highest = std::max(highest, path.at(wheel_angle(sigma, 0.2)).position.y());
+  }
+  EXPECT_NEAR(highest, 0.25, 1e-6);
+}
+
+TEST(TerrainDynamics, LevelPathEqualsTheFlatFloorModel) {
+  const RobotModel model(robot_with_inertias());
+  FloorProfile far_step;
+  far_step.add_step(1000.0, 0.05);
+  const CentrePath path(far_step, model.params().wheel_radius);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Vector5 q, dq, tau;
+    for (int i = 0; i < 5; ++i) q[i] = 2.0 * u(rng), dq[i] = 3.0 * u(rng), tau[i] = 5.0 * u(rng);
+    const CentrePathPoint p = path.at(q[0] + q[1]);
+    EXPECT_LE((model.mass_matrix(q, p) - model.mass_matrix(q)).norm(), 1e-12);
+    EXPECT_LE((model.coriolis_centrifugal(q, dq, p) - model.coriolis_centrifugal(q, dq)).norm(), 1e-12);
+    EXPECT_LE((model.gravity(q, p) - model.gravity(q)).norm(), 1e-12);
+    EXPECT_LE((model.forward_dynamics(q, dq, tau, 3.0, p) - model.forward_dynamics(q, dq, tau, 3.0)).norm(),
+              1e-12);
+    EXPECT_LE((model.mass_positions(q, p) - model.mass_positions(q)).norm(), 1e-12);
+  }
+}
+
+// M on a curved path is the Hessian in q̇ of the kinetic energy computed from the masses'
+// velocities alone (finite differences of their positions along the path).
+TEST(TerrainDynamics, MassMatrixIsTheKineticEnergyOfTheMassesOnThePath) {
+  RobotParams params = robot_with_inertias();
+  const RobotModel model(params);
+  FloorProfile floor;
+  floor.add_bump(0.0, 0.8, 0.06);
+  const CentrePath path(floor, params.wheel_radius);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double masses[5] = {params.wheel_mass, params.body_mass, params.link_masses[0],
+                            params.link_masses[1], params.link_masses[2]};
+  for (int trial = 0; trial < 20; ++trial) {
+    Vector5 q, dq;
+    for (int i = 0; i < 5; ++i) q[i] = u(rng), dq[i] = 2.0 * u(rng);
+    q[0] = (0.4 + 0.3 * u(rng)) / params.wheel_radius - q[1];  // on the bump
+    const auto positions = [&](const Vector5& qq) {
+      return model.mass_positions(qq, path.at(qq[0] + qq[1]));
+    };
+    const double d = 1e-6;
+    const MassPositions v = (positions(q + d * dq) - positions(q - d * dq)) / (2.0 * d);
+    double energy = 0.0;
+    for (int k = 0; k < 5; ++k) energy += 0.5 * masses[k] * v.row(k).squaredNorm();
+    const double phi_rate = dq[0] + dq[1];
+    double omega = 0.0;
+    const double spins[4] = {params.body_inertia, params.link_inertias[0], params.link_inertias[1],
+                             params.link_inertias[2]};
+    for (int j = 0; j < 4; ++j) {
+      omega += dq[1 + j];
+      energy += 0.5 * spins[j] * omega * omega;
+    }
+    energy += 0.5 * params.wheel_inertia * phi_rate * phi_rate;
+    energy += 0.5 * params.rotor_inertias[0] * dq[0] * dq[0];
+    for (int j = 0; j < 3; ++j) energy += 0.5 * params.rotor_inertias[1 + j] * dq[2 + j] * dq[2 + j];
+    const CentrePathPoint p = path.at(q[0] + q[1]);
+    EXPECT_NEAR(model.kinetic_energy(q, dq, p), energy, 1e-7 * std::max(1.0, energy));
+    // G is the gradient of the potential energy along the path.
+    for (int i = 0; i < 5; ++i) {
+      Vector5 e = Vector5::Zero();
+      e[i] = d;
+      const double numeric = (model.potential_energy(q + e, path.at(q[0] + q[1] + e[0] + e[1])) -
+                              model.potential_energy(q - e, path.at(q[0] + q[1] - e[0] - e[1]))) /
+                             (2.0 * d);
+      EXPECT_NEAR(model.gravity(q, p)[i], numeric, 1e-6);
+    }
+  }
+}
+
+// The floor's torque about the axle is what the wheel's own rotation needs:
+// I_w φ̈ = τ_w + τ_floor (no rotor inertia, so the motor acts on the wheel alone).
+TEST(TerrainDynamics, FloorReactionBalancesTheWheelsRotationAndCarriesTheWeight) {
+  RobotParams params = robot_with_inertias();
+  params.rotor_inertias = {0.0, 0.0, 0.0, 0.0};
+  const RobotModel model(params);
+  FloorProfile floor;
+  floor.add_bump(0.0, 0.8, 0.06);
+  const CentrePath path(floor, params.wheel_radius);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Vector5 q, dq, tau;
+    for (int i = 0; i < 5; ++i) q[i] = u(rng), dq[i] = 2.0 * u(rng), tau[i] = 4.0 * u(rng);
+    tau[1] = 0.0;
+    q[0] = (0.4 + 0.4 * u(rng)) / params.wheel_radius - q[1];
+    const CentrePathPoint p = path.at(q[0] + q[1]);
+    const double force = 5.0 * u(rng);
+    const Vector5 ddq = model.forward_dynamics(q, dq, tau, force, p);
+    const FloorReaction r = model.floor_reaction(q, dq, ddq, force, p);
+    EXPECT_NEAR(params.wheel_inertia * (ddq[0] + ddq[1]), tau[0] + r.axle_torque, 1e-9);
+    EXPECT_NEAR(r.force.norm(), std::hypot(r.normal, r.tangential), 1e-9);
+  }
+  // Hanging at rest on the level floor: the floor carries the whole weight.
+  const Vector5 hanging = posture(0.0, kPi);
+  const CentrePathPoint level = CentrePathPoint::flat(params.wheel_radius, hanging[0] + hanging[1]);
+  const FloorReaction rest =
+      model.floor_reaction(hanging, Vector5::Zero(), Vector5::Zero(), 0.0, level);
+  EXPECT_NEAR(rest.normal, model.total_mass() * params.gravity, 1e-9);
+  EXPECT_NEAR(rest.tangential, 0.0, 1e-12);
+}
+
+// With no input and no friction, rolling over a smooth bump conserves energy.
+TEST(FloorContactTest, EnergyIsConservedOverASmoothBump) {
+  const RobotModel model(robot_with_inertias());
+  FloorProfile floor;
+  floor.add_bump(0.5, 1.0, 0.05);
+  FloorContact contact(model, floor);
+  const double r = model.params().wheel_radius;
+  // Hanging below the axle (a stable pendulum), rolling at 1 m/s towards the bump.
+  FloorContact::State x;
+  x << posture(0.0, kPi, 0.3, -0.2, 0.1), Vector5::Zero();
+  x[5] = 1.0 / r;  // θ̇w: the wheel turns, the body hangs still
+  contact.reset(x.head<5>());
+  const FloorContact::Forces none = [](double, const Vector5&, const Vector5&, Vector5& tau,
+                                       double& force) { tau.setZero(), force = 0.0; };
+  const auto energy = [&]() {
+    return contact.kinetic_energy(x.head<5>(), x.tail<5>()) + contact.potential_energy(x.head<5>());
+  };
+  const double start = energy(), kinetic = contact.kinetic_energy(x.head<5>(), x.tail<5>());
+  double worst = 0.0, highest = 0.0;
+  const double h = 2.5e-4;
+  for (int k = 0; k < 16000; ++k) {
+    contact.step(k * h, x, h, none);
+    worst = std::max(worst, std::abs(energy() - start));
+    highest = std::max(highest, contact.path_point(x.head<5>()).position.y());
+  }
+  EXPECT_NEAR(highest, r + 0.05, 1e-4);   // it went over the crest
+  EXPECT_GT(r * (x[0] + x[1]), 1.6);      // and beyond the bump
+  EXPECT_EQ(contact.impact_count(), 0);
+  EXPECT_LE(worst, 1e-6 * kinetic) << "worst energy error " << worst << " J";
+  std::printf("energy error over the bump: %.3g of the initial kinetic energy\n", worst / kinetic);
+}
+
+// Climbing a step: the potential energy rises by m g h, and the work of the push equals the
+// energy gained plus what the impact at the step's foot removed.
+TEST(FloorContactTest, ClimbingAStepRaisesThePotentialByMghAndBalancesEnergy) {
+  RobotParams params = robot_with_inertias();
+  const RobotModel model(params);
+  const double r = params.wheel_radius, h = 0.04, push = 60.0;
+  FloorProfile floor;
+  floor.add_step(0.6, h);
+  FloorContact contact(model, floor);
+  const Vector5 q0 = posture(0.0, kPi);
+  // Potential of the same posture below and on top of the step.
+  const double below = model.potential_energy(q0, contact.path().at(q0[0] + q0[1]));
+  Vector5 q_top = posture(wheel_angle(1.5, r), kPi);
+  const double above = model.potential_energy(q_top, contact.path().at(q_top[0] + q_top[1]));
+  EXPECT_NEAR(above - below, model.total_mass() * params.gravity * h, 1e-10);
+
+  FloorContact::State x;
+  x << q0, Vector5::Zero();
+  contact.reset(q0);
+  const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5&, Vector5& tau,
+                                          double& force) { tau.setZero(), force = push; };
+  const auto energy = [&]() {
+    return contact.kinetic_energy(x.head<5>(), x.tail<5>()) + contact.potential_energy(x.head<5>());
+  };
+  const double e0 = energy(), x0 = contact.path_point(x.head<5>()).position.x();
+  const double dt = 2.5e-4;
+  int k = 0;
+  while (contact.path_point(x.head<5>()).position.x() < 0.9 && k < 40000) contact.step(k++ * dt, x, dt, forces);
+  ASSERT_LT(k, 40000) << "the wheel did not get over the step";
+  EXPECT_NEAR(contact.path_point(x.head<5>()).position.y(), r + h, 1e-12);
+  EXPECT_GE(contact.impact_count(), 1);
+  EXPECT_GT(contact.impact_energy_loss(), 0.0);
+  const double work = push * (contact.path_point(x.head<5>()).position.x() - x0);
+  EXPECT_NEAR(energy() - e0 + contact.impact_energy_loss(), work, 1e-6 * work);
+}
+
+// Statics of a wheel against a step's edge: the horizontal force on the axle that lifts it
+// from the floor is W·√(h(2R−h))/(R−h).
+TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
+  const RobotModel model(robot_with_inertias());
+  const double r = model.params().wheel_radius;
+  for (double h : {0.01, 0.05, 0.1, 0.15}) {
+    FloorProfile floor;
+    floor.add_step(1.0, h);
+    FloorContact contact(model, floor);
+    const double weight = model.total_mass() * model.params().gravity;
+    const double statics = weight * std::sqrt(h * (2 * r - h)) / (r - h);
+    // The hanging robot (its COG below the axle) pushed into the corner.
+    const double phi = contact.path().kinks()[0] / r;
+    const Vector5 q = posture(phi, kPi);
+    const CentrePathPoint edge = contact.path().at(phi, 1);
+    const double holding = model.gravity(q, edge)[kWheel] / edge.tangent.x();
+    EXPECT_NEAR(holding, statics, 0.02 * statics) << "h = " << h;
+    // Dynamically: from rest in the corner, 2 % less force leaves it there, 2 % more climbs.
+    for (double factor : {0.98, 1.02}) {
+      FloorContact::State x;
+      x << q, Vector5::Zero();
+      x[kWheel] -= 1e-9 / r;  // just before the kink
+      contact.reset(x.head<5>());
+      const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5&,
+                                              Vector5& tau, double& force) {
+        tau.setZero();
+        force = factor * statics;
+      };
+      for (int k = 0; k < 2000; ++k) contact.step(k * 2.5e-4, x, 2.5e-4, forces);
+      const double rise = contact.path_point(x.head<5>()).position.y() - r;
+      if (factor < 1.0) {
+        EXPECT_TRUE(contact.wedged()) << "h = " << h;
+        EXPECT_NEAR(rise, 0.0, 1e-9) << "h = " << h;
+      } else {
+        EXPECT_GT(rise, 0.5 * h) << "h = " << h;
+      }
+    }
+  }
+}
+
+TEST(FloorContactTest, ImpactsNeverGainEnergy) {
+  const RobotModel model(robot_with_inertias());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector5 q, dq;
+    for (int i = 0; i < 5; ++i) q[i] = u(rng), dq[i] = 3.0 * u(rng);
+    const double r = model.params().wheel_radius;
+    const double a = 1.2 * u(rng), b = 1.2 * u(rng);
+    const Vector2 before(r * std::cos(a), r * std::sin(a)), after(r * std::cos(b), r * std::sin(b));
+    CentrePathPoint p;
+    p.tangent = after;
+    const Vector5 post = model.mass_matrix(q, p).llt().solve(model.impact_momentum_map(q, before, after) * dq);
+    CentrePathPoint pre;
+    pre.tangent = before;
+    EXPECT_LE(model.kinetic_energy(q, post, p), model.kinetic_energy(q, dq, pre) + 1e-12);
+    // Equal tangents: no impact at all.
+    EXPECT_LE((model.impact_momentum_map(q, before, before) - model.mass_matrix(q, pre)).norm(), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace twowheel

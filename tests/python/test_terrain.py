@@ -1,0 +1,132 @@
+"""Floor profiles from Python: the API, scenario files, the observer on a slope, and the
+outcome of the balancing robot driving over a step with either wheel controller."""
+
+from __future__ import annotations
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import twowheel as tw
+from twowheel import experiment
+
+
+def test_profile_chains_round_trips_and_pickles():
+    floor = tw.FloorProfile().add_step(1.0, 0.02).add_ramp(1.5, 1.0, 0.1).add_bump(3.0, 1.0, -0.03)
+    floor.add_roughness(4.5, 1.0, 0.005, 0.05, 3)
+    assert [f["kind"] for f in floor.features] == ["step", "ramp", "bump", "roughness"]
+    assert tw.FloorProfile(floor.features) == floor
+    assert pickle.loads(pickle.dumps(floor)) == floor
+    np.testing.assert_allclose(floor.height([0.5, 1.2, 2.0, 3.5]), [0.0, 0.02, 0.07, 0.09], atol=1e-12)
+    assert floor.height(7.0) == pytest.approx(0.12)
+
+
+@pytest.mark.parametrize(
+    "build, match",
+    [
+        (lambda: tw.FloorProfile().add_step(1.0, math.nan), "step height must be finite"),
+        (lambda: tw.FloorProfile().add_ramp(0.0, 0.0, 0.1), "ramp length must be a finite number > 0, got 0"),
+        (lambda: tw.FloorProfile().add_step(2.0, 0.1).add_step(1.0, 0.1), "overlaps the previous feature"),
+        (lambda: tw.FloorProfile([{"kind": "stair", "start": 1.0}]), "kind must be"),
+        (lambda: tw.FloorProfile().height([0.0, math.inf]), "x must be finite, got inf at index 1"),
+        (lambda: tw.CentrePath(tw.FloorProfile().add_step(1.0, 0.3), 0.2), "cannot roll over it"),
+    ],
+)
+def test_bad_profiles_raise_value_errors_naming_the_argument(build, match):
+    with pytest.raises(ValueError, match=match):
+        build()
+
+
+def test_unknown_feature_keys_are_rejected():
+    with pytest.raises(KeyError, match="unknown keys"):
+        tw.FloorProfile([{"kind": "step", "start": 1.0, "height": 0.01, "width": 2.0}])
+
+
+def test_step_path_kink_is_where_the_wheel_touches_the_edge():
+    r, h = 0.2, 0.03
+    path = tw.CentrePath(tw.FloorProfile().add_step(1.0, h), r)
+    assert len(path.kinks) == 1
+    assert path.kinks[0] == pytest.approx(1.0 - math.sqrt(h * (2 * r - h)), abs=1e-12)
+    centre = path.centre(np.linspace(0.0, 2.0, 201))
+    assert centre.shape == (201, 2)
+    assert centre[0, 1] == pytest.approx(r) and centre[-1, 1] == pytest.approx(r + h)
+
+
+def test_model_overloads_on_a_level_path_equal_the_flat_model():
+    model = tw.RobotModel()
+    rng = np.random.default_rng(2)
+    for _ in range(10):
+        q, dq, tau = rng.normal(size=5), rng.normal(size=5), rng.normal(size=5)
+        level = tw.CentrePathPoint.flat(0.2, q[0] + q[1])
+        np.testing.assert_allclose(model.mass_matrix(q, level), model.mass_matrix(q), atol=1e-12)
+        np.testing.assert_allclose(
+            model.forward_dynamics(q, dq, tau, 2.0, level), model.forward_dynamics(q, dq, tau, 2.0), atol=1e-12
+        )
+
+
+def test_scenario_with_a_floor_pickles_and_runs_the_same():
+    scenario = experiment.crossing_scenario("pd", tw.FloorProfile().add_step(0.5, 0.005), duration=4.0)
+    copy = pickle.loads(pickle.dumps(scenario))
+    assert copy.floor == scenario.floor
+    a, b = tw.simulate(scenario), tw.simulate(copy)
+    assert np.array_equal(a.q, b.q)
+
+
+def test_scenario_file_floor_tables(tmp_path):
+    path = tmp_path / "steps.toml"
+    path.write_text(
+        '[[floor]]\nkind = "step"\nstart = 1.0\nheight = 0.01\n\n'
+        '[[floor]]\nkind = "bump"\nstart = 2.0\nwidth = 0.5\nheight = 0.02\n'
+    )
+    scenario = tw.load_scenario(path)
+    assert [f["kind"] for f in scenario.floor.features] == ["step", "bump"]
+    path.write_text('[[floor]]\nkind = "step"\nstart = 1.0\nheight = 0.01\n\n[[floor]]\nkind = "step"\nstart = 2.0\nheight = "high"\n')
+    with pytest.raises(tw.ScenarioFileError, match=r"steps.toml, line 9: floor\[1\].height: .*must be a number"):
+        tw.load_scenario(path)
+    path.write_text('[[floor]]\nkind = "step"\nstart = 1.0\n')
+    with pytest.raises(tw.ScenarioFileError, match=r"line 1: floor\[0\].height: .*missing 'height'"):
+        tw.load_scenario(path)
+
+
+def test_example_scenario_file_with_carpets_loads():
+    from pathlib import Path
+
+    scenario = tw.load_scenario(Path(__file__).parents[2] / "scenarios" / "carpet_steps.toml")
+    assert len(scenario.floor.features) == 4
+
+
+def test_reaction_torque_observer_measures_the_slope_of_a_ramp():
+    # Driving steadily up a 3° ramp, the load on the wheel joint is the weight's component
+    # along the slope times R, the torque the observer should report.
+    slope = math.radians(3.0)
+    floor = tw.FloorProfile().add_ramp(0.3, 3.0, 3.0 * math.tan(slope))
+    scenario = experiment.crossing_scenario("pd", floor, duration=16.0)
+    result = tw.simulate(scenario)
+    model = tw.RobotModel(scenario.plant.robot)
+    expected = model.total_mass * scenario.plant.robot.gravity * scenario.plant.robot.wheel_radius * math.sin(slope)
+    on_ramp = (result.time > 12.0) & (result.time < 16.0)
+    assert result.outcome == "completed"
+    assert np.all(result.wheel_centre[on_ramp, 0] > 0.4) and np.all(result.wheel_centre[on_ramp, 0] < 3.2)
+    assert np.mean(result.reaction_torque_estimate[on_ramp]) == pytest.approx(expected, rel=0.01)
+
+
+# The balancing robot driving at 0.1 m/s at one step up, with the paper's gains: what the
+# simulation shows (docs/terrain.md, "Driving over a step"). Both controllers roll over 5 mm;
+# at 2 cm both are stopped at the edge without falling (they lean on the step, roll back and
+# try again). The compliant wheel does not change the outcome at either height.
+@pytest.mark.parametrize("controller", experiment.CONTROLLERS)
+def test_driving_over_a_small_step_passes(controller):
+    _, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.005))
+    assert outcome.passed, outcome.describe()
+    assert outcome.impacts >= 1
+
+
+@pytest.mark.parametrize("controller", experiment.CONTROLLERS)
+def test_driving_at_a_two_centimetre_step_is_stopped_without_falling(controller):
+    result, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.02))
+    assert not outcome.passed and outcome.outcome == "completed", outcome.describe()
+    edge = 0.5 - math.sqrt(0.02 * (2 * 0.2 - 0.02))
+    assert result.wheel_centre[:, 0].max() < 0.5  # never got its axle over the edge
+    assert result.wheel_centre[:, 0].max() > edge - 1e-9  # but did reach the step
