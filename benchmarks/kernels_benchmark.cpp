@@ -1,0 +1,170 @@
+/// \file kernels_benchmark.cpp
+/// Time per call of the kernels the closed loop spends its time in: M, H, G, all three at once,
+/// forward dynamics, one PaperController update, one RK4 plant step, and the whole 10 s paper
+/// scenario (the C++ twin of python/twowheel/simulation.py's paper_scenario()).
+///
+/// Each kernel runs on a state of the paper scenario's posture with a non-zero velocity, so no
+/// term is trivially zero. Results go through benchmark::DoNotOptimize so the compiler cannot
+/// drop the work.
+
+#include <benchmark/benchmark.h>
+
+#include "twowheel/controller.hpp"
+#include "twowheel/environment.hpp"
+#include "twowheel/integrators.hpp"
+#include "twowheel/robot_model.hpp"
+#include "twowheel/simulator.hpp"
+
+namespace {
+
+using twowheel::Vector5;
+using State = Eigen::Matrix<double, 10, 1>;
+
+/// The paper scenario's initial posture, rad, with the body tilted 0.05 rad.
+Vector5 posture() { return (Vector5() << 0.0, 0.05, 0.8, -1.4, 0.6).finished(); }
+/// A moderate velocity, rad/s, so that H is not zero.
+Vector5 velocity() { return (Vector5() << 1.5, -0.3, 0.4, 0.2, -0.5).finished(); }
+
+void BM_MassMatrix(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  Vector5 q = posture();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    twowheel::Matrix5 m = model.mass_matrix(q);
+    benchmark::DoNotOptimize(m);
+  }
+}
+BENCHMARK(BM_MassMatrix);
+
+void BM_CoriolisCentrifugal(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  Vector5 q = posture(), dq = velocity();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(dq);
+    Vector5 h = model.coriolis_centrifugal(q, dq);
+    benchmark::DoNotOptimize(h);
+  }
+}
+BENCHMARK(BM_CoriolisCentrifugal);
+
+void BM_Gravity(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  Vector5 q = posture();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    Vector5 g = model.gravity(q);
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_Gravity);
+
+void BM_DynamicsTerms(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  Vector5 q = posture(), dq = velocity();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(dq);
+    twowheel::DynamicsTerms terms = model.dynamics_terms(q, dq);
+    benchmark::DoNotOptimize(terms);
+  }
+}
+BENCHMARK(BM_DynamicsTerms);
+
+void BM_ForwardDynamics(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  Vector5 q = posture(), dq = velocity();
+  Vector5 tau = (Vector5() << 4.0, 0.0, 1.0, -0.5, 0.2).finished();  // N·m
+  double wheel_force = -20.0;                                        // N
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(dq);
+    benchmark::DoNotOptimize(tau);
+    benchmark::DoNotOptimize(wheel_force);
+    Vector5 ddq = model.forward_dynamics(q, dq, tau, wheel_force);
+    benchmark::DoNotOptimize(ddq);
+  }
+}
+BENCHMARK(BM_ForwardDynamics);
+
+/// One sample of the paper's controller (observers, balance, wheel, arm COG task, four DOB
+/// loops), fed measurements of a slowly moving robot so that its state keeps changing.
+void BM_PaperControllerUpdate(benchmark::State& state) {
+  const twowheel::PlantParams plant = twowheel::PlantParams::paper();
+  twowheel::PaperControllerConfig config;
+  config.model = plant.robot;
+  twowheel::PaperController controller(config);
+  twowheel::Measurement m{0.0, posture(), Vector5::Zero()};
+  controller.reset(m);
+  const double ts = controller.sample_time();
+  long k = 0;
+  for (auto _ : state) {
+    ++k;
+    m.time = static_cast<double>(k % 1000) * ts;  // stays within the balancing phase
+    m.q[twowheel::kBody] = 0.05 * std::cos(1e-3 * static_cast<double>(k % 1000));
+    m.dq[twowheel::kBody] = -5e-5 * std::sin(1e-3 * static_cast<double>(k % 1000));
+    twowheel::Vector4 currents = controller.update(m);
+    benchmark::DoNotOptimize(currents);
+  }
+}
+BENCHMARK(BM_PaperControllerUpdate);
+
+/// One RK4 step of the plant over the scenario's plant step (2.5e-4 s): four forward-dynamics
+/// evaluations with the motors' torques (Kt·clip(I) minus friction) and no contact.
+void BM_Rk4PlantStep(benchmark::State& state) {
+  const twowheel::PlantParams plant = twowheel::PlantParams::paper();
+  const twowheel::RobotModel model(plant.robot);
+  const double h = twowheel::SimulationOptions{}.plant_step;
+  constexpr int kMotorJoint[4] = {twowheel::kWheel, twowheel::kArm1, twowheel::kArm2,
+                                  twowheel::kArm3};
+  twowheel::Vector4 currents(3.0, 0.5, -0.5, 0.2);  // A
+  const auto derivative = [&](double, const State& s) {
+    const Vector5 q = s.head<5>(), dq = s.tail<5>();
+    Vector5 tau = Vector5::Zero();
+    for (int j = 0; j < 4; ++j) {
+      tau[kMotorJoint[j]] = plant.actuators[j].joint_torque(currents[j], dq[kMotorJoint[j]]);
+    }
+    State ds;
+    ds << dq, model.forward_dynamics(q, dq, tau, 0.0);
+    return ds;
+  };
+  State x;
+  x << posture(), velocity();
+  const State start = x;
+  long k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(currents);
+    x = twowheel::rk4_step(derivative, 0.0, x, h);
+    benchmark::DoNotOptimize(x);
+    if (++k % 1000 == 0) x = start;  // keep the state near the posture
+  }
+}
+BENCHMARK(BM_Rk4PlantStep);
+
+/// The whole paper scenario: PlantParams::paper(), the paper's controller on the plant's own
+/// model, the spring–damper obstacle from 4.5 s to 5.0 s, 10 s at Ts = 1 ms and h = Ts/4.
+/// Reported per scenario, with its real-time factor as a counter.
+void BM_PaperScenario10s(benchmark::State& state) {
+  const twowheel::PlantParams plant = twowheel::PlantParams::paper();
+  twowheel::PaperControllerConfig config;
+  config.model = plant.robot;
+  twowheel::SimulationOptions options;
+  options.duration = 10.0;
+  for (auto _ : state) {
+    twowheel::PaperController controller(config);
+    twowheel::SpringDamperContact contact =
+        twowheel::SpringDamperContact::paper_injection(plant.robot.wheel_radius);
+    twowheel::SimulationLog log = twowheel::simulate(plant, controller, contact, options);
+    benchmark::DoNotOptimize(log.q.data());
+    if (log.fell) state.SkipWithError("the robot fell in the paper scenario");
+  }
+  // Simulated seconds per wall second: kIsRate divides by the measured time.
+  state.counters["real_time_factor"] =
+      benchmark::Counter(options.duration * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperScenario10s)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
