@@ -1,0 +1,309 @@
+"""Times twowheel against the alternatives in one run on one machine and checks the targets.
+
+    python benchmarks/compare.py [--quick] [--json PATH] [--targets NAME,NAME] [--rtf-target X]
+
+Rows (best of N repeats each; see BEST_OF):
+
+- twowheel, the 10 s paper scenario: ``twowheel.simulate(twowheel.paper_scenario())``, the
+  paper's controller in C++;
+- twowheel, 10 s with the reference controller: the same plant and obstacle with
+  ``numpy_reference.StateFeedbackController`` as a Python ``twowheel.Controller`` subclass, the
+  like-for-like counterpart of the two NumPy rows;
+- NumPy + plain RK4: ``numpy_reference`` (the same plant, controller and obstacle in NumPy)
+  integrated by a Python RK4 loop at the package's step (h = 0.25 ms);
+- NumPy + solve_ivp: the same, with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-8,
+  atol 1e-10) from each 1 ms sample to the next (zero-order-hold currents);
+- forward dynamics per Python call: ``RobotModel.forward_dynamics`` and Pinocchio's
+  ``pin.aba`` on the model tests/python/test_pinocchio_crosscheck.py builds (the same robot as
+  an unconstrained 6-joint tree);
+- the Python call overhead of ``forward_dynamics``: the Python call minus the C++ kernel's time
+  from ``kernels_benchmark`` (only when that binary is found, see --kernels-benchmark).
+
+``--quick`` simulates 1 s of the NumPy references instead of 10 s and multiplies by 10 (said in
+the table); the first second has no contact, which the slow references spend more steps on, so
+the quick estimate of their time is low and the ratios against them are conservative.
+
+Exit status 1 when a checked target is missed by more than NOISE_MARGIN.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import time
+import timeit
+from pathlib import Path
+
+import numpy as np
+
+import twowheel as tw
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+import numpy_reference as ref  # noqa: E402
+
+#: Repeats per measurement; the minimum is reported. On a shared 2-core machine the other
+#: processes only ever add time, so the best of N is the estimate least polluted by them.
+BEST_OF = 5
+
+#: A target counts as missed only when missed by more than this fraction. Four --quick runs in a
+#: row of the same build on the shared 2-core machine this was written on gave real-time factors
+#: of 185-207 and solve_ivp ratios of 74-84: a spread of ~12 % of best-of-N timings (a
+#: neighbour's compile takes a core for seconds, clocks vary), and the quick mode's 1 s
+#: extrapolation adds a few per cent. 25 % is twice the observed spread, so noise alone does not
+#: fail the suite, while a real regression (a 2x slowdown) still does.
+NOISE_MARGIN = 0.25
+
+#: The targets of issue 8, as (name, description, threshold). Ratios are "how many times the
+#: package is faster", so each must be >= its threshold.
+TARGETS = {
+    "fd_vs_pinocchio": "forward dynamics no slower than Pinocchio's ABA (ratio pin.aba / ours >= 1)",
+    "real_time_1000x": "10 s paper scenario at >= 1000x real time on one core",
+    "vs_solve_ivp_50x": "10 s paper scenario >= 50x faster than NumPy + solve_ivp",
+}
+DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0}
+
+DURATION = 10.0  # s, the paper scenario
+
+
+def best_of(run, repeats=BEST_OF):
+    """Minimum wall time of ``run()`` over ``repeats`` calls, s."""
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        run()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def per_call(statement, number, repeats=BEST_OF):
+    """Minimum time per call of ``statement()`` over ``repeats`` loops of ``number`` calls, s."""
+    return min(timeit.repeat(statement, number=number, repeat=repeats)) / number
+
+
+def load_pinocchio_builder():
+    """``build_pinocchio`` and ``rolling_map`` from the Pinocchio cross-check test, or None."""
+    try:
+        sys.path.insert(0, str(ROOT / "tests" / "python"))
+        spec = importlib.util.spec_from_file_location(
+            "twowheel_pinocchio_crosscheck", ROOT / "tests" / "python" / "test_pinocchio_crosscheck.py"
+        )
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        return module
+    except Exception as error:  # pinocchio or pytest missing: the row is reported as absent
+        print(f"note: Pinocchio row skipped ({type(error).__name__}: {error})", file=sys.stderr)
+        return None
+
+
+def find_kernels_benchmark(explicit):
+    if explicit:
+        return Path(explicit)
+    for candidate in sorted(ROOT.glob("build/*/benchmarks/kernels_benchmark")):
+        return candidate
+    return None
+
+
+def cpp_forward_dynamics_seconds(binary):
+    """Per-call time of the C++ forward dynamics from kernels_benchmark, s (None if absent)."""
+    if binary is None or not binary.exists():
+        return None
+    out = subprocess.run(
+        [str(binary), "--benchmark_filter=BM_ForwardDynamics$", "--benchmark_format=json",
+         "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"],
+        capture_output=True, text=True, check=True,
+    )
+    runs = json.loads(out.stdout)["benchmarks"]
+    for run in runs:
+        if run.get("aggregate_name") in ("min", "median"):
+            factor = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3}[run["time_unit"]]
+            return run["real_time"] * factor
+    return runs[0]["real_time"] * 1e-9
+
+
+def machine_description():
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "twowheel": tw.__version__,
+        "platform": platform.platform(),
+    }
+
+
+def measure(quick: bool, kernels_benchmark):
+    rows = []  # dicts: name, seconds, unit ("scenario" or "call"), note
+
+    def scenario_row(name, seconds, note=""):
+        rows.append({"name": name, "seconds": seconds, "per": "10 s scenario",
+                     "real_time_factor": DURATION / seconds, "note": note})
+
+    paper = tw.paper_scenario()
+    result = tw.simulate(paper)  # warm-up, and a sanity check of what is timed
+    assert not result.fell
+    scenario_row("twowheel: paper scenario (PaperController, C++)", best_of(lambda: tw.simulate(paper)))
+
+    scenario, model, law, contact, x0 = ref.reference_setup(DURATION)
+    scenario_row(
+        "twowheel: reference controller (Python subclass)",
+        best_of(lambda: tw.simulate(scenario), repeats=3),
+        "same plant and controller as the NumPy rows",
+    )
+
+    numpy_duration = 1.0 if quick else DURATION
+    scale = DURATION / numpy_duration
+    note = f"{numpy_duration:g} s simulated, x{scale:g}" if quick else ""
+    repeats = 3 if quick else 2
+    seconds = best_of(lambda: ref.simulate_rk4(model, law, contact, x0, numpy_duration), repeats)
+    scenario_row("NumPy reference + plain RK4 loop (h = 0.25 ms)", seconds * scale, note)
+    seconds = best_of(lambda: ref.simulate_solve_ivp(model, law, contact, x0, numpy_duration), repeats)
+    scenario_row(
+        f"NumPy reference + solve_ivp RK45 (rtol {ref.SOLVE_IVP_RTOL:g}, atol {ref.SOLVE_IVP_ATOL:g})",
+        seconds * scale,
+        note,
+    )
+
+    # Forward dynamics per Python call, on Table 6's robot (RobotParams()) on both sides.
+    rng = np.random.default_rng(8)
+    q, dq = rng.uniform(-1, 1, 5), rng.uniform(-2, 2, 5)
+    tau = np.array([3.0, 0.0, 1.0, -0.5, 0.2])
+    ours = tw.RobotModel(tw.RobotParams())
+    calls = 20000 if quick else 100000
+    fd = per_call(lambda: ours.forward_dynamics(q, dq, tau, -20.0), calls)
+    rows.append({"name": "twowheel: RobotModel.forward_dynamics (Python call)", "seconds": fd,
+                 "per": "call", "real_time_factor": None, "note": "5 coordinates, rolling constraint"})
+    crosscheck = load_pinocchio_builder()
+    if crosscheck is not None:
+        pin = crosscheck.pin
+        pmodel = crosscheck.build_pinocchio(tw.RobotParams())
+        pdata = pmodel.createData()
+        a = crosscheck.rolling_map(0.2)
+        p, dp, tau_p = a @ q, a @ dq, np.array([-20.0, 3.0, 0.0, 1.0, -0.5, 0.2])
+        aba = per_call(lambda: pin.aba(pmodel, pdata, p, dp, tau_p), calls)
+        rows.append({"name": "Pinocchio: pin.aba (Python call)", "seconds": aba, "per": "call",
+                     "real_time_factor": None, "note": "same robot as a 6-joint tree, unconstrained"})
+    kernel = cpp_forward_dynamics_seconds(kernels_benchmark)
+    if kernel is not None:
+        rows.append({"name": "twowheel: forward_dynamics call overhead (Python - C++)",
+                     "seconds": fd - kernel, "per": "call", "real_time_factor": None,
+                     "note": f"C++ kernel {kernel * 1e9:.0f} ns (kernels_benchmark)"})
+    return rows
+
+
+def ratios(rows):
+    """Each row's time relative to the package's row of the same kind ("x slower")."""
+    by_name = {r["name"]: r for r in rows}
+    package = rows[0]["seconds"]
+    fd = by_name["twowheel: RobotModel.forward_dynamics (Python call)"]["seconds"]
+    for r in rows:
+        r["ratio"] = r["seconds"] / (package if r["per"] == "10 s scenario" else fd)
+    return by_name
+
+
+def evaluate_targets(rows, thresholds, margin):
+    by_name = {r["name"]: r for r in rows}
+    package = rows[0]
+    pin_row = by_name.get("Pinocchio: pin.aba (Python call)")
+    ivp_row = next(r for r in rows if r["name"].startswith("NumPy reference + solve_ivp"))
+    values = {
+        "fd_vs_pinocchio": None if pin_row is None else pin_row["ratio"],
+        "real_time_1000x": package["real_time_factor"],
+        "vs_solve_ivp_50x": ivp_row["ratio"],
+    }
+    results = {}
+    for name, threshold in thresholds.items():
+        value = values[name]
+        met = value is not None and value >= threshold
+        within_noise = value is not None and value >= threshold / (1.0 + margin)
+        results[name] = {"description": TARGETS[name], "value": value, "threshold": threshold,
+                         "met": met, "passed_with_margin": within_noise}
+    return results
+
+
+def format_seconds(seconds):
+    for unit, factor in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6), ("ns", 1e-9)):
+        if abs(seconds) >= factor:
+            return f"{seconds / factor:.3g} {unit}"
+    return f"{seconds * 1e9:.3g} ns"
+
+
+def print_table(rows, targets, machine, quick):
+    header = ("what", "time", "per", "× real time", "ratio vs twowheel", "note")
+    lines = [header]
+    for r in rows:
+        rtf = "" if r["real_time_factor"] is None else f"{r['real_time_factor']:.0f}"
+        lines.append((r["name"], format_seconds(r["seconds"]), r["per"], rtf,
+                      f"{r['ratio']:.2f}", r["note"]))
+    widths = [max(len(line[i]) for line in lines) for i in range(len(header))]
+    print(f"Machine: {machine['cpu']}, {machine['cores']} cores; Python {machine['python']}, "
+          f"numpy {machine['numpy']}, twowheel {machine['twowheel']}"
+          + ("; --quick" if quick else ""))
+    print("Ratios: time / the package's time of the same kind (scenario rows against the paper "
+          "scenario, call rows against forward_dynamics); > 1 means slower than twowheel.")
+    print("The NumPy rows use numpy_reference.StateFeedbackController, not the paper's controller.")
+    for i, line in enumerate(lines):
+        print("  ".join(cell.ljust(w) for cell, w in zip(line, widths)).rstrip())
+        if i == 0:
+            print("  ".join("-" * w for w in widths))
+    print()
+    for name, t in targets.items():
+        value = "n/a" if t["value"] is None else f"{t['value']:.3g}"
+        status = "met" if t["met"] else ("within noise margin" if t["passed_with_margin"] else "MISSED")
+        print(f"target {name}: {value} vs >= {t['threshold']:g} -> {status}  ({t['description']})")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true",
+                        help="simulate 1 s of the NumPy references and scale (whole run < 60 s)")
+    parser.add_argument("--json", type=Path, help="write the numbers to this file")
+    parser.add_argument("--targets", default=",".join(TARGETS),
+                        help="comma-separated targets whose miss fails the run (default: all; "
+                             f"'' for none): {', '.join(TARGETS)}")
+    parser.add_argument("--rtf-target", type=float, default=DEFAULT_THRESHOLDS["real_time_1000x"],
+                        help="real-time factor the paper scenario must reach (default 1000)")
+    parser.add_argument("--margin", type=float, default=NOISE_MARGIN,
+                        help=f"noise margin, a fraction (default {NOISE_MARGIN})")
+    parser.add_argument("--kernels-benchmark", help="path of the kernels_benchmark binary "
+                        "(default: build/*/benchmarks/kernels_benchmark if present)")
+    args = parser.parse_args(argv)
+    checked = [t for t in args.targets.split(",") if t]
+    unknown = sorted(set(checked) - set(TARGETS))
+    if unknown:
+        parser.error(f"unknown targets {unknown}; choose from {list(TARGETS)}")
+
+    machine = machine_description()
+    rows = measure(args.quick, find_kernels_benchmark(args.kernels_benchmark))
+    ratios(rows)
+    thresholds = dict(DEFAULT_THRESHOLDS, real_time_1000x=args.rtf_target)
+    targets = evaluate_targets(rows, thresholds, args.margin)
+    print_table(rows, targets, machine, args.quick)
+    failed = [name for name in checked if not targets[name]["passed_with_margin"]]
+    if args.json:
+        args.json.write_text(json.dumps(
+            {"machine": machine, "quick": args.quick, "margin": args.margin, "rows": rows,
+             "targets": targets, "checked": checked, "failed": failed}, indent=2))
+    if failed:
+        print(f"FAILED targets (beyond the {args.margin:.0%} noise margin): {', '.join(failed)}")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
