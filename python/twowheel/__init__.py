@@ -46,6 +46,7 @@ from ._core import (
 from . import friction
 from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, simulate
+from .sweep import sweep
 
 __all__ = [
     "AccelerationController",
@@ -89,6 +90,7 @@ __all__ = [
     "reduced_pendulum_model",
     "rk4_step",
     "simulate",
+    "sweep",
     "virtual_pendulum",
     "weighted_pseudo_inverse",
 ]

@@ -1,0 +1,319 @@
+"""Many scenarios at once, on a thread pool or any ``concurrent.futures.Executor``.
+
+:func:`sweep` runs each scenario with :func:`twowheel.simulate` (which releases the GIL for
+the whole C++ run, so threads use every core) and returns a pandas DataFrame with one row of
+summary numbers per scenario, in input order. The executor is the default thread pool over the
+machine's cores, or any other: a ``ProcessPoolExecutor``, or a Dask distributed client's
+``client.get_executor()`` to run the same call on a cluster. Scenarios and results pickle.
+
+Each run is deterministic (the same scenario and seed give bitwise the same log), so the table
+does not depend on the executor or the number of workers, apart from the ``wall_time`` column.
+
+:func:`grid` and :func:`random_overrides` build the scenario list from a base scenario and
+overrides named by dotted paths into it, e.g. ``"options.duration"``,
+``"controller.compliance.stiffness"``, ``"options.initial_q[1]"`` or
+``"plant.actuators[0].torque_constant"``; the overridden values become columns of the table.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import copy
+import itertools
+import math
+import os
+import re
+import time
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from .simulation import Scenario, SimulationResult, simulate
+
+__all__ = ["ScenarioSet", "grid", "random_overrides", "set_path", "summarize", "sweep"]
+
+#: The summary columns of :func:`sweep`'s table, after ``name`` and the override columns.
+SUMMARY_COLUMNS = (
+    "fell",                  # bool: |θ0| passed the fall angle
+    "fall_time",             # s, NaN if it did not fall
+    "duration",              # s simulated (the last sample's time)
+    "max_abs_body_angle",    # rad, max |θ0|
+    "final_wheel_position",  # m, R (θw + θ0) at the last sample
+    "peak_abs_wheel_force",  # N, max |true force on the wheel|
+    "rtob_force_error_rms",  # N, RMS of (RTOB estimate − true force); NaN without an RTOB
+    "error",                 # str: the SimulationError / ValueError message; missing if none
+    "wall_time",             # s of this run (varies from run to run; not part of the result)
+)
+
+
+class ScenarioSet(Sequence):
+    """Scenarios with the override values that made each, for :func:`sweep`'s columns.
+
+    Attributes
+    ----------
+    scenarios : list of Scenario
+    overrides : list of dict
+        Per scenario, {dotted path: value}; the same keys for every scenario.
+    """
+
+    def __init__(self, scenarios: Iterable[Scenario], overrides: Iterable[Mapping[str, Any]]):
+        self.scenarios = list(scenarios)
+        self.overrides = [dict(o) for o in overrides]
+        if len(self.scenarios) != len(self.overrides):
+            raise ValueError(
+                f"got {len(self.scenarios)} scenarios and {len(self.overrides)} override rows"
+            )
+
+    def __len__(self) -> int:
+        return len(self.scenarios)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return ScenarioSet(self.scenarios[index], self.overrides[index])
+        return self.scenarios[index]
+
+    def __repr__(self) -> str:
+        keys = list(self.overrides[0]) if self.overrides else []
+        return f"ScenarioSet({len(self)} scenarios, overrides {keys})"
+
+
+_NAME = r"[A-Za-z_][A-Za-z0-9_]*"
+_PATH = re.compile(rf"{_NAME}(\[-?\d+\])*(\.{_NAME}(\[-?\d+\])*)*")
+_TOKEN = re.compile(rf"({_NAME})|\[(-?\d+)\]")
+
+
+def _parse_path(path: str) -> list[str | int]:
+    """``"plant.actuators[0].torque_constant"`` -> ["plant", "actuators", 0, "torque_constant"]."""
+    if not isinstance(path, str) or not _PATH.fullmatch(path):
+        raise ValueError(f"bad override path {path!r}: use dotted field names with [index]")
+    return [name if name else int(index) for name, index in _TOKEN.findall(path)]
+
+
+def _get(obj: Any, token: str | int, path: str) -> Any:
+    if isinstance(token, int):
+        return obj[token]
+    if token.startswith("_") or not hasattr(obj, token):
+        raise AttributeError(f"{type(obj).__name__} has no field {token!r} (in {path!r})")
+    return getattr(obj, token)
+
+
+def _put(obj: Any, token: str | int, value: Any, path: str) -> Any:
+    """Set ``token`` of ``obj`` to ``value`` and return the container to store back upwards:
+    ``obj`` itself for attributes; a modified copy for arrays, tuples (which the bindings
+    return by value) and read-only structs."""
+    if isinstance(token, int):
+        if isinstance(obj, np.ndarray):
+            container = np.array(obj, copy=True)
+        else:
+            container = list(obj)
+        container[token] = value
+        return container
+    if token.startswith("_") or not hasattr(obj, token):
+        raise AttributeError(f"{type(obj).__name__} has no field {token!r} (in {path!r})")
+    field = getattr(type(obj), token, None)
+    if isinstance(field, property) and field.fset is None:
+        # A read-only struct (e.g. ActuatorParams): build a new one through its keyword
+        # constructor from every property, with this one changed.
+        names = [n for n in dir(type(obj)) if not n.startswith("_")
+                 and isinstance(getattr(type(obj), n), property)]
+        values = {n: getattr(obj, n) for n in names}
+        values[token] = value
+        try:
+            return type(obj)(**values)
+        except TypeError as exc:
+            raise AttributeError(f"{type(obj).__name__}.{token} is read-only (in {path!r})") from exc
+    setattr(obj, token, value)
+    return obj
+
+
+def set_path(scenario: Scenario, path: str, value: Any) -> None:
+    """Set the field at the dotted ``path`` of ``scenario`` in place.
+
+    A property of a bound struct may return a copy (vectors such as ``options.initial_q``,
+    tuples such as ``plant.actuators``), so every level is read, modified and stored back
+    along the path. Raises AttributeError for a field that does not exist and ValueError
+    (from the bindings) for a value they reject.
+    """
+    tokens = _parse_path(path)
+
+    def assign(obj: Any, depth: int) -> Any:
+        token = tokens[depth]
+        if depth == len(tokens) - 1:
+            return _put(obj, token, value, path)
+        child = assign(_get(obj, token, path), depth + 1)
+        return _put(obj, token, child, path)
+
+    assign(scenario, 0)
+
+
+def _with_overrides(base: Scenario, overrides: Mapping[str, Any], name: str) -> Scenario:
+    scenario = copy.deepcopy(base)
+    scenario.name = name
+    for path, value in overrides.items():
+        set_path(scenario, path, value)
+    return scenario
+
+
+def _override_mapping(overrides: Mapping[str, Any] | None, kwargs: Mapping[str, Any]) -> dict:
+    merged = dict(overrides or {})
+    duplicate = set(merged) & set(kwargs)
+    if duplicate:
+        raise TypeError(f"override paths given twice: {sorted(duplicate)}")
+    merged.update(kwargs)
+    if not merged:
+        raise TypeError("give at least one override path")
+    for path in merged:
+        _parse_path(path)
+    return merged
+
+
+def grid(base: Scenario, overrides: Mapping[str, Iterable[Any]] | None = None,
+         **more: Iterable[Any]) -> ScenarioSet:
+    """Every combination of the given values (the last path varies fastest).
+
+    ``grid(base, {"options.duration": [1, 2], "controller.compliance.stiffness": [50, 100]})``
+    gives four scenarios named ``"<base.name>[0]"`` … ``"[3]"``. Paths may also be keyword
+    arguments when they have no dots (``grid(base, name=[...])``).
+    """
+    axes = {path: list(values) for path, values in _override_mapping(overrides, more).items()}
+    paths = list(axes)
+    rows = [dict(zip(paths, combination)) for combination in itertools.product(*axes.values())]
+    scenarios = [_with_overrides(base, row, f"{base.name}[{i}]") for i, row in enumerate(rows)]
+    return ScenarioSet(scenarios, rows)
+
+
+def random_overrides(base: Scenario, n: int, seed: int,
+                     ranges: Mapping[str, tuple[float, float]] | None = None,
+                     **more: tuple[float, float]) -> ScenarioSet:
+    """``n`` scenarios with each path drawn uniformly from its (low, high).
+
+    The draws come from ``numpy.random.default_rng(seed)``, path by path in the order given,
+    ``n`` values each, so the same call gives the same scenarios everywhere.
+    """
+    if n < 0:
+        raise ValueError(f"n must be >= 0, got {n}")
+    bounds = _override_mapping(ranges, more)
+    rng = np.random.default_rng(seed)
+    columns = {}
+    for path, bound in bounds.items():
+        low, high = bound
+        if not (math.isfinite(low) and math.isfinite(high) and low <= high):
+            raise ValueError(f"range of {path!r} must be finite with low <= high, got {bound!r}")
+        columns[path] = rng.uniform(low, high, size=n)
+    rows = [{path: float(values[i]) for path, values in columns.items()} for i in range(n)]
+    scenarios = [_with_overrides(base, row, f"{base.name}[{i}]") for i, row in enumerate(rows)]
+    return ScenarioSet(scenarios, rows)
+
+
+def summarize(result: SimulationResult) -> dict[str, Any]:
+    """The summary numbers of one run (the table's columns, without name and wall time)."""
+    error = result.wheel_force_estimate - result.wheel_force
+    error = error[np.isfinite(error)]
+    return {
+        "fell": bool(result.fell),
+        "fall_time": math.nan if result.fall_time is None else float(result.fall_time),
+        "duration": float(result.time[-1]),
+        "max_abs_body_angle": float(np.max(np.abs(result.body_angle))),
+        "final_wheel_position": float(result.wheel_position[-1]),
+        "peak_abs_wheel_force": float(np.max(np.abs(result.wheel_force))),
+        "rtob_force_error_rms": float(np.sqrt(np.mean(error**2))) if error.size else math.nan,
+    }
+
+
+def _failed_summary() -> dict[str, Any]:
+    return {"fell": False, "fall_time": math.nan, "duration": math.nan,
+            "max_abs_body_angle": math.nan, "final_wheel_position": math.nan,
+            "peak_abs_wheel_force": math.nan, "rtob_force_error_rms": math.nan}
+
+
+def run_one(scenario: Scenario, keep_result: bool = False):
+    """Simulate one scenario: (summary dict, the SimulationResult or None).
+
+    A module-level function, so that process pools and Dask workers can unpickle it. A
+    SimulationError or ValueError of the run is caught and reported in the ``error`` entry.
+    """
+    from ._core import SimulationError
+
+    start = time.perf_counter()
+    try:
+        result = simulate(scenario)
+    except (SimulationError, ValueError) as exc:
+        summary = _failed_summary()
+        summary["error"] = f"{type(exc).__name__}: {exc}"
+        summary["wall_time"] = time.perf_counter() - start
+        return summary, None
+    summary = summarize(result)
+    summary["error"] = None
+    summary["wall_time"] = time.perf_counter() - start
+    return summary, result if keep_result else None
+
+
+def sweep(scenarios, executor: concurrent.futures.Executor | None = None, progress: bool = True,
+          keep_results: bool = False, workers: int | None = None):
+    """Run many scenarios and tabulate them.
+
+    Parameters
+    ----------
+    scenarios : sequence of Scenario, or ScenarioSet
+        A list, or what :func:`grid` / :func:`random_overrides` built (its override values
+        become columns).
+    executor : concurrent.futures.Executor, optional
+        Where the runs go: any executor with ``submit`` (``ThreadPoolExecutor``,
+        ``ProcessPoolExecutor``, Dask's ``client.get_executor()``). Default: a thread pool of
+        ``workers`` threads, shut down at the end.
+    progress : bool
+        Show a tqdm progress bar (one tick per finished run).
+    keep_results : bool
+        Add a ``result`` column holding each run's full :class:`SimulationResult`.
+    workers : int, optional
+        Threads of the default pool (default ``os.cpu_count()``); only without ``executor``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per scenario in input order: ``name``, the override columns, then
+        ``SUMMARY_COLUMNS`` (and ``result``). Everything except ``wall_time`` is the same
+        for any executor and number of workers.
+    """
+    import pandas as pd
+    from tqdm.auto import tqdm
+
+    if isinstance(scenarios, Scenario):
+        raise TypeError("scenarios must be a sequence of Scenario; wrap one scenario in a list")
+    overrides = scenarios.overrides if isinstance(scenarios, ScenarioSet) else None
+    scenarios = list(scenarios)
+    for i, scenario in enumerate(scenarios):
+        if not isinstance(scenario, Scenario):
+            raise TypeError(f"scenarios[{i}] must be a Scenario, got {type(scenario).__name__}")
+    if executor is not None and workers is not None:
+        raise TypeError("workers applies to the default thread pool; size your executor instead")
+    if workers is not None and workers < 1:
+        raise ValueError(f"workers must be >= 1, got {workers}")
+
+    owned = executor is None
+    if owned:
+        executor = concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+    outcomes: list[Any] = [None] * len(scenarios)
+    try:
+        futures = {executor.submit(run_one, s, keep_results): i for i, s in enumerate(scenarios)}
+        with tqdm(total=len(scenarios), disable=not progress, desc="sweep", unit="run") as bar:
+            for future in concurrent.futures.as_completed(futures):
+                outcomes[futures[future]] = future.result()
+                bar.update(1)
+    finally:
+        if owned:
+            executor.shutdown(wait=True)
+
+    rows = []
+    for i, (scenario, (summary, _)) in enumerate(zip(scenarios, outcomes)):
+        row = {"name": scenario.name}
+        if overrides is not None:
+            row.update(overrides[i])
+        row.update({column: summary[column] for column in SUMMARY_COLUMNS})
+        rows.append(row)
+    columns = ["name", *(overrides[0] if overrides else []), *SUMMARY_COLUMNS]
+    frame = pd.DataFrame(rows, columns=columns)
+    if keep_results:
+        frame["result"] = pd.Series([result for _, result in outcomes], dtype=object)
+    return frame

@@ -1,0 +1,178 @@
+"""twowheel.sweep: overrides reach the scenario, and the table does not depend on the executor.
+
+200 short scenarios run on a thread pool of 2, on one worker and on a Dask LocalCluster of two
+processes, and give bitwise the same summaries and trajectories; on 2 cores the thread pool is
+at least 1.7x faster than one worker, since simulate() releases the GIL for the C++ run.
+"""
+
+import concurrent.futures
+import math
+import os
+import pickle
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import twowheel as tw
+from conftest import import_or_skip
+from twowheel.sweep import SUMMARY_COLUMNS, grid, random_overrides, set_path
+
+#: Columns that must match bitwise: all but the wall time.
+DETERMINISTIC = [c for c in SUMMARY_COLUMNS if c != "wall_time"]
+
+
+def short_paper(duration=0.5):
+    scenario = tw.paper_scenario()
+    scenario.options.duration = duration
+    return scenario
+
+
+# --- overrides -------------------------------------------------------------------------------
+def test_set_path_reaches_fields_that_the_bindings_return_by_copy():
+    scenario = tw.paper_scenario()
+    # initial_q is returned as a new array and actuators as a tuple of copies: writing into
+    # them in place would be lost, so set_path stores every level back.
+    scenario.options.initial_q[1] = 0.3
+    assert scenario.options.initial_q[1] == 0.05
+    set_path(scenario, "options.initial_q[1]", 0.3)
+    set_path(scenario, "plant.actuators[0].torque_constant", 2.5)
+    set_path(scenario, "controller.compliance.stiffness", 50.0)
+    set_path(scenario, "plant.robot.body_mass", 14.0)
+    assert scenario.options.initial_q[1] == 0.3
+    assert scenario.options.initial_q[2] == 0.8  # the neighbours are kept
+    assert scenario.plant.actuators[0].torque_constant == 2.5
+    assert scenario.plant.actuators[1].torque_constant == 1.0
+    assert scenario.controller.compliance.stiffness == 50.0
+    assert scenario.plant.robot.body_mass == 14.0
+
+
+@pytest.mark.parametrize("path, error", [
+    ("options.durration", AttributeError),
+    ("nmae", AttributeError),
+    ("options..duration", ValueError),
+    ("options.initial_q[x]", ValueError),
+])
+def test_set_path_rejects_unknown_fields_and_malformed_paths(path, error):
+    with pytest.raises(error):
+        set_path(tw.paper_scenario(), path, 1.0)
+
+
+def test_an_override_changes_the_outcome_and_the_base_is_untouched():
+    base = short_paper(1.0)
+    scenarios = grid(base, {"options.initial_q[1]": [0.0, 0.1]})
+    table = tw.sweep(scenarios, progress=False)
+    assert list(table["options.initial_q[1]"]) == [0.0, 0.1]
+    assert table["max_abs_body_angle"][1] > table["max_abs_body_angle"][0] + 0.04
+    assert base.options.initial_q[1] == 0.05
+
+
+def test_grid_is_the_cartesian_product_in_order():
+    base = short_paper()
+    scenarios = grid(base, {"options.duration": [0.2, 0.3], "controller.compliance.stiffness": [50.0, 80.0, 100.0]})
+    assert len(scenarios) == 6
+    assert scenarios.overrides[1] == {"options.duration": 0.2, "controller.compliance.stiffness": 80.0}
+    assert scenarios[4].options.duration == 0.3 and scenarios[4].controller.compliance.stiffness == 80.0
+    assert [s.name for s in scenarios] == [f"paper[{i}]" for i in range(6)]
+
+
+def test_random_overrides_are_reproducible_within_their_ranges():
+    a = random_overrides(short_paper(), 50, seed=3, **{"options.initial_q[1]": (-0.1, 0.1)})
+    b = random_overrides(short_paper(), 50, seed=3, **{"options.initial_q[1]": (-0.1, 0.1)})
+    values = [o["options.initial_q[1]"] for o in a.overrides]
+    assert values == [o["options.initial_q[1]"] for o in b.overrides]
+    assert all(-0.1 <= v <= 0.1 for v in values) and len(set(values)) == 50
+    assert [s.options.initial_q[1] for s in a] == values
+    clone = pickle.loads(pickle.dumps(a))
+    assert clone.overrides == a.overrides and clone[7].options.initial_q[1] == values[7]
+
+
+def test_a_failing_run_is_reported_not_raised():
+    bad = short_paper()
+    bad.options.plant_step = 3e-4  # not a divisor of Ts = 1 ms: simulate raises ValueError
+    table = tw.sweep([short_paper(), bad], progress=False, workers=1)
+    assert pd.isna(table["error"][0]) and "plant_step" in table["error"][1]
+    assert math.isnan(table["duration"][1])
+
+
+def test_sweep_rejects_a_single_scenario_and_workers_with_an_executor():
+    with pytest.raises(TypeError):
+        tw.sweep(short_paper(), progress=False)
+    with concurrent.futures.ThreadPoolExecutor(1) as pool, pytest.raises(TypeError):
+        tw.sweep([short_paper()], executor=pool, workers=2, progress=False)
+
+
+# --- executors -------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def two_hundred():
+    return random_overrides(
+        short_paper(), 200, seed=20261212,
+        **{"options.initial_q[1]": (-0.15, 0.15), "options.duration": (0.3, 0.6),
+           "controller.compliance.stiffness": (50.0, 150.0)},
+    )
+
+
+@pytest.fixture(scope="module")
+def threaded(two_hundred):
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        return tw.sweep(two_hundred, executor=pool, keep_results=True, progress=True)
+
+
+def assert_same(table, reference):
+    pd.testing.assert_frame_equal(table[["name", *two_hundred_paths(), *DETERMINISTIC]],
+                                  reference[["name", *two_hundred_paths(), *DETERMINISTIC]],
+                                  check_exact=True)
+    if "result" in table and "result" in reference:
+        for ours, theirs in zip(table["result"], reference["result"]):
+            np.testing.assert_array_equal(ours.q, theirs.q)
+            np.testing.assert_array_equal(ours.currents, theirs.currents)
+
+
+def two_hundred_paths():
+    return ["options.initial_q[1]", "options.duration", "controller.compliance.stiffness"]
+
+
+def test_the_table_has_one_row_per_scenario_in_input_order(two_hundred, threaded):
+    assert len(threaded) == 200
+    assert list(threaded["name"]) == [s.name for s in two_hundred]
+    assert list(threaded.columns[:4]) == ["name", *two_hundred_paths()]
+    assert threaded["error"].isna().all()
+    np.testing.assert_allclose(threaded["duration"][~threaded["fell"]],
+                               np.floor(threaded["options.duration"][~threaded["fell"]] * 1e3) / 1e3)
+    for row, result in zip(threaded.itertuples(), threaded["result"]):
+        assert row.max_abs_body_angle == np.max(np.abs(result.q[:, 1]))
+
+
+def test_one_worker_gives_bitwise_the_same_table(two_hundred, threaded):
+    assert_same(tw.sweep(two_hundred, workers=1, keep_results=True, progress=False), threaded)
+
+
+def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, threaded):
+    distributed = import_or_skip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        table = tw.sweep(two_hundred, executor=client.get_executor(), keep_results=True,
+                         progress=False)
+    assert_same(table, threaded)
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
+def test_two_threads_are_at_least_1_7_times_faster_than_one():
+    # 5 s runs (~25 ms of C++ each, of which well under 1 ms holds the GIL), so the pool's
+    # overhead is small; best of 3 so that a neighbour's burst on the shared machine does not
+    # decide the ratio.
+    scenarios = grid(short_paper(5.0), {"options.initial_q[1]": list(np.linspace(-0.1, 0.1, 24))})
+
+    def best(**kwargs):
+        times = []
+        for _ in range(3):
+            start = time.perf_counter()
+            tw.sweep(scenarios, progress=False, **kwargs)
+            times.append(time.perf_counter() - start)
+        return min(times)
+
+    one, two = best(workers=1), best(workers=2)
+    print(f"24 runs of 5 s: 1 worker {one:.3f} s, 2 threads {two:.3f} s, speedup {one / two:.2f}")
+    assert one / two >= 1.7
