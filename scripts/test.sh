@@ -6,10 +6,11 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-# System packages: a compiler, CMake's generator and GoogleTest.
+# System packages: a compiler, CMake's generator, GoogleTest and Google Benchmark.
 need_apt=()
 command -v g++ >/dev/null || need_apt+=(g++)
 [ -f /usr/include/gtest/gtest.h ] || need_apt+=(libgtest-dev)
+[ -f /usr/include/benchmark/benchmark.h ] || need_apt+=(libbenchmark-dev)
 if [ ${#need_apt[@]} -gt 0 ]; then
   sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
@@ -37,6 +38,13 @@ echo "== C++ tests (ctest) =="
   -DPython_EXECUTABLE="$python" -Dpybind11_DIR="$("$python" -m pybind11 --cmakedir)"
 "$cmake_bin" --build build/cpp-tests -j "$(nproc)"
 "$ctest_bin" --test-dir build/cpp-tests --output-on-failure -j "$(nproc)"
+
+# The kernel benchmarks (benchmarks/), built in the same tree: one short pass (under a second)
+# proves they build and run; benchmarks/compare.py, run by the Python suite, reads them too.
+echo "== C++ benchmarks (one short pass) =="
+"$cmake_bin" -S . -B build/cpp-tests -DTWOWHEEL_BUILD_BENCHMARKS=ON
+"$cmake_bin" --build build/cpp-tests -j "$(nproc)" --target kernels_benchmark
+build/cpp-tests/benchmarks/kernels_benchmark --benchmark_min_time=0.01
 
 if [ -f pyproject.toml ]; then
   echo "== Python tests (pytest) =="
