@@ -34,16 +34,14 @@ ctest_bin="$(dirname "$cmake_bin")/ctest"
 echo "== C++ tests (ctest) =="
 # The extension is built here too, so the bindings are held to -Wall -Wextra -Werror as well.
 "$cmake_bin" -S . -B build/cpp-tests -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
-  -DTWOWHEEL_WERROR=ON -DTWOWHEEL_BUILD_PYTHON=ON -DPython3_EXECUTABLE="$python" \
+  -DTWOWHEEL_WERROR=ON -DTWOWHEEL_BUILD_BENCHMARKS=ON -DTWOWHEEL_BUILD_PYTHON=ON -DPython3_EXECUTABLE="$python" \
   -DPython_EXECUTABLE="$python" -Dpybind11_DIR="$("$python" -m pybind11 --cmakedir)"
 "$cmake_bin" --build build/cpp-tests -j "$(nproc)"
 "$ctest_bin" --test-dir build/cpp-tests --output-on-failure -j "$(nproc)"
 
-# The kernel benchmarks (benchmarks/), built in the same tree: one short pass (under a second)
-# proves they build and run; benchmarks/compare.py, run by the Python suite, reads them too.
+# The kernel benchmarks (benchmarks/), built above: one short pass (under a second) proves they
+# run; benchmarks/compare.py, run by the Python suite, reads them too.
 echo "== C++ benchmarks (one short pass) =="
-"$cmake_bin" -S . -B build/cpp-tests -DTWOWHEEL_BUILD_BENCHMARKS=ON
-"$cmake_bin" --build build/cpp-tests -j "$(nproc)" --target kernels_benchmark
 build/cpp-tests/benchmarks/kernels_benchmark --benchmark_min_time=0.01
 
 if [ -f pyproject.toml ]; then
