@@ -94,20 +94,38 @@ RobotModel::Trig RobotModel::trig(const Vector5& q, const CentrePathPoint& path)
 
 Matrix5 RobotModel::mass_matrix(const Trig& t) const {
   const double tx = t.tangent.x(), tz = t.tangent.y();
-  Matrix5 ma;
-  ma(0, 0) = total_mass_ * t.tangent.squaredNorm() + params_.wheel_inertia;
+  // Ma in P = (φ, α0..α3); index 0 is φ, 1 + j is α_j.
+  double ma[5][5];
+  ma[0][0] = total_mass_ * t.tangent.squaredNorm() + params_.wheel_inertia;
   for (int i = 0; i < 4; ++i) {
-    ma(0, 1 + i) = ma(1 + i, 0) = outboard_mass_[i] * length_[i] * (tx * t.c[i] - tz * t.s[i]);
+    ma[0][1 + i] = ma[1 + i][0] = outboard_mass_[i] * length_[i] * (tx * t.c[i] - tz * t.s[i]);
     for (int j = i; j < 4; ++j) {
       const double cos_ij = t.c[i] * t.c[j] + t.s[i] * t.s[j];
-      ma(1 + i, 1 + j) = ma(1 + j, 1 + i) = outboard_mass_[j] * length_[i] * length_[j] * cos_ij;
+      ma[1 + i][1 + j] = ma[1 + j][1 + i] = outboard_mass_[j] * length_[i] * length_[j] * cos_ij;
     }
-    ma(1 + i, 1 + i) += inertia_[i];
+    ma[1 + i][1 + i] += inertia_[i];
   }
-  const Matrix5& tmap = coordinate_map();
-  Matrix5 m = tmap.transpose() * ma * tmap;
-  // The product is symmetric only up to round-off; make it exactly so.
-  m.triangularView<Eigen::StrictlyLower>() = m.transpose();
+  // M = Tᵀ Ma T without the products: q_j (j >= 2) moves α_{j-1}..α3, θ0 moves φ and every α,
+  // θw moves φ alone, so M sums blocks of Ma. row[l] = Σ_{b>=l} Ma(φ, b) and
+  // corner[k][l] = Σ_{a>=k, b>=l} Ma(a, b) over the α indices.
+  double row[6] = {0, 0, 0, 0, 0, 0};
+  double corner[6][6] = {};
+  for (int l = 4; l >= 1; --l) row[l] = row[l + 1] + ma[0][l];
+  for (int k = 4; k >= 1; --k) {
+    for (int l = 4; l >= k; --l) {
+      corner[k][l] = ma[k][l] + corner[k + 1][l] + corner[k][l + 1] - corner[k + 1][l + 1];
+      corner[l][k] = corner[k][l];
+    }
+  }
+  Matrix5 m;
+  m(kWheel, kWheel) = ma[0][0];
+  m(kWheel, kBody) = m(kBody, kWheel) = ma[0][0] + row[1];
+  m(kBody, kBody) = ma[0][0] + 2.0 * row[1] + corner[1][1];
+  for (int j = kArm1; j <= kArm3; ++j) {
+    m(kWheel, j) = m(j, kWheel) = row[j];
+    m(kBody, j) = m(j, kBody) = row[j] + corner[1][j];
+    for (int i = kArm1; i <= j; ++i) m(i, j) = m(j, i) = corner[i][j];
+  }
   m(kWheel, kWheel) += params_.rotor_inertias[0];
   for (int i = 0; i < 3; ++i) m(kArm1 + i, kArm1 + i) += params_.rotor_inertias[1 + i];
   return m;
@@ -199,10 +217,11 @@ Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const 
                                      double wheel_force, const CentrePathPoint& path) const {
   require_finite(tau, "tau");
   require_finite(wheel_force, "wheel_force");
-  const DynamicsTerms terms = dynamics_terms(q, dq, path);
-  const Vector5 rhs =
-      tau + wheel_force * wheel_jacobian(path) - terms.coriolis_centrifugal - terms.gravity;
-  return require_finite_result(Vector5(terms.mass_matrix.llt().solve(rhs)), "forward_dynamics");
+  const Trig t = trig(q, path);
+  require_finite(dq, "dq");
+  // Only the result is checked: a non-finite M, H or G would make it non-finite too.
+  const Vector5 rhs = tau + wheel_force * wheel_jacobian(path) - coriolis_centrifugal(t, dq) - gravity(t);
+  return require_finite_result(Vector5(mass_matrix(t).llt().solve(rhs)), "forward_dynamics");
 }
 
 Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq,

@@ -35,6 +35,8 @@ void require_non_negative(double value, const char* name);
 /// first offending index and value.
 template <class Derived>
 void require_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
+  // x − x is 0 for finite x and NaN otherwise: one vectorizable pass for the common case.
+  if ((v.derived().array() - v.derived().array() == 0.0).all()) return;
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     const double x = v.derived().data()[i];
     if (!(x - x == 0.0)) {  // false exactly for nan and ±inf
@@ -48,6 +50,7 @@ void require_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
 /// finite inputs overflowed (e.g. velocities of 1e200 rad/s squared).
 template <class Derived>
 const Derived& require_finite_result(const Eigen::MatrixBase<Derived>& result, const char* what) {
+  if ((result.derived().array() - result.derived().array() == 0.0).all()) return result.derived();
   for (Eigen::Index i = 0; i < result.size(); ++i) {
     const double x = result.derived().data()[i];
     if (!(x - x == 0.0)) {
