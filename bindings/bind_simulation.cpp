@@ -568,9 +568,23 @@ array. :func:`twowheel.simulate` wraps it in a SimulationResult.
   log.def_readonly("sample_time", &SimulationLog::sample_time, "s.");
   log.def_readonly("plant_step", &SimulationLog::plant_step, "s.");
 
-  m.def("_simulate", &simulate, py::arg("plant"), py::arg("controller"), py::arg("environment"),
-        py::arg("options"), py::arg("floor") = FloorProfile(),
-        py::call_guard<py::gil_scoped_release>(), R"doc(
+  m.def(
+      "_simulate",
+      [](const PlantParams& plant, Controller& controller, Environment& environment,
+         const SimulationOptions& options, const FloorProfile& floor, const py::object& progress) {
+        ProgressCallback report;
+        if (!progress.is_none()) {
+          // Called without the GIL (the run releases it); take it for the Python call.
+          report = [&progress](long done, long total) {
+            py::gil_scoped_acquire gil;
+            progress(done, total);
+          };
+        }
+        py::gil_scoped_release release;
+        return simulate(plant, controller, environment, options, floor, report);
+      },
+      py::arg("plant"), py::arg("controller"), py::arg("environment"), py::arg("options"),
+      py::arg("floor") = FloorProfile(), py::arg("progress") = py::none(), R"doc(
 Run a controller against the plant (the GIL is released; Python overrides take it back).
 
 Parameters
@@ -581,6 +595,8 @@ environment : Environment
 options : SimulationOptions
 floor : FloorProfile, optional
     The floor the wheel rolls on (flat by default).
+progress : callable, optional
+    Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
 
 Returns
 -------

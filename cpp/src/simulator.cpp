@@ -119,7 +119,8 @@ constexpr SimulationLog::Matrix SimulationLog::*kMatrices[] = {
 }  // namespace
 
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
-                       const SimulationOptions& options, const FloorProfile& floor) {
+                       const SimulationOptions& options, const FloorProfile& floor,
+                       const ProgressCallback& progress) {
   plant.validate();
   const double ts = controller.sample_time();
   options.validate(ts);
@@ -228,6 +229,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
       break;
     }
     if (k + 1 == samples) break;
+    if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
     for (long i = 0; i < substeps; ++i) {
       contact.step(t + static_cast<double>(i) * h, x, h, forces);
     }
@@ -240,6 +242,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
       }
     }
   }
+  if (progress) progress(logged, samples);
   log.impact_count = contact.impact_count();
   log.impact_energy_loss = contact.impact_energy_loss();
   const long n = logged;

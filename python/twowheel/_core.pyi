@@ -2689,7 +2689,7 @@ class ArmCogController:
         """
         ẍ' applied, (2,) m/s².
         """
-def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ...) -> SimulationLog:
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
     
@@ -2701,6 +2701,8 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
     options : SimulationOptions
     floor : FloorProfile, optional
         The floor the wheel rolls on (flat by default).
+    progress : callable, optional
+        Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
     
     Returns
     -------

@@ -38,19 +38,23 @@ def _run_and_report(scenario, out: Path, stem: str) -> None:
     from ._files import atomic_path
     from .simulation import simulate
 
-    result = simulate(scenario)
+    result = simulate(scenario, progress=True)
     summary = {
         "scenario": scenario.name,
         "duration_s": float(result.time[-1]),
+        "outcome": result.outcome,
         "fell": result.fell,
         "fall_time_s": result.fall_time,
+        "left_floor_time_s": result.left_floor_time,
         "peak_body_angle_rad": float(abs(result.body_angle).max()),
         "peak_wheel_force_N": float(abs(result.wheel_force).max()),
         "peak_wheel_torque_Nm": float(abs(result.wheel_torque).max()),
         "travel_m": float(result.wheel_position[-1] - result.wheel_position[0]),
     }
     print(f"Scenario {scenario.name!r}: {summary['duration_s']:.2f} s simulated, "
-          + (f"the robot FELL at {result.fall_time:.3f} s." if result.fell else "the robot stayed up."))
+          + (f"the robot FELL at {result.fall_time:.3f} s." if result.fell else
+             f"the wheel LEFT THE FLOOR at {result.left_floor_time:.3f} s." if result.left_floor else
+             "the robot stayed up."))
     print(f"  peak |θ0| {summary['peak_body_angle_rad']:.4f} rad; "
           f"peak contact force {summary['peak_wheel_force_N']:.1f} N; travel {summary['travel_m']:.3f} m")
     axes = result.plot()
@@ -67,6 +71,26 @@ def _simulate(args: argparse.Namespace) -> int:
 
     scenario = load_scenario(args.scenario)
     _run_and_report(scenario, Path(args.out), Path(args.scenario).stem)
+    return 0
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    from .reproduce import reproduce
+
+    summary = reproduce(args.out, format=args.format, experiment=not args.no_experiment,
+                        progress=True, log=lambda line: print(line, flush=True))
+    paper = summary["paper_simulation"]
+    print(f"Paper simulation: {paper['outcome']}; peak environment torque {paper['peak_environment_torque_Nm']:.2f} N·m, "
+          f"RTOB RMS error {paper['rtob_tracking_rms_fraction_of_peak']:.2%} of it; "
+          f"peak |θ0| {paper['peak_passive_angle_rad']:.3f} rad")
+    for controller, outcome in summary.get("experiment", {}).items():
+        print(f"Experiment, {controller}: {outcome['description']}")
+    sweep = summary.get("step_height_sweep")
+    if sweep:
+        for controller in ("pd", "compliant"):
+            height = sweep[f"{controller}_first_failing_height_m"]
+            print(f"Step-height sweep, {controller}: "
+                  + (f"first fails at {height * 1e3:g} mm" if height else "got over every height swept"))
     return 0
 
 
@@ -135,6 +159,11 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("scenario", help="a TOML scenario file")
     sim.add_argument("--out", default="twowheel-out", help="folder for the figure and summary (default: %(default)s)")
     sim.set_defaults(handler=_simulate)
+    rep = commands.add_parser("reproduce", help="the paper's figures, the carpet experiment and the step-height sweep")
+    rep.add_argument("--out", default="twowheel-reproduce", help="folder for figures and summary.json (default: %(default)s)")
+    rep.add_argument("--format", choices=("png", "pdf"), default="png", help="figure format (default: %(default)s)")
+    rep.add_argument("--no-experiment", action="store_true", help="only the paper's simulation (Fig. 12-16)")
+    rep.set_defaults(handler=_reproduce)
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")
     fit.add_argument("--json", action="store_true", help="print the fit as JSON")

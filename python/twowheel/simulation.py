@@ -270,8 +270,17 @@ def _controller_for(scenario: Scenario) -> Controller:
     )
 
 
-def simulate(scenario: Scenario | None = None) -> SimulationResult:
+def simulate(scenario: Scenario | None = None, progress: bool | Any = False) -> SimulationResult:
     """Run a scenario (the paper's by default) and return its result.
+
+    Parameters
+    ----------
+    scenario : Scenario, optional
+        The paper's (:func:`paper_scenario`) by default.
+    progress : bool or callable, optional
+        True: a tqdm progress bar in simulated seconds, shown only once the run has taken
+        more than a second. A callable is called as ``progress(samples_done, samples_total)``
+        every 1000 samples and at the end.
 
     Raises
     ------
@@ -287,7 +296,30 @@ def simulate(scenario: Scenario | None = None) -> SimulationResult:
     controller = _controller_for(scenario)
     if not isinstance(scenario.floor, FloorProfile):
         raise TypeError(f"scenario.floor must be a FloorProfile, got {type(scenario.floor).__name__}")
-    log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options, scenario.floor)
+    bar = None
+    if progress is True:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=round(scenario.options.duration, 3), unit="s", desc=scenario.name, delay=1.0,
+                   bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}]")
+        sample_time = controller.sample_time()
+
+        def report(done: int, total: int) -> None:
+            bar.update(round(done * sample_time, 3) - bar.n)  # update() honours the delay
+
+        callback = report
+    elif progress is False or progress is None:
+        callback = None
+    elif callable(progress):
+        callback = progress
+    else:
+        raise TypeError(f"progress must be a bool or a callable, got {type(progress).__name__}")
+    try:
+        log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options,
+                              scenario.floor, callback)
+    finally:
+        if bar is not None:
+            bar.close()
     radius = scenario.plant.robot.wheel_radius
     q = log.q
     env_force = log.environment_force_estimate

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "twowheel/actuator.hpp"
@@ -85,7 +86,12 @@ struct SimulationLog {
 /// bad options and SimulationError if a current or the state becomes non-finite (naming the
 /// step, the time and the signal). A fall and a wheel leaving the floor are outcomes: the log
 /// ends at the first sample with |θ0| > fall_angle or a negative normal force.
+/// `progress`, if set, is called with (samples done, samples in all) every kProgressInterval
+/// samples and once at the end; it may throw to stop the run.
+using ProgressCallback = std::function<void(long done, long total)>;
+inline constexpr long kProgressInterval = 1000;
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
-                       const SimulationOptions& options, const FloorProfile& floor = FloorProfile());
+                       const SimulationOptions& options, const FloorProfile& floor = FloorProfile(),
+                       const ProgressCallback& progress = nullptr);
 
 }  // namespace twowheel

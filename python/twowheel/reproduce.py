@@ -1,0 +1,433 @@
+"""Reproduce the paper's results: the simulation figures (Fig. 12-16), the experiment over
+carpets in simulation (Fig. 18-22 analogues), and the step height at which each wheel
+controller stops getting over.
+
+Each figure has its own function taking the run(s) and returning a matplotlib Figure;
+:func:`reproduce` runs everything and writes the figures and ``summary.json`` into a folder
+(what ``twowheel reproduce`` does). The numbers in the summary are computed from the runs, never
+typed in: see docs/reproduce.md for what they were when this was written.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ._files import atomic_path
+from .experiment import CONTROLLERS, CrossingOutcome, carpet_floor, crossing_outcome, crossing_scenario
+from .simulation import Scenario, SimulationResult, paper_scenario, simulate
+
+FORMATS = ("png", "pdf")
+CONTACT_START, CONTACT_END = 4.5, 5.0  # s, the paper's force injection (Table 5)
+CARPET_HEIGHT = 0.01  # m, the experiment's carpets
+SWEEP_HEIGHTS = tuple(np.round(np.arange(0.002, 0.0161, 0.002), 4))  # m
+
+
+# --- the paper's simulation (§6A) -------------------------------------------------------------
+
+
+@dataclass
+class PaperRun:
+    """The paper's simulation and what the figures need from it."""
+
+    scenario: Scenario
+    result: SimulationResult
+
+    @property
+    def true_reaction_torque(self) -> np.ndarray:
+        """The torque the contact exerts back on the wheel joint, ``−R·F`` (N·m), (n,): what
+        the reaction torque observer estimates (τ̂_reac)."""
+        return -self.scenario.plant.robot.wheel_radius * self.result.wheel_force
+
+    @property
+    def rtob_gain(self) -> float:
+        """The observer's cut-off g, rad/s."""
+        return float(self.scenario.controller.rtob_gain)
+
+    def lagged_true_reaction_torque(self) -> np.ndarray:
+        """The true torque through the observer's own first-order lag g/(s + g), discretized
+        exactly at the sample time (what a perfect observer of that bandwidth reports)."""
+        a = math.exp(-self.rtob_gain * self.result.sample_time)
+        signal = self.true_reaction_torque
+        out = np.zeros_like(signal)
+        for k in range(1, signal.size):
+            out[k] = a * out[k - 1] + (1.0 - a) * signal[k]
+        return out
+
+
+def run_paper_simulation(progress: bool = False) -> PaperRun:
+    """The paper's simulation: Table 5 environment, Table 7 gains, contact 4.5-5.0 s, 10 s."""
+    scenario = paper_scenario()
+    return PaperRun(scenario, simulate(scenario, progress=progress))
+
+
+def paper_summary(run: PaperRun) -> dict[str, Any]:
+    """The key numbers of the paper's simulation (SI units; names say which)."""
+    r = run.result
+    t = r.time
+    true = run.true_reaction_torque
+    lagged = run.lagged_true_reaction_torque()
+    window = (t >= CONTACT_START) & (t < CONTACT_END + 0.5)
+    peak = float(np.max(np.abs(true[window])))
+    rms = float(np.sqrt(np.mean((r.reaction_torque_estimate[window] - lagged[window]) ** 2)))
+    theta0 = r.body_angle
+    before = float(theta0[np.searchsorted(t, CONTACT_START) - 1])
+    # Recovered: from this time on θ0 stays within 1 mrad of its value before the contact.
+    tolerance = 1e-3
+    away = np.flatnonzero((t >= CONTACT_START) & (np.abs(theta0 - before) > tolerance))
+    recovered_at = float(t[away[-1] + 1]) if away.size and away[-1] + 1 < t.size else (
+        None if away.size else CONTACT_START)
+    cog_error = np.abs(r.arm_cog - r.arm_cog_command)
+    settled = t >= 1.0
+    return {
+        "duration_s": float(t[-1]),
+        "outcome": r.outcome,
+        "peak_environment_torque_Nm": peak,
+        "peak_contact_force_N": float(np.max(np.abs(r.wheel_force))),
+        "rtob_cutoff_rad_s": run.rtob_gain,
+        "rtob_tracking_rms_Nm": rms,
+        "rtob_tracking_rms_fraction_of_peak": rms / peak,
+        "peak_passive_angle_rad": float(np.max(np.abs(theta0))),
+        "peak_passive_angle_during_contact_rad": float(np.max(np.abs(theta0[window]))),
+        "fall_angle_rad": float(run.scenario.options.fall_angle),
+        "passive_angle_before_contact_rad": before,
+        "recovery_tolerance_rad": tolerance,
+        "recovery_time_s": None if recovered_at is None else recovered_at - CONTACT_END,
+        # After the first second's transient from the tilted start; the band is 1 % of the
+        # virtual pendulum's length l_d.
+        "cog_deviation_x_m": float(np.max(cog_error[settled, 0])),
+        "cog_deviation_z_m": float(np.max(cog_error[settled, 1])),
+        "cog_band_m": float(0.01 * np.mean(r.pendulum_length[settled])),
+    }
+
+
+def _new_axes(figsize=(6.4, 3.6)):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
+    return fig, ax
+
+
+def _shade_contact(ax) -> None:
+    ax.axvspan(CONTACT_START, CONTACT_END, color="0.9", zorder=0, label="contact 4.5-5.0 s")
+
+
+def fig12_environment_torque(run: PaperRun):
+    """Fig. 12: the contact model's torque on the wheel joint against the RTOB estimate."""
+    fig, ax = _new_axes()
+    r = run.result
+    _shade_contact(ax)
+    ax.plot(r.time, run.true_reaction_torque, label="contact model, −R·F (N·m)")
+    ax.plot(r.time, r.reaction_torque_estimate, "--", label="RTOB estimate τ̂_reac")
+    ax.set_xlim(4.0, 6.5)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("environment torque (N·m)")
+    ax.set_title("Fig. 12: environment torque and its RTOB estimate")
+    ax.legend(loc="best")
+    return fig
+
+
+def fig13_wheel_torque(run: PaperRun):
+    """Fig. 13: the wheel motor's torque."""
+    fig, ax = _new_axes()
+    r = run.result
+    _shade_contact(ax)
+    ax.plot(r.time, r.wheel_torque, label="wheel motor torque")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("wheel motor torque (N·m)")
+    ax.set_title("Fig. 13: wheel motor torque")
+    ax.legend(loc="best")
+    return fig
+
+
+def fig14_passive_angle(run: PaperRun):
+    """Fig. 14: the passive body joint's angle θ0."""
+    fig, ax = _new_axes()
+    r = run.result
+    _shade_contact(ax)
+    ax.plot(r.time, r.body_angle, label="θ0")
+    ax.plot(r.time, r.body_angle_command, "--", label="θ0 command")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("passive joint angle θ0 (rad)")
+    ax.set_title("Fig. 14: passive joint angle")
+    ax.legend(loc="best")
+    return fig
+
+
+def _cog_figure(run: PaperRun, axis: int, title: str):
+    fig, ax = _new_axes()
+    r = run.result
+    _shade_contact(ax)
+    name = "xz"[axis]
+    ax.plot(r.time, r.arm_cog[:, axis], label=f"{name} of the pendulum's COG")
+    ax.plot(r.time, r.arm_cog_command[:, axis], "--", label="command")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"COG {name} relative to the shoulder (m)")
+    ax.set_title(title)
+    ax.legend(loc="best")
+    return fig
+
+
+def fig15_cog_x(run: PaperRun):
+    """Fig. 15: x of the virtual second pendulum's COG (the arm's COG relative to the
+    shoulder), the command dashed."""
+    return _cog_figure(run, 0, "Fig. 15: COG x")
+
+
+def fig16_cog_z(run: PaperRun):
+    """Fig. 16: z of the virtual second pendulum's COG, the command dashed."""
+    return _cog_figure(run, 1, "Fig. 16: COG z")
+
+
+PAPER_FIGURES: dict[str, Callable[[PaperRun], Any]] = {
+    "fig12_environment_torque": fig12_environment_torque,
+    "fig13_wheel_torque": fig13_wheel_torque,
+    "fig14_passive_angle": fig14_passive_angle,
+    "fig15_cog_x": fig15_cog_x,
+    "fig16_cog_z": fig16_cog_z,
+}
+
+
+# --- the experiment (§6B) in simulation --------------------------------------------------------
+
+
+@dataclass
+class ExperimentRun:
+    """One controller's run over the carpets."""
+
+    controller: str
+    scenario: Scenario
+    result: SimulationResult
+    outcome: CrossingOutcome
+
+
+def run_experiment(height: float = CARPET_HEIGHT, progress: bool = False) -> dict[str, ExperimentRun]:
+    """Both controllers (conventional PD, compliant wheel) over two carpets of ``height`` m."""
+    runs = {}
+    for controller in CONTROLLERS:
+        scenario = crossing_scenario(controller, carpet_floor(height))
+        result = simulate(scenario, progress=progress)
+        runs[controller] = ExperimentRun(controller, scenario, result, crossing_outcome(result, scenario.floor))
+    return runs
+
+
+_LABELS = {"pd": "conventional PD", "compliant": "compliant wheel"}
+
+
+def _shade_carpets(ax, floor, run: ExperimentRun) -> None:
+    """Shade the times the axle is over a carpet."""
+    x = run.result.wheel_centre[:, 0]
+    over = floor.height(x) > 1e-9
+    edges = np.flatnonzero(np.diff(over.astype(int)))
+    t = run.result.time
+    starts = [t[0]] if over[0] else []
+    starts += [t[i + 1] for i in edges if not over[i]]
+    ends = [t[i] for i in edges if over[i]] + ([t[-1]] if over[-1] else [])
+    for a, b in zip(starts, ends):
+        ax.axvspan(a, b, color=f"C{CONTROLLERS.index(run.controller)}", alpha=0.08, zorder=0)
+
+
+def _experiment_figure(runs: dict[str, ExperimentRun], signal: Callable[[ExperimentRun], np.ndarray],
+                       ylabel: str, title: str, reference: Callable[[ExperimentRun], np.ndarray] | None = None):
+    fig, ax = _new_axes((6.4, 4.0))
+    for controller, run in runs.items():
+        color = f"C{CONTROLLERS.index(controller)}"
+        ax.plot(run.result.time, signal(run), color=color,
+                label=f"{_LABELS[controller]}: {run.outcome.describe()}")
+        if reference is not None:
+            ax.plot(run.result.time, reference(run), "--", color=color, linewidth=0.8)
+        _shade_carpets(ax, run.scenario.floor, run)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def fig18_incline_angle(runs):
+    """Fig. 18 analogue: the body's incline θ0 (rad) for both controllers; shading: axle over a
+    carpet."""
+    return _experiment_figure(runs, lambda r: r.result.body_angle, "incline angle θ0 (rad)",
+                              "Fig. 18 (simulated): incline angle over the carpets")
+
+
+def fig19_reaction_torque(runs):
+    """Fig. 19 analogue: the RTOB's reaction torque estimate (N·m), and (dashed) the floor's true
+    torque on the wheel about the axle."""
+    return _experiment_figure(runs, lambda r: r.result.reaction_torque_estimate, "reaction torque (N·m)",
+                              "Fig. 19 (simulated): RTOB estimate (solid), floor torque (dashed)",
+                              reference=lambda r: r.result.floor_axle_torque)
+
+
+def fig20_position(runs):
+    """Fig. 20 analogue: the axle's x (m), the motion reference dashed."""
+    return _experiment_figure(runs, lambda r: r.result.wheel_centre[:, 0], "wheel position x (m)",
+                              "Fig. 20 (simulated): position, reference dashed",
+                              reference=lambda r: r.result.wheel_centre[0, 0] + np.nan_to_num(r.result.reference_position))
+
+
+def fig21_cog_x(runs):
+    """Fig. 21 analogue: x of the arm's COG relative to the shoulder (m), command dashed."""
+    return _experiment_figure(runs, lambda r: r.result.arm_cog[:, 0], "COG x relative to the shoulder (m)",
+                              "Fig. 21 (simulated): COG x, command dashed",
+                              reference=lambda r: r.result.arm_cog_command[:, 0])
+
+
+def fig22_cog_z(runs):
+    """Fig. 22 analogue: z of the arm's COG relative to the shoulder (m), command dashed."""
+    return _experiment_figure(runs, lambda r: r.result.arm_cog[:, 1], "COG z relative to the shoulder (m)",
+                              "Fig. 22 (simulated): COG z, command dashed",
+                              reference=lambda r: r.result.arm_cog_command[:, 1])
+
+
+EXPERIMENT_FIGURES: dict[str, Callable[[dict], Any]] = {
+    "fig18_incline_angle": fig18_incline_angle,
+    "fig19_reaction_torque": fig19_reaction_torque,
+    "fig20_position": fig20_position,
+    "fig21_cog_x": fig21_cog_x,
+    "fig22_cog_z": fig22_cog_z,
+}
+
+
+def experiment_summary(runs: dict[str, ExperimentRun]) -> dict[str, Any]:
+    out = {}
+    for controller, run in runs.items():
+        o = run.outcome
+        out[controller] = {
+            "passed": o.passed,
+            "outcome": o.outcome,
+            "description": o.describe(),
+            "end_time_s": o.end_time,
+            "final_x_m": o.final_x,
+            "max_incline_angle_rad": o.max_body_angle,
+            "impacts": o.impacts,
+            "carpet_height_m": float(run.scenario.floor.features[0]["height"]),
+        }
+    return out
+
+
+def step_height_sweep(heights: Sequence[float] = SWEEP_HEIGHTS, executor=None, progress: bool = False):
+    """Both controllers over the carpets at each height (m), run in parallel by
+    :func:`twowheel.sweep`. Returns a DataFrame: controller, height_m, passed, outcome,
+    final_x_m, max_incline_angle_rad."""
+    import pandas as pd
+
+    from .sweep import sweep
+
+    scenarios, keys = [], []
+    for height in heights:
+        for controller in CONTROLLERS:
+            scenario = crossing_scenario(controller, carpet_floor(float(height)))
+            scenario.name = f"{controller} h={height:g}"
+            scenarios.append(scenario)
+            keys.append((controller, float(height)))
+    table = sweep(scenarios, executor=executor, progress=progress, keep_results=True)
+    rows = []
+    for (controller, height), scenario, result in zip(keys, scenarios, table["result"]):
+        o = crossing_outcome(result, scenario.floor)
+        rows.append({"controller": controller, "height_m": height, "passed": o.passed, "outcome": o.outcome,
+                     "final_x_m": o.final_x, "max_incline_angle_rad": o.max_body_angle})
+    return pd.DataFrame(rows)
+
+
+def first_failing_height(table, controller: str) -> float | None:
+    """The lowest swept height (m) at which ``controller`` did not get over (None: passed all)."""
+    rows = table[(table.controller == controller) & ~table.passed]
+    return None if rows.empty else float(rows.height_m.min())
+
+
+def fig_step_height_sweep(table):
+    """Final position (m) against carpet height (mm) for both controllers; filled markers
+    passed, open ones did not."""
+    fig, ax = _new_axes((6.4, 4.0))
+    for controller in CONTROLLERS:
+        rows = table[table.controller == controller]
+        color = f"C{CONTROLLERS.index(controller)}"
+        ax.plot(rows.height_m * 1e3, rows.final_x_m, "-", color=color, label=_LABELS[controller])
+        passed = rows[rows.passed]
+        failed = rows[~rows.passed]
+        ax.plot(passed.height_m * 1e3, passed.final_x_m, "o", color=color)
+        ax.plot(failed.height_m * 1e3, failed.final_x_m, "o", mfc="white", color=color)
+    ax.plot([], [], "ko", label="got over both carpets")
+    ax.plot([], [], "ko", mfc="white", label="did not")
+    ax.set_xlabel("carpet height (mm)")
+    ax.set_ylabel("final wheel position x (m)")
+    ax.set_title("Step-height sweep: where each controller stops getting over")
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+# --- everything --------------------------------------------------------------------------------
+
+
+def _save(fig, path: Path, fmt: str) -> Path:
+    import matplotlib.pyplot as plt
+
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format=fmt, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", experiment: bool = True,
+              sweep_heights: Sequence[float] | None = SWEEP_HEIGHTS, progress: bool = False,
+              log: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Run the paper's simulation (and, by default, the experiment and the step-height sweep),
+    write every figure as ``<out>/figNN_<name>.<format>`` and ``<out>/summary.json``, and return
+    the summary.
+
+    Parameters
+    ----------
+    out : str or Path
+        The folder (created if needed).
+    format : {"png", "pdf"}
+    experiment : bool
+        Also run the carpet experiment (Fig. 18-22 analogues).
+    sweep_heights : sequence of float or None
+        Carpet heights (m) for the sweep; None or empty skips it.
+    progress : bool
+        Progress bars for the runs.
+    log : callable, optional
+        Called with one line of text per step (the CLI prints them).
+    """
+    if format not in FORMATS:
+        raise ValueError(f"format must be one of {FORMATS}, got {format!r}")
+    out = Path(out)
+    say = log or (lambda line: None)
+    files: list[str] = []
+
+    say("the paper's simulation (Tables 5-7, contact 4.5-5.0 s) ...")
+    paper = run_paper_simulation(progress=progress)
+    summary: dict[str, Any] = {"paper_simulation": paper_summary(paper)}
+    for name, figure in PAPER_FIGURES.items():
+        files.append(_save(figure(paper), out / f"{name}.{format}", format).name)
+
+    if experiment:
+        say(f"the experiment: both controllers over two {CARPET_HEIGHT * 1e3:g} mm carpets ...")
+        runs = run_experiment(progress=progress)
+        summary["experiment"] = experiment_summary(runs)
+        for name, figure in EXPERIMENT_FIGURES.items():
+            files.append(_save(figure(runs), out / f"{name}.{format}", format).name)
+        if sweep_heights is not None and len(sweep_heights):
+            say(f"the step-height sweep ({len(sweep_heights)} heights x 2 controllers) ...")
+            table = step_height_sweep(sweep_heights, progress=progress)
+            summary["step_height_sweep"] = {
+                "heights_m": [float(h) for h in sweep_heights],
+                **{f"{c}_passed": [bool(v) for v in table[table.controller == c].passed] for c in CONTROLLERS},
+                **{f"{c}_first_failing_height_m": first_failing_height(table, c) for c in CONTROLLERS},
+            }
+            files.append(_save(fig_step_height_sweep(table), out / f"step_height_sweep.{format}", format).name)
+    summary["files"] = files
+    with atomic_path(out / "summary.json") as tmp:
+        tmp.write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    say(f"wrote {len(files)} figures and summary.json to {out}")
+    return summary

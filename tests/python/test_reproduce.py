@@ -1,0 +1,103 @@
+"""`twowheel reproduce` as a user runs it: the files, and the paper's claims checked from
+summary.json."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from twowheel import reproduce as rp
+
+PAPER_FIGURES = ["fig12_environment_torque", "fig13_wheel_torque", "fig14_passive_angle", "fig15_cog_x", "fig16_cog_z"]
+EXPERIMENT_FIGURES = ["fig18_incline_angle", "fig19_reaction_torque", "fig20_position", "fig21_cog_x", "fig22_cog_z"]
+
+
+def _console_script() -> list[str]:
+    script = shutil.which("twowheel")
+    return [script] if script else [sys.executable, "-m", "twowheel.cli"]
+
+
+@pytest.fixture(scope="module")
+def reproduced(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduce")
+    completed = subprocess.run([*_console_script(), "reproduce", "--out", str(out)], capture_output=True, text=True,
+                               timeout=600, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert completed.returncode == 0, completed.stderr
+    return out, json.loads((out / "summary.json").read_text()), completed.stdout
+
+
+def test_every_figure_is_written_with_its_number_in_the_name(reproduced):
+    out, summary, _ = reproduced
+    expected = [f"{name}.png" for name in PAPER_FIGURES + EXPERIMENT_FIGURES] + ["step_height_sweep.png"]
+    assert summary["files"] == expected
+    for name in expected:
+        data = (out / name).read_bytes()
+        assert data.startswith(b"\x89PNG") and len(data) > 5000, name
+    assert not [p for p in out.iterdir() if p.name.startswith(".")], "temporary files left behind"
+
+
+def test_rtob_tracks_the_contact_torque_after_its_lag(reproduced):
+    paper = reproduced[1]["paper_simulation"]
+    assert paper["peak_environment_torque_Nm"] > 5.0  # the contact did happen
+    assert paper["rtob_tracking_rms_fraction_of_peak"] < 0.05
+
+
+def test_passive_angle_stays_below_the_fall_limit_and_recovers(reproduced):
+    paper = reproduced[1]["paper_simulation"]
+    assert paper["outcome"] == "completed"
+    assert paper["peak_passive_angle_rad"] < paper["fall_angle_rad"]
+    assert paper["recovery_time_s"] is not None and paper["recovery_time_s"] < 5.0
+
+
+def test_cog_stays_within_its_command_band(reproduced):
+    paper = reproduced[1]["paper_simulation"]
+    assert paper["cog_deviation_x_m"] < paper["cog_band_m"]
+    assert paper["cog_deviation_z_m"] < paper["cog_band_m"]
+
+
+def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
+    # The paper: the conventional PD failed to get over the carpets, the compliant wheel
+    # passed. This model (docs/reproduce.md): over 1 cm carpets both pass after several
+    # attempts at the first edge, and both first fail at 14 mm.
+    summary = reproduced[1]
+    for controller in ("pd", "compliant"):
+        outcome = summary["experiment"][controller]
+        assert outcome["passed"], outcome
+        assert outcome["impacts"] >= 4
+    sweep = summary["step_height_sweep"]
+    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.014)
+    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.014)
+    assert sweep["pd_passed"][0] and sweep["compliant_passed"][0]
+
+
+def test_the_command_prints_the_outcomes(reproduced):
+    stdout = reproduced[2]
+    assert "Experiment, pd: passed" in stdout
+    assert re.search(r"RTOB RMS error \d+\.\d+% of it", stdout)
+
+
+def test_pdf_format_and_the_paper_figures_alone(tmp_path):
+    summary = rp.reproduce(tmp_path, format="pdf", experiment=False)
+    assert summary["files"] == [f"{name}.pdf" for name in PAPER_FIGURES]
+    assert all((tmp_path / f).read_bytes().startswith(b"%PDF") for f in summary["files"])
+    with pytest.raises(ValueError, match="format must be one of"):
+        rp.reproduce(tmp_path, format="svg")
+
+
+def test_every_figure_has_labelled_axes_with_units():
+    run = rp.run_paper_simulation()
+    runs = rp.run_experiment(height=0.004)
+    figures = [f(run) for f in rp.PAPER_FIGURES.values()] + [f(runs) for f in rp.EXPERIMENT_FIGURES.values()]
+    import matplotlib.pyplot as plt
+
+    for fig in figures:
+        for ax in fig.axes:
+            assert re.search(r"\(.+\)", ax.get_xlabel()), ax.get_title()
+            assert re.search(r"\(.+\)", ax.get_ylabel()), ax.get_title()
+        plt.close(fig)
