@@ -108,13 +108,12 @@ def paper_summary(run: PaperRun) -> dict[str, Any]:
 
 
 def _new_axes(figsize=(6.4, 3.6)):
-    import matplotlib
+    # A Figure outside pyplot: no global state, no backend to choose, safe from threads; a
+    # notebook shows it as the cell's value.
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
-    return fig, ax
+    fig = Figure(figsize=figsize, layout="constrained")
+    return fig, fig.subplots()
 
 
 def _shade_contact(ax) -> None:
@@ -370,11 +369,8 @@ def fig_step_height_sweep(table):
 
 
 def _save(fig, path: Path, fmt: str) -> Path:
-    import matplotlib.pyplot as plt
-
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format=fmt, dpi=100)
-    plt.close(fig)
     return path
 
 

@@ -94,10 +94,7 @@ def test_every_figure_has_labelled_axes_with_units():
     run = rp.run_paper_simulation()
     runs = rp.run_experiment(height=0.004)
     figures = [f(run) for f in rp.PAPER_FIGURES.values()] + [f(runs) for f in rp.EXPERIMENT_FIGURES.values()]
-    import matplotlib.pyplot as plt
-
     for fig in figures:
         for ax in fig.axes:
             assert re.search(r"\(.+\)", ax.get_xlabel()), ax.get_title()
             assert re.search(r"\(.+\)", ax.get_ylabel()), ax.get_title()
-        plt.close(fig)
