@@ -120,10 +120,11 @@ def frame_geometry(result: SimulationResult, scenario: Scenario, k: int) -> dict
 
 
 def _positive_finite(name: str, value: Any, upper: float = math.inf) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not (
-        math.isfinite(value) and 0 < value <= upper
-    ):
-        bound = f"in (0, {upper:g}]" if math.isfinite(upper) else "> 0"
+    """``value`` as a float in (0, upper]: TypeError if it is not a number, else ValueError."""
+    bound = f"in (0, {upper:g}]" if math.isfinite(upper) else "> 0"
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a finite number {bound}, got {type(value).__name__} {value!r}")
+    if not (math.isfinite(value) and 0 < value <= upper):
         raise ValueError(f"{name} must be a finite number {bound}, got {value!r}")
     return float(value)
 
@@ -138,10 +139,11 @@ def frame_indices(result: SimulationResult, fps: float = 25, speed: float = 1.0,
     """
     fps = _positive_finite("fps", fps, MAX_FPS)
     speed = _positive_finite("speed", speed)
-    if max_frames is not None and (
-        isinstance(max_frames, bool) or not isinstance(max_frames, numbers.Integral) or max_frames < 1
-    ):
-        raise ValueError(f"max_frames must be an integer >= 1 or None, got {max_frames!r}")
+    if max_frames is not None:
+        if isinstance(max_frames, bool) or not isinstance(max_frames, numbers.Integral):
+            raise TypeError(f"max_frames must be an integer >= 1 or None, got {type(max_frames).__name__} {max_frames!r}")
+        if max_frames < 1:
+            raise ValueError(f"max_frames must be an integer >= 1 or None, got {max_frames!r}")
     time = np.asarray(result.time, dtype=float)
     n = len(time)
     if n == 0:
@@ -220,7 +222,11 @@ def animate(
     Raises
     ------
     ValueError
-        A bad ``fps``, ``speed``, ``max_frames`` or ``path`` (named in the message).
+        A bad ``fps``, ``speed``, ``max_frames`` or ``path`` (named in the message, with the
+        value); nothing is written then.
+    TypeError
+        ``fps``, ``speed`` or ``max_frames`` not a number, ``result`` or ``scenario`` of the
+        wrong type.
     """
     target = Path(path)
     if target.suffix.lower() != ".gif":
