@@ -287,7 +287,8 @@ def animate(
                       width=0.006, zorder=7, label=f"floor's reaction (1 m = {FORCE_PER_METRE:g} N)")
     ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
     clock = ax.text(0.02, 0.96, "", transform=ax.transAxes, va="top", fontsize=9, family="monospace")
-    ending = ax.text(0.5, 0.80, "", transform=ax.transAxes, ha="center", va="top", fontsize=11, weight="bold")
+    ending = ax.text(0.02, 0.89, "", transform=ax.transAxes, va="top", fontsize=10, weight="bold",
+                     bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 1.5})
 
     def draw(j: int, frame: dict[str, Any]) -> None:
         c = frame["wheel_centre"]
