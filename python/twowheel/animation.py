@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import math
 import numbers
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -213,7 +212,7 @@ def animate(
     max_frames : int or None
         At most this many frames, spread over the whole run (see :func:`frame_indices`).
     progress : bool
-        Report the frames drawn on stderr.
+        A tqdm progress bar of the frames drawn (shown once drawing has taken a second).
 
     The view is 6 × 4 in at 80 dpi with equal axes (x (m), z (m)); it holds the whole run when
     that fits, else follows the axle. The floor's reaction arrow is 1 m per
@@ -307,16 +306,23 @@ def animate(
         mid = centre_x if whole_run else follow[j] + 0.15 * reach
         ax.set_xlim(mid - 0.5 * width, mid + 0.5 * width)
 
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(frames), unit="frame", desc=f"animate {target.name}", delay=1.0)
     writer = _make_writer(fps)
-    with atomic_path(target) as tmp:
-        with matplotlib.rc_context({"savefig.bbox": None, "savefig.facecolor": "white"}):
-            writer.setup(fig, tmp, dpi=DPI)
-            for j, frame in enumerate(frames):
-                draw(j, frame)
-                writer.grab_frame()
-                if progress and (j + 1 == len(frames) or (j + 1) % max(1, len(frames) // 20) == 0):
-                    print(f"\ranimate: frame {j + 1}/{len(frames)}", end="", file=sys.stderr, flush=True)
-            if progress:
-                print(file=sys.stderr)
-            writer.finish()
+    try:
+        with atomic_path(target) as tmp:
+            with matplotlib.rc_context({"savefig.bbox": None, "savefig.facecolor": "white"}):
+                writer.setup(fig, tmp, dpi=DPI)
+                for j, frame in enumerate(frames):
+                    draw(j, frame)
+                    writer.grab_frame()
+                    if bar is not None:
+                        bar.update(1)
+                writer.finish()
+    finally:
+        if bar is not None:
+            bar.close()
     return target

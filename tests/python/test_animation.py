@@ -231,3 +231,9 @@ def test_the_last_frame_shows_the_outcome_and_the_arrow_is_drawn(short_carpet_ru
         last = np.asarray(gif.convert("RGB"), dtype=int)
     # The reaction arrow's green (#2e8b57) is in the frame.
     assert np.any(np.all(np.abs(last - [0x2E, 0x8B, 0x57]) < 12, axis=-1))
+
+
+def test_animate_with_a_progress_bar_writes_the_gif(short_carpet_run, tmp_path):
+    scenario, result = short_carpet_run
+    animation.animate(result, scenario, tmp_path / "p.gif", fps=10, max_frames=3, progress=True)
+    assert (tmp_path / "p.gif").exists()
