@@ -230,9 +230,9 @@ def animate(
     target = Path(path)
     if target.suffix.lower() != ".gif":
         raise ValueError(f"path must end in .gif, got {str(path)!r}")
+    geometry = _Geometry(result, scenario)
     indices = frame_indices(result, fps, speed, max_frames)
     fps = float(fps)
-    geometry = _Geometry(result, scenario)
     frames = [geometry.at(int(k)) for k in indices]
 
     import matplotlib

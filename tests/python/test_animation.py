@@ -177,6 +177,9 @@ def test_wrong_objects_are_type_errors(short_carpet_run, tmp_path):
         animation.animate(result, scenario.floor, tmp_path / "a.gif")
     with pytest.raises(TypeError, match="result must be a SimulationResult"):
         animation.frame_geometry(scenario, scenario, 0)
+    with pytest.raises(TypeError, match="result must be a SimulationResult"):
+        animation.animate(scenario, scenario, tmp_path / "a.gif")
+    assert list(tmp_path.iterdir()) == []
 
 
 def _failing_writer(monkeypatch, where):
