@@ -74,6 +74,29 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _animate(args: argparse.Namespace) -> int:
+    from .animation import animate
+    from .experiment import crossing_scenario
+    from .scenario_file import load_scenario
+    from .simulation import simulate
+
+    if args.scenario:
+        scenario = load_scenario(args.scenario)
+        stem = Path(args.scenario).stem
+    else:
+        scenario = crossing_scenario("compliant")
+        stem = "carpet_crossing"
+    if args.duration is not None:
+        options = scenario.options
+        options.duration = args.duration
+        scenario.options = options
+    result = simulate(scenario, progress=True)
+    path = Path(args.out) if args.out else Path(f"{stem}.gif")
+    animate(result, scenario, path, fps=args.fps, speed=args.speed, progress=True)
+    print(f"Scenario {scenario.name!r}: {result.outcome} after {result.time[-1]:.2f} s; animation: {path}")
+    return 0
+
+
 def _reproduce(args: argparse.Namespace) -> int:
     from .reproduce import reproduce
 
@@ -164,6 +187,13 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--format", choices=("png", "pdf"), default="png", help="figure format (default: %(default)s)")
     rep.add_argument("--no-experiment", action="store_true", help="only the paper's simulation (Fig. 12-16)")
     rep.set_defaults(handler=_reproduce)
+    anim = commands.add_parser("animate", help="a GIF of a run: the robot over the floor, the floor's force")
+    anim.add_argument("scenario", nargs="?", help="a TOML scenario file (default: the compliant wheel over two carpets)")
+    anim.add_argument("--out", help="the GIF to write (default: <scenario>.gif)")
+    anim.add_argument("--fps", type=float, default=20.0, help="frames per second (default: %(default)s)")
+    anim.add_argument("--speed", type=float, default=1.0, help="simulated seconds per second shown (default: %(default)s)")
+    anim.add_argument("--duration", type=float, help="simulate this long instead, s")
+    anim.set_defaults(handler=_animate)
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")
     fit.add_argument("--json", action="store_true", help="print the fit as JSON")

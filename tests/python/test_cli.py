@@ -41,3 +41,18 @@ def test_the_console_script_is_installed():
     assert exe is not None
     result = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
     assert result.stdout.startswith("twowheel ")
+
+
+def test_animate_writes_a_gif_of_a_scenario_file(tmp_path, capsys):
+    from PIL import Image
+
+    scenario = tmp_path / "carpet.toml"
+    scenario.write_text('[[floor]]\nkind = "step"\nstart = 0.2\nheight = 0.005\n\n[simulation]\nduration = 1.0\n')
+    out = tmp_path / "carpet.gif"
+    assert main(["animate", str(scenario), "--out", str(out), "--fps", "5"]) == 0
+    assert "animation:" in capsys.readouterr().out
+    with Image.open(out) as gif:
+        assert gif.format == "GIF" and gif.n_frames == 6
+    assert oct(out.stat().st_mode & 0o777) != oct(0o600), "written with mkstemp's private mode"
+    assert main(["animate", str(scenario), "--out", str(tmp_path / "x.gif"), "--fps", "-1"]) == 2
+    assert "fps" in capsys.readouterr().err
