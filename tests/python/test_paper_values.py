@@ -1,0 +1,72 @@
+"""The paper's printed values where twowheel keeps them (Tables 5 and 7), the default balance
+design, and the contact law (52)-(53) as implemented (docs/errata.md)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import twowheel as tw
+
+
+def test_table_5_environment_and_compliance():
+    contact = tw.SpringDamperContact.paper_injection()
+    assert (contact.stiffness, contact.damping, contact.start_time, contact.end_time) == (6000.0, 600.0, 4.5, 5.0)
+    simulation = tw.ComplianceParams.paper_simulation()
+    assert simulation.natural_frequency == pytest.approx(10.0)
+    assert simulation.damping_ratio == pytest.approx(1.0)
+    assert simulation.force_gain / simulation.stiffness == pytest.approx(1e-4)  # C_env = A/K, m/N
+    experiment = tw.ComplianceParams.paper_experiment()
+    assert (experiment.natural_frequency, experiment.damping_ratio) == pytest.approx((5.0, 1.0))
+    assert experiment.force_gain / experiment.stiffness == pytest.approx(5e-5)
+
+
+def test_table_7_gains_are_the_defaults():
+    config = tw.PaperControllerConfig()
+    assert (config.wheel.kp, config.wheel.kv) == (900.0, 60.0)
+    assert (config.arm.khp, config.arm.khv) == (900.0, 60.0)
+    assert (config.dob_gain, config.rtob_gain, config.arm.workspace_gain) == (30.0, 30.0, 60.0)
+    printed = tw.BalanceGains.paper_printed()
+    assert (printed.kpd, printed.kvd) == (10.5, 27.2)
+
+
+def test_default_balance_design_keeps_the_papers_natural_frequency_with_unit_damping():
+    # Corrected (17): ωn² = (R Kpd − g)/l0, ζ = R Kvd/(2 l0 ωn), with R = 0.2 m, l0 = 0.125 m.
+    gains = tw.BalanceGains.default_design()
+    r, l0, g = 0.2, 0.125, 9.81
+    omega = math.sqrt((r * gains.kpd - g) / l0)
+    assert omega == pytest.approx(math.sqrt((r * 108.6 - g) / l0))
+    assert r * gains.kvd / (2 * l0 * omega) == pytest.approx(1.0)
+    assert gains.kpd == pytest.approx(108.6) and gains.kvd == pytest.approx(12.2, abs=0.01)
+
+
+def _contact_state(travel: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """q, dq with the axle at x = travel (m) moving at rate (m/s), body upright."""
+    q, dq = np.zeros(5), np.zeros(5)
+    q[0], dq[0] = travel / 0.2, rate / 0.2
+    return q, dq
+
+
+@pytest.mark.parametrize("penetration, rate", [(0.002, 0.1), (0.0005, 0.1), (0.003, -0.05), (0.01, -1.0)])
+def test_contact_law_52_acts_on_the_actual_position_pushes_only_and_ramps_its_damping(penetration, rate):
+    # The surface at x_s = 1.0 m: the wheel's front is x + R.
+    contact = tw.SpringDamperContact(6000.0, 600.0, 0.2, 0.0, 10.0, 1.0)
+    q, dq = _contact_state(1.0 - 0.2 + penetration, rate)
+    ramp = min(1.0, penetration / 1e-3)
+    expected = min(0.0, -(6000.0 * penetration + 600.0 * ramp * rate))
+    assert contact.wheel_force(1.0, q, dq) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+
+
+def test_contact_law_is_zero_apart_and_outside_its_time_window():
+    contact = tw.SpringDamperContact(6000.0, 600.0, 0.2, 1.0, 2.0, 1.0)
+    q, dq = _contact_state(1.0 - 0.2 + 0.002, 0.1)
+    assert contact.wheel_force(0.5, q, dq) == 0.0 and contact.wheel_force(2.0, q, dq) == 0.0
+    apart, _ = _contact_state(1.0 - 0.2 - 0.001, 0.1)
+    assert contact.wheel_force(1.5, apart, dq) == 0.0
+    # Placed where the wheel's front is at the start time, as the paper's simulation does.
+    placed = tw.SpringDamperContact.paper_injection()
+    q0, dq0 = _contact_state(0.37, 0.1)
+    placed.sample(4.5, q0, dq0)
+    assert placed.surface == pytest.approx(0.37 + 0.2)
