@@ -267,55 +267,10 @@ class ReferenceRun:
     fell: bool
 
 
-def simulate_rk4(model: NumpyPlant, law: StateFeedbackController, contact: NumpyContact | None,
-                 initial_state, duration, plant_step=2.5e-4, fall_angle=0.8) -> ReferenceRun:
-    """The sampled loop with a plain RK4 loop at ``plant_step`` (s) between samples."""
-    ts = law.sample_time
-    substeps = round(ts / plant_step)
-    h = ts / substeps
-    samples = int(math.floor(duration / ts + 1e-9)) + 1
-    x = np.array(initial_state, dtype=float)
-    if contact is not None:
-        contact.reset()
-    time, qs, cs, fs = np.zeros(samples), np.zeros((samples, 5)), np.zeros((samples, 4)), np.zeros(samples)
-    f = model.state_derivative
-    fell = False
-    n = samples
-    for k in range(samples):
-        t = k * ts
-        q, dq = x[:5], x[5:]
-        if contact is not None:
-            contact.sample(t, q)
-        u = law.update(t, q, dq)
-        time[k], qs[k], cs[k] = t, q, u
-        fs[k] = contact.wheel_force(t, q, dq) if contact is not None else 0.0
-        if abs(q[1]) > fall_angle:
-            fell, n = True, k + 1
-            break
-        if k + 1 == samples:
-            break
-        for i in range(substeps):
-            ti = t + i * h
-            k1 = f(ti, x, u, contact)
-            k2 = f(ti + 0.5 * h, x + 0.5 * h * k1, u, contact)
-            k3 = f(ti + 0.5 * h, x + 0.5 * h * k2, u, contact)
-            k4 = f(ti + h, x + h * k3, u, contact)
-            x = x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-    return ReferenceRun(time[:n], qs[:n], cs[:n], fs[:n], fell)
-
-
-#: solve_ivp's tolerances: RK45 to 1e-8 relative, 1e-10 absolute (rad, rad/s). The plain RK4
-#: at h = 2.5e-4 s agrees with a halved step to < 1e-7 rad; these make RK45's local error
-#: smaller than that.
-SOLVE_IVP_RTOL = 1e-8
-SOLVE_IVP_ATOL = 1e-10
-
-
-def simulate_solve_ivp(model: NumpyPlant, law: StateFeedbackController, contact: NumpyContact | None,
-                       initial_state, duration, fall_angle=0.8) -> ReferenceRun:
-    """The sampled loop with ``solve_ivp(RK45)`` from each sample to the next (ZOH currents)."""
-    from scipy.integrate import solve_ivp
-
+def _sampled_loop(law: StateFeedbackController, contact: NumpyContact | None, initial_state, duration,
+                  fall_angle, advance) -> ReferenceRun:
+    """The controller sampled every Ts with its currents held (ZOH); ``advance(t, x, u)``
+    integrates the plant from one sample to the next."""
     ts = law.sample_time
     samples = int(math.floor(duration / ts + 1e-9)) + 1
     x = np.array(initial_state, dtype=float)
@@ -336,10 +291,48 @@ def simulate_solve_ivp(model: NumpyPlant, law: StateFeedbackController, contact:
             break
         if k + 1 == samples:
             break
-        sol = solve_ivp(model.state_derivative, (t, t + ts), x, method="RK45", args=(u, contact),
-                        rtol=SOLVE_IVP_RTOL, atol=SOLVE_IVP_ATOL)
-        x = sol.y[:, -1]
+        x = advance(t, x, u)
     return ReferenceRun(time[:n], qs[:n], cs[:n], fs[:n], fell)
+
+
+def simulate_rk4(model: NumpyPlant, law: StateFeedbackController, contact: NumpyContact | None,
+                 initial_state, duration, plant_step=2.5e-4, fall_angle=0.8) -> ReferenceRun:
+    """The sampled loop with a plain RK4 loop at ``plant_step`` (s) between samples."""
+    substeps = round(law.sample_time / plant_step)
+    h = law.sample_time / substeps
+    f = model.state_derivative
+
+    def advance(t, x, u):
+        for i in range(substeps):
+            ti = t + i * h
+            k1 = f(ti, x, u, contact)
+            k2 = f(ti + 0.5 * h, x + 0.5 * h * k1, u, contact)
+            k3 = f(ti + 0.5 * h, x + 0.5 * h * k2, u, contact)
+            k4 = f(ti + h, x + h * k3, u, contact)
+            x = x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+        return x
+
+    return _sampled_loop(law, contact, initial_state, duration, fall_angle, advance)
+
+
+#: solve_ivp's tolerances: RK45 to 1e-8 relative, 1e-10 absolute (rad, rad/s). The plain RK4
+#: at h = 2.5e-4 s agrees with a halved step to < 1e-7 rad; these make RK45's local error
+#: smaller than that.
+SOLVE_IVP_RTOL = 1e-8
+SOLVE_IVP_ATOL = 1e-10
+
+
+def simulate_solve_ivp(model: NumpyPlant, law: StateFeedbackController, contact: NumpyContact | None,
+                       initial_state, duration, fall_angle=0.8) -> ReferenceRun:
+    """The sampled loop with ``solve_ivp(RK45)`` from each sample to the next (ZOH currents)."""
+    from scipy.integrate import solve_ivp
+
+    def advance(t, x, u):
+        sol = solve_ivp(model.state_derivative, (t, t + law.sample_time), x, method="RK45", args=(u, contact),
+                        rtol=SOLVE_IVP_RTOL, atol=SOLVE_IVP_ATOL)
+        return sol.y[:, -1]
+
+    return _sampled_loop(law, contact, initial_state, duration, fall_angle, advance)
 
 
 def reference_setup(duration=10.0):

@@ -120,60 +120,47 @@ def _shade_contact(ax) -> None:
     ax.axvspan(CONTACT_START, CONTACT_END, color="0.9", zorder=0, label="contact 4.5-5.0 s")
 
 
-def fig12_environment_torque(run: PaperRun):
-    """Fig. 12: the contact model's torque on the wheel joint against the RTOB estimate."""
+def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None):
+    """One time plot of the paper's run: ``curves`` are (signal (n,), line style, label)."""
     fig, ax = _new_axes()
-    r = run.result
     _shade_contact(ax)
-    ax.plot(r.time, run.true_reaction_torque, label="contact model, −R·F (N·m)")
-    ax.plot(r.time, r.reaction_torque_estimate, "--", label="RTOB estimate τ̂_reac")
-    ax.set_xlim(4.0, 6.5)
+    for signal, style, label in curves:
+        ax.plot(run.result.time, signal, style, label=label)
+    if xlim is not None:
+        ax.set_xlim(*xlim)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("environment torque (N·m)")
-    ax.set_title("Fig. 12: environment torque and its RTOB estimate")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.legend(loc="best")
     return fig
+
+
+def fig12_environment_torque(run: PaperRun):
+    """Fig. 12: the contact model's torque on the wheel joint against the RTOB estimate."""
+    return _paper_figure(run, [(run.true_reaction_torque, "-", "contact model, −R·F"),
+                               (run.result.reaction_torque_estimate, "--", "RTOB estimate τ̂_reac")],
+                         "environment torque (N·m)", "Fig. 12: environment torque and its RTOB estimate",
+                         xlim=(4.0, 6.5))
 
 
 def fig13_wheel_torque(run: PaperRun):
     """Fig. 13: the wheel motor's torque."""
-    fig, ax = _new_axes()
-    r = run.result
-    _shade_contact(ax)
-    ax.plot(r.time, r.wheel_torque, label="wheel motor torque")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("wheel motor torque (N·m)")
-    ax.set_title("Fig. 13: wheel motor torque")
-    ax.legend(loc="best")
-    return fig
+    return _paper_figure(run, [(run.result.wheel_torque, "-", "wheel motor torque")],
+                         "wheel motor torque (N·m)", "Fig. 13: wheel motor torque")
 
 
 def fig14_passive_angle(run: PaperRun):
-    """Fig. 14: the passive body joint's angle θ0."""
-    fig, ax = _new_axes()
-    r = run.result
-    _shade_contact(ax)
-    ax.plot(r.time, r.body_angle, label="θ0")
-    ax.plot(r.time, r.body_angle_command, "--", label="θ0 command")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("passive joint angle θ0 (rad)")
-    ax.set_title("Fig. 14: passive joint angle")
-    ax.legend(loc="best")
-    return fig
+    """Fig. 14: the passive body joint's angle θ0 and its command."""
+    return _paper_figure(run, [(run.result.body_angle, "-", "θ0"),
+                               (run.result.body_angle_command, "--", "θ0 command")],
+                         "passive joint angle θ0 (rad)", "Fig. 14: passive joint angle")
 
 
 def _cog_figure(run: PaperRun, axis: int, title: str):
-    fig, ax = _new_axes()
-    r = run.result
-    _shade_contact(ax)
     name = "xz"[axis]
-    ax.plot(r.time, r.arm_cog[:, axis], label=f"{name} of the pendulum's COG")
-    ax.plot(r.time, r.arm_cog_command[:, axis], "--", label="command")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel(f"COG {name} relative to the shoulder (m)")
-    ax.set_title(title)
-    ax.legend(loc="best")
-    return fig
+    return _paper_figure(run, [(run.result.arm_cog[:, axis], "-", f"{name} of the pendulum's COG"),
+                               (run.result.arm_cog_command[:, axis], "--", "command")],
+                         f"COG {name} relative to the shoulder (m)", title)
 
 
 def fig15_cog_x(run: PaperRun):
