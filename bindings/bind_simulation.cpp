@@ -570,8 +570,8 @@ array. :func:`twowheel.simulate` wraps it in a SimulationResult.
 
   m.def(
       "_simulate",
-      [](const PlantParams& plant, Controller& controller, Environment& environment,
-         const SimulationOptions& options, const FloorProfile& floor, const py::object& progress) {
+      [](const PlantParams& plant_params, Controller& controller, Environment& environment,
+         const SimulationOptions& run_options, const FloorProfile& floor, const py::object& progress) {
         ProgressCallback report;
         if (!progress.is_none()) {
           // Called without the GIL (the run releases it); take it for the Python call.
@@ -581,7 +581,7 @@ array. :func:`twowheel.simulate` wraps it in a SimulationResult.
           };
         }
         py::gil_scoped_release release;
-        return simulate(plant, controller, environment, options, floor, report);
+        return simulate(plant_params, controller, environment, run_options, floor, report);
       },
       py::arg("plant"), py::arg("controller"), py::arg("environment"), py::arg("options"),
       py::arg("floor") = FloorProfile(), py::arg("progress") = py::none(), R"doc(
