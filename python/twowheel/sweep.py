@@ -35,11 +35,14 @@ __all__ = ["ScenarioSet", "grid", "random_overrides", "set_path", "summarize", "
 
 #: The summary columns of :func:`sweep`'s table, after ``name`` and the override columns.
 SUMMARY_COLUMNS = (
+    "outcome",               # "completed", "fell" or "left_floor"
     "fell",                  # bool: |θ0| passed the fall angle
     "fall_time",             # s, NaN if it did not fall
     "duration",              # s simulated (the last sample's time)
     "max_abs_body_angle",    # rad, max |θ0|
     "final_wheel_position",  # m, R (θw + θ0) at the last sample
+    "final_x",               # m, the axle's x at the last sample (differs on a floor profile)
+    "impacts",               # kinks of the floor crossed
     "peak_abs_wheel_force",  # N, max |true force on the wheel|
     "rtob_force_error_rms",  # N, RMS of (RTOB estimate − true force); NaN without an RTOB
     "error",                 # str: the SimulationError / ValueError message; missing if none
@@ -211,19 +214,22 @@ def summarize(result: SimulationResult) -> dict[str, Any]:
     error = result.wheel_force_estimate - result.wheel_force
     error = error[np.isfinite(error)]
     return {
+        "outcome": result.outcome,
         "fell": bool(result.fell),
         "fall_time": math.nan if result.fall_time is None else float(result.fall_time),
         "duration": float(result.time[-1]),
         "max_abs_body_angle": float(np.max(np.abs(result.body_angle))),
         "final_wheel_position": float(result.wheel_position[-1]),
+        "final_x": float(result.wheel_centre[-1, 0]),
+        "impacts": int(result.impact_count),
         "peak_abs_wheel_force": float(np.max(np.abs(result.wheel_force))),
         "rtob_force_error_rms": float(np.sqrt(np.mean(error**2))) if error.size else math.nan,
     }
 
 
 def _failed_summary() -> dict[str, Any]:
-    return {"fell": False, "fall_time": math.nan, "duration": math.nan,
-            "max_abs_body_angle": math.nan, "final_wheel_position": math.nan,
+    return {"outcome": "error", "fell": False, "fall_time": math.nan, "duration": math.nan,
+            "max_abs_body_angle": math.nan, "final_wheel_position": math.nan, "final_x": math.nan, "impacts": 0,
             "peak_abs_wheel_force": math.nan, "rtob_force_error_rms": math.nan}
 
 
