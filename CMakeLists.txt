@@ -21,6 +21,7 @@ endif()
 option(TWOWHEEL_BUILD_PYTHON "Build the twowheel._core Python extension" ${_twowheel_python_default})
 option(TWOWHEEL_BUILD_BENCHMARKS "Build the Google Benchmark kernels in benchmarks/" OFF)
 option(TWOWHEEL_WERROR "Treat compiler warnings as errors" OFF)
+option(TWOWHEEL_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 include(CTest)  # defines BUILD_TESTING (ON by default; pip builds turn it off)
 
 include(TwowheelEigen)
@@ -32,6 +33,18 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(TWOWHEEL_WERROR)
     target_compile_options(twowheel_warnings INTERFACE -Werror)
   endif()
+endif()
+
+# Sanitizers apply to every target of this tree (the library, the tests, the benchmarks and
+# the extension), compile and link alike; scripts/sanitize.sh builds and runs such a tree.
+if(TWOWHEEL_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "TWOWHEEL_SANITIZE needs GCC or Clang, got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(_twowheel_sanitize_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+                               -fno-sanitize-recover=undefined)
+  add_compile_options(${_twowheel_sanitize_flags})
+  add_link_options(${_twowheel_sanitize_flags})
 endif()
 
 add_subdirectory(cpp)
