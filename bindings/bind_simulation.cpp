@@ -494,9 +494,42 @@ machine).
       .field("seed", &SensorNoise::seed, "Seed of the generator.")
       .finish();
 
+  StructBinder<SensorFault> fault(m, "SensorFault", R"doc(
+A sensor fault on one coordinate, its angle and its rate, during ``[start_time, end_time)``:
+``mode="freeze"`` holds the last good measurement (taken while no fault was active on that
+coordinate), ``mode="nan"`` feeds NaN to the controller. The paper's controller rejects a NaN
+measurement and the run ends with a SimulationError naming the step, the time, the signal and
+the fault.
+)doc");
+  fault.field("coordinate", &SensorFault::coordinate,
+              "Index into q, 0..4 (1: the body's inclination sensor and gyro).")
+      .field("start_time", &SensorFault::start_time, "s.")
+      .field("end_time", &SensorFault::end_time, "s (inf: until the end of the run).")
+      .property(
+          "mode", [](const SensorFault& self) { return std::string(to_string(self.mode)); },
+          [](SensorFault& self, const py::object& value) {
+            if (!py::isinstance<py::str>(value)) {
+              throw py::type_error("mode must be a str, 'freeze' or 'nan', got " +
+                                   std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+            }
+            const std::string mode = value.cast<std::string>();
+            if (mode == "freeze") {
+              self.mode = SensorFault::Mode::freeze;
+            } else if (mode == "nan") {
+              self.mode = SensorFault::Mode::nan;
+            } else {
+              throw py::value_error("mode must be 'freeze' or 'nan', got '" + mode + "'");
+            }
+          },
+          "'freeze' or 'nan'.")
+      .finish();
+  fault.cls().def(
+      "validate", [](const SensorFault& self) { self.validate(""); },
+      "Raise ValueError naming the first invalid field.");
+
   StructBinder<SimulationOptions> options(m, "SimulationOptions", R"doc(
 Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
-state and sensor noise of a run.
+state, sensor noise and sensor faults of a run.
 )doc");
   options
       .field("duration", &SimulationOptions::duration, "s.")
@@ -505,6 +538,32 @@ state and sensor noise of a run.
       .vector("initial_q", &SimulationOptions::initial_q, "(5,) rad.")
       .vector("initial_dq", &SimulationOptions::initial_dq, "(5,) rad/s.")
       .field("noise", &SimulationOptions::noise, "SensorNoise.")
+      .property(
+          "sensor_faults",
+          [](const SimulationOptions& self) {
+            py::list faults;
+            for (const SensorFault& f : self.sensor_faults) faults.append(f);
+            return faults;
+          },
+          [](SimulationOptions& self, const py::object& value) {
+            if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value)) {
+              throw py::type_error("sensor_faults must be a sequence of SensorFault, got " +
+                                   std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+            }
+            const auto items = value.cast<py::sequence>();
+            std::vector<SensorFault> faults;
+            for (std::size_t i = 0; i < items.size(); ++i) {
+              py::object item = items[i];
+              if (!py::isinstance<SensorFault>(item)) {
+                throw py::type_error("sensor_faults[" + std::to_string(i) +
+                                     "] must be a SensorFault, got " +
+                                     std::string(py::str(py::type::handle_of(item).attr("__name__"))));
+              }
+              faults.push_back(item.cast<SensorFault>());
+            }
+            self.sensor_faults = std::move(faults);
+          },
+          "List of SensorFault (a copy; assign a whole sequence).")
       .finish();
   options.cls().def("validate", &SimulationOptions::validate, py::arg("sample_time"), R"doc(
 Raise ValueError naming the first invalid option.

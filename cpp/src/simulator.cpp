@@ -32,6 +32,28 @@ void SensorNoise::validate() const {
   }
 }
 
+const char* to_string(SensorFault::Mode mode) {
+  return mode == SensorFault::Mode::nan ? "nan" : "freeze";
+}
+
+void SensorFault::validate(const std::string& name) const {
+  const std::string prefix = name.empty() ? "" : name + ".";
+  if (coordinate < 0 || coordinate > 4) {
+    throw std::invalid_argument(prefix + "coordinate must be an index of q in 0..4, got " +
+                                std::to_string(coordinate));
+  }
+  require_non_negative(start_time, (prefix + "start_time").c_str());
+  if (!(end_time > start_time)) {  // inf is allowed: until the end of the run
+    throw std::invalid_argument(prefix + "end_time must be > start_time (" +
+                                format_value(start_time) + " s) or inf, got " +
+                                format_value(end_time));
+  }
+  if (mode != Mode::freeze && mode != Mode::nan) {
+    throw std::invalid_argument(prefix + "mode must be freeze or nan, got " +
+                                std::to_string(static_cast<int>(mode)));
+  }
+}
+
 void SimulationOptions::validate(double sample_time) const {
   require_positive(duration, "duration");
   require_positive(plant_step, "plant_step");
@@ -39,6 +61,9 @@ void SimulationOptions::validate(double sample_time) const {
   require_finite(initial_q, "initial_q");
   require_finite(initial_dq, "initial_dq");
   noise.validate();
+  for (std::size_t i = 0; i < sensor_faults.size(); ++i) {
+    sensor_faults[i].validate("sensor_faults[" + std::to_string(i) + "]");
+  }
   require_positive(sample_time, "sample_time");
   const double ratio = sample_time / plant_step;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
@@ -116,6 +141,29 @@ constexpr SimulationLog::Matrix SimulationLog::*kMatrices[] = {
     &SimulationLog::cog,      &SimulationLog::arm_cog,      &SimulationLog::disturbance_estimates,
     &SimulationLog::cog_command, &SimulationLog::wheel_centre, &SimulationLog::floor_force};
 
+// What made a measurement non-finite, for SimulationError messages: "" if it is finite, else
+// "; the measurement had q[1] = nan (sensor_faults[0]: nan from 0.3 s to 0.5 s)".
+std::string measurement_note(const Measurement& m, const SimulationOptions& options) {
+  for (int i = 0; i < 10; ++i) {
+    const double v = i < 5 ? m.q[i] : m.dq[i - 5];
+    if (std::isfinite(v)) continue;
+    const int coordinate = i % 5;
+    std::string note = std::string("; the measurement had ") + kStateNames[i] + " = " +
+                       format_value(v);
+    for (std::size_t f = 0; f < options.sensor_faults.size(); ++f) {
+      const SensorFault& fault = options.sensor_faults[f];
+      if (fault.coordinate == coordinate && fault.active(m.time)) {
+        note += " (sensor_faults[" + std::to_string(f) + "]: " + to_string(fault.mode) +
+                " on q[" + std::to_string(coordinate) + "] from " + format_value(fault.start_time) +
+                " s to " + format_value(fault.end_time) + " s)";
+        break;
+      }
+    }
+    return note;
+  }
+  return "";
+}
+
 }  // namespace
 
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
@@ -153,11 +201,36 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   NormalSource noise(options.noise.seed);
   const bool noisy = (options.noise.angle_std.array() > 0).any() ||
                      (options.noise.rate_std.array() > 0).any();
+  // The last good reading of each coordinate (angle, rate): taken while no fault was active.
+  Vector5 held_q = Vector5::Zero(), held_dq = Vector5::Zero();
+  bool first_measurement = true;
   const auto measure = [&](double t) {
     Measurement m{t, x.head<5>(), x.tail<5>()};
     if (noisy) {
       for (int i = 0; i < 5; ++i) m.q[i] += options.noise.angle_std[i] * noise.next();
       for (int i = 0; i < 5; ++i) m.dq[i] += options.noise.rate_std[i] * noise.next();
+    }
+    if (options.sensor_faults.empty()) return m;
+    bool faulty[5] = {false, false, false, false, false};
+    for (const SensorFault& fault : options.sensor_faults) {
+      if (fault.active(t)) faulty[fault.coordinate] = true;
+    }
+    for (int i = 0; i < 5; ++i) {
+      if (!faulty[i] || first_measurement) {
+        held_q[i] = m.q[i];
+        held_dq[i] = m.dq[i];
+      }
+    }
+    first_measurement = false;
+    for (const SensorFault& fault : options.sensor_faults) {
+      if (!fault.active(t)) continue;
+      const int i = fault.coordinate;
+      if (fault.mode == SensorFault::Mode::freeze) {
+        m.q[i] = held_q[i];
+        m.dq[i] = held_dq[i];
+      } else {
+        m.q[i] = m.dq[i] = std::numeric_limits<double>::quiet_NaN();
+      }
     }
     return m;
   };
@@ -181,13 +254,22 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
     environment.sample(t, q, dq);
     const Measurement m = measure(t);
-    if (k == 0) controller.reset(m);
-    currents = controller.update(m);
+    try {
+      if (k == 0) controller.reset(m);
+      currents = controller.update(m);
+    } catch (const std::invalid_argument& error) {
+      // A controller that rejects a non-finite measurement (a sensor fault) is a failure of the
+      // run, not a bad argument of the caller's.
+      const std::string note = measurement_note(m, options);
+      if (note.empty()) throw;
+      throw SimulationError("controller rejected the measurement at step " + std::to_string(k) +
+                            " (t = " + format_value(t) + " s)" + note + ": " + error.what());
+    }
     for (int j = 0; j < 4; ++j) {
       if (!std::isfinite(currents[j])) {
         throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
                               format_value(currents[j]) + " at step " + std::to_string(k) +
-                              " (t = " + format_value(t) + " s)");
+                              " (t = " + format_value(t) + " s)" + measurement_note(m, options));
       }
     }
     // Log sample k.

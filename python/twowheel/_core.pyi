@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -2232,10 +2232,73 @@ class SensorNoise:
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+class SensorFault:
+    """
+    A sensor fault on one coordinate, its angle and its rate, during ``[start_time, end_time)``:
+    ``mode="freeze"`` holds the last good measurement (taken while no fault was active on that
+    coordinate), ``mode="nan"`` feeds NaN to the controller. The paper's controller rejects a NaN
+    measurement and the run ends with a SimulationError naming the step, the time, the signal and
+    the fault.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> SensorFault:
+        ...
+    def __deepcopy__(self, memo: dict) -> SensorFault:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as objects).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first invalid field.
+        """
+    @property
+    def coordinate(self) -> int:
+        """
+        Index into q, 0..4 (1: the body's inclination sensor and gyro).
+        """
+    @coordinate.setter
+    def coordinate(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def end_time(self) -> float:
+        """
+        s (inf: until the end of the run).
+        """
+    @end_time.setter
+    def end_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mode(self) -> str:
+        """
+        'freeze' or 'nan'.
+        """
+    @mode.setter
+    def mode(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @start_time.setter
+    def start_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class SimulationOptions:
     """
     Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
-    state and sensor noise of a run.
+    state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SimulationOptions:
@@ -2312,6 +2375,14 @@ class SimulationOptions:
         """
     @plant_step.setter
     def plant_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sensor_faults(self) -> list:
+        """
+        List of SensorFault (a copy; assign a whole sequence).
+        """
+    @sensor_faults.setter
+    def sensor_faults(self, arg1: typing.Any) -> None:
         ...
 class SimulationLog:
     """

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "twowheel/actuator.hpp"
@@ -34,6 +36,24 @@ struct SensorNoise {
   void validate() const;
 };
 
+/// A sensor fault on one coordinate (its angle and its rate) during [start_time, end_time):
+/// `freeze` holds the last measurement before the fault (the sensor's first reading if the
+/// fault starts at t = 0); `nan` feeds NaN to the controller. The noise sequence of the other
+/// coordinates is the same with and without faults.
+struct SensorFault {
+  enum class Mode { freeze, nan };
+  int coordinate = 1;  ///< index into q: 0 θw, 1 θ0 (the inclination sensor), 2..4 the arm
+  double start_time = 0.0;                                     ///< s
+  double end_time = std::numeric_limits<double>::infinity();  ///< s
+  Mode mode = Mode::freeze;
+  bool active(double t) const { return t >= start_time && t < end_time; }
+  /// Throws std::invalid_argument naming `name`.field, the expected form and the value.
+  void validate(const std::string& name) const;
+};
+
+/// "freeze" or "nan".
+const char* to_string(SensorFault::Mode mode);
+
 struct SimulationOptions {
   double duration = 10.0;   ///< s
   double plant_step = 2.5e-4;  ///< RK4 step, s; the controller's sample time must be a whole
@@ -43,6 +63,7 @@ struct SimulationOptions {
   Vector5 initial_q = (Vector5() << 0.0, 0.05, 0.8, -1.4, 0.6).finished();  ///< rad
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
   SensorNoise noise;
+  std::vector<SensorFault> sensor_faults;  ///< applied after the noise, in order
   void validate(double sample_time) const;
 };
 
@@ -82,8 +103,9 @@ struct SimulationLog {
 
 /// Runs `controller` against the plant in `environment`, the wheel rolling on `floor`.
 /// Deterministic: the same inputs give bitwise the same log. Throws std::invalid_argument for
-/// bad options and SimulationError if a current or the state becomes non-finite (naming the
-/// step, the time and the signal). A fall and a wheel leaving the floor are outcomes: the log
+/// bad options and SimulationError if a current or the state becomes non-finite, or if the
+/// controller rejects a non-finite measurement (a `nan` sensor fault), naming the step, the
+/// time and the signal (and the fault). A fall and a wheel leaving the floor are outcomes: the log
 /// ends at the first sample with |θ0| > fall_angle or a negative normal force.
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
                        const SimulationOptions& options, const FloorProfile& floor = FloorProfile());
