@@ -8,6 +8,7 @@
 #include "conversions.hpp"
 #include "twowheel/arm_cog_controller.hpp"
 #include "twowheel/balance_controller.hpp"
+#include "twowheel/errors.hpp"
 #include "twowheel/virtual_pendulum.hpp"
 #include "twowheel/wheel_controller.hpp"
 
@@ -24,7 +25,18 @@ sample_time : float
     Ts, s.
 )doc")
       .def(py::init<const BalanceGains&, double>(), py::arg("gains"), py::arg("sample_time"))
-      .def("update", &BalanceController::update, py::arg("body_angle"), py::arg("body_rate"),
+      .def(
+          "update",
+          [](BalanceController& self, double body_angle, double body_rate, double angle_command,
+             double rate_command, double interaction) {
+            require_finite(body_angle, "body_angle");
+            require_finite(body_rate, "body_rate");
+            require_finite(angle_command, "angle_command");
+            require_finite(rate_command, "rate_command");
+            require_finite(interaction, "interaction");
+            return self.update(body_angle, body_rate, angle_command, rate_command, interaction);
+          },
+          py::arg("body_angle"), py::arg("body_rate"),
            py::arg("angle_command"), py::arg("rate_command"), py::arg("interaction") = 0.0,
            R"doc(
 One sample of (15).
@@ -47,7 +59,14 @@ Returns
 float
     θ̈w_cmd (absolute wheel angle), rad/s².
 )doc")
-      .def("reset", &BalanceController::reset, py::arg("wheel_angle"), py::arg("wheel_rate"),
+      .def(
+          "reset",
+          [](BalanceController& self, double wheel_angle, double wheel_rate) {
+            require_finite(wheel_angle, "wheel_angle");
+            require_finite(wheel_rate, "wheel_rate");
+            self.reset(wheel_angle, wheel_rate);
+          },
+          py::arg("wheel_angle"), py::arg("wheel_rate"),
            R"doc(
 Start the integrated command at the wheel's measured angle and rate.
 
@@ -76,7 +95,21 @@ sample_time : float
 )doc")
       .def(py::init<const WheelGains&, const ComplianceParams&, double>(), py::arg("gains"),
            py::arg("compliance"), py::arg("sample_time"))
-      .def("update", &CompliantWheelController::update, py::arg("position_command"),
+      .def(
+          "update",
+          [](CompliantWheelController& self, double position_command, double velocity_command,
+             double acceleration_command, double position, double velocity,
+             double environment_force) {
+            require_finite(position_command, "position_command");
+            require_finite(velocity_command, "velocity_command");
+            require_finite(acceleration_command, "acceleration_command");
+            require_finite(position, "position");
+            require_finite(velocity, "velocity");
+            require_finite(environment_force, "environment_force");
+            return self.update(position_command, velocity_command, acceleration_command, position,
+                               velocity, environment_force);
+          },
+          py::arg("position_command"),
            py::arg("velocity_command"), py::arg("acceleration_command"), py::arg("position"),
            py::arg("velocity"), py::arg("environment_force"), R"doc(
 One sample of (25).
@@ -184,14 +217,29 @@ dq : array_like, shape (5,)
       [](const ArrayLike& jacobian, const ArrayLike& weights) {
         py::array_t<double, py::array::c_style | py::array::forcecast> j =
             py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(jacobian.object);
-        if (!j || j.ndim() != 2 || j.shape(0) != 2 || j.shape(1) != 3) {
-          throw py::value_error("jacobian must have shape (2, 3)");
+        if (!j) {
+          throw py::type_error("jacobian must be an array-like of numbers of shape (2, 3), got " +
+                               std::string(py::str(py::type::handle_of(jacobian.object).attr("__name__"))));
+        }
+        if (j.ndim() != 2 || j.shape(0) != 2 || j.shape(1) != 3) {
+          std::string shape = "(";
+          for (py::ssize_t d = 0; d < j.ndim(); ++d) {
+            shape += (d ? ", " : "") + std::to_string(j.shape(d));
+          }
+          throw py::value_error("jacobian must have shape (2, 3), got shape " + shape +
+                                (j.ndim() == 1 ? ",)" : ")"));
         }
         Eigen::Matrix<double, 2, 3> jm;
         for (int r = 0; r < 2; ++r)
           for (int c = 0; c < 3; ++c) jm(r, c) = j.at(r, c);
-        return Eigen::Matrix<double, 3, 2>(
-            weighted_pseudo_inverse(jm, to_vector(weights, "weights", 3)));
+        require_finite(jm, "jacobian");
+        const Eigen::Matrix<double, 3, 2> result =
+            weighted_pseudo_inverse(jm, to_vector(weights, "weights", 3));
+        if (!result.allFinite()) {
+          throw py::value_error("jacobian must have rank 2 (J W^-1 J^T invertible), got a "
+                                "singular one: J W^-1 J^T has no finite inverse");
+        }
+        return result;
       },
       py::arg("jacobian"), py::arg("weights"), R"doc(
 ``J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹`` (the paper's (33), corrected).
@@ -210,7 +258,9 @@ numpy.ndarray, shape (3, 2)
   m.def(
       "virtual_pendulum",
       [](const RobotModel& model, const ArrayLike& q) {
-        const VirtualPendulumState s = virtual_pendulum(model, to_vector5(q, "q"));
+        const Vector5 angles = to_vector5(q, "q");
+        require_finite(angles, "q");
+        const VirtualPendulumState s = virtual_pendulum(model, angles);
         py::dict d;
         d["arm_mass"] = s.arm_mass;
         d["length"] = s.length;

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "twowheel/acceleration_controller.hpp"
 #include "twowheel/actuator.hpp"
 #include "twowheel/disturbance_observer.hpp"
+#include "twowheel/errors.hpp"
 #include "twowheel/reaction_torque_observer.hpp"
 #include "twowheel/workspace_observer.hpp"
 
@@ -93,7 +95,20 @@ velocity_band : float, optional
   cls.def_readonly("viscous_pos", &JointFriction::viscous_pos, "D⁺, N·m·s/rad.");
   cls.def_readonly("viscous_neg", &JointFriction::viscous_neg, "D⁻, N·m·s/rad.");
   cls.def_readonly("velocity_band", &JointFriction::velocity_band, "rad/s.");
-  cls.def("torque", py::vectorize(&JointFriction::torque), py::arg("velocity"), R"doc(
+  cls.def(
+      "torque",
+      [](const JointFriction& self,
+         const py::array_t<double, py::array::forcecast>& velocity) -> py::object {
+        const double* v = velocity.data();
+        for (py::ssize_t i = 0; i < velocity.size(); ++i) {
+          if (!std::isfinite(v[i])) {
+            throw py::value_error("velocity must be finite, got " + format_value(v[i]) +
+                                  (velocity.ndim() ? " at index " + std::to_string(i) : ""));
+          }
+        }
+        return py::vectorize([self](double x) { return self.torque(x); })(velocity);
+      },
+      py::arg("velocity"), R"doc(
 Friction torque at ``velocity``.
 
 Parameters
@@ -146,7 +161,13 @@ friction : JointFriction, optional
   cls.def_readonly("torque_constant", &ActuatorParams::torque_constant, "Kt, N·m/A.");
   cls.def_readonly("current_limit", &ActuatorParams::current_limit, "A.");
   cls.def_readonly("friction", &ActuatorParams::friction, "The true JointFriction.");
-  cls.def("motor_torque", &ActuatorParams::motor_torque, py::arg("current_reference"), R"doc(
+  cls.def(
+      "motor_torque",
+      [](const ActuatorParams& self, double current_reference) {
+        require_finite(current_reference, "current_reference");
+        return self.motor_torque(current_reference);
+      },
+      py::arg("current_reference"), R"doc(
 Torque the motor applies, ``Kt * clip(current_reference)``, N·m.
 
 Parameters
@@ -175,8 +196,14 @@ current_reference : float
         a.validate();
         return a;
       }));
-  cls.def("joint_torque", &ActuatorParams::joint_torque, py::arg("current_reference"),
-          py::arg("velocity"), R"doc(
+  cls.def(
+      "joint_torque",
+      [](const ActuatorParams& self, double current_reference, double velocity) {
+        require_finite(current_reference, "current_reference");
+        require_finite(velocity, "velocity");
+        return self.joint_torque(current_reference, velocity);
+      },
+      py::arg("current_reference"), py::arg("velocity"), R"doc(
 Torque on the joint, motor torque minus friction, N·m.
 
 Parameters

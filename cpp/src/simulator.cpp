@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "twowheel/errors.hpp"
 #include "twowheel/floor_contact.hpp"
@@ -27,8 +28,15 @@ void PlantParams::validate() const {
 void SensorNoise::validate() const {
   require_finite(angle_std, "noise.angle_std");
   require_finite(rate_std, "noise.rate_std");
-  if ((angle_std.array() < 0).any() || (rate_std.array() < 0).any()) {
-    throw std::invalid_argument("noise standard deviations must be >= 0");
+  for (int i = 0; i < 5; ++i) {
+    for (const auto& [values, name] : {std::pair{&angle_std, "noise.angle_std"},
+                                       std::pair{&rate_std, "noise.rate_std"}}) {
+      if ((*values)[i] < 0.0) {
+        throw std::invalid_argument(std::string(name) + " must be >= 0 (rad, rad/s), got " +
+                                    format_value((*values)[i]) + " at index " +
+                                    std::to_string(i));
+      }
+    }
   }
 }
 

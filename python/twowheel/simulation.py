@@ -285,6 +285,10 @@ def simulate(scenario: Scenario | None = None) -> SimulationResult:
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario must be a Scenario, got {type(scenario).__name__}")
     controller = _controller_for(scenario)
+    for field, kind in (("plant", PlantParams), ("environment", Environment), ("options", SimulationOptions)):
+        value = getattr(scenario, field)
+        if not isinstance(value, kind):
+            raise TypeError(f"scenario.{field} must be a {kind.__name__}, got {type(value).__name__}")
     if not isinstance(scenario.floor, FloorProfile):
         raise TypeError(f"scenario.floor must be a FloorProfile, got {type(scenario.floor).__name__}")
     log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options, scenario.floor)

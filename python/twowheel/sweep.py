@@ -144,7 +144,15 @@ def set_path(scenario: Scenario, path: str, value: Any) -> None:
         child = assign(_get(obj, token, path), depth + 1)
         return _put(obj, token, child, path)
 
-    assign(scenario, 0)
+    try:
+        assign(scenario, 0)
+    except IndexError as error:
+        raise IndexError(f"{path}: index out of range ({error}), setting it to {value!r}") from None
+    except TypeError as error:
+        first = str(error).splitlines()[0]
+        raise TypeError(f"{path} cannot be set to {value!r} ({type(value).__name__}): {first}") from None
+    except ValueError as error:
+        raise ValueError(f"{path} cannot be set to {value!r}: {error}") from None
 
 
 def _with_overrides(base: Scenario, overrides: Mapping[str, Any], name: str) -> Scenario:
@@ -191,13 +199,20 @@ def random_overrides(base: Scenario, n: int, seed: int,
     The draws come from ``numpy.random.default_rng(seed)``, path by path in the order given,
     ``n`` values each, so the same call gives the same scenarios everywhere.
     """
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise TypeError(f"n must be an int >= 0, got {type(n).__name__} {n!r}")
     if n < 0:
         raise ValueError(f"n must be >= 0, got {n}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise TypeError(f"seed must be an int >= 0, got {type(seed).__name__} {seed!r}")
     bounds = _override_mapping(ranges, more)
     rng = np.random.default_rng(seed)
     columns = {}
     for path, bound in bounds.items():
-        low, high = bound
+        try:
+            low, high = (float(b) for b in bound)
+        except (TypeError, ValueError):
+            raise ValueError(f"range of {path!r} must be (low, high), two numbers, got {bound!r}") from None
         if not (math.isfinite(low) and math.isfinite(high) and low <= high):
             raise ValueError(f"range of {path!r} must be finite with low <= high, got {bound!r}")
         columns[path] = rng.uniform(low, high, size=n)

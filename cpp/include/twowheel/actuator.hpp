@@ -11,7 +11,7 @@ namespace twowheel {
 /// ±current_limit; the joint then receives Kt·I minus its friction.
 struct ActuatorParams {
   double torque_constant = 1.0;  ///< Kt, N·m/A, at the joint (gear ratio included)
-  double current_limit = 1e300;  ///< A, > 0; the torque limit is Kt·current_limit
+  double current_limit = 1e300;  ///< A, > 0 (inf: no limit); the torque limit is Kt·current_limit
   JointFriction friction;        ///< the joint's true friction
 
   /// Torque the motor applies for `current_reference` (A): Kt·clip(I), N·m.

@@ -46,8 +46,17 @@ def steady_segments(time, velocity, torque, *, window: float = 0.2, tolerance: f
     tau = np.asarray(torque, dtype=float)
     if not (t.shape == v.shape == tau.shape) or t.ndim != 1:
         raise FrictionDataError(f"{source}: time, velocity and torque must be 1-D of one length")
+    for name, array in (("time", t), ("velocity", v), ("torque", tau)):
+        bad = np.flatnonzero(~np.isfinite(array))
+        if bad.size:
+            raise FrictionDataError(f"{source}: {name}[{bad[0]}] must be finite, got {array[bad[0]]}")
     if t.size < 2 or np.any(np.diff(t) <= 0):
         raise FrictionDataError(f"{source}: time must increase strictly, with at least 2 samples")
+    for name, value, low in (("window", window, "> 0"), ("tolerance", tolerance, ">= 0"),
+                             ("min_speed", min_speed, ">= 0"), ("min_duration", min_duration, ">= 0")):
+        if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value)
+                and (value > 0 if low == "> 0" else value >= 0)):
+            raise FrictionDataError(f"{name} must be a finite number {low}, got {value!r}")
     steady = np.zeros(t.size, dtype=bool)
     start = 0
     for k in range(t.size):

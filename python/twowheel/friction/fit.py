@@ -117,6 +117,20 @@ def _stderr(x: np.ndarray, residual: np.ndarray, weights: np.ndarray) -> np.ndar
     return np.sqrt(np.maximum(np.diag(cov), 0.0))
 
 
+def _samples(values, name: str) -> np.ndarray:
+    """``values`` as a 1-D float array; TypeError naming ``name`` for anything not numbers."""
+    if isinstance(values, (str, bytes)):
+        raise TypeError(f"{name} must be an array-like of numbers, got {type(values).__name__}")
+    array = np.asarray(values)
+    if array.dtype.kind not in "fiub":
+        raise TypeError(f"{name} must be an array-like of numbers, got {type(values).__name__} of {array.dtype}")
+    if array.ndim > 1:
+        from .data import FrictionDataError
+
+        raise FrictionDataError(f"{name} must be 1-D, got shape {array.shape}")
+    return array.astype(float).ravel()
+
+
 def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "both",
                  loss: str = "huber", stribeck: bool = False, source: str = "data") -> FrictionFit:
     """Fit Coulomb + viscous friction per direction by least squares.
@@ -155,8 +169,8 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
     else:
         if velocity is None or torque is None:
             raise TypeError("fit_friction needs data, or velocity and torque")
-        v = np.asarray(velocity, dtype=float).ravel()
-        t = np.asarray(torque, dtype=float).ravel()
+        v = _samples(velocity, "velocity")
+        t = _samples(torque, "torque")
         if v.shape != t.shape:
             raise FrictionDataError(f"{source}: velocity and torque must have the same length, got {v.size} and {t.size}")
     if directions not in ("both", "positive", "negative"):
@@ -171,6 +185,8 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
 
     wanted = {"both": ("positive", "negative"), "positive": ("positive",), "negative": ("negative",)}[directions]
     masks = {"positive": v > 0, "negative": v < 0}
+    if not (masks["positive"].any() or masks["negative"].any()):
+        raise FrictionDataError(f"{source}: every velocity is 0; friction needs samples in motion")
     if directions == "both":
         missing = [d for d in wanted if not masks[d].any()]
         if missing:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .._core import AccelerationController, DisturbanceObserver, JointFriction, PlantParams
@@ -60,6 +62,20 @@ def constant_velocity_test(
     FrictionData, or (FrictionData, (time, velocity, torque))
         One averaged sample per test.
     """
+    try:
+        speeds = None if isinstance(velocities, (str, bytes)) else np.asarray(velocities, dtype=float)
+    except (TypeError, ValueError):
+        speeds = None
+    if speeds is None or speeds.ndim != 1 or speeds.size == 0:
+        raise ValueError(f"velocities must be a non-empty 1-D sequence of numbers (rad/s), got {velocities!r}")
+    if not np.all(np.isfinite(speeds)):
+        bad = int(np.flatnonzero(~np.isfinite(speeds))[0])
+        raise ValueError(f"velocities must be finite (rad/s), got {speeds[bad]} at index {bad}")
+    for name, value in (("settle_time", settle_time), ("measure_time", measure_time), ("sample_time", sample_time)):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a finite number > 0 (s), got {value!r}")
+    if not (math.isfinite(velocity_noise) and velocity_noise >= 0):
+        raise ValueError(f"velocity_noise must be a finite number >= 0 (rad/s), got {velocity_noise!r}")
     plant = PlantParams.paper() if plant is None else plant
     friction = JointFriction.symmetric(0.96, 13.6) if friction is None else friction
     robot, motor = plant.robot, plant.actuators[0]
