@@ -26,3 +26,24 @@ def model():
 @pytest.fixture
 def rng():
     return np.random.default_rng(20261212)
+
+
+# scripts/sanitize.sh runs the suite against an ASan + UBSan build of the extension with
+# TWOWHEEL_SANITIZED=1 and `-m "not slow"`. Tests that time the code (meaningless when every
+# memory access is checked) or spend their time in numpy rather than in twowheel are `slow`.
+SANITIZED = os.environ.get("TWOWHEEL_SANITIZED") == "1"
+_SLOW_UNDER_SANITIZERS = (
+    "test_compare.py::",  # timings and the NumPy reference's own RK4 loop
+    "test_sweep.py::test_two_threads_are_at_least_1_7_times_faster_than_one",
+    "test_sweep.py::test_a_dask_process_cluster_gives_bitwise_the_same_table",
+)
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: skipped by scripts/sanitize.sh (-m 'not slow')")
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if any(fragment in item.nodeid for fragment in _SLOW_UNDER_SANITIZERS):
+            item.add_marker(pytest.mark.slow)
