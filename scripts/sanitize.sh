@@ -52,8 +52,13 @@ so="$(find "$build/bindings" -maxdepth 1 -name '_core*.so' | head -n 1)"
 cp "$so" "$stage/twowheel/"
 # CPython and numpy are not instrumented: the ASan runtime must be loaded before them, and
 # their own allocations would otherwise be reported as leaks at exit (detect_leaks=0).
+# libstdc++ is preloaded too: the python binary does not link it, and ASan's __cxa_throw
+# interceptor must find it at start-up (otherwise the first C++ exception aborts with
+# "CHECK failed: ... real___cxa_throw").
 asan_lib="$(g++ -print-file-name=libasan.so)"
+stdcxx_lib="$(g++ -print-file-name=libstdc++.so)"
 [ -f "$asan_lib" ] || { echo "sanitize.sh: no libasan.so from g++ ($asan_lib)" >&2; exit 1; }
+asan_lib="$asan_lib:$stdcxx_lib"
 # The stub test compares the stub with the installed module and pybind11-stubgen; the
 # Pinocchio cross-check loads another big uninstrumented C++ library: both are covered by the
 # normal run.

@@ -35,6 +35,12 @@ file only lists what differs from the paper's scenario::
     [noise]                       # SensorNoise: angle_std, rate_std, seed
     seed = 1
 
+    [[sensor_fault]]              # SensorFault, one table each: coordinate (0..4), start_time,
+    coordinate = 1                #   end_time (s; inf by default), mode = "freeze" | "nan"
+    start_time = 3.0
+    end_time = 3.2
+    mode = "freeze"
+
 Errors name the file, the line (where it can be found) and the key.
 """
 
@@ -174,7 +180,7 @@ def load_scenario(path: str | Path) -> Scenario:
     reader = _Reader(path, text)
     scenario = paper_scenario()
     scenario.name = path.stem
-    known = {"name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise"}
+    known = {"name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise", "sensor_fault"}
     for key in data:
         if key not in known:
             raise reader.error(key, f"unknown key (expected one of {sorted(known)})")
@@ -204,11 +210,14 @@ def load_scenario(path: str | Path) -> Scenario:
             for key, value in values.items():
                 if key not in args:
                     raise reader.error(f"{dotted}.{key}", "unknown key")
+                if isinstance(value, bool) or not isinstance(value, (int, float)):
+                    raise reader.error(f"{dotted}.{key}", f"must be a number, got {type(value).__name__} {value!r}")
                 args[key] = value
             try:
                 actuators[MOTORS.index(motor)] = _core.ActuatorParams(friction=friction, **args)
             except (TypeError, ValueError) as error:
-                raise reader.error(dotted, str(error)) from None
+                field = re.match(r"actuator\.(\w+)", str(error))
+                raise reader.error(f"{dotted}.{field.group(1)}" if field else dotted, str(error)) from None
         plant.actuators = actuators
 
     config = scenario.controller
@@ -276,6 +285,8 @@ def load_scenario(path: str | Path) -> Scenario:
         noise = options.noise
         reader.assign(noise, reader.table(data["noise"], "noise"), "noise")
         options.noise = noise
+    if "sensor_fault" in data:
+        options.sensor_faults = _sensor_faults(reader, data["sensor_fault"])
 
     _validated(reader, "controller", config.validate)
     _validated(reader, "simulation", lambda: options.validate(config.sample_time))
@@ -288,7 +299,10 @@ def _validated(reader: _Reader, prefix: str, check) -> None:
         check()
     except ValueError as error:
         field = re.match(r"[A-Za-z_][\w.]*", str(error))
-        dotted = f"{prefix}.{field.group(0)}" if field else prefix
+        name = field.group(0) if field else None
+        if name == "sample_time" and "whole multiple of plant_step" in str(error):
+            name = "plant_step"  # the controller's Ts is fixed; the simulation key to change
+        dotted = f"{prefix}.{name}" if name else prefix
         raise reader.error(dotted, str(error)) from None
 
 
@@ -337,6 +351,37 @@ def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
             where = f"{reader.path}, line {line}" if line else str(reader.path)
             raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
     return floor
+
+
+def _sensor_faults(reader: _Reader, value: Any) -> list:
+    if not isinstance(value, list):
+        raise reader.error("sensor_fault", f"must be an array of tables ([[sensor_fault]]), got {type(value).__name__}")
+    faults = []
+    for index, table in enumerate(value):
+        dotted = f"sensor_fault[{index}]"
+
+        def error(key: str | None, message: str) -> ScenarioFileError:
+            line = _line_in_array_table(reader, "sensor_fault", index, key)
+            where = f"{reader.path}, line {line}" if line else str(reader.path)
+            return ScenarioFileError(f"{where}: {dotted}{'.' + key if key else ''}: {message}")
+
+        if not isinstance(table, dict):
+            raise error(None, f"must be a table, got {type(table).__name__}")
+        fault = _core.SensorFault()
+        for key, item in table.items():
+            if key.startswith("_") or not hasattr(type(fault), key) or key in ("validate", "to_dict"):
+                raise error(key, "unknown key (expected coordinate, start_time, end_time, mode)")
+            try:
+                setattr(fault, key, item)
+            except (TypeError, ValueError) as failure:
+                raise error(key, str(failure).splitlines()[0] + f" (got {item!r})") from None
+        try:
+            fault.validate()
+        except ValueError as failure:
+            field = re.match(r"[A-Za-z_]\w*", str(failure))
+            raise error(field.group(0) if field else None, str(failure)) from None
+        faults.append(fault)
+    return faults
 
 
 def _line_in_array_table(reader: _Reader, table: str, index: int, key: str | None) -> int | None:
