@@ -111,6 +111,9 @@ class _Reader:
                 raise self.error(dotted, "unknown key")
             if isinstance(value, dict):
                 raise self.error(dotted, "must be a value, not a table")
+            if isinstance(value, bool) and not isinstance(getattr(target, key), bool):
+                # TOML's true/false would otherwise pass as 1.0/0.0 into a number field.
+                raise self.error(dotted, f"must be a number, got the boolean {str(value).lower()}")
             try:
                 setattr(target, key, value)
             except (TypeError, ValueError) as error:
@@ -173,6 +176,9 @@ def load_scenario(path: str | Path) -> Scenario:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise ScenarioFileError(f"{path}: cannot read the scenario file: {error.strerror or error}") from None
+    except UnicodeDecodeError as error:
+        line = path.read_bytes()[: error.start].count(b"\n") + 1
+        raise ScenarioFileError(f"{path}, line {line}: not UTF-8 text: {error.reason} at byte {error.start}") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -340,7 +346,10 @@ def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
         raise reader.error("floor", "must be an array of tables ([[floor]]), one per feature")
     floor = _core.FloorProfile()
     for index, feature in enumerate(value):
-        feature = reader.table(feature, f"floor[{index}]")
+        if not isinstance(feature, dict):
+            line = reader.line_of("floor")
+            where = f"{reader.path}, line {line}" if line else str(reader.path)
+            raise ScenarioFileError(f"{where}: floor[{index}]: must be a table, got {type(feature).__name__}")
         try:
             floor = _core.FloorProfile(list(floor.features) + [dict(feature)])
         except (KeyError, TypeError, ValueError) as error:
