@@ -60,6 +60,15 @@ void PaperController::reset(const Measurement& m) {
     nominal_inertias_[j] = config_.nominal_inertias[j] > 0.0
                                ? config_.nominal_inertias[j]
                                : 1.0 / inverse(kMotorJoint[j], kMotorJoint[j]);
+    if (!(std::isfinite(nominal_inertias_[j]) && nominal_inertias_[j] > 0.0)) {
+      // An automatic Mn from a mass matrix too ill-conditioned to invert (e.g. a body_mass of
+      // 1e308 next to 1 kg links): a numerical failure, not a value the caller passed.
+      throw SimulationError("PaperController.reset: the automatic nominal_inertias[" +
+                            std::to_string(j) + "] = 1 / (M^-1)_jj of the controller's model is " +
+                            format_value(nominal_inertias_[j]) +
+                            " (its mass matrix cannot be inverted accurately at the initial "
+                            "posture); give nominal_inertias explicitly or check the model's masses");
+    }
     motors_[j].emplace(DisturbanceObserver(config_.dob_gain, nominal_inertias_[j],
                                            config_.nominal_torque_constants[j], ts),
                        config_.current_limits[j], config_.disturbance_compensation);

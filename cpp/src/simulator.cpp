@@ -262,16 +262,23 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
     environment.sample(t, q, dq);
     const Measurement m = measure(t);
+    bool resetting = k == 0;
     try {
-      if (k == 0) controller.reset(m);
+      if (resetting) controller.reset(m);
+      resetting = false;
       currents = controller.update(m);
     } catch (const std::invalid_argument& error) {
-      // A controller that rejects a non-finite measurement (a sensor fault) is a failure of the
-      // run, not a bad argument of the caller's.
+      // A controller that rejects a non-finite measurement (a sensor fault), or whose own
+      // signals went non-finite inside update(), is a failure of the run, not a bad argument
+      // of the caller's; reset() with a finite measurement is where a bad configuration shows.
       const std::string note = measurement_note(m, options);
-      if (note.empty()) throw;
-      throw SimulationError("controller rejected the measurement at step " + std::to_string(k) +
-                            " (t = " + format_value(t) + " s)" + note + ": " + error.what());
+      if (resetting && note.empty()) throw;
+      if (!note.empty()) {
+        throw SimulationError("controller rejected the measurement at step " + std::to_string(k) +
+                              " (t = " + format_value(t) + " s)" + note + ": " + error.what());
+      }
+      throw SimulationError("controller failed at step " + std::to_string(k) + " (t = " +
+                            format_value(t) + " s): " + error.what());
     }
     for (int j = 0; j < 4; ++j) {
       if (!std::isfinite(currents[j])) {

@@ -146,7 +146,7 @@ def _preset(reader: _Reader, values: dict, dotted: str, factories: dict, build_f
     values = dict(values)
     if "preset" in values:
         name = values.pop("preset")
-        if name not in factories:
+        if not isinstance(name, str) or name not in factories:
             raise reader.error(f"{dotted}.preset", f"must be one of {sorted(factories)}, got {name!r}")
         return factories[name](), values
     for keys, factory in build_from.items():
@@ -315,6 +315,8 @@ def _validated(reader: _Reader, prefix: str, check) -> None:
 def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
     values = dict(values)
     kind = values.pop("type", "paper_injection")
+    if not isinstance(kind, str):
+        raise reader.error("environment.type", f"must be a string, got {type(kind).__name__} {kind!r}")
     builders = {
         "free": ((), lambda: _core.FreeFloor()),
         "paper_injection": ((), lambda: _core.SpringDamperContact.paper_injection(robot.wheel_radius)),

@@ -160,3 +160,12 @@ def test_a_sample_time_that_is_not_a_multiple_of_the_plant_step_is_rejected_befo
     with pytest.raises(ValueError, match=r"sample_time must be a whole multiple of plant_step, got 0.001 s and 3e-04 s"):
         tw.simulate(scenario)
     assert controller.calls == 0  # rejected up front: the controller never ran
+
+
+def test_a_controller_whose_own_signals_blow_up_gives_a_simulation_error_not_a_value_error():
+    # A valid but absurd compliance mass (1e-5 kg): the filter diverges inside the controller.
+    scenario = tw.paper_scenario()
+    scenario.options.duration = 1.0
+    scenario.controller.compliance.mass = 1e-5
+    with pytest.raises(tw.SimulationError, match=r"^controller failed at step \d+ \(t = [\d.e-]+ s\): .* must be finite, got nan"):
+        tw.simulate(scenario)
