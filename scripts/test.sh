@@ -61,3 +61,10 @@ if [ -f pyproject.toml ]; then
   PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q \
     --ignore tests/python/test_pinocchio_crosscheck.py --ignore tests/python/test_stub.py
 fi
+
+# The C++ suite and the Python suite once more under AddressSanitizer + UndefinedBehaviorSanitizer
+# (build/sanitize; see docs/reliability.md). Set TWOWHEEL_SKIP_SANITIZE=1 to leave it out locally.
+if [ "${TWOWHEEL_SKIP_SANITIZE:-0}" != "1" ]; then
+  echo "== C++ and Python tests under ASan + UBSan (scripts/sanitize.sh) =="
+  bash scripts/sanitize.sh "$python"
+fi
