@@ -107,8 +107,8 @@ class _Reader:
             dotted = f"{prefix}.{key}" if prefix else key
             if key in skip:
                 continue
-            if key.startswith("_") or not hasattr(type(target), key):
-                raise self.error(dotted, "unknown key")
+            if key.startswith("_") or not isinstance(getattr(type(target), key, None), property):
+                raise self.error(dotted, "unknown key")  # methods (e.g. damping_ratio()) too
             if isinstance(value, dict):
                 raise self.error(dotted, "must be a value, not a table")
             if isinstance(value, bool) and not isinstance(getattr(target, key), bool):
@@ -116,6 +116,8 @@ class _Reader:
                 raise self.error(dotted, f"must be a number, got the boolean {str(value).lower()}")
             try:
                 setattr(target, key, value)
+            except AttributeError:
+                raise self.error(dotted, "is read-only here (derived from other fields)") from None
             except (TypeError, ValueError) as error:
                 raise self.error(dotted, str(error)) from None
 
