@@ -35,6 +35,12 @@ file only lists what differs from the paper's scenario::
     [noise]                       # SensorNoise: angle_std, rate_std, seed
     seed = 1
 
+    [[sensor_fault]]              # SensorFault, one table each: coordinate (0..4), start_time,
+    coordinate = 1                #   end_time (s; inf by default), mode = "freeze" | "nan"
+    start_time = 3.0
+    end_time = 3.2
+    mode = "freeze"
+
 Errors name the file, the line (where it can be found) and the key.
 """
 
@@ -101,12 +107,17 @@ class _Reader:
             dotted = f"{prefix}.{key}" if prefix else key
             if key in skip:
                 continue
-            if key.startswith("_") or not hasattr(type(target), key):
-                raise self.error(dotted, "unknown key")
+            if key.startswith("_") or not isinstance(getattr(type(target), key, None), property):
+                raise self.error(dotted, "unknown key")  # methods (e.g. damping_ratio()) too
             if isinstance(value, dict):
                 raise self.error(dotted, "must be a value, not a table")
+            if isinstance(value, bool) and not isinstance(getattr(target, key), bool):
+                # TOML's true/false would otherwise pass as 1.0/0.0 into a number field.
+                raise self.error(dotted, f"must be a number, got the boolean {str(value).lower()}")
             try:
                 setattr(target, key, value)
+            except AttributeError:
+                raise self.error(dotted, "is read-only here (derived from other fields)") from None
             except (TypeError, ValueError) as error:
                 raise self.error(dotted, str(error)) from None
 
@@ -137,7 +148,7 @@ def _preset(reader: _Reader, values: dict, dotted: str, factories: dict, build_f
     values = dict(values)
     if "preset" in values:
         name = values.pop("preset")
-        if name not in factories:
+        if not isinstance(name, str) or name not in factories:
             raise reader.error(f"{dotted}.preset", f"must be one of {sorted(factories)}, got {name!r}")
         return factories[name](), values
     for keys, factory in build_from.items():
@@ -167,6 +178,9 @@ def load_scenario(path: str | Path) -> Scenario:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise ScenarioFileError(f"{path}: cannot read the scenario file: {error.strerror or error}") from None
+    except UnicodeDecodeError as error:
+        line = path.read_bytes()[: error.start].count(b"\n") + 1
+        raise ScenarioFileError(f"{path}, line {line}: not UTF-8 text: {error.reason} at byte {error.start}") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -174,7 +188,7 @@ def load_scenario(path: str | Path) -> Scenario:
     reader = _Reader(path, text)
     scenario = paper_scenario()
     scenario.name = path.stem
-    known = {"name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise"}
+    known = {"name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise", "sensor_fault"}
     for key in data:
         if key not in known:
             raise reader.error(key, f"unknown key (expected one of {sorted(known)})")
@@ -204,11 +218,14 @@ def load_scenario(path: str | Path) -> Scenario:
             for key, value in values.items():
                 if key not in args:
                     raise reader.error(f"{dotted}.{key}", "unknown key")
+                if isinstance(value, bool) or not isinstance(value, (int, float)):
+                    raise reader.error(f"{dotted}.{key}", f"must be a number, got {type(value).__name__} {value!r}")
                 args[key] = value
             try:
                 actuators[MOTORS.index(motor)] = _core.ActuatorParams(friction=friction, **args)
             except (TypeError, ValueError) as error:
-                raise reader.error(dotted, str(error)) from None
+                field = re.match(r"actuator\.(\w+)", str(error))
+                raise reader.error(f"{dotted}.{field.group(1)}" if field else dotted, str(error)) from None
         plant.actuators = actuators
 
     config = scenario.controller
@@ -276,6 +293,8 @@ def load_scenario(path: str | Path) -> Scenario:
         noise = options.noise
         reader.assign(noise, reader.table(data["noise"], "noise"), "noise")
         options.noise = noise
+    if "sensor_fault" in data:
+        options.sensor_faults = _sensor_faults(reader, data["sensor_fault"])
 
     _validated(reader, "controller", config.validate)
     _validated(reader, "simulation", lambda: options.validate(config.sample_time))
@@ -288,13 +307,18 @@ def _validated(reader: _Reader, prefix: str, check) -> None:
         check()
     except ValueError as error:
         field = re.match(r"[A-Za-z_][\w.]*", str(error))
-        dotted = f"{prefix}.{field.group(0)}" if field else prefix
+        name = field.group(0) if field else None
+        if name == "sample_time" and "whole multiple of plant_step" in str(error):
+            name = "plant_step"  # the controller's Ts is fixed; the simulation key to change
+        dotted = f"{prefix}.{name}" if name else prefix
         raise reader.error(dotted, str(error)) from None
 
 
 def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
     values = dict(values)
     kind = values.pop("type", "paper_injection")
+    if not isinstance(kind, str):
+        raise reader.error("environment.type", f"must be a string, got {type(kind).__name__} {kind!r}")
     builders = {
         "free": ((), lambda: _core.FreeFloor()),
         "paper_injection": ((), lambda: _core.SpringDamperContact.paper_injection(robot.wheel_radius)),
@@ -326,7 +350,10 @@ def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
         raise reader.error("floor", "must be an array of tables ([[floor]]), one per feature")
     floor = _core.FloorProfile()
     for index, feature in enumerate(value):
-        feature = reader.table(feature, f"floor[{index}]")
+        if not isinstance(feature, dict):
+            line = reader.line_of("floor")
+            where = f"{reader.path}, line {line}" if line else str(reader.path)
+            raise ScenarioFileError(f"{where}: floor[{index}]: must be a table, got {type(feature).__name__}")
         try:
             floor = _core.FloorProfile(list(floor.features) + [dict(feature)])
         except (KeyError, TypeError, ValueError) as error:
@@ -337,6 +364,37 @@ def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
             where = f"{reader.path}, line {line}" if line else str(reader.path)
             raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
     return floor
+
+
+def _sensor_faults(reader: _Reader, value: Any) -> list:
+    if not isinstance(value, list):
+        raise reader.error("sensor_fault", f"must be an array of tables ([[sensor_fault]]), got {type(value).__name__}")
+    faults = []
+    for index, table in enumerate(value):
+        dotted = f"sensor_fault[{index}]"
+
+        def error(key: str | None, message: str) -> ScenarioFileError:
+            line = _line_in_array_table(reader, "sensor_fault", index, key)
+            where = f"{reader.path}, line {line}" if line else str(reader.path)
+            return ScenarioFileError(f"{where}: {dotted}{'.' + key if key else ''}: {message}")
+
+        if not isinstance(table, dict):
+            raise error(None, f"must be a table, got {type(table).__name__}")
+        fault = _core.SensorFault()
+        for key, item in table.items():
+            if key.startswith("_") or not hasattr(type(fault), key) or key in ("validate", "to_dict"):
+                raise error(key, "unknown key (expected coordinate, start_time, end_time, mode)")
+            try:
+                setattr(fault, key, item)
+            except (TypeError, ValueError) as failure:
+                raise error(key, str(failure).splitlines()[0] + f" (got {item!r})") from None
+        try:
+            fault.validate()
+        except ValueError as failure:
+            field = re.match(r"[A-Za-z_]\w*", str(failure))
+            raise error(field.group(0) if field else None, str(failure)) from None
+        faults.append(fault)
+    return faults
 
 
 def _line_in_array_table(reader: _Reader, table: str, index: int, key: str | None) -> int | None:
