@@ -478,6 +478,14 @@ The plant: the robot's rigid-body parameters and one ActuatorParams per motor (w
               throw py::value_error("actuators must have 4 elements, got " +
                                     std::to_string(value.size()));
             }
+            for (int j = 0; j < 4; ++j) {
+              const py::object item = value[j];
+              if (!py::isinstance<ActuatorParams>(item)) {
+                throw py::type_error("actuators[" + std::to_string(j) +
+                                     "] must be an ActuatorParams, got " +
+                                     std::string(py::str(py::type::of(item).attr("__name__"))));
+              }
+            }
             for (int j = 0; j < 4; ++j) self.actuators[j] = value[j].cast<ActuatorParams>();
           },
           "Tuple of 4 ActuatorParams (wheel, arm 1-3); assign a whole sequence.")

@@ -47,8 +47,8 @@ void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
   py::dict rest = d.attr("copy")();
   const auto take = [&](const char* key) -> py::object {
     if (!rest.contains(key)) {
-      throw py::key_error(std::string("floor feature is missing '") + key + "': " +
-                          py::repr(d).cast<std::string>());
+      throw py::value_error(std::string("floor feature is missing '") + key + "': " +
+                            py::repr(d).cast<std::string>());
     }
     py::object value = rest[key];
     PyDict_DelItemString(rest.ptr(), key);
@@ -87,8 +87,8 @@ void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
                           kind + "'");
   }
   if (!rest.empty()) {
-    throw py::key_error("floor feature '" + kind + "' has unknown keys: " +
-                        py::repr(rest.attr("keys")()).cast<std::string>());
+    throw py::value_error("floor feature '" + kind + "' has unknown keys: " +
+                          py::repr(rest.attr("keys")()).cast<std::string>());
   }
 }
 
@@ -233,13 +233,22 @@ x : float or array_like
 
   py::class_<CentrePathPoint>(m, "CentrePathPoint", R"doc(
 The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
-(m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²).
+(m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
+a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
+:meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
 )doc")
       .def(py::init<>())
       .def_readwrite("position", &CentrePathPoint::position, "(2,) (x, z), m.")
       .def_readwrite("tangent", &CentrePathPoint::tangent, "(2,) m/rad.")
       .def_readwrite("curvature", &CentrePathPoint::curvature, "(2,) m/rad².")
-      .def_static("flat", &CentrePathPoint::flat, py::arg("radius"), py::arg("wheel_angle"),
+      .def_static(
+          "flat",
+          [](double radius, double wheel_angle) {
+            require_positive(radius, "radius");
+            require_finite(wheel_angle, "wheel_angle");
+            return CentrePathPoint::flat(radius, wheel_angle);
+          },
+          py::arg("radius"), py::arg("wheel_angle"),
                   R"doc(
 The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
 

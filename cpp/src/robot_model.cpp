@@ -237,6 +237,11 @@ Matrix5 RobotModel::impact_momentum_map(const Vector5& q, const Vector2& tangent
                                         const Vector2& tangent_after) const {
   require_finite(tangent_before, "tangent_before");
   require_finite(tangent_after, "tangent_after");
+  if (!(tangent_before.squaredNorm() > 0.0)) {
+    // Before the impact the wheel rolls; a zero tangent after it is allowed (the centre stops).
+    throw std::invalid_argument("tangent_before must be nonzero (the wheel rolls before the impact), got (" +
+                                format_value(tangent_before.x()) + ", " + format_value(tangent_before.y()) + ")");
+  }
   CentrePathPoint after;
   after.tangent = tangent_after;
   const Trig t = trig(q, after);

@@ -644,7 +644,9 @@ class FloorProfile:
 class CentrePathPoint:
     """
     The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
-    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²).
+    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
+    a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
+    :meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
     """
     @staticmethod
     def flat(radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:

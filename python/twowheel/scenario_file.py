@@ -356,7 +356,7 @@ def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
             raise ScenarioFileError(f"{where}: floor[{index}]: must be a table, got {type(feature).__name__}")
         try:
             floor = _core.FloorProfile(list(floor.features) + [dict(feature)])
-        except (KeyError, TypeError, ValueError) as error:
+        except (TypeError, ValueError) as error:
             message = error.args[0] if error.args else str(error)
             named = re.search(r"key '(\w+)'|missing '(\w+)'|^(\w+) (?:height|length|start)", message)
             key = next((g for g in named.groups() if g), None) if named else None

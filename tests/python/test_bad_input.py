@@ -185,8 +185,6 @@ CASES = [
     pytest.param(lambda: setattr(tw.PlantParams.paper(), "actuators", [tw.ActuatorParams()]), ValueError, ["actuators", "4 elements", "got 1"], id="PlantParams.actuators-short"),
     pytest.param(
         lambda: setattr(tw.PlantParams.paper(), "actuators", [1, 2, 3, 4]), TypeError, ["actuators[0]", "int"], id="PlantParams.actuators-ints",
-        marks=pytest.mark.xfail(strict=True,
-                                reason="bindings/bind_simulation.cpp:481 casts without a check: pybind11's RuntimeError 'Unable to cast'"),
     ),
     # SimulationOptions, SensorNoise, SensorFault
     pytest.param(lambda: options(duration=0.0), ValueError, ["duration", "got 0"], id="options.duration=0"),
@@ -229,8 +227,6 @@ CASES = [
     pytest.param(lambda: tw.FloorProfile([{"kind": "hole", "start": 1.0}]), ValueError, ["kind", "'hole'"], id="FloorProfile-kind-unknown"),
     pytest.param(
         lambda: tw.FloorProfile([{"kind": "step", "start": 1.0}]), ValueError, ["height"], id="FloorProfile-key-missing",
-        marks=pytest.mark.xfail(strict=True,
-                                reason="bindings/bind_terrain.cpp:50 raises KeyError, not ValueError, for a missing feature key"),
     ),
     pytest.param(lambda: tw.FloorProfile().height(nan), ValueError, ["x must be finite", "nan"], id="FloorProfile.height-nan"),
     pytest.param(lambda: tw.FloorProfile.bump_radius(0.0, 0.01), ValueError, ["width", "got 0"], id="FloorProfile.bump_radius-0"),
@@ -241,12 +237,9 @@ CASES = [
     pytest.param(lambda: tw.CentrePath(tw.FloorProfile(), 0.2).centre([0.0, nan]), ValueError, ["arc_length", "nan at index 1"], id="CentrePath.centre-nan"),
     pytest.param(
         lambda: tw.CentrePathPoint.flat(nan, 0.0), ValueError, ["radius", "nan"], id="CentrePathPoint.flat-nan",
-        marks=pytest.mark.xfail(strict=True, reason="cpp/include/twowheel/centre_path.hpp:32 / bindings/bind_terrain.cpp:242 "
-                                                    "accept any radius: CentrePathPoint.flat(nan, 0) is a NaN point"),
     ),
     pytest.param(
         lambda: MODEL.impact_momentum_map(Q, [0.0, 0.0], [1.0, 0.0]), ValueError, ["tangent_before", "0"], id="impact_momentum_map-zero-tangent",
-        marks=pytest.mark.xfail(strict=True, reason="cpp/src/robot_model.cpp:217 accepts a zero tangent (no path has one) and returns a matrix"),
     ),
     # Integrators
     pytest.param(lambda: tw.integrate(flat_rhs, x0=[1.0], dt=0.0, n_steps=10), ValueError, ["dt", "got 0"], id="integrate.dt=0"),

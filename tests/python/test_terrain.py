@@ -40,7 +40,7 @@ def test_bad_profiles_raise_value_errors_naming_the_argument(build, match):
 
 
 def test_unknown_feature_keys_are_rejected():
-    with pytest.raises(KeyError, match="unknown keys"):
+    with pytest.raises(ValueError, match="unknown keys"):
         tw.FloorProfile([{"kind": "step", "start": 1.0, "height": 0.01, "width": 2.0}])
 
 

@@ -157,7 +157,8 @@ class RobotModel {
   /// `tangent_before` to `tangent_after` (m/rad) at q: the post-impact velocity solves
   /// M(q, after) q̇⁺ = N q̇⁻, with N = Tᵀ Na T and Na built like Ma from both tangents
   /// (Na(φ,φ) = m c'⁺·c'⁻ + I_w, the φ row with c'⁺, the φ column with c'⁻). (5,5) kg·m².
-  /// With equal tangents N = M.
+  /// With equal tangents N = M. `tangent_before` must be nonzero (std::invalid_argument);
+  /// a zero `tangent_after` stops the centre (a wheel wedged in a corner).
   Matrix5 impact_momentum_map(const Vector5& q, const Vector2& tangent_before,
                               const Vector2& tangent_after) const;
 
