@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <string>
 
 #include "conversions.hpp"
@@ -77,8 +78,11 @@ void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
     const double start = number("start"), length = number("length");
     const double amplitude = number("amplitude"), cell = number("cell");
     const py::object seed = take("seed");
-    if (!py::isinstance<py::int_>(seed) || seed.cast<long long>() < 0) {
-      throw py::value_error("roughness seed must be an integer >= 0, got " +
+    const bool in_range = py::isinstance<py::int_>(seed) && !py::isinstance<py::bool_>(seed) &&
+                          seed.attr("__ge__")(0).cast<bool>() &&
+                          seed.attr("__le__")(py::int_(UINT64_MAX)).cast<bool>();
+    if (!in_range) {
+      throw py::value_error("roughness seed must be an integer in 0..2**64-1, got " +
                             py::repr(seed).cast<std::string>());
     }
     profile.add_roughness(start, length, amplitude, cell, seed.cast<std::uint64_t>());

@@ -68,20 +68,45 @@ std::vector<Candidate> candidates_for(const FloorProfile& profile, double r) {
   return out;
 }
 
-// The highest candidate at x (−1 if none applies).
-int highest(const std::vector<Candidate>& candidates, double x) {
-  int best = -1;
-  double z = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
-    if (!candidates[i].covers(x)) continue;
-    const double h = candidates[i].height(x);
-    if (h > z) {
-      z = h;
-      best = i;
+// The candidates filed by the x-intervals they cover, so that the highest one at an x is found
+// among a few instead of all (a rough floor has thousands).
+class CandidateIndex {
+ public:
+  CandidateIndex(const std::vector<Candidate>& candidates, double x_begin, double x_end, double width)
+      : candidates_(candidates), x_begin_(x_begin), width_(width) {
+    const int count = std::max(1, static_cast<int>(std::ceil((x_end - x_begin) / width)) + 1);
+    buckets_.resize(static_cast<std::size_t>(count));
+    for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+      const int first = std::max(0, bucket(candidates[i].x0));
+      const int last = std::min(count - 1, bucket(candidates[i].x1));
+      for (int b = first; b <= last; ++b) buckets_[static_cast<std::size_t>(b)].push_back(i);
     }
   }
-  return best;
-}
+
+  // The highest candidate at x (−1 if none applies); ties go to the lower index.
+  int highest(double x) const {
+    const int b = std::clamp(bucket(x), 0, static_cast<int>(buckets_.size()) - 1);
+    int best = -1;
+    double z = -std::numeric_limits<double>::infinity();
+    for (int i : buckets_[static_cast<std::size_t>(b)]) {
+      if (!candidates_[i].covers(x)) continue;
+      const double h = candidates_[i].height(x);
+      if (h > z || (h == z && i < best)) {
+        z = h;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+ private:
+  int bucket(double x) const {
+    return static_cast<int>(std::floor(std::clamp((x - x_begin_) / width_, -1.0, 1e9)));
+  }
+  const std::vector<Candidate>& candidates_;
+  double x_begin_, width_;
+  std::vector<std::vector<int>> buckets_;
+};
 
 }  // namespace
 
@@ -105,6 +130,7 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
 
   const std::vector<Candidate> candidates = candidates_for(profile, wheel_radius);
   const auto& pieces = profile.pieces();
+  if (pieces.empty()) throw std::logic_error("centre path: a profile with features but no pieces");
   const double x_begin = pieces.front().end.x() - 2.0 * wheel_radius;
   const double x_end = pieces.back().start.x() + 2.0 * wheel_radius;
   double finest = 1e-3;
@@ -113,16 +139,18 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
     if (extent > 1e-9) finest = std::min(finest, extent / 4.0);
   }
   const double dx = std::max(1e-6, std::min(finest, wheel_radius / 100.0));
+  const CandidateIndex index(candidates, x_begin, x_end, wheel_radius);
+  const auto highest = [&index](double xx) { return index.highest(xx); };
 
   // Sweep x, and where the highest candidate changes, bisect to the switch point.
   struct Interval { int candidate; double x0, x1; };
   std::vector<Interval> intervals;
   double x = x_begin;
-  int active = highest(candidates, x);
+  int active = highest(x);
   double interval_start = x;
   while (x < x_end) {
     const double next = std::min(x_end, x + dx);
-    const int there = highest(candidates, next);
+    const int there = highest(next);
     if (there == active) {
       x = next;
       continue;
@@ -130,11 +158,11 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
     double lo = x, hi = next;
     for (int i = 0; i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(lo)); ++i) {
       const double mid = 0.5 * (lo + hi);
-      (highest(candidates, mid) == active ? lo : hi) = mid;
+      (highest(mid) == active ? lo : hi) = mid;
     }
     intervals.push_back({active, interval_start, lo});
     interval_start = lo;
-    const int following = highest(candidates, hi);
+    const int following = highest(hi);
     if (active >= 0 && following >= 0 &&
         std::abs(candidates[active].height(lo) - candidates[following].height(lo)) > 1e-9) {
       // The path jumps: a face at least as high as R, which a rolling wheel cannot climb (or
@@ -185,6 +213,14 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
     if (!segments_.empty()) {
       const double turn = std::atan2(previous_tangent.x() * tangent.y() - previous_tangent.y() * tangent.x(),
                                      previous_tangent.dot(tangent));
+      if (turn >= 0.5 * M_PI - 1e-9) {
+        // The wheel would have to rise vertically: a face as high as R (the jump check above
+        // catches higher ones).
+        throw std::invalid_argument(
+            "the floor has a vertical face at least as high as the wheel radius R = " +
+            format_value(wheel_radius) + " m near x = " + format_value(s.origin.x()) +
+            " m: the wheel cannot roll over it (steps must be lower than R)");
+      }
       if (std::abs(turn) > 1e-7) {
         kinks_.push_back(s.start);
         stretch_first_.push_back(static_cast<int>(segments_.size()));

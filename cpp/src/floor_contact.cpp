@@ -23,7 +23,13 @@ const Basis& wedged_basis() {
   return p;
 }
 
+// Crossings handled in one step. Only a wheel bouncing ever faster between the two sides of a
+// kink (coming to rest in it) reaches this; it is then wedged there.
 constexpr int kMaxEventsPerStep = 16;
+// A wheel that leaves a kink slower than this (rad/s; 0.2 µm/s at R = 0.2 m) comes to rest in
+// it. Without a floor, a wheel pushed into a corner it cannot climb would bounce between the
+// corner's two sides for ever, each plastic impact shrinking its speed by a fixed factor.
+constexpr double kRestSpeed = 1e-6;
 
 }  // namespace
 
@@ -99,7 +105,7 @@ FloorContact::State FloorContact::derivative(double t, const State& x, const For
   return dx;
 }
 
-void FloorContact::impact(State& x, int kink, int direction) {
+void FloorContact::impact(State& x, int kink, int direction, bool come_to_rest) {
   const Vector5 q = x.head<kNumCoordinates>();
   const Vector5 before = x.tail<kNumCoordinates>();
   const double phi = q[kWheel] + q[kBody];
@@ -112,7 +118,7 @@ void FloorContact::impact(State& x, int kink, int direction) {
           model_.impact_momentum_map(q, tangent_before, after.tangent) * before);
   const double phi_rate = rolled[kWheel] + rolled[kBody];
   Vector5 velocity;
-  if (direction * phi_rate > 0.0) {
+  if (!come_to_rest && direction * phi_rate > kRestSpeed) {
     velocity = rolled;
     wedged_ = false;
     stretch_ = next;
@@ -172,7 +178,7 @@ void FloorContact::step(double t, State& x, double h, const Forces& forces) {
     const Vector2 range = path_.piece_range(piece_);
     const double sigma = arc_length(trial);
     const int direction = sigma > range[1] ? 1 : sigma < range[0] ? -1 : 0;
-    if (direction == 0 || event == kMaxEventsPerStep) {
+    if (direction == 0 || event >= 4 * kMaxEventsPerStep) {  // the latter: a safety net only
       x = trial;
       return;
     }
@@ -185,13 +191,18 @@ void FloorContact::step(double t, State& x, double h, const Forces& forces) {
       const double mid = 0.5 * (lo + hi);
       const State s = rk4_step(rate, time, x, mid);
       const double miss = direction * (arc_length(s) - target);
+      if (std::abs(miss) < 1e-12) {  // at the boundary (on either side): take this state
+        lo = mid;
+        before = s;
+        break;
+      }
       if (miss > 0.0) {
         hi = mid;
       } else {
         lo = mid;
         before = s;
       }
-      if (std::abs(miss) < 1e-12 || hi - lo < 1e-15) break;
+      if (hi - lo < 1e-15) break;
     }
     x = before;
     time += lo;
@@ -201,7 +212,7 @@ void FloorContact::step(double t, State& x, double h, const Forces& forces) {
       piece_ += direction;  // a smooth junction: the next piece takes over
       continue;
     }
-    impact(x, direction > 0 ? stretch_ : stretch_ - 1, direction);
+    impact(x, direction > 0 ? stretch_ : stretch_ - 1, direction, event >= kMaxEventsPerStep);
     if (wedged_) {
       x = rk4_step(rate, time, x, remaining);
       return;

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "twowheel/errors.hpp"
 
@@ -30,6 +31,10 @@ double FloorProfile::bump_radius(double width, double height) {
   require_positive(width, "width");
   require_finite(height, "height");
   if (height == 0.0) throw std::invalid_argument("bump height must be nonzero, got 0");
+  if (!(std::abs(height) < 0.5 * width)) {
+    throw std::invalid_argument("bump height must be below half its width (|height| < width/2 = " +
+                                format_value(0.5 * width) + " m), got " + format_value(height));
+  }
   // Each half is an S of two arcs of one radius ρ, each turning by θ: 2ρ sin θ = w/2 and
   // 2ρ (1 − cos θ) = |h|, so tan(θ/2) = 2|h|/w.
   const double half = 0.5 * width;
@@ -58,9 +63,14 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
   const std::string name = std::string(kind_name(f.kind)) + " ";
   require_finite(f.start, (name + "start").c_str());
   require_finite(f.height, (name + "height").c_str());
-  if (std::abs(f.start) > 1e6 || std::abs(f.height) > 1e3) {
-    throw std::invalid_argument(name + "must lie within |x| <= 1e6 m and |height| <= 1e3 m, got start = " +
-                                format_value(f.start) + ", height = " + format_value(f.height));
+  require_finite(f.length, (name + "length").c_str());
+  // A centre path is built over the whole profile at <= 1 mm: bound its extent and detail.
+  if (std::abs(f.start) > kMaxExtent || std::abs(f.start + f.length) > kMaxExtent ||
+      std::abs(f.height) > 1e3) {
+    throw std::invalid_argument(name + "must lie within |x| <= " + format_value(kMaxExtent) +
+                                " m and |height| <= 1e3 m, got start = " + format_value(f.start) +
+                                " m, length = " + format_value(f.length) + " m, height = " +
+                                format_value(f.height) + " m");
   }
   if (f.start < end_) {
     throw std::invalid_argument(name + "at x = " + format_value(f.start) +
@@ -101,8 +111,9 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
       require_positive(f.cell, "roughness cell");
       require_non_negative(f.height, "roughness amplitude");
       const double cells = std::ceil(f.length / f.cell - 1e-9);
-      if (cells > 1e5) {
-        throw std::invalid_argument("roughness length / cell must be <= 1e5, got " +
+      if (cells > kMaxRoughnessCells) {
+        throw std::invalid_argument("roughness length / cell must be <= " +
+                                    format_value(kMaxRoughnessCells) + ", got " +
                                     format_value(f.length / f.cell));
       }
       const int n = std::max(1, static_cast<int>(cells));
@@ -118,22 +129,27 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
       break;
     }
   }
-  features_.push_back(f);
-  append(added, end, level);
+  append(f, added, end, level);
   return *this;
 }
 
-void FloorProfile::append(const std::vector<Vertex>& vertices, double end, double level) {
+void FloorProfile::append(const FloorFeature& feature, const std::vector<Vertex>& vertices,
+                          double end, double level) {
+  // Build on a copy and keep it only if every corner fits: a rejected feature leaves the
+  // profile as it was.
+  FloorProfile next = *this;
   for (const Vertex& v : vertices) {
-    if (!vertices_.empty() && (vertices_.back().point - v.point).norm() < 1e-12) {
-      vertices_.back().fillet = std::max(vertices_.back().fillet, v.fillet);
+    if (!next.vertices_.empty() && (next.vertices_.back().point - v.point).norm() < 1e-12) {
+      next.vertices_.back().fillet = std::max(next.vertices_.back().fillet, v.fillet);
       continue;
     }
-    vertices_.push_back(v);
+    next.vertices_.push_back(v);
   }
-  end_ = end;
-  level_ = level;
-  rebuild_pieces();
+  next.features_.push_back(feature);
+  next.end_ = end;
+  next.level_ = level;
+  next.rebuild_pieces();
+  *this = std::move(next);
 }
 
 void FloorProfile::rebuild_pieces() {

@@ -152,7 +152,7 @@ class SimulationResult:
     left_floor_time : float or None
         s.
     impact_count : int
-        Kinks of the floor crossed (each a plastic impact).
+        Impacts at kinks of the floor (plastic; every strike counts).
     impact_energy_loss : float
         J, the kinetic energy those impacts removed.
     sample_time, plant_step : float

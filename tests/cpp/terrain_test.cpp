@@ -270,7 +270,9 @@ TEST(FloorContactTest, EnergyIsConservedOverASmoothBump) {
   EXPECT_NEAR(highest, r + 0.05, 1e-4);   // it went over the crest
   EXPECT_GT(r * (x[0] + x[1]), 1.6);      // and beyond the bump
   EXPECT_EQ(contact.impact_count(), 0);
-  EXPECT_LE(worst, 1e-6 * kinetic) << "worst energy error " << worst << " J";
+  // The issue's bound is 1e-6; the integrator does far better (5e-10) because it keeps one
+  // piece of the path per RK4 step (docs/terrain.md): without that it was 1.7e-6.
+  EXPECT_LE(worst, 1e-8 * kinetic) << "worst energy error " << worst << " J";
   std::printf("energy error over the bump: %.3g of the initial kinetic energy\n", worst / kinetic);
 }
 
@@ -326,7 +328,8 @@ TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
     const Vector5 q = posture(phi, kPi);
     const CentrePathPoint edge = contact.path().at(phi, 1);
     const double holding = model.gravity(q, edge)[kWheel] / edge.tangent.x();
-    EXPECT_NEAR(holding, statics, 0.02 * statics) << "h = " << h;
+    // The issue asks for 2 %; on the exact centre path the two agree to round-off.
+    EXPECT_NEAR(holding, statics, 1e-9 * statics) << "h = " << h;
     // Dynamically: from rest in the corner, 2 % less force leaves it there, 2 % more climbs.
     for (double factor : {0.98, 1.02}) {
       FloorContact::State x;
@@ -338,6 +341,10 @@ TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
         tau.setZero();
         force = factor * statics;
       };
+      const auto energy = [&]() {
+        return contact.kinetic_energy(x.head<5>(), x.tail<5>()) + contact.potential_energy(x.head<5>());
+      };
+      const double e0 = energy(), x0 = contact.path_point(x.head<5>()).position.x();
       for (int k = 0; k < 2000; ++k) contact.step(k * 2.5e-4, x, 2.5e-4, forces);
       const double rise = contact.path_point(x.head<5>()).position.y() - r;
       if (factor < 1.0) {
@@ -346,8 +353,67 @@ TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
       } else {
         EXPECT_GT(rise, 0.5 * h) << "h = " << h;
       }
+      // Wedged or climbing, the push's work is the energy gained plus what the impacts took.
+      const double work = factor * statics * (contact.path_point(x.head<5>()).position.x() - x0);
+      EXPECT_GE(contact.impact_energy_loss(), 0.0);
+      EXPECT_NEAR(energy() - e0 + contact.impact_energy_loss(), work, 1e-6 * std::max(1.0, std::abs(work)))
+          << "h = " << h << ", factor " << factor;
     }
   }
+}
+
+// A wedged wheel pulled back leaves the corner backwards and rolls away on the floor.
+TEST(FloorContactTest, AWedgedWheelPulledBackLeavesTheCornerBackwards) {
+  const RobotModel model(robot_with_inertias());
+  const double r = model.params().wheel_radius, h = 0.05;
+  FloorProfile floor;
+  floor.add_step(1.0, h);
+  FloorContact contact(model, floor);
+  const double phi = contact.path().kinks()[0] / r;
+  FloorContact::State x;
+  x << posture(phi, kPi), Vector5::Zero();
+  x[kWheel] -= 1e-9 / r;
+  contact.reset(x.head<5>());
+  double push = 50.0;  // below the ≈ 80 N that would lift it over this edge
+  const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5&, Vector5& tau,
+                                          double& force) { tau.setZero(), force = push; };
+  int k = 0;
+  for (; k < 2000; ++k) contact.step(k * 2.5e-4, x, 2.5e-4, forces);
+  ASSERT_TRUE(contact.wedged());
+  push = -20.0;
+  for (int i = 0; i < 400; ++i, ++k) contact.step(k * 2.5e-4, x, 2.5e-4, forces);
+  EXPECT_FALSE(contact.wedged());
+  EXPECT_EQ(contact.stretch(), 0);
+  EXPECT_LT(contact.path_point(x.head<5>()).position.x(), 1.0 - std::sqrt(h * (2 * r - h)) - 1e-3);
+  EXPECT_LT(x[kWheel + 5] + x[kBody + 5], 0.0);  // rolling backwards
+}
+
+// Fine roughness at speed: several kinks in some steps. With no input the energy only goes
+// into the impacts.
+TEST(FloorContactTest, EnergyBalancesOverRoughnessWithManyImpacts) {
+  const RobotModel model(robot_with_inertias());
+  FloorProfile floor;
+  floor.add_roughness(0.3, 1.0, 0.0005, 0.002, 4);
+  FloorContact contact(model, floor);
+  const double r = model.params().wheel_radius;
+  FloorContact::State x;
+  x << posture(0.0, kPi), Vector5::Zero();
+  x[kWheel + 5] = 3.0 / r;  // 3 m/s, the body hanging still
+  contact.reset(x.head<5>());
+  const FloorContact::Forces none = [](double, const Vector5&, const Vector5&, Vector5& tau,
+                                       double& force) { tau.setZero(), force = 0.0; };
+  const auto energy = [&]() {
+    return contact.kinetic_energy(x.head<5>(), x.tail<5>()) + contact.potential_energy(x.head<5>());
+  };
+  const double e0 = energy();
+  for (int k = 0; k < 4000 && contact.path_point(x.head<5>()).position.x() < 1.5; ++k) {
+    contact.step(k * 2.5e-4, x, 2.5e-4, none);
+    ASSERT_TRUE(x.allFinite()) << "step " << k;
+  }
+  EXPECT_GT(contact.path_point(x.head<5>()).position.x(), 1.3);  // it went over
+  EXPECT_GT(contact.impact_count(), 50);
+  EXPECT_GT(contact.impact_energy_loss(), 0.0);
+  EXPECT_NEAR(energy() + contact.impact_energy_loss(), e0, 1e-6 * e0);
 }
 
 TEST(FloorContactTest, ImpactsNeverGainEnergy) {

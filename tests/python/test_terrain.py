@@ -39,6 +39,25 @@ def test_bad_profiles_raise_value_errors_naming_the_argument(build, match):
         build()
 
 
+def test_a_rejected_feature_leaves_the_profile_as_it_was():
+    floor = tw.FloorProfile().add_step(0.3, 0.01)
+    with pytest.raises(ValueError, match="below half its width"):
+        floor.add_bump(0.5, 0.1, 0.05)
+    floor.add_step(1.0, 0.02)
+    with pytest.raises(ValueError, match="folds back"):  # found only when the pieces are built
+        floor.add_step(1.0, -0.02)
+    assert [f["kind"] for f in floor.features] == ["step", "step"]
+    assert floor.height(0.31) == pytest.approx(0.01) and floor.height(1.5) == pytest.approx(0.03)
+    assert len(tw.CentrePath(floor, 0.1).kinks) == 2
+
+
+def test_roughness_seeds_cover_the_whole_unsigned_range():
+    big = tw.FloorProfile().add_roughness(0.0, 0.5, 0.001, 0.05, 2**64 - 1)
+    assert tw.FloorProfile(big.features) == big
+    with pytest.raises(ValueError, match="seed"):
+        tw.FloorProfile([{"kind": "roughness", "start": 0.0, "length": 0.5, "amplitude": 0.001, "cell": 0.05, "seed": -1}])
+
+
 def test_unknown_feature_keys_are_rejected():
     with pytest.raises(ValueError, match="unknown keys"):
         tw.FloorProfile([{"kind": "step", "start": 1.0, "height": 0.01, "width": 2.0}])
@@ -109,7 +128,7 @@ def test_reaction_torque_observer_measures_the_slope_of_a_ramp():
     on_ramp = (result.time > 12.0) & (result.time < 16.0)
     assert result.outcome == "completed"
     assert np.all(result.wheel_centre[on_ramp, 0] > 0.4) and np.all(result.wheel_centre[on_ramp, 0] < 3.2)
-    assert np.mean(result.reaction_torque_estimate[on_ramp]) == pytest.approx(expected, rel=0.01)
+    assert np.mean(result.reaction_torque_estimate[on_ramp]) == pytest.approx(expected, rel=1e-5)  # measured 7e-7
 
 
 # The balancing robot driving at 0.1 m/s at one step up, with the paper's gains: what the

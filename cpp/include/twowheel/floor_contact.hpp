@@ -70,8 +70,9 @@ class FloorContact {
  private:
   double arc_length(const State& x) const;
   State derivative(double t, const State& x, const Forces& forces) const;
-  // Applies the impact of crossing kink `kink` in direction `direction` (+1 forward).
-  void impact(State& x, int kink, int direction);
+  // Applies the impact of crossing kink `kink` in direction `direction` (+1 forward); with
+  // `come_to_rest` the wheel is wedged in the kink whatever its speed.
+  void impact(State& x, int kink, int direction, bool come_to_rest);
   void leave_wedge_if_free(double t, const State& x, const Forces& forces);
 
   const RobotModel& model_;

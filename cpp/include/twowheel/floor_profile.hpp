@@ -39,6 +39,11 @@ struct ProfilePiece {
 /// not overlap (std::invalid_argument names the feature and the positions otherwise).
 class FloorProfile {
  public:
+  /// Bounds on a profile, so that its centre path (built at <= 1 mm) stays cheap: every
+  /// feature within |x| <= kMaxExtent m, a roughness of at most kMaxRoughnessCells heights.
+  static constexpr double kMaxExtent = 1e3;
+  static constexpr double kMaxRoughnessCells = 1e4;
+
   /// A flat floor at z = 0.
   FloorProfile() = default;
 
@@ -53,7 +58,8 @@ class FloorProfile {
   /// radius is below that radius rolls over it on a smooth path; a larger one meets kinks.
   FloorProfile& add_bump(double start, double width, double height);
   /// Random roughness from x = `start` over `length` (m): heights drawn uniformly in
-  /// [−amplitude, amplitude] (m) every `cell` (m) from a seeded generator (bitwise the same
+  /// [−amplitude, amplitude] (m) about every `cell` (m; the spacing is length/⌈length/cell⌉,
+  /// so that a whole number fits) from a seeded generator (bitwise the same
   /// profile for the same seed everywhere), joined by straight pieces, back to the base height
   /// at the end.
   FloorProfile& add_roughness(double start, double length, double amplitude, double cell,
@@ -80,7 +86,8 @@ class FloorProfile {
     Vector2 point;
     double fillet = 0.0;  // radius of the arc rounding this corner, m; 0 = sharp
   };
-  void append(const std::vector<Vertex>& vertices, double end, double level);
+  void append(const FloorFeature& feature, const std::vector<Vertex>& vertices, double end,
+              double level);
   void rebuild_pieces();
 
   std::vector<FloorFeature> features_;

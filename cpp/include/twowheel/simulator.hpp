@@ -97,7 +97,7 @@ struct SimulationLog {
   /// at that sample (the model has no flight phase).
   bool left_floor = false;
   double left_floor_time = std::numeric_limits<double>::quiet_NaN();  ///< s
-  int impact_count = 0;             ///< kinks crossed (plastic impacts)
+  int impact_count = 0;             ///< impacts at kinks (plastic; every strike counts)
   double impact_energy_loss = 0.0;  ///< J, kinetic energy the impacts removed
   double sample_time = 0.0, plant_step = 0.0;
 };
