@@ -113,7 +113,7 @@ def _reproduce(args: argparse.Namespace) -> int:
         for controller in ("pd", "compliant"):
             height = sweep[f"{controller}_first_failing_height_m"]
             print(f"Step-height sweep, {controller}: "
-                  + (f"first fails at {height * 1e3:g} mm" if height else "got over every height swept"))
+                  + (f"first fails at {height * 1e3:g} mm" if height is not None else "got over every height swept"))
     return 0
 
 

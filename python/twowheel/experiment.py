@@ -78,7 +78,8 @@ class CrossingOutcome:
     max_body_angle : float
         max |θ0| over the run, rad.
     impacts : int
-        Kinks of the floor crossed.
+        Impacts at kinks of the floor (every strike counts: a wheel that bounces back from an
+        edge and tries again strikes it again).
     """
 
     passed: bool

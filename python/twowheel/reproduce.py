@@ -80,9 +80,14 @@ def paper_summary(run: PaperRun) -> dict[str, Any]:
     before = float(theta0[np.searchsorted(t, CONTACT_START) - 1])
     # Recovered: from this time on θ0 stays within 1 mrad of its value before the contact.
     tolerance = 1e-3
+    # None if it never settled back; 0 if it was back by the end of the contact (or never left).
     away = np.flatnonzero((t >= CONTACT_START) & (np.abs(theta0 - before) > tolerance))
-    recovered_at = float(t[away[-1] + 1]) if away.size and away[-1] + 1 < t.size else (
-        None if away.size else CONTACT_START)
+    if not away.size:
+        recovery = 0.0
+    elif away[-1] + 1 < t.size:
+        recovery = max(0.0, float(t[away[-1] + 1]) - CONTACT_END)
+    else:
+        recovery = None
     cog_error = np.abs(r.arm_cog - r.arm_cog_command)
     settled = t >= 1.0
     return {
@@ -98,7 +103,7 @@ def paper_summary(run: PaperRun) -> dict[str, Any]:
         "fall_angle_rad": float(run.scenario.options.fall_angle),
         "passive_angle_before_contact_rad": before,
         "recovery_tolerance_rad": tolerance,
-        "recovery_time_s": None if recovered_at is None else recovered_at - CONTACT_END,
+        "recovery_time_s": recovery,
         # After the first second's transient from the tilted start; the band is 1 % of the
         # virtual pendulum's length l_d.
         "cog_deviation_x_m": float(np.max(cog_error[settled, 0])),
@@ -247,18 +252,22 @@ def fig18_incline_angle(runs):
 
 
 def fig19_reaction_torque(runs):
-    """Fig. 19 analogue: the RTOB's reaction torque estimate (N·m), and (dashed) the floor's true
-    torque on the wheel about the axle."""
+    """Fig. 19 analogue: the RTOB's reaction torque estimate (N·m, positive for a load that
+    resists the wheel), and (dashed) the floor's torque on the wheel about the axle with its sign
+    turned the same way. They are not the same quantity: the RTOB sees everything the flat-floor
+    model leaves out of the wheel joint (on a 3° ramp 2.454 N·m, against 2.515 N·m of floor
+    torque), but they rise and fall together at every edge."""
     return _experiment_figure(runs, lambda r: r.result.reaction_torque_estimate, "reaction torque (N·m)",
-                              "Fig. 19 (simulated): RTOB estimate (solid), floor torque (dashed)",
-                              reference=lambda r: r.result.floor_axle_torque)
+                              "Fig. 19 (simulated): RTOB estimate (solid), −floor torque on the wheel (dashed)",
+                              reference=lambda r: -r.result.floor_axle_torque)
 
 
 def fig20_position(runs):
-    """Fig. 20 analogue: the axle's x (m), the motion reference dashed."""
+    """Fig. 20 analogue: the axle's x (m), the motion reference dashed (from its start; it is
+    the travel along the floor, which on the carpets exceeds x by the steps' heights)."""
     return _experiment_figure(runs, lambda r: r.result.wheel_centre[:, 0], "wheel position x (m)",
                               "Fig. 20 (simulated): position, reference dashed",
-                              reference=lambda r: r.result.wheel_centre[0, 0] + np.nan_to_num(r.result.reference_position))
+                              reference=lambda r: r.result.reference_position)
 
 
 def fig21_cog_x(runs):
@@ -318,7 +327,11 @@ def step_height_sweep(heights: Sequence[float] = SWEEP_HEIGHTS, executor=None, p
             keys.append((controller, float(height)))
     table = sweep(scenarios, executor=executor, progress=progress, keep_results=True)
     rows = []
-    for (controller, height), scenario, result in zip(keys, scenarios, table["result"]):
+    for (controller, height), scenario, result, error in zip(keys, scenarios, table["result"], table["error"]):
+        if result is None:  # the run raised: a failure to cross, with the reason kept
+            rows.append({"controller": controller, "height_m": height, "passed": False, "outcome": f"error: {error}",
+                         "final_x_m": math.nan, "max_incline_angle_rad": math.nan})
+            continue
         o = crossing_outcome(result, scenario.floor)
         rows.append({"controller": controller, "height_m": height, "passed": o.passed, "outcome": o.outcome,
                      "final_x_m": o.final_x, "max_incline_angle_rad": o.max_body_angle})

@@ -42,7 +42,7 @@ SUMMARY_COLUMNS = (
     "max_abs_body_angle",    # rad, max |θ0|
     "final_wheel_position",  # m, R (θw + θ0) at the last sample
     "final_x",               # m, the axle's x at the last sample (differs on a floor profile)
-    "impacts",               # kinks of the floor crossed
+    "impacts",               # impacts at kinks of the floor (every strike counts)
     "peak_abs_wheel_force",  # N, max |true force on the wheel|
     "rtob_force_error_rms",  # N, RMS of (RTOB estimate − true force); NaN without an RTOB
     "error",                 # str: the SimulationError / ValueError message; missing if none

@@ -36,10 +36,12 @@ def test_default_balance_design_keeps_the_papers_natural_frequency_with_unit_dam
     # Corrected (17): ωn² = (R Kpd − g)/l0, ζ = R Kvd/(2 l0 ωn), with R = 0.2 m, l0 = 0.125 m.
     gains = tw.BalanceGains.default_design()
     r, l0, g = 0.2, 0.125, 9.81
-    omega = math.sqrt((r * gains.kpd - g) / l0)
-    assert omega == pytest.approx(math.sqrt((r * 108.6 - g) / l0))
+    printed = tw.BalanceGains.paper_printed()
+    papers_omega = math.sqrt((r * printed.kpd + g) / l0)  # (17) as printed, Table 7's Kpd: 9.76 rad/s
+    omega = math.sqrt((r * gains.kpd - g) / l0)  # the corrected (17) with the default Kpd
+    assert omega == pytest.approx(papers_omega, rel=1e-3)
     assert r * gains.kvd / (2 * l0 * omega) == pytest.approx(1.0)
-    assert gains.kpd == pytest.approx(108.6) and gains.kvd == pytest.approx(12.2, abs=0.01)
+    assert gains.kpd == pytest.approx(108.6, abs=0.05) and gains.kvd == pytest.approx(12.2, abs=0.01)
 
 
 def _contact_state(travel: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
