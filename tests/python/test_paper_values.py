@@ -72,3 +72,38 @@ def test_contact_law_is_zero_apart_and_outside_its_time_window():
     q0, dq0 = _contact_state(0.37, 0.1)
     placed.sample(4.5, q0, dq0)
     assert placed.surface == pytest.approx(0.37 + 0.2)
+
+
+def _balancing_in_place(duration: float = 5.0) -> tw.Scenario:
+    scenario = tw.paper_scenario()
+    scenario.environment = tw.FreeFloor()
+    scenario.options.duration = duration
+    scenario.controller.motion.start_time = math.inf  # never drive: balance from the 0.05 rad tilt
+    return scenario
+
+
+def test_without_rotor_inertias_the_dob_controlled_robot_cannot_balance():
+    # docs/controller.md: the point-mass robot of Table 6 needs the motors' reflected inertia.
+    plain = _balancing_in_place()
+    assert tw.simulate(plain).outcome == "completed"
+    bare = plain.replace()
+    robot = bare.plant.robot
+    robot.rotor_inertias = (0.0, 0.0, 0.0, 0.0)
+    bare.plant.robot = robot
+    bare.controller.model = robot
+    result = tw.simulate(bare)
+    # The controller swings the body so hard that the wheel would leave the floor (0.60 s when
+    # this was written; before the floor's normal force was checked, it fell at 1.29 s).
+    assert result.outcome != "completed"
+    assert result.time[-1] < 2.0
+
+
+def test_the_acceleration_feedforward_damps_the_balancing_oscillation():
+    # docs/controller.md: max |θ0| after 1 s, 6.4e-4 rad with it and 4.2e-3 rad without.
+    with_it = tw.simulate(_balancing_in_place())
+    without = _balancing_in_place()
+    without.controller.wheel.acceleration_feedforward = False
+    without = tw.simulate(without)
+    settled = with_it.time > 1.0
+    assert np.abs(with_it.body_angle[settled]).max() < 1e-3
+    assert np.abs(without.body_angle[without.time > 1.0]).max() > 3e-3
