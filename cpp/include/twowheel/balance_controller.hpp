@@ -24,7 +24,7 @@ struct BalanceGains {
   /// corrected model; kept for comparison).
   static BalanceGains paper_printed() { return BalanceGains{10.5, 27.2}; }
   /// The response the paper's own (17) assigns to the printed gains (ωn ≈ 9.76 rad/s,
-  /// ζ ≈ 2.23), realized on the corrected model: Kpd ≈ 108.6, Kvd = 27.2. The default.
+  /// ζ ≈ 2.23), realized on the corrected model: Kpd ≈ 108.6, Kvd = 27.2.
   static BalanceGains paper_response(double wheel_radius, double body_length, double gravity);
 
   /// The default: the paper's ωn (≈ 9.76 rad/s, from its own (17)) with ζ = 1, Kpd ≈ 108.6,
