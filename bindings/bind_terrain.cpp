@@ -18,19 +18,9 @@ namespace twowheel::bindings {
 
 namespace {
 
-const char* kind_name(FloorFeature::Kind kind) {
-  switch (kind) {
-    case FloorFeature::Kind::kStep: return "step";
-    case FloorFeature::Kind::kRamp: return "ramp";
-    case FloorFeature::Kind::kBump: return "bump";
-    case FloorFeature::Kind::kRoughness: return "roughness";
-  }
-  return "?";
-}
-
 py::dict feature_to_dict(const FloorFeature& f) {
   py::dict d;
-  d["kind"] = kind_name(f.kind);
+  d["kind"] = to_string(f.kind);
   d["start"] = f.start;
   switch (f.kind) {
     case FloorFeature::Kind::kStep: d["height"] = f.height; break;

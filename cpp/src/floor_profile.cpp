@@ -15,7 +15,9 @@ namespace {
 
 double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-const char* kind_name(FloorFeature::Kind kind) {
+}  // namespace
+
+const char* to_string(FloorFeature::Kind kind) {
   switch (kind) {
     case FloorFeature::Kind::kStep: return "step";
     case FloorFeature::Kind::kRamp: return "ramp";
@@ -24,8 +26,6 @@ const char* kind_name(FloorFeature::Kind kind) {
   }
   return "feature";
 }
-
-}  // namespace
 
 double FloorProfile::bump_radius(double width, double height) {
   require_positive(width, "width");
@@ -60,7 +60,7 @@ FloorProfile& FloorProfile::add_roughness(double start, double length, double am
 }
 
 FloorProfile& FloorProfile::add(const FloorFeature& f) {
-  const std::string name = std::string(kind_name(f.kind)) + " ";
+  const std::string name = std::string(to_string(f.kind)) + " ";
   require_finite(f.start, (name + "start").c_str());
   require_finite(f.height, (name + "height").c_str());
   require_finite(f.length, (name + "length").c_str());

@@ -24,6 +24,9 @@ struct FloorFeature {
   std::uint64_t seed = 0;  ///< roughness only
 };
 
+/// "step", "ramp", "bump" or "roughness": the kind's name in messages and scenario files.
+const char* to_string(FloorFeature::Kind kind);
+
 /// A piece of the profile: a straight segment from `start` to `end`, or a circular arc of
 /// `radius` about `centre` from `start` to `end` (concave: the floor bends up, a valley).
 struct ProfilePiece {
