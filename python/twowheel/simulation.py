@@ -309,7 +309,8 @@ def simulate(scenario: Scenario | None = None, progress: bool | Any = False) -> 
         sample_time = controller.sample_time()
 
         def report(done: int, total: int) -> None:
-            bar.update(round(done * sample_time, 3) - bar.n)  # update() honours the delay
+            # The last sample is at the duration, one past the samples' count × Ts: clamp.
+            bar.update(min(bar.total, round(done * sample_time, 3)) - bar.n)  # honours the delay
 
         callback = report
     elif progress is False or progress is None:
