@@ -48,8 +48,15 @@ void ArmCogController::reset(const RobotModel& model, const Vector5& q, const Ve
 
 Vector3 ArmCogController::update(const RobotModel& model, const Vector5& q, const Vector5& dq,
                                  const Vector2& cog_command, const Vector2& cog_velocity_command) {
-  const Eigen::Matrix<double, 2, kNumCoordinates> jacobian = model.arm_cog_jacobian(q);
-  cog_ = model.arm_cog(q);
+  return update(model, model.kinematics(q), dq, cog_command, cog_velocity_command);
+}
+
+Vector3 ArmCogController::update(const RobotModel& model, const LinkKinematics& kinematics,
+                                 const Vector5& dq, const Vector2& cog_command,
+                                 const Vector2& cog_velocity_command) {
+  const Vector5& q = kinematics.q;
+  const Eigen::Matrix<double, 2, kNumCoordinates> jacobian = model.arm_cog_jacobian(kinematics);
+  cog_ = model.arm_cog(kinematics);
   cog_velocity_ = jacobian * dq;
   const Eigen::Matrix<double, 2, 3> arm_jacobian = jacobian.rightCols<3>();
   const Vector2 error_reference =
@@ -60,7 +67,7 @@ Vector3 ArmCogController::update(const RobotModel& model, const Vector5& q, cons
     reference_ = error_reference + shortfall;
   } else {
     const double body_acceleration = (dq[kBody] - previous_body_rate_) / sample_time_;
-    reference_ = error_reference - model.arm_cog_acceleration_bias(q, dq) -
+    reference_ = error_reference - model.arm_cog_acceleration_bias(kinematics, dq) -
                  jacobian.col(kBody) * body_acceleration;
   }
   previous_body_rate_ = dq[kBody];

@@ -110,11 +110,16 @@ Vector4 PaperController::update(const Measurement& m) {
   // Accelerations over the last interval by backward difference (pseudo-differentiation).
   const Vector5 acceleration = (m.dq - previous_.dq) / ts;
 
+  // One set of sines and cosines at q serves the whole update (the pendulum, the arm's COG
+  // task and, by angle addition, the interval's midpoint).
+  const LinkKinematics kinematics = model_.kinematics(m.q);
+
   // Reaction torque observer on the wheel motor (48)-(49), F_env of (23).
   double interactive = 0.0;
   if (config_.rtob_interactive_torque) {
-    interactive = model_.interactive_torque(0.5 * (m.q + previous_.q), 0.5 * (m.dq + previous_.dq),
-                                            acceleration, kWheel, nominal_inertias_[0]);
+    const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), kinematics);
+    interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), acceleration,
+                                            kWheel, nominal_inertias_[0]);
   }
   rtob_->update(currents_[0], m.dq[kWheel], interactive);
   const double environment_force = rtob_->environment_force(r);
@@ -147,7 +152,7 @@ Vector4 PaperController::update(const Measurement& m) {
   const Vector2 cog_command = arm_cog_command_;
 
   // Virtual double pendulum and the interactive term of (15).
-  const VirtualPendulumState vdip = virtual_pendulum(model_, m.q);
+  const VirtualPendulumState vdip = virtual_pendulum(model_, kinematics);
   const double pendulum_rate = (vdip.angle - pendulum_angle_) / ts;
   const double pendulum_acceleration = (pendulum_rate - pendulum_rate_) / ts;
   pendulum_angle_ = vdip.angle;
@@ -170,7 +175,7 @@ Vector4 PaperController::update(const Measurement& m) {
   // Arm: COG task (or a joint hold), then DOB acceleration control of each joint.
   Vector3 arm_reference;
   if (config_.arm_cog_control) {
-    arm_reference = arm_->update(model_, m.q, m.dq, cog_command, Vector2::Zero());
+    arm_reference = arm_->update(model_, kinematics, m.dq, cog_command, Vector2::Zero());
   } else {
     arm_reference = config_.arm.khp * (posture_ - m.q.tail<3>()) - config_.arm.khv * m.dq.tail<3>();
   }

@@ -58,12 +58,20 @@ CentrePathPoint FloorContact::path_point(const Vector5& q) const {
   return p;
 }
 
+LinkKinematics FloorContact::kinematics(const Vector5& q) const {
+  return model_.kinematics(q, path_point(q));
+}
+
 Vector5 FloorContact::acceleration(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                    double wheel_force) const {
-  const CentrePathPoint point = path_point(q);
-  if (!wedged_) return model_.forward_dynamics(q, dq, tau, wheel_force, point);
+  return acceleration(kinematics(q), dq, tau, wheel_force);
+}
+
+Vector5 FloorContact::acceleration(const LinkKinematics& k, const Vector5& dq, const Vector5& tau,
+                                   double wheel_force) const {
+  if (!wedged_) return model_.forward_dynamics(k, dq, tau, wheel_force);
   // The centre is fixed: the environment's force on the axle does no work.
-  const DynamicsTerms terms = model_.dynamics_terms(q, dq, point);
+  const DynamicsTerms terms = model_.dynamics_terms(k, dq);
   const Basis& p = wedged_basis();
   const Eigen::Matrix<double, 4, 4> reduced = p.transpose() * terms.mass_matrix * p;
   const Eigen::Matrix<double, 4, 1> rhs =
@@ -73,12 +81,19 @@ Vector5 FloorContact::acceleration(const Vector5& q, const Vector5& dq, const Ve
 
 FloorReaction FloorContact::reaction(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                      double wheel_force) const {
-  const Vector5 ddq = acceleration(q, dq, tau, wheel_force);
-  if (!wedged_) return model_.floor_reaction(q, dq, ddq, wheel_force, path_point(q));
-  CentrePathPoint before = path_.at(path_.kinks()[kink_] / path_.radius(), kink_);
-  FloorReaction r = model_.floor_reaction(q, dq, ddq, wheel_force, before);
+  const LinkKinematics k = kinematics(q);
+  return reaction(k, dq, acceleration(k, dq, tau, wheel_force), tau, wheel_force);
+}
+
+FloorReaction FloorContact::reaction(const LinkKinematics& k, const Vector5& dq,
+                                     const Vector5& ddq, const Vector5& tau,
+                                     double wheel_force) const {
+  if (!wedged_) return model_.floor_reaction(k, dq, ddq, wheel_force);
+  LinkKinematics before = k;  // the same angles, the path of the stretch before the kink
+  before.path = path_.at(path_.kinks()[kink_] / path_.radius(), kink_);
+  FloorReaction r = model_.floor_reaction(before, dq, ddq, wheel_force);
   // Two contacts: the torque about the axle is what the wheel's row leaves unbalanced.
-  const DynamicsTerms terms = model_.dynamics_terms(q, dq, path_point(q));
+  const DynamicsTerms terms = model_.dynamics_terms(k, dq);
   r.axle_torque = (terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity - tau)[kWheel];
   return r;
 }
@@ -91,7 +106,8 @@ double FloorContact::potential_energy(const Vector5& q) const {
   return model_.potential_energy(q, path_point(q));
 }
 
-FloorContact::State FloorContact::derivative(double t, const State& x, const Forces& forces) const {
+FloorContact::State FloorContact::derivative(double t, const State& x, const Forces& forces,
+                                             const LinkKinematics& nearby) const {
   const Vector5 q = x.head<kNumCoordinates>(), dq = x.tail<kNumCoordinates>();
   Vector5 tau = Vector5::Zero();
   double wheel_force = 0.0;
@@ -101,7 +117,7 @@ FloorContact::State FloorContact::derivative(double t, const State& x, const For
                           " at t = " + format_value(t) + " s");
   }
   State dx;
-  dx << dq, acceleration(q, dq, tau, wheel_force);
+  dx << dq, acceleration(model_.kinematics(q, path_point(q), nearby), dq, tau, wheel_force);
   return dx;
 }
 
@@ -161,16 +177,33 @@ void FloorContact::leave_wedge_if_free(double t, const State& x, const Forces& f
   }
 }
 
-void FloorContact::step(double t, State& x, double h, const Forces& forces) {
-  const auto rate = [&](double time, const State& s) { return derivative(time, s, forces); };
+void FloorContact::step(double t, State& x, double h, const Forces& forces,
+                        const StepStart* start) {
+  if (wedged_ && !path_.is_flat()) {
+    leave_wedge_if_free(t, x, forces);
+    start = nullptr;  // its rate may be the other mode's
+  }
+  StepStart own;
+  if (start == nullptr) {
+    own.kinematics = kinematics(x.head<kNumCoordinates>());
+    own.rate = derivative(t, x, forces, own.kinematics);
+    start = &own;
+  }
+  // Every stage is near the step's start: its sines and cosines follow from the start's.
+  const auto rate = [&](double time, const State& s) {
+    return derivative(time, s, forces, start->kinematics);
+  };
   if (path_.is_flat()) {
-    x = rk4_step(rate, t, x, h);
+    x = rk4_step(rate, t, x, h, start->rate);
     return;
   }
-  if (wedged_) leave_wedge_if_free(t, x, forces);
+  // Until the first crossing every trial step starts from (t, x): they share the first stage.
+  const auto step_from = [&](double time, const State& from, double dt, bool at_start) {
+    return at_start ? rk4_step(rate, time, from, dt, start->rate) : rk4_step(rate, time, from, dt);
+  };
   double remaining = h, time = t;
   for (int event = 0; remaining > 0.0; ++event) {
-    const State trial = rk4_step(rate, time, x, remaining);
+    const State trial = step_from(time, x, remaining, event == 0);
     if (wedged_) {
       x = trial;
       return;
@@ -189,7 +222,7 @@ void FloorContact::step(double t, State& x, double h, const Forces& forces) {
     State before = x;
     for (int i = 0; i < 100; ++i) {
       const double mid = 0.5 * (lo + hi);
-      const State s = rk4_step(rate, time, x, mid);
+      const State s = step_from(time, x, mid, event == 0);
       const double miss = direction * (arc_length(s) - target);
       if (std::abs(miss) < 1e-12) {  // at the boundary (on either side): take this state
         lo = mid;

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -45,14 +46,46 @@ Vector5 to_joint_space(const Vector5& v) {
   return out;
 }
 
-}  // namespace
+// x = A⁻¹ b for the symmetric positive definite mass matrix, by LDLᵀ without pivoting (stable
+// for SPD), written out for the fixed size: forward dynamics spends a third of Eigen's LLT's
+// instructions here. A pivot that is not > 0 (A not positive definite to working precision)
+// gives NaN, which the caller's result check reports.
+Vector5 solve_positive_definite(const Matrix5& a, Vector5 b) {
+  constexpr int n = kNumCoordinates;
+  double l[n][n];  // L, unit lower triangular: l[i][k], k < i
+  double w[n][n];  // L D: w[i][k] = l[i][k] d_k
+  double inverse_pivot[n];
+#pragma GCC unroll 5
+  for (int j = 0; j < n; ++j) {
+    double d = a(j, j);
+#pragma GCC unroll 5
+    for (int k = 0; k < j; ++k) d -= w[j][k] * l[j][k];
+    if (!(d > 0.0)) return Vector5::Constant(std::numeric_limits<double>::quiet_NaN());
+    inverse_pivot[j] = 1.0 / d;
+#pragma GCC unroll 5
+    for (int i = j + 1; i < n; ++i) {
+      double v = a(i, j);
+#pragma GCC unroll 5
+      for (int k = 0; k < j; ++k) v -= w[i][k] * l[j][k];
+      w[i][j] = v;
+      l[i][j] = v * inverse_pivot[j];
+    }
+  }
+#pragma GCC unroll 5
+  for (int i = 0; i < n; ++i) {
+#pragma GCC unroll 5
+    for (int k = 0; k < i; ++k) b[i] -= l[i][k] * b[k];
+  }
+#pragma GCC unroll 5
+  for (int i = n - 1; i >= 0; --i) {
+    b[i] *= inverse_pivot[i];
+#pragma GCC unroll 5
+    for (int k = i + 1; k < n; ++k) b[i] -= l[k][i] * b[k];
+  }
+  return b;
+}
 
-struct RobotModel::Trig {
-  double s[4];  // sin α_j
-  double c[4];  // cos α_j
-  Vector2 tangent;    // dc/dφ of the centre path, m/rad
-  Vector2 curvature;  // d²c/dφ², m/rad²
-};
+}  // namespace
 
 RobotModel::RobotModel(const RobotParams& params) : params_(params) {
   params_.validate();
@@ -72,68 +105,112 @@ RobotModel::RobotModel(const RobotParams& params) : params_(params) {
   carried_mass_ = outboard_mass_[0];
   arm_mass_ = outboard_mass_[1];
   total_mass_ = carried_mass_ + params_.wheel_mass;
+  for (int a = 0; a < 4; ++a) {
+    link_moment_[a] = outboard_mass_[a] * length_[a];
+    for (int b = 0; b < 4; ++b) {
+      link_coupling_[a][b] = outboard_mass_[std::max(a, b)] * length_[a] * length_[b];
+    }
+  }
 }
 
 CentrePathPoint RobotModel::flat_path(const Vector5& q) const {
   return CentrePathPoint::flat(params_.wheel_radius, q[kWheel] + q[kBody]);
 }
 
-RobotModel::Trig RobotModel::trig(const Vector5& q, const CentrePathPoint& path) const {
+LinkKinematics RobotModel::kinematics(const Vector5& q) const {
+  return kinematics(q, flat_path(q));
+}
+
+LinkKinematics RobotModel::kinematics(const Vector5& q, const CentrePathPoint& path) const {
   require_finite(q, "q");
-  Trig t;
+  LinkKinematics k;
+  k.q = q;
   double alpha = 0.0;
   for (int j = 0; j < 4; ++j) {
     alpha += q[kBody + j];
-    t.s[j] = std::sin(alpha);
-    t.c[j] = std::cos(alpha);
+    k.sin_alpha[j] = std::sin(alpha);
+    k.cos_alpha[j] = std::cos(alpha);
   }
-  t.tangent = path.tangent;
-  t.curvature = path.curvature;
-  return t;
+  k.path = path;
+  return k;
 }
 
-Matrix5 RobotModel::mass_matrix(const Trig& t) const {
-  const double tx = t.tangent.x(), tz = t.tangent.y();
-  // Ma in P = (φ, α0..α3); index 0 is φ, 1 + j is α_j.
-  double ma[5][5];
-  ma[0][0] = total_mass_ * t.tangent.squaredNorm() + params_.wheel_inertia;
-  for (int i = 0; i < 4; ++i) {
-    ma[0][1 + i] = ma[1 + i][0] = outboard_mass_[i] * length_[i] * (tx * t.c[i] - tz * t.s[i]);
-    for (int j = i; j < 4; ++j) {
-      const double cos_ij = t.c[i] * t.c[j] + t.s[i] * t.s[j];
-      ma[1 + i][1 + j] = ma[1 + j][1 + i] = outboard_mass_[j] * length_[i] * length_[j] * cos_ij;
-    }
-    ma[1 + i][1 + i] += inertia_[i];
+LinkKinematics RobotModel::kinematics(const Vector5& q, const LinkKinematics& nearby) const {
+  return kinematics(q, flat_path(q), nearby);
+}
+
+LinkKinematics RobotModel::kinematics(const Vector5& q, const CentrePathPoint& path,
+                                      const LinkKinematics& nearby) const {
+  require_finite(q, "q");
+  LinkKinematics k;
+  k.q = q;
+  k.path = path;
+  double delta = 0.0;  // α_j(q) − α_j(nearby.q)
+  for (int j = 0; j < 4; ++j) {
+    delta += q[kBody + j] - nearby.q[kBody + j];
+    if (!(std::abs(delta) <= kNearbyAngle)) return kinematics(q, path);
+    const double d2 = delta * delta;
+    // The series of sin δ to δ⁵ and cos δ to δ⁶, in Horner form; for |δ| <= kNearbyAngle
+    // the terms left out are below 2e-18.
+    const double sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+    const double cos_delta =
+        1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+    k.sin_alpha[j] = nearby.sin_alpha[j] * cos_delta + nearby.cos_alpha[j] * sin_delta;
+    k.cos_alpha[j] = nearby.cos_alpha[j] * cos_delta - nearby.sin_alpha[j] * sin_delta;
   }
-  // M = Tᵀ Ma T without the products: q_j (j >= 2) moves α_{j-1}..α3, θ0 moves φ and every α,
-  // θw moves φ alone, so M sums blocks of Ma. row[l] = Σ_{b>=l} Ma(φ, b) and
-  // corner[k][l] = Σ_{a>=k, b>=l} Ma(a, b) over the α indices.
-  double row[6] = {0, 0, 0, 0, 0, 0};
-  double corner[6][6] = {};
-  for (int l = 4; l >= 1; --l) row[l] = row[l + 1] + ma[0][l];
-  for (int k = 4; k >= 1; --k) {
-    for (int l = 4; l >= k; --l) {
-      corner[k][l] = ma[k][l] + corner[k + 1][l] + corner[k][l + 1] - corner[k + 1][l + 1];
-      corner[l][k] = corner[k][l];
+  return k;
+}
+
+Matrix5 RobotModel::assemble_mass_matrix(const LinkKinematics& t) const {
+  const double tx = t.path.tangent.x(), tz = t.path.tangent.y();
+  const double* s = t.sin_alpha;
+  const double* c = t.cos_alpha;
+  // Ma in P = (φ, α0..α3): the wheel's entry, the φ–α_a row and the α block.
+  const double wheel = total_mass_ * (tx * tx + tz * tz) + params_.wheel_inertia;
+  double cross[4];
+  double links[4][4];
+  for (int a = 0; a < 4; ++a) {
+    cross[a] = link_moment_[a] * (tx * c[a] - tz * s[a]);
+    links[a][a] = link_coupling_[a][a] + inertia_[a];
+    for (int b = a + 1; b < 4; ++b) {
+      links[a][b] = links[b][a] = link_coupling_[a][b] * (c[a] * c[b] + s[a] * s[b]);
     }
+  }
+  // M = Tᵀ Ma T without the products: θj (j >= 1) moves α_j..α3, θ0 moves φ and every α, θw
+  // moves φ alone, so M sums blocks of Ma: cross_tail[k] = Σ_{a>=k} Ma(φ, α_a) and
+  // corner[k][l] = Σ_{a>=k, b>=l} Ma(α_a, α_b).
+  double cross_tail[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int k = 3; k >= 0; --k) cross_tail[k] = cross_tail[k + 1] + cross[k];
+  double row_tail[4][4];  // Σ_{b>=l} Ma(α_a, α_b)
+  for (int a = 0; a < 4; ++a) {
+    double sum = 0.0;
+    for (int l = 3; l >= 0; --l) row_tail[a][l] = sum += links[a][l];
+  }
+  double corner[4][4];
+  for (int l = 0; l < 4; ++l) {
+    double sum = 0.0;
+    for (int k = 3; k >= 0; --k) corner[k][l] = sum += row_tail[k][l];
   }
   Matrix5 m;
-  m(kWheel, kWheel) = ma[0][0];
-  m(kWheel, kBody) = m(kBody, kWheel) = ma[0][0] + row[1];
-  m(kBody, kBody) = ma[0][0] + 2.0 * row[1] + corner[1][1];
-  for (int j = kArm1; j <= kArm3; ++j) {
-    m(kWheel, j) = m(j, kWheel) = row[j];
-    m(kBody, j) = m(j, kBody) = row[j] + corner[1][j];
-    for (int i = kArm1; i <= j; ++i) m(i, j) = m(j, i) = corner[i][j];
+  m(kWheel, kWheel) = wheel + params_.rotor_inertias[0];
+  m(kWheel, kBody) = m(kBody, kWheel) = wheel + cross_tail[0];
+  m(kBody, kBody) = wheel + 2.0 * cross_tail[0] + corner[0][0];
+  for (int j = 1; j < 4; ++j) {
+    const int qj = kBody + j;
+    m(kWheel, qj) = m(qj, kWheel) = cross_tail[j];
+    m(kBody, qj) = m(qj, kBody) = cross_tail[j] + corner[0][j];
+    for (int i = 1; i <= j; ++i) m(kBody + i, qj) = m(qj, kBody + i) = corner[i][j];
+    m(qj, qj) += params_.rotor_inertias[j];
   }
-  m(kWheel, kWheel) += params_.rotor_inertias[0];
-  for (int i = 0; i < 3; ++i) m(kArm1 + i, kArm1 + i) += params_.rotor_inertias[1 + i];
   return m;
 }
 
-Vector5 RobotModel::coriolis_centrifugal(const Trig& t, const Vector5& dq) const {
-  const double tx = t.tangent.x(), tz = t.tangent.y();
-  const double kx = t.curvature.x(), kz = t.curvature.y();
+Vector5 RobotModel::assemble_coriolis_centrifugal(const LinkKinematics& t,
+                                                     const Vector5& dq) const {
+  const double tx = t.path.tangent.x(), tz = t.path.tangent.y();
+  const double kx = t.path.curvature.x(), kz = t.path.curvature.y();
+  const double* s = t.sin_alpha;
+  const double* c = t.cos_alpha;
   const double phi_rate = dq[kWheel] + dq[kBody];
   const double phi_rate_sq = phi_rate * phi_rate;
   double omega_sq[4];
@@ -142,95 +219,132 @@ Vector5 RobotModel::coriolis_centrifugal(const Trig& t, const Vector5& dq) const
     omega += dq[kBody + j];
     omega_sq[j] = omega * omega;
   }
-  Vector5 h = Vector5::Zero();
-  h[0] = total_mass_ * t.tangent.dot(t.curvature) * phi_rate_sq;
+  // h in P: h_φ = m (c'·c'') φ̇² − Σ_j μ_j L_j (c'_x sin α_j + c'_z cos α_j) α̇_j² and
+  // h_αi = μ_i L_i (c''_x cos α_i − c''_z sin α_i) φ̇² + Σ_j μ_max(i,j) L_i L_j sin(α_i − α_j) α̇_j².
+  double h[5];
+  h[0] = total_mass_ * (tx * kx + tz * kz) * phi_rate_sq;
   for (int j = 0; j < 4; ++j) {
-    h[0] -= outboard_mass_[j] * length_[j] * (tx * t.s[j] + tz * t.c[j]) * omega_sq[j];
+    h[0] -= link_moment_[j] * (tx * s[j] + tz * c[j]) * omega_sq[j];
+    h[1 + j] = link_moment_[j] * (kx * c[j] - kz * s[j]) * phi_rate_sq;
   }
   for (int i = 0; i < 4; ++i) {
-    h[1 + i] = outboard_mass_[i] * length_[i] * (kx * t.c[i] - kz * t.s[i]) * phi_rate_sq;
-    for (int j = 0; j < 4; ++j) {
-      if (i == j) continue;
-      const double sin_ij = t.s[i] * t.c[j] - t.c[i] * t.s[j];
-      h[1 + i] += outboard_mass_[std::max(i, j)] * length_[i] * length_[j] * sin_ij * omega_sq[j];
+    for (int j = i + 1; j < 4; ++j) {
+      const double coupling = link_coupling_[i][j] * (s[i] * c[j] - c[i] * s[j]);  // sin(α_i − α_j)
+      h[1 + i] += coupling * omega_sq[j];
+      h[1 + j] -= coupling * omega_sq[i];
     }
   }
-  return to_joint_space(h);
+  // Tᵀ h.
+  Vector5 out;
+  out[kArm3] = h[4];
+  out[kArm2] = h[3] + out[kArm3];
+  out[kArm1] = h[2] + out[kArm2];
+  out[kBody] = h[0] + h[1] + out[kArm1];
+  out[kWheel] = h[0];
+  return out;
 }
 
-Vector5 RobotModel::gravity(const Trig& t) const {
+Vector5 RobotModel::assemble_gravity(const LinkKinematics& t) const {
   Vector5 g = Vector5::Zero();
-  g[0] = params_.gravity * total_mass_ * t.tangent.y();
+  g[0] = params_.gravity * total_mass_ * t.path.tangent.y();
   for (int j = 0; j < 4; ++j) {
-    g[1 + j] = -params_.gravity * outboard_mass_[j] * length_[j] * t.s[j];
+    g[1 + j] = -params_.gravity * outboard_mass_[j] * length_[j] * t.sin_alpha[j];
   }
   return to_joint_space(g);
 }
 
-Matrix5 RobotModel::mass_matrix(const Vector5& q) const { return mass_matrix(q, flat_path(q)); }
+// The q versions: one LinkKinematics each.
+
+Matrix5 RobotModel::mass_matrix(const Vector5& q) const { return mass_matrix(kinematics(q)); }
 
 Vector5 RobotModel::coriolis_centrifugal(const Vector5& q, const Vector5& dq) const {
-  return coriolis_centrifugal(q, dq, flat_path(q));
+  return coriolis_centrifugal(kinematics(q), dq);
 }
 
-Vector5 RobotModel::gravity(const Vector5& q) const { return gravity(q, flat_path(q)); }
+Vector5 RobotModel::gravity(const Vector5& q) const { return gravity(kinematics(q)); }
 
 DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq) const {
-  return dynamics_terms(q, dq, flat_path(q));
+  return dynamics_terms(kinematics(q), dq);
 }
 
 Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                      double wheel_force) const {
-  return forward_dynamics(q, dq, tau, wheel_force, flat_path(q));
+  return forward_dynamics(kinematics(q), dq, tau, wheel_force);
 }
 
 Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq,
                                      const Vector5& ddq) const {
-  return inverse_dynamics(q, dq, ddq, flat_path(q));
+  return inverse_dynamics(kinematics(q), dq, ddq);
 }
 
 Matrix5 RobotModel::mass_matrix(const Vector5& q, const CentrePathPoint& path) const {
-  return require_finite_result(mass_matrix(trig(q, path)), "mass_matrix");
+  return mass_matrix(kinematics(q, path));
 }
 
 Vector5 RobotModel::coriolis_centrifugal(const Vector5& q, const Vector5& dq,
                                          const CentrePathPoint& path) const {
-  const Trig t = trig(q, path);
-  require_finite(dq, "dq");
-  return require_finite_result(coriolis_centrifugal(t, dq), "coriolis_centrifugal");
+  return coriolis_centrifugal(kinematics(q, path), dq);
 }
 
 Vector5 RobotModel::gravity(const Vector5& q, const CentrePathPoint& path) const {
-  return require_finite_result(gravity(trig(q, path)), "gravity");
+  return gravity(kinematics(q, path));
 }
 
 DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq,
                                          const CentrePathPoint& path) const {
-  const Trig t = trig(q, path);
-  require_finite(dq, "dq");
-  return DynamicsTerms{require_finite_result(mass_matrix(t), "mass_matrix"),
-                       require_finite_result(coriolis_centrifugal(t, dq), "coriolis_centrifugal"),
-                       require_finite_result(gravity(t), "gravity")};
+  return dynamics_terms(kinematics(q, path), dq);
 }
 
 Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                      double wheel_force, const CentrePathPoint& path) const {
-  require_finite(tau, "tau");
-  require_finite(wheel_force, "wheel_force");
-  const Trig t = trig(q, path);
-  require_finite(dq, "dq");
-  // Only the result is checked: a non-finite M, H or G would make it non-finite too.
-  const Vector5 rhs = tau + wheel_force * wheel_jacobian(path) - coriolis_centrifugal(t, dq) - gravity(t);
-  return require_finite_result(Vector5(mass_matrix(t).llt().solve(rhs)), "forward_dynamics");
+  return forward_dynamics(kinematics(q, path), dq, tau, wheel_force);
 }
 
 Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq,
                                      const CentrePathPoint& path) const {
+  return inverse_dynamics(kinematics(q, path), dq, ddq);
+}
+
+// The kinematics versions.
+
+Matrix5 RobotModel::mass_matrix(const LinkKinematics& k) const {
+  return require_finite_result(assemble_mass_matrix(k), "mass_matrix");
+}
+
+Vector5 RobotModel::coriolis_centrifugal(const LinkKinematics& k, const Vector5& dq) const {
+  require_finite(dq, "dq");
+  return require_finite_result(assemble_coriolis_centrifugal(k, dq), "coriolis_centrifugal");
+}
+
+Vector5 RobotModel::gravity(const LinkKinematics& k) const {
+  return require_finite_result(assemble_gravity(k), "gravity");
+}
+
+DynamicsTerms RobotModel::dynamics_terms(const LinkKinematics& k, const Vector5& dq) const {
+  return DynamicsTerms{mass_matrix(k), coriolis_centrifugal(k, dq), gravity(k)};
+}
+
+Vector5 RobotModel::forward_dynamics(const LinkKinematics& k, const Vector5& dq,
+                                     const Vector5& tau, double wheel_force) const {
+  require_finite(tau, "tau");
+  require_finite(wheel_force, "wheel_force");
+  require_finite(dq, "dq");
+  // Only the result is checked: a non-finite M, H or G would make it non-finite too.
+  Vector5 rhs = tau - assemble_coriolis_centrifugal(k, dq) - assemble_gravity(k);
+  const double force = wheel_force * k.path.tangent.x();  // wheel_jacobian(path) · F
+  rhs[kWheel] += force;
+  rhs[kBody] += force;
+  return require_finite_result(solve_positive_definite(assemble_mass_matrix(k), rhs),
+                               "forward_dynamics");
+}
+
+Vector5 RobotModel::inverse_dynamics(const LinkKinematics& k, const Vector5& dq,
+                                     const Vector5& ddq) const {
+  require_finite(dq, "dq");
   require_finite(ddq, "ddq");
-  const DynamicsTerms terms = dynamics_terms(q, dq, path);
-  return require_finite_result(
-      Vector5(terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity),
-      "inverse_dynamics");
+  return require_finite_result(Vector5(assemble_mass_matrix(k) * ddq +
+                                       assemble_coriolis_centrifugal(k, dq) + assemble_gravity(k)),
+                               "inverse_dynamics");
 }
 
 Matrix5 RobotModel::impact_momentum_map(const Vector5& q, const Vector2& tangent_before,
@@ -244,16 +358,16 @@ Matrix5 RobotModel::impact_momentum_map(const Vector5& q, const Vector2& tangent
   }
   CentrePathPoint after;
   after.tangent = tangent_after;
-  const Trig t = trig(q, after);
-  Matrix5 m = mass_matrix(t);
+  const LinkKinematics t = kinematics(q, after);
+  Matrix5 m = assemble_mass_matrix(t);
   // M(after) has the φ row and column from c'⁺; N keeps the row (B⁺ᵀ) and takes the column
   // (B⁻) and the corner from c'⁻. In q, the φ column of Tᵀ Na T is spread by T: redo that part.
   Matrix5 na = Matrix5::Zero();
   na(0, 0) = total_mass_ * (tangent_after.dot(tangent_before) - tangent_after.squaredNorm());
   for (int i = 0; i < 4; ++i) {
     const double w = outboard_mass_[i] * length_[i];
-    na(1 + i, 0) = w * ((tangent_before.x() - tangent_after.x()) * t.c[i] -
-                        (tangent_before.y() - tangent_after.y()) * t.s[i]);
+    na(1 + i, 0) = w * ((tangent_before.x() - tangent_after.x()) * t.cos_alpha[i] -
+                        (tangent_before.y() - tangent_after.y()) * t.sin_alpha[i]);
   }
   const Matrix5& tmap = coordinate_map();
   m += tmap.transpose() * na * tmap;
@@ -262,26 +376,30 @@ Matrix5 RobotModel::impact_momentum_map(const Vector5& q, const Vector2& tangent
 
 FloorReaction RobotModel::floor_reaction(const Vector5& q, const Vector5& dq, const Vector5& ddq,
                                          double wheel_force, const CentrePathPoint& path) const {
+  return floor_reaction(kinematics(q, path), dq, ddq, wheel_force);
+}
+
+FloorReaction RobotModel::floor_reaction(const LinkKinematics& t, const Vector5& dq,
+                                         const Vector5& ddq, double wheel_force) const {
   require_finite(ddq, "ddq");
   require_finite(wheel_force, "wheel_force");
-  const Trig t = trig(q, path);
   require_finite(dq, "dq");
   const double phi_rate = dq[kWheel] + dq[kBody];
   const double phi_acc = ddq[kWheel] + ddq[kBody];
   // Σ m a: the axle's acceleration carried by every mass, plus each link's swing.
   Vector2 momentum_rate =
-      total_mass_ * (t.tangent * phi_acc + t.curvature * (phi_rate * phi_rate));
+      total_mass_ * (t.path.tangent * phi_acc + t.path.curvature * (phi_rate * phi_rate));
   double omega = 0.0, alpha_acc = 0.0;
   for (int j = 0; j < 4; ++j) {
     omega += dq[kBody + j];
     alpha_acc += ddq[kBody + j];
     momentum_rate += outboard_mass_[j] * length_[j] *
-                     (Vector2(t.c[j], -t.s[j]) * alpha_acc - Vector2(t.s[j], t.c[j]) * (omega * omega));
+                     (Vector2(t.cos_alpha[j], -t.sin_alpha[j]) * alpha_acc - Vector2(t.sin_alpha[j], t.cos_alpha[j]) * (omega * omega));
   }
   FloorReaction r;
   r.force = momentum_rate + Vector2(-wheel_force, total_mass_ * params_.gravity);
-  const double speed = t.tangent.norm();
-  const Vector2 along = speed > 0.0 ? Vector2(t.tangent / speed) : Vector2(1.0, 0.0);
+  const double speed = t.path.tangent.norm();
+  const Vector2 along = speed > 0.0 ? Vector2(t.path.tangent / speed) : Vector2(1.0, 0.0);
   const Vector2 normal(-along.y(), along.x());
   r.normal = r.force.dot(normal);
   r.tangential = r.force.dot(along);
@@ -293,11 +411,42 @@ FloorReaction RobotModel::floor_reaction(const Vector5& q, const Vector5& dq, co
 
 double RobotModel::interactive_torque(const Vector5& q, const Vector5& dq, const Vector5& ddq,
                                       int joint, double nominal_inertia) const {
+  return interactive_torque(kinematics(q), dq, ddq, joint, nominal_inertia);
+}
+
+double RobotModel::interactive_torque(const LinkKinematics& k, const Vector5& dq,
+                                      const Vector5& ddq, int joint,
+                                      double nominal_inertia) const {
   if (joint < 0 || joint >= kNumCoordinates) {
     throw std::invalid_argument("joint must be in 0..4, got " + std::to_string(joint));
   }
   require_finite(nominal_inertia, "nominal_inertia");
-  return inverse_dynamics(q, dq, ddq)[joint] - nominal_inertia * ddq[joint];
+  if (joint != kWheel) return inverse_dynamics(k, dq, ddq)[joint] - nominal_inertia * ddq[joint];
+  require_finite(dq, "dq");
+  require_finite(ddq, "ddq");
+  const Eigen::Matrix<double, 1, 1> row(wheel_row_inverse_dynamics(k, dq, ddq));
+  return require_finite_result(row, "interactive_torque")(0) - nominal_inertia * ddq[kWheel];
+}
+
+// Tᵀ leaves the φ row alone, so the wheel's row of M q̈ + H + G is the φ row of the absolute
+// model, Ma(φ,·) P̈ + h_φ + g_φ with P̈ = T q̈, plus the wheel rotor's inertia: a fifth of the
+// work of the whole inverse dynamics, and what the reaction torque observer needs every step.
+double RobotModel::wheel_row_inverse_dynamics(const LinkKinematics& t, const Vector5& dq,
+                                              const Vector5& ddq) const {
+  const double tx = t.path.tangent.x(), tz = t.path.tangent.y();
+  const double kx = t.path.curvature.x(), kz = t.path.curvature.y();
+  const double phi_rate = dq[kWheel] + dq[kBody], phi_acc = ddq[kWheel] + ddq[kBody];
+  double row = (total_mass_ * (tx * tx + tz * tz) + params_.wheel_inertia) * phi_acc +
+               params_.rotor_inertias[0] * ddq[kWheel] +
+               total_mass_ * ((tx * kx + tz * kz) * phi_rate * phi_rate + params_.gravity * tz);
+  double omega = 0.0, alpha_acc = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    omega += dq[kBody + j];
+    alpha_acc += ddq[kBody + j];
+    const double s = t.sin_alpha[j], c = t.cos_alpha[j];
+    row += link_moment_[j] * ((tx * c - tz * s) * alpha_acc - (tx * s + tz * c) * omega * omega);
+  }
+  return row;
 }
 
 Vector5 RobotModel::wheel_jacobian() const {
@@ -335,89 +484,111 @@ double RobotModel::potential_energy(const Vector5& q, const CentrePathPoint& pat
 }
 
 Vector2 RobotModel::cog(const Vector5& q, bool include_wheel) const {
-  const MassPositions p = mass_positions(q);
+  return cog(kinematics(q), include_wheel);
+}
+
+Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::cog_jacobian(const Vector5& q) const {
+  return cog_jacobian(kinematics(q));
+}
+
+Vector2 RobotModel::cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
+  return cog_acceleration_bias(kinematics(q), dq);
+}
+
+Vector2 RobotModel::arm_cog(const Vector5& q) const { return arm_cog(kinematics(q)); }
+
+Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::arm_cog_jacobian(const Vector5& q) const {
+  return arm_cog_jacobian(kinematics(q));
+}
+
+Vector2 RobotModel::arm_cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
+  return arm_cog_acceleration_bias(kinematics(q), dq);
+}
+
+MassPositions RobotModel::mass_positions(const Vector5& q) const {
+  return mass_positions(kinematics(q));
+}
+
+MassPositions RobotModel::mass_positions(const Vector5& q, const CentrePathPoint& path) const {
+  require_finite(path.position, "path.position");
+  return mass_positions(kinematics(q, path));
+}
+
+// cog = Σ_j (μ_j / Σm) L_j (sin α_j, cos α_j): each link vector weighted by the mass it carries.
+Vector2 RobotModel::cog(const LinkKinematics& t, bool include_wheel) const {
   Vector2 moment = Vector2::Zero();
-  for (int k = 0; k < 4; ++k) {
-    moment += mass_[k] * (p.row(1 + k) - p.row(0)).transpose();
+  for (int link = 0; link < 4; ++link) {
+    moment += outboard_mass_[link] * length_[link] * Vector2(t.sin_alpha[link], t.cos_alpha[link]);
   }
   return moment / (include_wheel ? total_mass_ : carried_mass_);
 }
 
-// cog = Σ_j (μ_j / Σm) L_j (sin α_j, cos α_j): each link vector weighted by the mass it carries.
-Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::cog_jacobian(const Vector5& q) const {
-  const Trig t = trig(q, flat_path(q));
+Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::cog_jacobian(const LinkKinematics& t) const {
   Eigen::Matrix<double, 2, kNumCoordinates> j = Eigen::Matrix<double, 2, kNumCoordinates>::Zero();
   // α_j depends on θ_i for every i ≤ j: accumulate from the tip inwards.
   Vector2 outward = Vector2::Zero();
   for (int link = 3; link >= 0; --link) {
     const double w = outboard_mass_[link] * length_[link] / carried_mass_;
-    outward += w * Vector2(t.c[link], -t.s[link]);
+    outward += w * Vector2(t.cos_alpha[link], -t.sin_alpha[link]);
     j.col(kBody + link) = outward;
   }
   return j;
 }
 
-Vector2 RobotModel::cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
-  const Trig t = trig(q, flat_path(q));
+Vector2 RobotModel::cog_acceleration_bias(const LinkKinematics& t, const Vector5& dq) const {
   require_finite(dq, "dq");
   Vector2 bias = Vector2::Zero();
   double omega = 0.0;
   for (int link = 0; link < 4; ++link) {
     omega += dq[kBody + link];
     const double w = outboard_mass_[link] * length_[link] / carried_mass_;
-    bias += w * omega * omega * Vector2(-t.s[link], -t.c[link]);
+    bias += w * omega * omega * Vector2(-t.sin_alpha[link], -t.cos_alpha[link]);
   }
   return bias;
 }
 
 // arm_cog = Σ_{j≥1} (μ_j / M1) L_j (sin α_j, cos α_j), μ_j the arm mass at or beyond link j.
-Vector2 RobotModel::arm_cog(const Vector5& q) const {
-  const Trig t = trig(q, flat_path(q));
+Vector2 RobotModel::arm_cog(const LinkKinematics& t) const {
   Vector2 c = Vector2::Zero();
   for (int link = 1; link < 4; ++link) {
-    c += (outboard_mass_[link] * length_[link] / arm_mass_) * Vector2(t.s[link], t.c[link]);
+    c += (outboard_mass_[link] * length_[link] / arm_mass_) *
+         Vector2(t.sin_alpha[link], t.cos_alpha[link]);
   }
   return c;
 }
 
-Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::arm_cog_jacobian(const Vector5& q) const {
-  const Trig t = trig(q, flat_path(q));
+Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::arm_cog_jacobian(
+    const LinkKinematics& t) const {
   Eigen::Matrix<double, 2, kNumCoordinates> j = Eigen::Matrix<double, 2, kNumCoordinates>::Zero();
   Vector2 outward = Vector2::Zero();
   for (int link = 3; link >= 1; --link) {
-    outward += (outboard_mass_[link] * length_[link] / arm_mass_) * Vector2(t.c[link], -t.s[link]);
+    outward += (outboard_mass_[link] * length_[link] / arm_mass_) *
+               Vector2(t.cos_alpha[link], -t.sin_alpha[link]);
     j.col(kBody + link) = outward;
   }
   j.col(kBody) = j.col(kArm1);
   return j;
 }
 
-Vector2 RobotModel::arm_cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
-  const Trig t = trig(q, flat_path(q));
+Vector2 RobotModel::arm_cog_acceleration_bias(const LinkKinematics& t, const Vector5& dq) const {
   require_finite(dq, "dq");
   Vector2 bias = Vector2::Zero();
   double omega = dq[kBody];
   for (int link = 1; link < 4; ++link) {
     omega += dq[kBody + link];
     bias += (outboard_mass_[link] * length_[link] / arm_mass_) * omega * omega *
-            Vector2(-t.s[link], -t.c[link]);
+            Vector2(-t.sin_alpha[link], -t.cos_alpha[link]);
   }
   return bias;
 }
 
-MassPositions RobotModel::mass_positions(const Vector5& q) const {
-  return mass_positions(q, flat_path(q));
-}
-
-MassPositions RobotModel::mass_positions(const Vector5& q, const CentrePathPoint& path) const {
-  require_finite(path.position, "path.position");
-  const Trig t = trig(q, path);
+MassPositions RobotModel::mass_positions(const LinkKinematics& t) const {
   MassPositions p;
-  p(0, 0) = path.position.x();
-  p(0, 1) = path.position.y();
+  p(0, 0) = t.path.position.x();
+  p(0, 1) = t.path.position.y();
   for (int k = 0; k < 4; ++k) {
-    p(1 + k, 0) = p(k, 0) + length_[k] * t.s[k];
-    p(1 + k, 1) = p(k, 1) + length_[k] * t.c[k];
+    p(1 + k, 0) = p(k, 0) + length_[k] * t.sin_alpha[k];
+    p(1 + k, 1) = p(k, 1) + length_[k] * t.cos_alpha[k];
   }
   // Row 1 (the body) hangs from the axle (row 0); rows 2..4 chain from the previous mass.
   return p;

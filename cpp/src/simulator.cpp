@@ -296,19 +296,25 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     log.measured_dq.row(k) = m.dq.transpose();
     log.currents.row(k) = currents.transpose();
     for (int j = 0; j < 4; ++j) log.motor_torques(k, j) = plant.actuators[j].motor_torque(currents[j]);
+    // The forces and q̈ at t_k give the floor's reaction and are also the first RK4 stage of
+    // the step from t_k; one set of sines and cosines serves them and the COGs.
     Vector5 tau;
     double force = 0.0;
     forces(t, q, dq, tau, force);
     log.wheel_force[k] = force;
-    const FloorReaction reaction = contact.reaction(q, dq, tau, force);
-    log.wheel_centre.row(k) = contact.path_point(q).position.transpose();
+    FloorContact::StepStart start;
+    const LinkKinematics& kinematics = start.kinematics = contact.kinematics(q);
+    start.rate << dq, contact.acceleration(kinematics, dq, tau, force);
+    const FloorReaction reaction =
+        contact.reaction(kinematics, dq, start.rate.tail<5>(), tau, force);
+    log.wheel_centre.row(k) = kinematics.path.position.transpose();
     log.floor_force.row(k) = reaction.force.transpose();
     log.floor_normal_force[k] = reaction.normal;
     log.floor_tangential_force[k] = reaction.tangential;
     log.floor_axle_torque[k] = reaction.axle_torque;
     log.wedged[k] = contact.wedged() ? 1.0 : 0.0;
-    log.cog.row(k) = model.cog(q).transpose();
-    log.arm_cog.row(k) = model.arm_cog(q).transpose();
+    log.cog.row(k) = model.cog(kinematics).transpose();
+    log.arm_cog.row(k) = model.arm_cog(kinematics).transpose();
     const ControllerSignals s = controller.signals();
     for (const SignalColumn& c : kSignalColumns) (log.*c.column)[k] = s.*c.signal;
     log.disturbance_estimates.row(k) = s.disturbance_estimates.transpose();
@@ -328,7 +334,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     if (k + 1 == samples) break;
     if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
     for (long i = 0; i < substeps; ++i) {
-      contact.step(t + static_cast<double>(i) * h, x, h, forces);
+      contact.step(t + static_cast<double>(i) * h, x, h, forces, i == 0 ? &start : nullptr);
     }
     for (int i = 0; i < 10; ++i) {
       if (!std::isfinite(x[i])) {

@@ -5,21 +5,26 @@
 namespace twowheel {
 
 VirtualPendulumState virtual_pendulum(const RobotModel& model, const Vector5& q) {
+  return virtual_pendulum(model, model.kinematics(q));
+}
+
+VirtualPendulumState virtual_pendulum(const RobotModel& model, const LinkKinematics& kinematics) {
   const RobotParams& p = model.params();
-  const MassPositions positions = model.mass_positions(q);
+  const MassPositions positions = model.mass_positions(kinematics);
   const double arm_mass = p.link_masses[0] + p.link_masses[1] + p.link_masses[2];
   Vector2 arm_cog = Vector2::Zero();
   for (int k = 0; k < 3; ++k) {
     arm_cog += p.link_masses[k] * (positions.row(2 + k) - positions.row(0)).transpose();
   }
   arm_cog /= arm_mass;
-  const Vector2 shoulder(p.body_length * std::sin(q[kBody]), p.body_length * std::cos(q[kBody]));
+  const Vector2 shoulder(p.body_length * kinematics.sin_alpha[0],
+                         p.body_length * kinematics.cos_alpha[0]);
   const Vector2 offset = arm_cog - shoulder;
   VirtualPendulumState s;
   s.arm_mass = arm_mass;
   s.length = offset.norm();
   s.angle = std::atan2(offset.x(), offset.y());
-  s.relative_angle = s.angle - q[kBody];
+  s.relative_angle = s.angle - kinematics.q[kBody];
   s.arm_cog = arm_cog;
   return s;
 }

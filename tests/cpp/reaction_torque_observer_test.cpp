@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "motor_plant.hpp"
 #include "twowheel/workspace_observer.hpp"
@@ -74,6 +77,29 @@ TEST(JointFriction, IsCoulombPlusViscousPerDirectionAndContinuousAtZero) {
   EXPECT_EQ(f.torque(0.0), 0.0);
   EXPECT_LT(std::abs(f.torque(1e-6)), 1e-3);
   EXPECT_THROW(JointFriction::symmetric(0.1, 0.1, 0.0), std::invalid_argument);
+}
+
+// The fast tanh against the library's, in units in the last place, over the range friction
+// sees (|v / v_s| from 1e-300 to 1e3, both signs, densely over 0.3..21) and at special values.
+TEST(JointFriction, SmoothedSignIsTanhToTwoUlp) {
+  double worst_ulps = 0.0;
+  const auto check = [&](double x) {
+    const double expected = std::tanh(x), got = smoothed_sign(x);
+    const double ulp = std::nextafter(std::abs(expected), 2.0) - std::abs(expected);
+    worst_ulps = std::max(worst_ulps, std::abs(got - expected) / ulp);
+  };
+  for (double magnitude = 1e-300; magnitude < 1e3; magnitude *= 1.0137) {
+    check(magnitude);
+    check(-magnitude);
+  }
+  for (double x = 0.3; x < 21.0; x += 1e-4) check(x);  // densely where the formula switches
+  std::printf("smoothed_sign vs std::tanh: worst %.2f ulp\n", worst_ulps);
+  EXPECT_LE(worst_ulps, 2.0);
+  EXPECT_EQ(smoothed_sign(0.0), 0.0);
+  EXPECT_EQ(smoothed_sign(40.0), 1.0);
+  EXPECT_EQ(smoothed_sign(-1e308), -1.0);
+  EXPECT_EQ(smoothed_sign(std::numeric_limits<double>::infinity()), 1.0);
+  EXPECT_TRUE(std::isnan(smoothed_sign(std::numeric_limits<double>::quiet_NaN())));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -224,6 +225,99 @@ TEST(RobotModel, RotorInertiaAddsToTheActuatedDiagonalOnly) {
   Matrix5 expected = plain.mass_matrix(q);
   expected.diagonal() += Vector5(0.5, 0.0, 0.05, 0.04, 0.03);
   EXPECT_LE((geared.mass_matrix(q) - expected).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// Angle addition from a nearby configuration against sin and cos in extended precision of the
+// exact angle sums, over offsets up to the series' limit in every link angle. Like sin and cos
+// of the summed angle, it errs by the rounding of the partial sums α_0..α_j (at q and at the
+// nearby q it starts from, at most half an ulp of each) plus that of the result; the bound
+// allows twice the former and 4.4e-16 for the latter.
+TEST(RobotModel, NearbyKinematicsEqualTheDirectOnes) {
+  const RobotModel model;
+  RandomStates rng(11);
+  const auto ulp = [](double x) { return std::nextafter(std::abs(x), 1e300) - std::abs(x); };
+  double worst_added = 0.0, worst_direct = 0.0, worst_excess = -1.0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vector5 q = rng.uniform(trial % 4 == 0 ? 4.0 * kPi : kPi);
+    // Offsets of the absolute angles up to the limit: each joint's share is a quarter of it.
+    const double scale = trial % 2 == 0 ? 1e-3 : 1.0;
+    const Vector5 nearby_q = q + rng.uniform(0.25 * RobotModel::kNearbyAngle * scale);
+    const LinkKinematics direct = model.kinematics(q);
+    const LinkKinematics added = model.kinematics(q, model.kinematics(nearby_q));
+    long double alpha = 0.0L;
+    double sum = 0.0, nearby_sum = 0.0, rounding = 0.0;
+    for (int j = 0; j < 4; ++j) {
+      alpha += static_cast<long double>(q[kBody + j]);
+      sum += q[kBody + j];
+      nearby_sum += nearby_q[kBody + j];
+      rounding += ulp(sum) + ulp(nearby_sum);
+      const double errors[4] = {
+          static_cast<double>(std::abs(added.sin_alpha[j] - std::sin(alpha))),
+          static_cast<double>(std::abs(added.cos_alpha[j] - std::cos(alpha))),
+          static_cast<double>(std::abs(direct.sin_alpha[j] - std::sin(alpha))),
+          static_cast<double>(std::abs(direct.cos_alpha[j] - std::cos(alpha)))};
+      worst_added = std::max({worst_added, errors[0], errors[1]});
+      worst_direct = std::max({worst_direct, errors[2], errors[3]});
+      worst_excess = std::max(worst_excess, std::max(errors[0], errors[1]) - rounding - 4.4e-16);
+    }
+    ASSERT_TRUE((added.q.array() == q.array()).all());
+    ASSERT_EQ(added.path.position, direct.path.position);
+  }
+  std::printf("worst error against long double: angle addition %.2g, sin/cos %.2g; "
+              "worst excess over the bound %.2g\n", worst_added, worst_direct, worst_excess);
+  EXPECT_LE(worst_excess, 0.0);
+  // Far away: the direct evaluation, to the bit.
+  const Vector5 q = rng.uniform(kPi);
+  const LinkKinematics far = model.kinematics(q, model.kinematics(Vector5(q.array() + 0.3)));
+  const LinkKinematics direct = model.kinematics(q);
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_EQ(far.sin_alpha[j], direct.sin_alpha[j]);
+    EXPECT_EQ(far.cos_alpha[j], direct.cos_alpha[j]);
+  }
+}
+
+// Every quantity from precomputed kinematics equals its q version to the bit (the q versions
+// build one LinkKinematics each, so this checks the plumbing of the path and the checks).
+TEST(RobotModel, KinematicsOverloadsEqualTheConfigurationOnes) {
+  const RobotModel model(params_with_inertias());
+  RandomStates rng(12);
+  const Vector5 q = rng.uniform(kPi), dq = rng.uniform(3.0), ddq = rng.uniform(3.0);
+  const Vector5 tau = rng.uniform(10.0);
+  const LinkKinematics k = model.kinematics(q);
+  EXPECT_EQ(model.mass_matrix(k), model.mass_matrix(q));
+  EXPECT_EQ(model.coriolis_centrifugal(k, dq), model.coriolis_centrifugal(q, dq));
+  EXPECT_EQ(model.gravity(k), model.gravity(q));
+  EXPECT_EQ(model.forward_dynamics(k, dq, tau, 2.0), model.forward_dynamics(q, dq, tau, 2.0));
+  EXPECT_EQ(model.inverse_dynamics(k, dq, ddq), model.inverse_dynamics(q, dq, ddq));
+  EXPECT_EQ(model.cog(k, true), model.cog(q, true));
+  EXPECT_EQ(model.arm_cog_jacobian(k), model.arm_cog_jacobian(q));
+  EXPECT_EQ(model.mass_positions(k), model.mass_positions(q));
+  EXPECT_THROW(model.forward_dynamics(k, Vector5::Constant(NAN), tau), std::invalid_argument);
+}
+
+// The interactive torque of each joint is its row of the inverse dynamics less Mn q̈_j; the
+// wheel's, computed from the φ row alone, checked on the level floor and on a curved path.
+TEST_P(RobotModelTest, InteractiveTorqueIsTheJointsRowOfTheInverseDynamics) {
+  RandomStates rng(13);
+  CentrePathPoint curved;
+  curved.position = Vector2(0.3, 0.25);
+  curved.tangent = Vector2(0.17, 0.105);  // |c'| = R = 0.2 m/rad
+  curved.curvature = Vector2(-0.4, 0.65);
+  double worst = 0.0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vector5 q = rng.uniform(kPi), dq = rng.uniform(5.0), ddq = rng.uniform(20.0);
+    const double nominal = 0.7;
+    for (const LinkKinematics& k : {model.kinematics(q), model.kinematics(q, curved)}) {
+      const Vector5 full = model.inverse_dynamics(k, dq, ddq);
+      for (int joint = 0; joint < kNumCoordinates; ++joint) {
+        const double expected = full[joint] - nominal * ddq[joint];
+        const double got = model.interactive_torque(k, dq, ddq, joint, nominal);
+        worst = std::max(worst, std::abs(got - expected) / (1.0 + full.norm()));
+      }
+    }
+  }
+  std::printf("interactive torque vs the inverse dynamics' row: worst relative %.2g\n", worst);
+  EXPECT_LE(worst, 1e-14);
 }
 
 TEST(RobotModel, RejectsNonFiniteInputsNamingTheArgument) {

@@ -416,6 +416,38 @@ TEST(FloorContactTest, EnergyBalancesOverRoughnessWithManyImpacts) {
   EXPECT_NEAR(energy() + contact.impact_energy_loss(), e0, 1e-6 * e0);
 }
 
+// What the simulator hands the step (the start's kinematics and rate) changes nothing: over
+// roughness with many impacts, the two runs agree to the bit.
+TEST(FloorContactTest, AStepGivenItsStartIsTheSameToTheBit) {
+  const RobotModel model(robot_with_inertias());
+  FloorProfile floor;
+  floor.add_roughness(0.3, 1.0, 0.0005, 0.002, 4);
+  FloorContact given(model, floor), computed(model, floor);
+  const double r = model.params().wheel_radius;
+  FloorContact::State x;
+  x << posture(0.0, kPi), Vector5::Zero();
+  x[kWheel + 5] = 3.0 / r;
+  FloorContact::State y = x;
+  given.reset(x.head<5>());
+  computed.reset(y.head<5>());
+  const FloorContact::Forces push = [](double t, const Vector5&, const Vector5&, Vector5& tau,
+                                       double& force) { tau.setZero(), force = 5.0 * std::sin(t); };
+  for (int k = 0; k < 2000; ++k) {
+    const double t = k * 2.5e-4;
+    FloorContact::StepStart start;
+    start.kinematics = given.kinematics(x.head<5>());
+    Vector5 tau;
+    double force;
+    push(t, x.head<5>(), x.tail<5>(), tau, force);
+    start.rate << x.tail<5>(), given.acceleration(start.kinematics, x.tail<5>(), tau, force);
+    given.step(t, x, 2.5e-4, push, &start);
+    computed.step(t, y, 2.5e-4, push);
+    ASSERT_TRUE((x.array() == y.array()).all()) << "step " << k;
+  }
+  EXPECT_GT(given.impact_count(), 50);
+  EXPECT_EQ(given.impact_count(), computed.impact_count());
+}
+
 TEST(FloorContactTest, ImpactsNeverGainEnergy) {
   const RobotModel model(robot_with_inertias());
   std::mt19937_64 rng(11);

@@ -50,6 +50,9 @@ class ArmCogController {
   /// \return q̈_ref of the arm joints, (3,) rad/s²
   Vector3 update(const RobotModel& model, const Vector5& q, const Vector5& dq,
                  const Vector2& cog_command, const Vector2& cog_velocity_command);
+  /// The same with the model's kinematics at q (RobotModel::kinematics).
+  Vector3 update(const RobotModel& model, const LinkKinematics& kinematics, const Vector5& dq,
+                 const Vector2& cog_command, const Vector2& cog_velocity_command);
 
   void reset(const RobotModel& model, const Vector5& q, const Vector5& dq);
 

@@ -31,33 +31,57 @@ void require_positive(double value, const char* name);
 /// Throws std::invalid_argument unless `value` is finite and >= 0.
 void require_non_negative(double value, const char* name);
 
+/// True if every element of `v` is finite. x − x is 0 for finite x and NaN otherwise, and a
+/// NaN survives the sum: one pass without branches (the check runs on every dynamics call).
+template <class Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& v) {
+  return (v.derived() - v.derived()).sum() == 0.0;
+}
+
+/// Element i of `v` counted in its storage order (the index error messages give).
+template <class Derived>
+double element_in_storage_order(const Eigen::MatrixBase<Derived>& v, Eigen::Index i) {
+  if (Derived::IsRowMajor) return v.coeff(i / v.cols(), i % v.cols());
+  return v.coeff(i % v.rows(), i / v.rows());
+}
+
+/// Throws std::invalid_argument naming the first non-finite element of `v`.
+template <class Derived>
+[[noreturn]] void throw_not_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
+  Eigen::Index i = 0;
+  while (i + 1 < v.size() && element_in_storage_order(v, i) - element_in_storage_order(v, i) == 0.0) {
+    ++i;
+  }
+  throw std::invalid_argument(std::string(name) + " must be finite, got " +
+                              format_value(element_in_storage_order(v, i)) + " at index " +
+                              std::to_string(i));
+}
+
 /// Throws std::invalid_argument unless every element of `v` is finite; the message gives the
 /// first offending index and value.
 template <class Derived>
-void require_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
-  // x − x is 0 for finite x and NaN otherwise: one vectorizable pass for the common case.
-  if ((v.derived().array() - v.derived().array() == 0.0).all()) return;
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    const double x = v.derived().data()[i];
-    if (!(x - x == 0.0)) {  // false exactly for nan and ±inf
-      throw std::invalid_argument(std::string(name) + " must be finite, got " + format_value(x) +
-                                  " at index " + std::to_string(i));
-    }
+inline void require_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
+  if (!all_finite(v)) throw_not_finite(v, name);
+}
+
+/// Throws SimulationError naming the first non-finite element of `result`.
+template <class Derived>
+[[noreturn]] void throw_overflowed(const Eigen::MatrixBase<Derived>& result, const char* what) {
+  Eigen::Index i = 0;
+  while (i + 1 < result.size() &&
+         element_in_storage_order(result, i) - element_in_storage_order(result, i) == 0.0) {
+    ++i;
   }
+  throw SimulationError(std::string(what) + " overflowed: element " + std::to_string(i) + " is " +
+                        format_value(element_in_storage_order(result, i)) + " for finite inputs");
 }
 
 /// Throws SimulationError unless every element of `result` is finite: for a computation whose
 /// finite inputs overflowed (e.g. velocities of 1e200 rad/s squared).
 template <class Derived>
-const Derived& require_finite_result(const Eigen::MatrixBase<Derived>& result, const char* what) {
-  if ((result.derived().array() - result.derived().array() == 0.0).all()) return result.derived();
-  for (Eigen::Index i = 0; i < result.size(); ++i) {
-    const double x = result.derived().data()[i];
-    if (!(x - x == 0.0)) {
-      throw SimulationError(std::string(what) + " overflowed: element " + std::to_string(i) +
-                            " is " + format_value(x) + " for finite inputs");
-    }
-  }
+inline const Derived& require_finite_result(const Eigen::MatrixBase<Derived>& result,
+                                            const char* what) {
+  if (!all_finite(result)) throw_overflowed(result, what);
   return result.derived();
 }
 

@@ -24,6 +24,13 @@ class FloorContact {
   using Forces = std::function<void(double t, const Vector5& q, const Vector5& dq, Vector5& tau,
                                     double& wheel_force)>;
 
+  /// At the start of a step (t, x): kinematics(q) and ẋ = (q̇, acceleration(...)) in the
+  /// current mode with the forces at t.
+  struct StepStart {
+    LinkKinematics kinematics;
+    State rate = State::Zero();
+  };
+
   /// Keeps a reference to `model` (it must outlive this object) and builds the centre path of
   /// its wheel on `floor`.
   FloorContact(const RobotModel& model, const FloorProfile& floor);
@@ -42,14 +49,23 @@ class FloorContact {
 
   /// The centre path at q in the current mode (a wedged wheel: the kink point, zero tangent).
   CentrePathPoint path_point(const Vector5& q) const;
+  /// The model's kinematics at q with the centre on path_point(q).
+  LinkKinematics kinematics(const Vector5& q) const;
   /// q̈ in the current mode, (5,) rad/s². \param tau (5,) N·m \param wheel_force N, +X
   Vector5 acceleration(const Vector5& q, const Vector5& dq, const Vector5& tau,
+                       double wheel_force) const;
+  /// The same from kinematics(q).
+  Vector5 acceleration(const LinkKinematics& k, const Vector5& dq, const Vector5& tau,
                        double wheel_force) const;
   /// The floor's reaction in the current mode (wedged: the sum over both contact points, with
   /// normal and tangential taken along the path before the kink, and the torque the two
   /// contacts exert about the axle).
   FloorReaction reaction(const Vector5& q, const Vector5& dq, const Vector5& tau,
                          double wheel_force) const;
+  /// The same from kinematics(q) and the motion's q̈ = acceleration(k, dq, tau, wheel_force),
+  /// (5,) rad/s², for a caller that has both already.
+  FloorReaction reaction(const LinkKinematics& k, const Vector5& dq, const Vector5& ddq,
+                         const Vector5& tau, double wheel_force) const;
   /// Kinetic energy in the current mode, J.
   double kinetic_energy(const Vector5& q, const Vector5& dq) const;
   /// Potential energy, J (the axle at the centre path's height).
@@ -60,8 +76,12 @@ class FloorContact {
   /// the step started on; where the step leaves that piece, the crossing is located (to 1e-12 m
   /// of arc) and the rest of the step integrated on the next piece, after the impact if the
   /// junction is a kink. So RK4 keeps its order across the curvature's jumps. On a flat floor
-  /// this is exactly rk4_step.
-  void step(double t, State& x, double h, const Forces& forces);
+  /// this is exactly rk4_step. The stages' kinematics come from the start's
+  /// (RobotModel::kinematics with `nearby`).
+  /// \param start what the caller has already at (t, x) (the simulator, from the logged floor
+  ///        reaction); computed here if null. The result is the same to the bit.
+  void step(double t, State& x, double h, const Forces& forces,
+            const StepStart* start = nullptr);
 
   /// Impacts so far and the kinetic energy they removed (J, >= 0).
   int impact_count() const { return impact_count_; }
@@ -69,7 +89,8 @@ class FloorContact {
 
  private:
   double arc_length(const State& x) const;
-  State derivative(double t, const State& x, const Forces& forces) const;
+  State derivative(double t, const State& x, const Forces& forces,
+                   const LinkKinematics& nearby) const;
   // Applies the impact of crossing kink `kink` in direction `direction` (+1 forward); with
   // `come_to_rest` the wheel is wedged in the kink whatever its speed.
   void impact(State& x, int kink, int direction, bool come_to_rest);

@@ -4,6 +4,10 @@
 
 namespace twowheel {
 
+/// s(x) = tanh(x), the friction model's smoothed sign, from one exp or expm1: within 2 ulp of
+/// std::tanh at a third of its cost or less, exactly ±1 beyond |x| = 20, NaN for NaN.
+double smoothed_sign(double x);
+
 /// Friction torque of a joint, N·m, as a load (positive for positive velocity, opposing it):
 ///   v > 0:  coulomb_pos · s(v) + viscous_pos · v
 ///   v < 0:  coulomb_neg · s(v) + viscous_neg · v

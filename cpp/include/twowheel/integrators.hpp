@@ -19,15 +19,21 @@ enum class IntegrationMethod {
   kRk4,    ///< classical Runge–Kutta, fourth order: four f evaluations a step
 };
 
-/// One classical RK4 step from (t, x) over dt; f(t, x) returns ẋ of the same size as x.
+/// One classical RK4 step from (t, x) over dt, its first stage k1 = f(t, x) given (by a caller
+/// that has it already); f(t, x) returns ẋ of the same size as x.
 template <class State, class Derivative>
-State rk4_step(const Derivative& f, double t, const State& x, double dt) {
+State rk4_step(const Derivative& f, double t, const State& x, double dt, const State& k1) {
   const double half = 0.5 * dt;
-  const State k1 = f(t, x);
   const State k2 = f(t + half, State(x + half * k1));
   const State k3 = f(t + half, State(x + half * k2));
   const State k4 = f(t + dt, State(x + dt * k3));
   return x + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+}
+
+/// One classical RK4 step from (t, x) over dt; f(t, x) returns ẋ of the same size as x.
+template <class State, class Derivative>
+State rk4_step(const Derivative& f, double t, const State& x, double dt) {
+  return rk4_step(f, t, x, dt, State(f(t, x)));
 }
 
 /// One explicit Euler step from (t, x) over dt.

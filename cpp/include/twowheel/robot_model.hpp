@@ -32,6 +32,18 @@ struct FloorReaction {
   double axle_torque = 0.0; ///< its torque on the wheel about the axle, N·m, positive as φ
 };
 
+/// What the dynamics need from q, computed once (RobotModel::kinematics): the sines and cosines
+/// of the absolute link angles α_j = θ0 + … + θj (j = 0 the body, 1..3 the arm links) and the
+/// centre path at φ = θw + θ0. The trigonometry is most of the cost of M, H, G or a COG, so
+/// code that wants several of them at one q (a controller step, a logged sample) builds one
+/// LinkKinematics and passes it to the overloads that take it.
+struct LinkKinematics {
+  Vector5 q = Vector5::Zero();  ///< (5,) rad, finite
+  double sin_alpha[4] = {0.0, 0.0, 0.0, 0.0};  ///< sin α_j
+  double cos_alpha[4] = {1.0, 1.0, 1.0, 1.0};  ///< cos α_j
+  CentrePathPoint path;  ///< the centre path at φ (CentrePathPoint::flat on a level floor)
+};
+
 /// M, H and G evaluated together at one state (one set of sines and cosines).
 struct DynamicsTerms {
   Matrix5 mass_matrix;           ///< M(q), (5,5), kg·m²
@@ -124,6 +136,46 @@ class RobotModel {
   /// Total mass, kg.
   double total_mass() const { return total_mass_; }
 
+  /// The sines and cosines at q (5,) rad on the level floor, or with the wheel centre on
+  /// `path` (the centre path at φ = q[0] + q[1]). std::invalid_argument for a non-finite q.
+  LinkKinematics kinematics(const Vector5& q) const;
+  LinkKinematics kinematics(const Vector5& q, const CentrePathPoint& path) const;
+  /// The same from the kinematics at a nearby configuration (an integrator's stage near the
+  /// step's start): sin(α + δ) and cos(α + δ) by the angle-addition formulas, with the sine and
+  /// cosine of δ from their Taylor series, about half the cost of sin and cos and as accurate:
+  /// both err by the rounding of the summed angles (RobotModel.NearbyKinematicsEqualTheDirectOnes).
+  /// Where some |δ| exceeds kNearbyAngle it is the other overload.
+  LinkKinematics kinematics(const Vector5& q, const CentrePathPoint& path,
+                            const LinkKinematics& nearby) const;
+  /// The same on the level floor.
+  LinkKinematics kinematics(const Vector5& q, const LinkKinematics& nearby) const;
+  /// |δ| (rad) up to which kinematics(q, path, nearby) uses the series: their truncation error
+  /// there, δ⁷/7! for the sine, is below 2e-18. An RK4 stage of 1 ms stays within it for
+  /// link rates up to 10 rad/s.
+  static constexpr double kNearbyAngle = 0.01;
+
+  // The same quantities from precomputed kinematics (units and shapes as above); on a floor
+  // profile they are the path versions below. Velocities, accelerations and forces are
+  // checked as in the q versions.
+  Matrix5 mass_matrix(const LinkKinematics& k) const;
+  Vector5 coriolis_centrifugal(const LinkKinematics& k, const Vector5& dq) const;
+  Vector5 gravity(const LinkKinematics& k) const;
+  DynamicsTerms dynamics_terms(const LinkKinematics& k, const Vector5& dq) const;
+  Vector5 forward_dynamics(const LinkKinematics& k, const Vector5& dq, const Vector5& tau,
+                           double wheel_force = 0.0) const;
+  Vector5 inverse_dynamics(const LinkKinematics& k, const Vector5& dq, const Vector5& ddq) const;
+  double interactive_torque(const LinkKinematics& k, const Vector5& dq, const Vector5& ddq,
+                            int joint, double nominal_inertia) const;
+  FloorReaction floor_reaction(const LinkKinematics& k, const Vector5& dq, const Vector5& ddq,
+                               double wheel_force) const;
+  Vector2 cog(const LinkKinematics& k, bool include_wheel = false) const;
+  Eigen::Matrix<double, 2, kNumCoordinates> cog_jacobian(const LinkKinematics& k) const;
+  Vector2 cog_acceleration_bias(const LinkKinematics& k, const Vector5& dq) const;
+  Vector2 arm_cog(const LinkKinematics& k) const;
+  Eigen::Matrix<double, 2, kNumCoordinates> arm_cog_jacobian(const LinkKinematics& k) const;
+  Vector2 arm_cog_acceleration_bias(const LinkKinematics& k, const Vector5& dq) const;
+  MassPositions mass_positions(const LinkKinematics& k) const;
+
   // On a floor profile: the same quantities with the wheel centre on a path c(φ) instead of the
   // level floor's (R φ, R). `path` is the centre path at φ = θw + θ0 (CentrePath::at); with
   // CentrePathPoint::flat each equals its flat-floor version. In absolute coordinates the path
@@ -171,12 +223,13 @@ class RobotModel {
                                double wheel_force, const CentrePathPoint& path) const;
 
  private:
-  struct Trig;
-  Trig trig(const Vector5& q, const CentrePathPoint& path) const;
   CentrePathPoint flat_path(const Vector5& q) const;
-  Matrix5 mass_matrix(const Trig& t) const;
-  Vector5 coriolis_centrifugal(const Trig& t, const Vector5& dq) const;
-  Vector5 gravity(const Trig& t) const;
+  // The terms without the checks of their arguments and results.
+  Matrix5 assemble_mass_matrix(const LinkKinematics& k) const;
+  Vector5 assemble_coriolis_centrifugal(const LinkKinematics& k, const Vector5& dq) const;
+  Vector5 assemble_gravity(const LinkKinematics& k) const;
+  double wheel_row_inverse_dynamics(const LinkKinematics& k, const Vector5& dq,
+                                    const Vector5& ddq) const;
 
   RobotParams params_;
   // Point masses above the axle, index 0 = body, 1..3 = arm link tips.
@@ -187,6 +240,8 @@ class RobotModel {
   double total_mass_;
   double carried_mass_;     // m0 + m1 + m2 + m3
   double arm_mass_;         // m1 + m2 + m3
+  double link_moment_[4];       // μ_j L_j, kg·m
+  double link_coupling_[4][4];  // μ_max(a,b) L_a L_b, kg·m²
 };
 
 }  // namespace twowheel

@@ -23,6 +23,8 @@ struct VirtualPendulumState {
 
 /// Computes the second pendulum from the joint angles. \param q (5,) rad
 VirtualPendulumState virtual_pendulum(const RobotModel& model, const Vector5& q);
+/// The same from the model's kinematics at q (RobotModel::kinematics).
+VirtualPendulumState virtual_pendulum(const RobotModel& model, const LinkKinematics& kinematics);
 
 /// Reduced model (10) in q_d = (x, θ0, θ_d): M_d q̈_d + h_d + g_d = (F, 0, 0), corrected:
 /// m_d11 = m_w + m0 + M1 + I_w/R² (the undefined "M2" of Table 3 is the translating mass),
