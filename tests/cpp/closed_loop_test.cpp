@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "twowheel/simulator.hpp"
 
@@ -191,17 +192,54 @@ TEST(ClosedLoop, ThePassiveAngleReturnsToItsValueBeforeContact) {
   EXPECT_LT(last_outside, 12.0);
 }
 
-TEST(Simulator, HalvingThePlantStepChangesThePaperScenarioByLessThanAMicroradian) {
-  ClosedLoopRun coarse, fine;
-  fine.options.plant_step = coarse.options.plant_step / 2;
-  SpringDamperContact contact_a = SpringDamperContact::paper_injection();
-  SpringDamperContact contact_b = SpringDamperContact::paper_injection();
-  const SimulationLog a = coarse(contact_a), b = fine(contact_b);
-  ASSERT_EQ(a.time.size(), b.time.size());
-  const double change = (a.q - b.q).cwiseAbs().maxCoeff();
-  std::printf("plant step %.3g s → %.3g s: max |Δq| = %.3g rad over 10 s\n",
-              coarse.options.plant_step, fine.options.plant_step, change);
-  EXPECT_LT(change, 1e-6);
+// The default plant step h = Ts = 1 ms against h/2, h/4, h/8 on the paper scenario (10 s, the
+// force injection). Measured (max over the 10 s and the five coordinates):
+//   1 ms → 0.5 ms: |Δq| 1.83e-5 rad (θ3, set during the recovery from θ0 = 0.05 in the first
+//     0.5 s), |Δθ0| 2.7e-6 rad, |ΔF| 3.7 mN (peak contact force 66.3 N);
+//   0.5 → 0.25 ms: 1.91e-6 rad; 0.25 → 0.125 ms: 1.59e-7 rad.
+// Successive ratios 9.6 and 12.0, not RK4's 16: the plant is not smooth everywhere. The contact
+// force is continuous but kinks (its time derivative jumps) where the damping ramp ends at 1 mm
+// and where the push-only clip lets go at 4.62 s; a step containing a kink has a local error
+// O(h²), so that part converges at second order (ratio 4; θw, which the contact moves, shrinks
+// by 6.2, 5.6, 5.5). And in the recovery (first 0.3 s) the joints' velocities reverse so fast
+// that they cross the smoothed Coulomb friction's band (tanh, ±0.01 rad/s) in 0.25–1.1 ms, which
+// a 1 ms step does not resolve (before the contact, θw and θ1's changes shrink by only 1.8 and
+// 2.6 from the first halving to the second, then by 45 and 18). So the test asserts
+// what these allow: every halving shrinks the change by at least 4 (at least second order; an
+// error of first order, e.g. a force held over a sample or a step-unaligned switch in time,
+// gives 2 and fails). With ratios ≥ 4 the changes are a geometric series and the default's
+// distance from the converged trajectory is at most (1 + 1/4 + 1/16 + …)·|Δq| = (4/3)·|Δq|
+// = 2.4e-5 rad (measured against h/32: 1.64e-5 rad). The bound: one count of a 17-bit absolute
+// encoder (2¹⁷ counts per turn, common on servo joints), 2π/2¹⁷ = 4.8e-5 rad. A 2000-line
+// quadrature wheel encoder's count is 7.9e-4 rad, and scenarios/conventional_pd_drag.toml's
+// inclination noise is 1e-4 rad: the 1 ms step's error is below what such sensors resolve.
+TEST(Simulator, TheDefaultPlantStepIsWithinAnEncoderCountOfConvergedAndTheErrorShrinksWithTheStep) {
+  const double h = SimulationOptions{}.plant_step;
+  EXPECT_EQ(h, 1e-3);  // the numbers above are for this default
+  std::vector<SimulationLog> logs;
+  for (double step : {h, h / 2, h / 4, h / 8}) {
+    ClosedLoopRun run;
+    run.options.plant_step = step;
+    SpringDamperContact contact = SpringDamperContact::paper_injection();
+    logs.push_back(run(contact));
+    ASSERT_FALSE(logs.back().fell);
+    ASSERT_EQ(logs.back().time.size(), logs.front().time.size());
+  }
+  std::vector<double> change;
+  for (std::size_t i = 0; i + 1 < logs.size(); ++i) {
+    const SimulationLog &a = logs[i], &b = logs[i + 1];
+    change.push_back((a.q - b.q).cwiseAbs().maxCoeff());
+    std::printf("plant step %.4g s → %.4g s: max |Δq| %.3g rad, |Δθ0| %.3g rad, |ΔF| %.3g N\n",
+                a.plant_step, b.plant_step, change.back(),
+                (a.q.col(kBody) - b.q.col(kBody)).cwiseAbs().maxCoeff(),
+                (a.wheel_force - b.wheel_force).cwiseAbs().maxCoeff());
+  }
+  for (std::size_t i = 0; i + 1 < change.size(); ++i) {
+    std::printf("ratio of successive changes: %.1f\n", change[i] / change[i + 1]);
+    EXPECT_GT(change[i] / change[i + 1], 4.0) << "halving " << i << ": not converging at second order";
+  }
+  const double encoder_count = 2 * 3.14159265358979323846 / (1 << 17);
+  EXPECT_LT(4.0 / 3.0 * change[0], encoder_count);
 }
 
 TEST(Simulator, SameScenarioAndSeedGiveBitwiseTheSameLog) {

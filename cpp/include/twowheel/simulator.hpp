@@ -57,9 +57,12 @@ const char* to_string(SensorFault::Mode mode);
 
 struct SimulationOptions {
   double duration = 10.0;   ///< s
-  double plant_step = 2.5e-4;  ///< RK4 step, s; the controller's sample time must be a whole
-                            ///< multiple of it. 2.5e-4 s (Ts/4): halving it changes the
-                            ///< paper scenario's q by < 1e-7 rad (tests/cpp/closed_loop_test)
+  double plant_step = 1e-3;  ///< RK4 step, s; the controller's sample time must be a whole
+                            ///< multiple of it. 1e-3 s (= Ts: one step per sample, the
+                            ///< currents held over it): halving it changes the paper
+                            ///< scenario's q by 1.8e-5 rad, θ0 by 2.7e-6 rad, the contact
+                            ///< force by 3.7 mN; halving again by 1.9e-6 rad
+                            ///< (tests/cpp/closed_loop_test)
   double fall_angle = 0.8;  ///< |θ0| beyond this (rad) is a fall and ends the run
   Vector5 initial_q = (Vector5() << 0.0, 0.05, 0.8, -1.4, 0.6).finished();  ///< rad
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
