@@ -10,7 +10,8 @@ Rows (best of N repeats each; see BEST_OF):
   ``numpy_reference.StateFeedbackController`` as a Python ``twowheel.Controller`` subclass, the
   like-for-like counterpart of the two NumPy rows;
 - NumPy + plain RK4: ``numpy_reference`` (the same plant, controller and obstacle in NumPy)
-  integrated by a Python RK4 loop at the package's step (h = 0.25 ms);
+  integrated by a Python RK4 loop at the package's default plant step (h = 1 ms, one step per
+  sample; the label shows the step used);
 - NumPy + solve_ivp: the same, with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-8,
   atol 1e-10) from each 1 ms sample to the next (zero-order-hold currents);
 - forward dynamics per Python call: ``RobotModel.forward_dynamics`` and Pinocchio's
@@ -171,7 +172,8 @@ def measure(quick: bool, kernels_benchmark):
     note = f"{numpy_duration:g} s simulated, x{scale:g}" if quick else ""
     repeats = 3 if quick else 2
     seconds = best_of(lambda: ref.simulate_rk4(model, law, contact, x0, numpy_duration), repeats)
-    scenario_row("NumPy reference + plain RK4 loop (h = 0.25 ms)", seconds * scale, note)
+    step = tw.SimulationOptions().plant_step  # simulate_rk4's default, the package's
+    scenario_row(f"NumPy reference + plain RK4 loop (h = {step * 1e3:g} ms)", seconds * scale, note)
     seconds = best_of(lambda: ref.simulate_solve_ivp(model, law, contact, x0, numpy_duration), repeats)
     scenario_row(
         f"NumPy reference + solve_ivp RK45 (rtol {ref.SOLVE_IVP_RTOL:g}, atol {ref.SOLVE_IVP_ATOL:g})",

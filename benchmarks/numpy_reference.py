@@ -10,7 +10,8 @@ equations in ``cpp/src/robot_model.cpp``, ``actuator.cpp``, ``friction.cpp``,
 - the spring–damper obstacle of the paper (placed where the wheel's front is at 4.5 s,
   damping ramped over the first millimetre, pushing only);
 - the sampled loop: the controller at Ts = 1 ms (zero-order hold), the plant integrated between
-  samples either by a plain RK4 loop at h = Ts/4 (the package's scheme, so trajectories can be
+  samples either by a plain RK4 loop at the package's default plant step
+  (``tw.SimulationOptions().plant_step``, h = Ts; the package's scheme, so trajectories can be
   compared to round-off) or by ``scipy.integrate.solve_ivp`` (RK45) from sample to sample.
 
 The controller is **not** the paper's PaperController (observers, COG task, compliance: about
@@ -296,8 +297,11 @@ def _sampled_loop(law: StateFeedbackController, contact: NumpyContact | None, in
 
 
 def simulate_rk4(model: NumpyPlant, law: StateFeedbackController, contact: NumpyContact | None,
-                 initial_state, duration, plant_step=2.5e-4, fall_angle=0.8) -> ReferenceRun:
-    """The sampled loop with a plain RK4 loop at ``plant_step`` (s) between samples."""
+                 initial_state, duration, plant_step=None, fall_angle=0.8) -> ReferenceRun:
+    """The sampled loop with a plain RK4 loop at ``plant_step`` (s) between samples; None: the
+    package's default, ``tw.SimulationOptions().plant_step``."""
+    if plant_step is None:
+        plant_step = tw.SimulationOptions().plant_step
     substeps = round(law.sample_time / plant_step)
     h = law.sample_time / substeps
     f = model.state_derivative
@@ -315,9 +319,10 @@ def simulate_rk4(model: NumpyPlant, law: StateFeedbackController, contact: Numpy
     return _sampled_loop(law, contact, initial_state, duration, fall_angle, advance)
 
 
-#: solve_ivp's tolerances: RK45 to 1e-8 relative, 1e-10 absolute (rad, rad/s). The plain RK4
-#: at h = 2.5e-4 s agrees with a halved step to < 1e-7 rad; these make RK45's local error
-#: smaller than that.
+#: solve_ivp's tolerances: RK45 to 1e-8 relative, 1e-10 absolute (rad, rad/s). Over the first
+#: second of reference_setup() (before the contact) RK45 at these agrees with RK4 at h = 0.125 ms
+#: to 4.7e-10 rad; RK4 at the package's default h = 1 ms is 5.2e-7 rad from that run (at the
+#: earlier default 0.25 ms: 7.8e-9), so RK45 here is the more accurate of the two.
 SOLVE_IVP_RTOL = 1e-8
 SOLVE_IVP_ATOL = 1e-10
 

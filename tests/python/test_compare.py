@@ -27,7 +27,7 @@ import numpy_reference as ref  # noqa: E402
 #: Both integrate the same equations by the same RK4 at the same steps; they differ only in the
 #: order of floating-point operations (NumPy's LU against Eigen's LLT, other sums), ~1e-16
 #: relative per step, and the closed loop is stable, so the gap stays near round-off (measured:
-#: 1.3e-15 rad over 10 s). 1e-9 rad leaves room for other BLAS or compilers, yet a 1 % change of
+#: 8.9e-16 rad over 10 s at the default h = 1 ms, 1.3e-15 at 0.25 ms). 1e-9 rad leaves room for other BLAS or compilers, yet a 1 % change of
 #: one mass moves q by far more (checked below), so a wrong term cannot pass.
 ROUND_OFF_TOLERANCE = 1e-9
 
@@ -60,8 +60,10 @@ def test_numpy_reference_follows_the_package_to_round_off_through_the_contact(se
 
 
 def test_solve_ivp_reference_agrees_with_the_fixed_step_loop(setup, package_run):
-    # RK45 at rtol 1e-8 against RK4 at h = 0.25 ms (whose own error is < 1e-7 rad): the two
-    # integrators of the same sampled loop agree to their accuracy.
+    # RK45 at rtol 1e-8 against RK4 at the default h = 1 ms: over this first second (no contact)
+    # the RK4 run is 5.2e-7 rad from one at h = 0.125 ms, and RK45 is 4.7e-10 rad from that
+    # (measured); so the two integrators of the same sampled loop agree to the coarser one's
+    # accuracy, 5.2e-7 < 1e-6. (At the earlier default 0.25 ms the gap was 8.3e-9.)
     scenario, model, law, contact, x0 = setup
     run = ref.simulate_solve_ivp(model, law, contact, x0, 1.0)
     n = run.q.shape[0]
