@@ -109,7 +109,7 @@ void BM_PaperControllerUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperControllerUpdate);
 
-/// One RK4 step of the plant over the scenario's plant step (2.5e-4 s): four forward-dynamics
+/// One RK4 step of the plant over the default plant step (1e-3 s = Ts): four forward-dynamics
 /// evaluations with the motors' torques (Kt·clip(I) minus friction) and no contact.
 void BM_Rk4PlantStep(benchmark::State& state) {
   const twowheel::PlantParams plant = twowheel::PlantParams::paper();
@@ -142,7 +142,7 @@ void BM_Rk4PlantStep(benchmark::State& state) {
 BENCHMARK(BM_Rk4PlantStep);
 
 /// The whole paper scenario: PlantParams::paper(), the paper's controller on the plant's own
-/// model, the spring–damper obstacle from 4.5 s to 5.0 s, 10 s at Ts = 1 ms and h = Ts/4.
+/// model, the spring–damper obstacle from 4.5 s to 5.0 s, 10 s at Ts = 1 ms and h = Ts.
 /// Reported per scenario, with its real-time factor as a counter.
 void BM_PaperScenario10s(benchmark::State& state) {
   const twowheel::PlantParams plant = twowheel::PlantParams::paper();

@@ -19,8 +19,8 @@ The controller is **not** the paper's PaperController (observers, COG task, comp
 equilibrium of the paper's posture with gravity feed-forward and the paper's drive (0.1 m/s
 from 2 s), the same object on both sides: here as plain NumPy, in the package as a
 ``twowheel.Controller`` subclass (:class:`PackageController`). It costs a fraction of the plant
-(one 4×10 product per millisecond against 16 forward dynamics), so the NumPy timing is, if
-anything, flattered by the simpler controller.
+(one 4×10 product per millisecond against 4 forward dynamics, one RK4 step), so the NumPy
+timing is, if anything, flattered by the simpler controller.
 """
 
 from __future__ import annotations
