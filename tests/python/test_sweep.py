@@ -160,7 +160,8 @@ def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, thread
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
 def test_two_threads_are_at_least_1_7_times_faster_than_one():
-    # 5 s runs (~25 ms of C++ each, of which well under 1 ms holds the GIL), so the pool's
+    # 5 s runs (~10 ms of C++ each at the default 1 ms plant step, the GIL released; the Python
+    # around each run, which holds it, measured 0.4 ms, so Amdahl allows 1.9), so the pool's
     # overhead is small. The CI machine has 2 cores shared with other jobs: a neighbour's
     # compile takes a core for seconds and only ever slows the 2-thread run, so the best times
     # over up to 5 interleaved rounds are compared (stopping once the target is reached).
