@@ -149,3 +149,24 @@ def test_driving_at_a_two_centimetre_step_is_stopped_without_falling(controller)
     edge = 0.5 - math.sqrt(0.02 * (2 * 0.2 - 0.02))
     assert result.wheel_centre[:, 0].max() < 0.5  # never got its axle over the edge
     assert result.wheel_centre[:, 0].max() > edge - 1e-9  # but did reach the step
+
+
+# The carpet crossing (docs/reproduce.md: two 1 cm carpets, 25 s, 14 impacts) at the default
+# plant step (1 ms, one RK4 step per sample) and at a quarter of it: the edges are kinks of the
+# centre path, located within a step by bisection (docs/terrain.md), so the impacts, their
+# number and the outcome must not depend on the step. Measured: the same outcome and impact
+# count, final x 4.7e-8 m apart for both controllers (and at every carpet height 2-12 mm, at most
+# 5.0e-8 m). The bound, 1 µm of travel, is 5e-6 rad of wheel angle, a tenth of a count of a
+# 17-bit encoder: a step-size artefact at an impact would be far larger.
+@pytest.mark.parametrize("controller", experiment.CONTROLLERS)
+def test_the_carpet_crossing_does_not_depend_on_the_plant_step(controller):
+    outcomes = []
+    for fraction in (1, 4):
+        scenario = experiment.crossing_scenario(controller)
+        scenario.options.plant_step /= fraction
+        result = tw.simulate(scenario)
+        outcomes.append(experiment.crossing_outcome(result, scenario.floor))
+    default, quarter = outcomes
+    assert default.passed and quarter.passed
+    assert default.impacts == quarter.impacts == 14
+    assert abs(default.final_x - quarter.final_x) < 1e-6
