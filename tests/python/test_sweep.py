@@ -161,11 +161,12 @@ def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, thread
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
 def test_two_threads_are_at_least_1_7_times_faster_than_one():
     # 5 s runs (~10 ms of C++ each at the default 1 ms plant step, the GIL released; the Python
-    # around each run, which holds it, measured 0.4 ms, so Amdahl allows 1.9), so the pool's
-    # overhead is small. The CI machine has 2 cores shared with other jobs: a neighbour's
+    # around each run, which holds it, measured 0.5 ms, so Amdahl allows 1.9), so the pool's
+    # overhead is small. 64 of them make a round last ~0.7 s, as 24 did at the earlier 0.25 ms
+    # step (~27 ms each). (10 s runs would not do: their Python part measured 2.4 ms.) The CI machine has 2 cores shared with other jobs: a neighbour's
     # compile takes a core for seconds and only ever slows the 2-thread run, so the best times
     # over up to 5 interleaved rounds are compared (stopping once the target is reached).
-    scenarios = grid(short_paper(5.0), {"options.initial_q[1]": list(np.linspace(-0.1, 0.1, 24))})
+    scenarios = grid(short_paper(5.0), {"options.initial_q[1]": list(np.linspace(-0.1, 0.1, 64))})
 
     def timed(**kwargs):
         start = time.perf_counter()
@@ -178,6 +179,6 @@ def test_two_threads_are_at_least_1_7_times_faster_than_one():
         two = min(two, timed(workers=2))
         if one / two >= 1.7:
             break
-    print(f"24 runs of 5 s: 1 worker {one:.3f} s, 2 threads {two:.3f} s, speedup {one / two:.2f}, "
+    print(f"64 runs of 5 s: 1 worker {one:.3f} s, 2 threads {two:.3f} s, speedup {one / two:.2f}, "
           f"load average {os.getloadavg()}")
     assert one / two >= 1.7
