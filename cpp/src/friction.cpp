@@ -13,19 +13,14 @@ JointFriction JointFriction::symmetric(double coulomb, double viscous, double ve
   return f;
 }
 
-// glibc's tanh evaluates expm1 and then more; this is the plant's most frequent call after sin
-// and cos. Beyond |x| = 0.7, (1 − t)/(1 + t) with t = e^{−2|x|} <= 0.25 keeps 2 ulp (measured)
-// with the cheaper exp; nearer 0 the subtraction would cancel, so expm1 computes 1 − t there.
+// glibc's tanh evaluates this same expm1 and then more; it is the plant's most frequent call
+// after sin and cos.
 double smoothed_sign(double x) {
   const double magnitude = std::abs(x);
-  // 1 − tanh(20) ≈ 8e-18 is below half an ulp of 1: both formulas give ±1 there too.
+  // 1 − tanh(20) ≈ 8e-18 is below half an ulp of 1: the formula gives ±1 there too.
   if (magnitude > 20.0) return std::copysign(1.0, x);
-  if (magnitude < 0.7) {
-    const double e = std::expm1(-2.0 * magnitude);  // −(1 − t), in (−0.76, 0]
-    return std::copysign(-e / (e + 2.0), x);
-  }
-  const double t = std::exp(-2.0 * magnitude);
-  return std::copysign((1.0 - t) / (1.0 + t), x);
+  const double e = std::expm1(-2.0 * magnitude);  // in (−1, 0]
+  return std::copysign(-e / (e + 2.0), x);
 }
 
 double JointFriction::torque(double velocity) const {

@@ -92,7 +92,7 @@ TEST(JointFriction, SmoothedSignIsTanhToTwoUlp) {
     check(magnitude);
     check(-magnitude);
   }
-  for (double x = 0.3; x < 21.0; x += 1e-4) check(x);  // densely where the formula switches
+  for (double x = 0.3; x < 21.0; x += 1e-4) check(x);  // densely up to the cut-off at 20
   std::printf("smoothed_sign vs std::tanh: worst %.2f ulp\n", worst_ulps);
   EXPECT_LE(worst_ulps, 2.0);
   EXPECT_EQ(smoothed_sign(0.0), 0.0);

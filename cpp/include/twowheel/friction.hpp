@@ -4,8 +4,8 @@
 
 namespace twowheel {
 
-/// s(x) = tanh(x), the friction model's smoothed sign, from one exp or expm1: within 2 ulp of
-/// std::tanh at a third of its cost or less, exactly ±1 beyond |x| = 20, NaN for NaN.
+/// s(x) = tanh(x), the friction model's smoothed sign, from one expm1: within 2 ulp of
+/// std::tanh at half its cost, exactly ±1 beyond |x| = 20, NaN for NaN.
 double smoothed_sign(double x);
 
 /// Friction torque of a joint, N·m, as a load (positive for positive velocity, opposing it):
