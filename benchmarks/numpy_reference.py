@@ -129,7 +129,8 @@ class NumpyPlant:
 @dataclass
 class NumpyContact:
     """The paper's obstacle (eq. (52) on the wheel's actual position): K_e N/m, D_e N·s/m,
-    placed where the wheel's front is at the first sample at or after ``start_time`` (s)."""
+    placed where the wheel's front is at the first sample at or after ``start_time`` (s), acting
+    over the sample intervals that start in [start_time, end_time) (decided in ``sample``)."""
 
     stiffness: float = 6000.0
     damping: float = 600.0
@@ -138,16 +139,19 @@ class NumpyContact:
     end_time: float = 5.0
     damping_depth: float = 1e-3  # m: the damper ramps in over the first millimetre
     surface: float = math.nan
+    active: bool = False
 
     def reset(self):
         self.surface = math.nan
+        self.active = False
 
     def sample(self, t, q):
+        self.active = self.start_time <= t < self.end_time
         if math.isnan(self.surface) and t >= self.start_time:
             self.surface = self.radius * (q[0] + q[1]) + self.radius
 
     def wheel_force(self, t, q, dq):
-        if math.isnan(self.surface) or t < self.start_time or t >= self.end_time:
+        if not self.active or math.isnan(self.surface):
             return 0.0
         penetration = self.radius * (q[0] + q[1]) + self.radius - self.surface
         if penetration <= 0.0:

@@ -346,6 +346,9 @@ void bind_environments(py::module_& m) {
 What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
 called at every integrator stage, so it must depend only on its arguments and on state set in
 ``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
+Switch a force on or off in ``sample``, not by ``time`` in ``wheel_force``: the last stage of
+the interval before a switch at a sample instant lands on it, or just past it, and the force
+would leak into that interval (a first-order error in the plant step).
 )doc")
       .def(py::init<>())
       .def("reset", &Environment::reset, "Called before a run.")
@@ -386,7 +389,8 @@ float
                       [](const py::tuple&) { return FreeFloor(); }));
 
   py::classh<ConstantWheelForce, Environment>(m, "ConstantWheelForce", R"doc(
-A known horizontal force on the wheel during ``[start_time, end_time)``.
+A known horizontal force on the wheel over the sample intervals that start in
+``[start_time, end_time)`` (switched in ``sample``; no force before the first sample).
 
 Parameters
 ----------
@@ -424,9 +428,11 @@ damping : float
 radius : float
     Wheel radius R, m.
 start_time, end_time : float
-    The contact exists in ``[start_time, end_time)``, s.
+    The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
+    (switched in ``sample``).
 surface : float, optional
-    Surface position, m; by default where the wheel's front is at ``start_time``.
+    Surface position, m; by default where the wheel's front is at the first sample at or after
+    ``start_time``.
 )doc")
       .def(py::init<double, double, double, double, double, double>(), py::arg("stiffness"),
            py::arg("damping"), py::arg("radius"), py::arg("start_time"), py::arg("end_time"),

@@ -45,16 +45,20 @@ SpringDamperContact SpringDamperContact::paper_injection(double radius) {
   return SpringDamperContact(6000.0, 600.0, radius, 4.5, 5.0);
 }
 
-void SpringDamperContact::reset() { placed_ = surface_; }
+void SpringDamperContact::reset() {
+  placed_ = surface_;
+  active_ = false;
+}
 
 void SpringDamperContact::sample(double time, const Vector5& q, const Vector5&) {
+  active_ = time >= start_time_ && time < end_time_;
   if (std::isnan(placed_) && time >= start_time_) {
     placed_ = radius_ * (q[kWheel] + q[kBody]) + radius_;
   }
 }
 
-double SpringDamperContact::wheel_force(double time, const Vector5& q, const Vector5& dq) const {
-  if (std::isnan(placed_) || time < start_time_ || time >= end_time_) return 0.0;
+double SpringDamperContact::wheel_force(double, const Vector5& q, const Vector5& dq) const {
+  if (!active_ || std::isnan(placed_)) return 0.0;
   const double penetration = radius_ * (q[kWheel] + q[kBody]) + radius_ - placed_;
   if (penetration <= 0.0) return 0.0;
   const double rate = radius_ * (dq[kWheel] + dq[kBody]);

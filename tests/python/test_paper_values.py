@@ -58,13 +58,20 @@ def test_contact_law_52_acts_on_the_actual_position_pushes_only_and_ramps_its_da
     q, dq = _contact_state(1.0 - 0.2 + penetration, rate)
     ramp = min(1.0, penetration / 1e-3)
     expected = min(0.0, -(6000.0 * penetration + 600.0 * ramp * rate))
+    contact.sample(1.0, q, dq)
     assert contact.wheel_force(1.0, q, dq) == pytest.approx(expected, rel=1e-12, abs=1e-12)
 
 
 def test_contact_law_is_zero_apart_and_outside_its_time_window():
     contact = tw.SpringDamperContact(6000.0, 600.0, 0.2, 1.0, 2.0, 1.0)
     q, dq = _contact_state(1.0 - 0.2 + 0.002, 0.1)
-    assert contact.wheel_force(0.5, q, dq) == 0.0 and contact.wheel_force(2.0, q, dq) == 0.0
+    assert contact.wheel_force(1.5, q, dq) == 0.0  # not sampled yet: no contact
+    window = {}
+    for t in (0.5, 0.999, 1.0, 1.5, 1.999, 2.0, 3.0):  # the window is decided at each sample
+        contact.sample(t, q, dq)
+        window[t] = contact.wheel_force(t, q, dq) != 0.0
+    assert window == {0.5: False, 0.999: False, 1.0: True, 1.5: True, 1.999: True, 2.0: False, 3.0: False}
+    contact.sample(1.5, q, dq)
     apart, _ = _contact_state(1.0 - 0.2 - 0.001, 0.1)
     assert contact.wheel_force(1.5, apart, dq) == 0.0
     # Placed where the wheel's front is at the start time, as the paper's simulation does.

@@ -70,8 +70,16 @@ def test_seeded_noise_is_reproducible_and_the_seed_matters():
 
 
 class PythonDrag(tw.Environment):
+    """ConstantWheelForce(-10, 3) written in Python: switched in sample(), as the C++ one is."""
+
+    def reset(self):
+        self.on = False
+
+    def sample(self, time, q, dq):
+        self.on = time >= 3.0
+
     def wheel_force(self, time, q, dq):
-        return -10.0 if time >= 3.0 else 0.0
+        return -10.0 if self.on else 0.0
 
 
 def test_a_python_environment_equals_its_cpp_twin():
@@ -114,24 +122,18 @@ def plant_step_changes(environment):
 # A drag switched on at a sample instant (3 s = 3000 Ts) starts at a step boundary, so RK4 can
 # integrate it as accurately as the run without it (tests/cpp/closed_loop_test.cpp: second order at
 # least, the default within one count of a 17-bit encoder, 2π/2¹⁷ = 4.8e-5 rad). Decided in
-# sample(), it is: changes 1.82e-5 and 1.89e-6 rad (ratio 9.6), as without the drag. The
-# built-in ConstantWheelForce decides it from each RK4 stage's time, and the last stage of the
-# step ending at 3 s is evaluated at t_k + h, which in floating point is 3.0 (h = 1, 0.25 ms) or
-# just past it (0.5 ms), so already "on": h/6 of a step's impulse too early, an error of first
-# order (changes 6.68e-5, 3.32e-5 rad, ratio 2.0; at the default 1 ms about 1.3e-4 rad from the
-# converged run, 4 times the 0.25 ms value). The same holds where SpringDamperContact's window
-# ends (end_time) while the wheel still presses (benchmarks/numpy_reference's run: 1.2e-4 rad at
-# 1 ms). The fix belongs in the environments (decide the window in sample(), as SampledDrag
-# does), not in a tolerance.
+# sample(), it is: changes 1.82e-5 and 1.89e-6 rad (ratio 9.6), as without the drag. Decided
+# from each RK4 stage's time, as ConstantWheelForce once did, the last stage of the step ending
+# at 3 s is evaluated at t_k + h, which in floating point is 3.0 (h = 1, 0.25 ms) or just past
+# it (0.5 ms), so already "on": h/6 of a step's impulse too early, an error of first order
+# (changes 6.68e-5, 3.32e-5 rad, ratio 2.0; at 1 ms about 1.3e-4 rad from the converged run).
+# So the built-in environments switch in sample(), and both tests below hold.
 def test_a_force_switched_at_a_sample_instant_in_sample_converges_like_the_smooth_run():
     changes = plant_step_changes(lambda: SampledDrag(-10.0, 3.0))
     assert changes[0] / changes[1] > 4.0, changes
     assert 4.0 / 3.0 * changes[0] < 2 * np.pi / 2**17, changes
 
 
-@pytest.mark.xfail(strict=True, reason="ConstantWheelForce switches on at the last RK4 stage of the step "
-                   "ending at start_time (t_k + h >= start_time in floating point): first-order error, "
-                   "6.7e-5 rad at 1 ms")
 def test_constant_wheel_force_switched_at_a_sample_instant_converges_like_the_smooth_run():
     changes = plant_step_changes(lambda: tw.ConstantWheelForce(-10.0, 3.0))
     assert changes[0] / changes[1] > 4.0, changes

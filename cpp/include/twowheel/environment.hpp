@@ -12,6 +12,13 @@ namespace twowheel {
 /// The environment's action on the robot. The simulator calls sample() once per controller
 /// sample (where stateful environments may update), and wheel_force() at every integrator
 /// stage; wheel_force must depend only on its arguments and the state set in sample().
+///
+/// A force switched on or off at an instant is switched in sample(), not by the stage times
+/// in wheel_force: a switch at a sample instant T then holds over whole intervals, and the run
+/// converges with the plant step at RK4's order. Tested against the stage time, the last stage
+/// of the interval before T lands on T or just past it (floating point decides), and the force
+/// leaks into that interval, a first-order error (test_simulation.py,
+/// test_constant_wheel_force_switched_at_a_sample_instant_converges_like_the_smooth_run).
 class Environment {
  public:
   virtual ~Environment() = default;
@@ -31,14 +38,19 @@ class FreeFloor : public Environment {
   double wheel_force(double, const Vector5&, const Vector5&) const override { return 0.0; }
 };
 
-/// A known horizontal force on the wheel (N, +X) during [start_time, end_time): a push, a tow,
-/// or a calibration load for the reaction torque observer.
+/// A known horizontal force on the wheel (N, +X) over the sample intervals whose start lies in
+/// [start_time, end_time): a push, a tow, or a calibration load for the reaction torque
+/// observer. The window is decided in sample(); before the first sample there is no force.
 class ConstantWheelForce : public Environment {
  public:
   ConstantWheelForce(double force, double start_time,
                      double end_time = std::numeric_limits<double>::infinity());
-  double wheel_force(double time, const Vector5&, const Vector5&) const override {
-    return time >= start_time_ && time < end_time_ ? force_ : 0.0;
+  void reset() override { active_ = false; }
+  void sample(double time, const Vector5&, const Vector5&) override {
+    active_ = time >= start_time_ && time < end_time_;
+  }
+  double wheel_force(double, const Vector5&, const Vector5&) const override {
+    return active_ ? force_ : 0.0;
   }
   double force() const { return force_; }
   double start_time() const { return start_time_; }
@@ -46,6 +58,7 @@ class ConstantWheelForce : public Environment {
 
  private:
   double force_, start_time_, end_time_;
+  bool active_ = false;
 };
 
 /// Spring–damper contact (52): while the wheel's front x + R is past the surface at x_s,
@@ -57,8 +70,8 @@ class ConstantWheelForce : public Environment {
 /// damping (N·s/m), though the paper calls them damping and viscosity.
 ///
 /// The surface is either fixed (`surface` finite) or, as in the paper's simulation, placed
-/// where the wheel's front is at `start_time`; the contact exists only in
-/// [start_time, end_time).
+/// where the wheel's front is at the first sample at or after `start_time`; the contact exists
+/// over the sample intervals whose start lies in [start_time, end_time) (decided in sample()).
 class SpringDamperContact : public Environment {
  public:
   static constexpr double kPlaceAtStart = std::numeric_limits<double>::quiet_NaN();
@@ -93,6 +106,7 @@ class SpringDamperContact : public Environment {
  private:
   double stiffness_, damping_, radius_, start_time_, end_time_, surface_;
   double placed_;
+  bool active_ = false;
 };
 
 }  // namespace twowheel
