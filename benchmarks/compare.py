@@ -75,7 +75,13 @@ DURATION = 10.0  # s, the paper scenario
 
 
 def best_of(run, repeats=BEST_OF):
-    """Minimum wall time of ``run()`` over ``repeats`` calls, s."""
+    """Minimum wall time of ``run()`` over ``repeats`` calls after one untimed call, s.
+
+    The untimed call pays what only a first call pays (lazy imports, the allocator growing its
+    heap for the first log): the first paper-scenario run in a fresh process took 22 ms and the
+    second 62 ms (an import on first use), the later ones 9.6-10.7 ms.
+    """
+    run()
     best = math.inf
     for _ in range(repeats):
         start = time.perf_counter()

@@ -20,6 +20,23 @@ namespace twowheel::bindings {
 
 namespace {
 
+// A numpy view of a column of the log `owner` holds: (n,) for a vector, (n, k) for a row-major
+// matrix, with `owner` as the array's base so the log lives as long as the view.
+py::array_t<double> log_view(const py::object& owner, const Eigen::VectorXd& column) {
+  if (column.size() == 0) return py::array_t<double>(0);
+  return py::array_t<double>({column.size()}, {static_cast<py::ssize_t>(sizeof(double))},
+                             column.data(), owner);
+}
+
+py::array_t<double> log_view(const py::object& owner, const SimulationLog::Matrix& matrix) {
+  const py::ssize_t rows = matrix.rows(), cols = matrix.cols();
+  if (matrix.size() == 0) return py::array_t<double>({rows, cols});
+  return py::array_t<double>({rows, cols},
+                             {cols * static_cast<py::ssize_t>(sizeof(double)),
+                              static_cast<py::ssize_t>(sizeof(double))},
+                             matrix.data(), owner);
+}
+
 // Python subclasses of Controller. Each call into Python takes the GIL (simulate() runs
 // without it), so a Python controller costs a GIL round trip per sample.
 class PyController : public Controller, public py::trampoline_self_life_support {
@@ -589,15 +606,16 @@ sample_time : float
 )doc");
 
   py::class_<SimulationLog> log(m, "SimulationLog", R"doc(
-The raw log of a run, sampled at the controller's instants; every property returns a new
-array. :func:`twowheel.simulate` wraps it in a SimulationResult.
+The raw log of a run, sampled at the controller's instants; every array property is a view of
+the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
+SimulationResult.
 )doc");
+  // Views, not copies: a 10 s run's log is ~40 columns of 10⁴ samples, and copying them cost
+  // as much as a tenth of the run.
 #define TWOWHEEL_LOG_FIELD(name, doc)                                                      \
   log.def_property_readonly(                                                               \
-      #name, [](const SimulationLog& self) { return Eigen::MatrixXd(self.name); }, doc)
-#define TWOWHEEL_LOG_VECTOR(name, doc)                                                     \
-  log.def_property_readonly(                                                               \
-      #name, [](const SimulationLog& self) { return Eigen::VectorXd(self.name); }, doc)
+      #name, [](const py::object& self) { return log_view(self, self.cast<const SimulationLog&>().name); }, doc)
+#define TWOWHEEL_LOG_VECTOR(name, doc) TWOWHEEL_LOG_FIELD(name, doc)
   TWOWHEEL_LOG_VECTOR(time, "(n,) s.");
   TWOWHEEL_LOG_FIELD(q, "(n,5) rad, true.");
   TWOWHEEL_LOG_FIELD(dq, "(n,5) rad/s, true.");

@@ -1,19 +1,10 @@
 #include "twowheel/actuator.hpp"
 
-#include <algorithm>
 #include <string>
 
 #include "twowheel/errors.hpp"
 
 namespace twowheel {
-
-double ActuatorParams::motor_torque(double current_reference) const {
-  return torque_constant * std::clamp(current_reference, -current_limit, current_limit);
-}
-
-double ActuatorParams::joint_torque(double current_reference, double velocity) const {
-  return motor_torque(current_reference) - friction.torque(velocity);
-}
 
 void ActuatorParams::validate(const char* name) const {
   const std::string prefix = std::string(name) + ".";

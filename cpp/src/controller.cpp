@@ -96,6 +96,7 @@ void PaperController::reset(const Measurement& m) {
   pendulum_rate_ = 0.0;
   currents_.setZero();
   previous_ = m;
+  anchor_ = model_.kinematics(m.q);
   started_ = true;
 }
 
@@ -111,13 +112,15 @@ Vector4 PaperController::update(const Measurement& m) {
   const Vector5 acceleration = (m.dq - previous_.dq) / ts;
 
   // One set of sines and cosines at q serves the whole update (the pendulum, the arm's COG
-  // task and, by angle addition, the interval's midpoint).
-  const LinkKinematics kinematics = model_.kinematics(m.q);
+  // task); it and the interval's midpoint's come by angle addition from the anchor while q
+  // stays within a series step of it.
+  const LinkKinematics kinematics = model_.kinematics(m.q, anchor_);
+  if (!kinematics.by_angle_addition) anchor_ = kinematics;
 
   // Reaction torque observer on the wheel motor (48)-(49), F_env of (23).
   double interactive = 0.0;
   if (config_.rtob_interactive_torque) {
-    const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), kinematics);
+    const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), anchor_);
     interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), acceleration,
                                             kWheel, nominal_inertias_[0]);
   }

@@ -62,6 +62,10 @@ LinkKinematics FloorContact::kinematics(const Vector5& q) const {
   return model_.kinematics(q, path_point(q));
 }
 
+LinkKinematics FloorContact::kinematics(const Vector5& q, const LinkKinematics& nearby) const {
+  return model_.kinematics(q, path_point(q), nearby);
+}
+
 Vector5 FloorContact::acceleration(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                    double wheel_force) const {
   return acceleration(kinematics(q), dq, tau, wheel_force);
@@ -185,13 +189,13 @@ void FloorContact::step(double t, State& x, double h, const Forces& forces,
   }
   StepStart own;
   if (start == nullptr) {
-    own.kinematics = kinematics(x.head<kNumCoordinates>());
+    own.kinematics = own.anchor = kinematics(x.head<kNumCoordinates>());
     own.rate = derivative(t, x, forces, own.kinematics);
     start = &own;
   }
-  // Every stage is near the step's start: its sines and cosines follow from the start's.
+  // Every stage is near the step's start: its sines and cosines follow from the anchor's.
   const auto rate = [&](double time, const State& s) {
-    return derivative(time, s, forces, start->kinematics);
+    return derivative(time, s, forces, start->anchor);
   };
   if (path_.is_flat()) {
     x = rk4_step(rate, t, x, h, start->rate);

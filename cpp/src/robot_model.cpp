@@ -145,19 +145,23 @@ LinkKinematics RobotModel::kinematics(const Vector5& q, const CentrePathPoint& p
   LinkKinematics k;
   k.q = q;
   k.path = path;
-  double delta = 0.0;  // α_j(q) − α_j(nearby.q)
+  double delta[4];  // α_j(q) − α_j(nearby.q)
+  double sum = 0.0;
+  for (int j = 0; j < 4; ++j) delta[j] = sum += q[kBody + j] - nearby.q[kBody + j];
   for (int j = 0; j < 4; ++j) {
-    delta += q[kBody + j] - nearby.q[kBody + j];
-    if (!(std::abs(delta) <= kNearbyAngle)) return kinematics(q, path);
-    const double d2 = delta * delta;
-    // The series of sin δ to δ⁵ and cos δ to δ⁶, in Horner form; for |δ| <= kNearbyAngle
-    // the terms left out are below 2e-18.
-    const double sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+    if (!(std::abs(delta[j]) <= kNearbyAngle)) return kinematics(q, path);
+  }
+  // The series of sin δ to δ⁵ and cos δ to δ⁶, in Horner form; for |δ| <= kNearbyAngle the
+  // terms left out are below 2e-18. The four angles are independent (and vectorize).
+  for (int j = 0; j < 4; ++j) {
+    const double d2 = delta[j] * delta[j];
+    const double sin_delta = delta[j] * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
     const double cos_delta =
         1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
     k.sin_alpha[j] = nearby.sin_alpha[j] * cos_delta + nearby.cos_alpha[j] * sin_delta;
     k.cos_alpha[j] = nearby.cos_alpha[j] * cos_delta - nearby.sin_alpha[j] * sin_delta;
   }
+  k.by_angle_addition = true;
   return k;
 }
 
@@ -324,7 +328,7 @@ DynamicsTerms RobotModel::dynamics_terms(const LinkKinematics& k, const Vector5&
   return DynamicsTerms{mass_matrix(k), coriolis_centrifugal(k, dq), gravity(k)};
 }
 
-Vector5 RobotModel::forward_dynamics(const LinkKinematics& k, const Vector5& dq,
+[[gnu::flatten]] Vector5 RobotModel::forward_dynamics(const LinkKinematics& k, const Vector5& dq,
                                      const Vector5& tau, double wheel_force) const {
   require_finite(tau, "tau");
   require_finite(wheel_force, "wheel_force");

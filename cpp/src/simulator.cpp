@@ -200,9 +200,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
                                    &log.floor_force}) {
     m->resize(samples, 2);
   }
-  for (const SignalColumn& c : kSignalColumns) {
-    log.*c.column = Eigen::VectorXd::Constant(samples, std::numeric_limits<double>::quiet_NaN());
-  }
+  // Every sample writes every column (the controller's signals are NaN where it has none), and
+  // a run that ends early is trimmed: nothing needs filling first.
+  for (const SignalColumn& c : kSignalColumns) (log.*c.column).resize(samples);
 
   using State = FloorContact::State;
   State x;
@@ -257,6 +257,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     force = environment.wheel_force(t, q, dq);
   };
 
+  // The last sample's kinematics computed by sin and cos: later samples within a series step
+  // of it take theirs by angle addition (as accurate, RobotModel::kinematics).
+  LinkKinematics anchor = contact.kinematics(x.head<5>());
   long logged = 0;
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
@@ -303,7 +306,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     forces(t, q, dq, tau, force);
     log.wheel_force[k] = force;
     FloorContact::StepStart start;
-    const LinkKinematics& kinematics = start.kinematics = contact.kinematics(q);
+    const LinkKinematics& kinematics = start.kinematics = contact.kinematics(q, anchor);
+    if (!kinematics.by_angle_addition) anchor = kinematics;
+    start.anchor = anchor;
     start.rate << dq, contact.acceleration(kinematics, dq, tau, force);
     const FloorReaction reaction =
         contact.reaction(kinematics, dq, start.rate.tail<5>(), tau, force);

@@ -1995,6 +1995,9 @@ class Environment:
     What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
     called at every integrator stage, so it must depend only on its arguments and on state set in
     ``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
+    Switch a force on or off in ``sample``, not by ``time`` in ``wheel_force``: the last stage of
+    the interval before a switch at a sample instant lands on it, or just past it, and the force
+    would leak into that interval (a first-order error in the plant step).
     """
     def __init__(self) -> None:
         ...
@@ -2045,7 +2048,8 @@ class FreeFloor(Environment):
         ...
 class ConstantWheelForce(Environment):
     """
-    A known horizontal force on the wheel during ``[start_time, end_time)``.
+    A known horizontal force on the wheel over the sample intervals that start in
+    ``[start_time, end_time)`` (switched in ``sample``; no force before the first sample).
     
     Parameters
     ----------
@@ -2091,9 +2095,11 @@ class SpringDamperContact(Environment):
     radius : float
         Wheel radius R, m.
     start_time, end_time : float
-        The contact exists in ``[start_time, end_time)``, s.
+        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
+        (switched in ``sample``).
     surface : float, optional
-        Surface position, m; by default where the wheel's front is at ``start_time``.
+        Surface position, m; by default where the wheel's front is at the first sample at or after
+        ``start_time``.
     """
     @staticmethod
     def paper_injection(radius: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> SpringDamperContact:
@@ -2388,51 +2394,52 @@ class SimulationOptions:
         ...
 class SimulationLog:
     """
-    The raw log of a run, sampled at the controller's instants; every property returns a new
-    array. :func:`twowheel.simulate` wraps it in a SimulationResult.
+    The raw log of a run, sampled at the controller's instants; every array property is a view of
+    the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
+    SimulationResult.
     """
     @property
-    def arm_cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def arm_cog(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,2) m, true arm COG relative to the shoulder.
         """
     @property
-    def body_angle_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def body_angle_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) rad.
         """
     @property
-    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def cog(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,2) m, true COG relative to the axle.
         """
     @property
-    def cog_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def cog_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,2) m (arm COG rel. shoulder).
         """
     @property
-    def compliance_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def compliance_position(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m.
         """
     @property
-    def currents(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def currents(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,4) A.
         """
     @property
-    def disturbance_estimates(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def disturbance_estimates(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,4) N·m.
         """
     @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,5) rad/s, true.
         """
     @property
-    def environment_force_estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def environment_force_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) N, F_env (force on the environment).
         """
@@ -2447,22 +2454,22 @@ class SimulationLog:
         Whether |θ0| passed the fall angle.
         """
     @property
-    def floor_axle_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def floor_axle_torque(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) N·m, the floor's torque on the wheel about the axle.
         """
     @property
-    def floor_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def floor_force(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,2) N, the floor's reaction on the wheel, (x, z).
         """
     @property
-    def floor_normal_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def floor_normal_force(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) N.
         """
     @property
-    def floor_tangential_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def floor_tangential_force(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) N.
         """
@@ -2487,27 +2494,27 @@ class SimulationLog:
         s, NaN if it did not.
         """
     @property
-    def measured_dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def measured_dq(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,5) rad/s, as the controller saw it.
         """
     @property
-    def measured_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def measured_q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,5) rad, as the controller saw it.
         """
     @property
-    def motor_torques(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def motor_torques(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,4) N·m.
         """
     @property
-    def pendulum_angle(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def pendulum_angle(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) rad.
         """
     @property
-    def pendulum_length(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def pendulum_length(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m.
         """
@@ -2517,22 +2524,22 @@ class SimulationLog:
         s.
         """
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,5) rad, true.
         """
     @property
-    def reaction_torque_estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def reaction_torque_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) N·m.
         """
     @property
-    def reference_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def reference_position(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m.
         """
     @property
-    def reference_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def reference_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m/s.
         """
@@ -2542,42 +2549,42 @@ class SimulationLog:
         s.
         """
     @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def time(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) s.
         """
     @property
-    def wedged(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def wedged(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) 1 where the wheel sits in a kink (against a step), else 0.
         """
     @property
-    def wheel_acceleration_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def wheel_acceleration_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) rad/s².
         """
     @property
-    def wheel_acceleration_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def wheel_acceleration_reference(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m/s².
         """
     @property
-    def wheel_centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def wheel_centre(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,2) m, the axle's (x, z).
         """
     @property
-    def wheel_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def wheel_force(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) N, the true force on the wheel.
         """
     @property
-    def wheel_position_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def wheel_position_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m.
         """
     @property
-    def wheel_velocity_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def wheel_velocity_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) m/s.
         """

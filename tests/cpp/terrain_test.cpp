@@ -435,7 +435,7 @@ TEST(FloorContactTest, AStepGivenItsStartIsTheSameToTheBit) {
   for (int k = 0; k < 2000; ++k) {
     const double t = k * 2.5e-4;
     FloorContact::StepStart start;
-    start.kinematics = given.kinematics(x.head<5>());
+    start.kinematics = start.anchor = given.kinematics(x.head<5>());
     Vector5 tau;
     double force;
     push(t, x.head<5>(), x.tail<5>(), tau, force);

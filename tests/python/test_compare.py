@@ -74,11 +74,7 @@ def test_solve_ivp_reference_agrees_with_the_fixed_step_loop(setup, package_run)
 @pytest.fixture(scope="module")
 def quick_report(tmp_path_factory):
     path = tmp_path_factory.mktemp("compare") / "compare.json"
-    # TODO(issue 8): add real_time_1000x to --targets once the core reaches 1000x real time
-    # on the paper scenario (measured on the 2-core CI machine, a neighbour using a core: ~180x at
-    # the earlier 0.25 ms plant step, ~460x at the 1 ms default); until then only the xfail test
-    # below looks at it.
-    checked = "fd_vs_pinocchio,vs_solve_ivp_50x"
+    checked = "fd_vs_pinocchio,real_time_1000x,vs_solve_ivp_50x"
     completed = subprocess.run(
         [sys.executable, str(BENCHMARKS / "compare.py"), "--quick", "--json", str(path),
          "--targets", checked],
@@ -92,7 +88,7 @@ def test_compare_quick_meets_the_checked_targets(quick_report):
     completed, report = quick_report
     assert completed.returncode == 0, completed.stdout + completed.stderr
     assert report["quick"] and report["failed"] == []
-    assert report["checked"] == ["fd_vs_pinocchio", "vs_solve_ivp_50x"]
+    assert report["checked"] == ["fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x"]
     for name in report["checked"]:
         target = report["targets"][name]
         assert target["passed_with_margin"], (name, target)
@@ -110,10 +106,3 @@ def test_compare_exits_nonzero_when_a_target_is_missed(quick_report):
     )
     assert completed.returncode == 1
     assert "FAILED targets" in completed.stdout and "real_time_1000x" in completed.stdout
-
-
-@pytest.mark.xfail(reason="TODO(issue 8): the 10 s paper scenario runs at ~460x real time; "
-                          "the 1000x target waits for the core's optimization", strict=False)
-def test_real_time_factor_target_1000x(quick_report):
-    _, report = quick_report
-    assert report["targets"]["real_time_1000x"]["passed_with_margin"], report["targets"]

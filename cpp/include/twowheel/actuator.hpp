@@ -2,6 +2,8 @@
 /// \file actuator.hpp
 /// The plant side of one motor: ideal current driver, torque constant, limit, friction.
 
+#include <algorithm>
+
 #include "twowheel/friction.hpp"
 
 namespace twowheel {
@@ -15,10 +17,15 @@ struct ActuatorParams {
   JointFriction friction;        ///< the joint's true friction
 
   /// Torque the motor applies for `current_reference` (A): Kt·clip(I), N·m.
-  double motor_torque(double current_reference) const;
+  double motor_torque(double current_reference) const {
+    return torque_constant * std::clamp(current_reference, -current_limit, current_limit);
+  }
 
-  /// Torque on the joint, N·m: motor_torque(current) − friction.torque(velocity).
-  double joint_torque(double current_reference, double velocity) const;
+  /// Torque on the joint, N·m: motor_torque(current) − friction.torque(velocity). Inline,
+  /// like friction.torque: the plant calls it four times per RK4 stage.
+  double joint_torque(double current_reference, double velocity) const {
+    return motor_torque(current_reference) - friction.torque(velocity);
+  }
 
   /// Throws std::invalid_argument naming `name`.field.
   void validate(const char* name = "actuator") const;

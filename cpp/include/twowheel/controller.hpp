@@ -114,6 +114,7 @@ class PaperController : public Controller {
   std::optional<ReactionTorqueObserver> rtob_;
   std::array<std::optional<AccelerationController>, 4> motors_;
   Measurement previous_;
+  LinkKinematics anchor_;  // the last kinematics from sin and cos (RobotModel::kinematics)
   Vector4 currents_ = Vector4::Zero();
   double start_position_ = 0.0;
   double cog_height_ = 0.0;

@@ -24,11 +24,13 @@ class FloorContact {
   using Forces = std::function<void(double t, const Vector5& q, const Vector5& dq, Vector5& tau,
                                     double& wheel_force)>;
 
-  /// At the start of a step (t, x): kinematics(q) and ẋ = (q̇, acceleration(...)) in the
-  /// current mode with the forces at t.
+  /// At the start of a step (t, x): kinematics(q), ẋ = (q̇, acceleration(...)) in the current
+  /// mode with the forces at t, and the kinematics from sin and cos (by_angle_addition false)
+  /// at or near q that the stages' kinematics come from by angle addition.
   struct StepStart {
     LinkKinematics kinematics;
     State rate = State::Zero();
+    LinkKinematics anchor;
   };
 
   /// Keeps a reference to `model` (it must outlive this object) and builds the centre path of
@@ -49,8 +51,10 @@ class FloorContact {
 
   /// The centre path at q in the current mode (a wedged wheel: the kink point, zero tangent).
   CentrePathPoint path_point(const Vector5& q) const;
-  /// The model's kinematics at q with the centre on path_point(q).
+  /// The model's kinematics at q with the centre on path_point(q); from `nearby`'s by angle
+  /// addition if given (RobotModel::kinematics).
   LinkKinematics kinematics(const Vector5& q) const;
+  LinkKinematics kinematics(const Vector5& q, const LinkKinematics& nearby) const;
   /// q̈ in the current mode, (5,) rad/s². \param tau (5,) N·m \param wheel_force N, +X
   Vector5 acceleration(const Vector5& q, const Vector5& dq, const Vector5& tau,
                        double wheel_force) const;
@@ -76,8 +80,8 @@ class FloorContact {
   /// the step started on; where the step leaves that piece, the crossing is located (to 1e-12 m
   /// of arc) and the rest of the step integrated on the next piece, after the impact if the
   /// junction is a kink. So RK4 keeps its order across the curvature's jumps. On a flat floor
-  /// this is exactly rk4_step. The stages' kinematics come from the start's
-  /// (RobotModel::kinematics with `nearby`).
+  /// this is exactly rk4_step. The stages' kinematics come from the start's anchor by angle
+  /// addition (RobotModel::kinematics with `nearby`).
   /// \param start what the caller has already at (t, x) (the simulator, from the logged floor
   ///        reaction); computed here if null. The result is the same to the bit.
   void step(double t, State& x, double h, const Forces& forces,

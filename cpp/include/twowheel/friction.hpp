@@ -2,11 +2,21 @@
 /// \file friction.hpp
 /// Coulomb + viscous joint friction with separate values per direction.
 
+#include <cmath>
+
 namespace twowheel {
 
 /// s(x) = tanh(x), the friction model's smoothed sign, from one expm1: within 2 ulp of
-/// std::tanh at half its cost, exactly ±1 beyond |x| = 20, NaN for NaN.
-double smoothed_sign(double x);
+/// std::tanh at half its cost, exactly ±1 beyond |x| = 20, NaN for NaN. (glibc's tanh
+/// evaluates this same expm1 and then more; friction is the plant's most frequent call after
+/// sin and cos, so it is inline.)
+inline double smoothed_sign(double x) {
+  const double magnitude = std::abs(x);
+  // 1 − tanh(20) ≈ 8e-18 is below half an ulp of 1: the formula gives ±1 there too.
+  if (magnitude > 20.0) return std::copysign(1.0, x);
+  const double e = std::expm1(-2.0 * magnitude);  // in (−1, 0]
+  return std::copysign(-e / (e + 2.0), x);
+}
 
 /// Friction torque of a joint, N·m, as a load (positive for positive velocity, opposing it):
 ///   v > 0:  coulomb_pos · s(v) + viscous_pos · v
@@ -25,7 +35,11 @@ struct JointFriction {
   static JointFriction symmetric(double coulomb, double viscous, double velocity_band = 0.01);
 
   /// Friction torque at `velocity` (rad/s), N·m.
-  double torque(double velocity) const;
+  double torque(double velocity) const {
+    const double sign = smoothed_sign(velocity / velocity_band);
+    return velocity >= 0.0 ? coulomb_pos * sign + viscous_pos * velocity
+                           : coulomb_neg * sign + viscous_neg * velocity;
+  }
 
   /// Throws std::invalid_argument naming the field (`name`.field) unless all are finite, the
   /// magnitudes >= 0 and velocity_band > 0.

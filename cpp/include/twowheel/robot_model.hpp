@@ -42,6 +42,11 @@ struct LinkKinematics {
   double sin_alpha[4] = {0.0, 0.0, 0.0, 0.0};  ///< sin α_j
   double cos_alpha[4] = {1.0, 1.0, 1.0, 1.0};  ///< cos α_j
   CentrePathPoint path;  ///< the centre path at φ (CentrePathPoint::flat on a level floor)
+  /// Whether the sines and cosines came by angle addition from a nearby configuration's
+  /// (RobotModel::kinematics with `nearby`) rather than from sin and cos. Code that keeps an
+  /// anchor for later nearby configurations keeps one with false: one series step from sin and
+  /// cos, never a chain of them.
+  bool by_angle_addition = false;
 };
 
 /// M, H and G evaluated together at one state (one set of sines and cosines).
