@@ -22,13 +22,13 @@ namespace {
 
 // A numpy view of a column of the log `owner` holds: (n,) for a vector, (n, k) for a row-major
 // matrix, with `owner` as the array's base so the log lives as long as the view.
-py::array_t<double> log_view(const py::object& owner, const Eigen::VectorXd& column) {
+py::array_t<double> log_view(const py::object& owner, const SimulationLog::Vector& column) {
   if (column.size() == 0) return py::array_t<double>(0);
   return py::array_t<double>({column.size()}, {static_cast<py::ssize_t>(sizeof(double))},
                              column.data(), owner);
 }
 
-py::array_t<double> log_view(const py::object& owner, const SimulationLog::Matrix& matrix) {
+py::array_t<double> log_view(const py::object& owner, const SimulationLog::Table& matrix) {
   const py::ssize_t rows = matrix.rows(), cols = matrix.cols();
   if (matrix.size() == 0) return py::array_t<double>({rows, cols});
   return py::array_t<double>({rows, cols},
@@ -610,8 +610,8 @@ The raw log of a run, sampled at the controller's instants; every array property
 the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
 SimulationResult.
 )doc");
-  // Views, not copies: a 10 s run's log is ~40 columns of 10⁴ samples, and copying them cost
-  // as much as a tenth of the run.
+  // Views, not copies: a 10 s run's log is 60 columns of 10⁴ samples, and copying them cost as
+  // much as a tenth of the run.
 #define TWOWHEEL_LOG_FIELD(name, doc)                                                      \
   log.def_property_readonly(                                                               \
       #name, [](const py::object& self) { return log_view(self, self.cast<const SimulationLog&>().name); }, doc)

@@ -1,6 +1,9 @@
 #include "twowheel/simulator.hpp"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <new>
 #include <random>
 #include <string>
 #include <utility>
@@ -120,7 +123,7 @@ const char* kStateNames[10] = {"q[0]", "q[1]", "q[2]", "q[3]", "q[4]",
 
 // The controller's scalar signals and the log columns they fill.
 struct SignalColumn {
-  Eigen::VectorXd SimulationLog::*column;
+  SimulationLog::Vector SimulationLog::*column;
   double ControllerSignals::*signal;
 };
 constexpr SignalColumn kSignalColumns[] = {
@@ -138,17 +141,6 @@ constexpr SignalColumn kSignalColumns[] = {
     {&SimulationLog::pendulum_length, &ControllerSignals::pendulum_length},
     {&SimulationLog::pendulum_angle, &ControllerSignals::pendulum_angle},
 };
-// Every vector and matrix of the log, for sizing and trimming.
-constexpr Eigen::VectorXd SimulationLog::*kVectors[] = {
-    &SimulationLog::time,          &SimulationLog::wheel_force,
-    &SimulationLog::floor_normal_force, &SimulationLog::floor_tangential_force,
-    &SimulationLog::floor_axle_torque,  &SimulationLog::wedged};
-constexpr SimulationLog::Matrix SimulationLog::*kMatrices[] = {
-    &SimulationLog::q,        &SimulationLog::dq,           &SimulationLog::measured_q,
-    &SimulationLog::measured_dq, &SimulationLog::currents,  &SimulationLog::motor_torques,
-    &SimulationLog::cog,      &SimulationLog::arm_cog,      &SimulationLog::disturbance_estimates,
-    &SimulationLog::cog_command, &SimulationLog::wheel_centre, &SimulationLog::floor_force};
-
 // What made a measurement non-finite, for SimulationError messages: "" if it is finite, else
 // "; the measurement had q[1] = nan (sensor_faults[0]: nan from 0.3 s to 0.5 s)".
 std::string measurement_note(const Measurement& m, const SimulationOptions& options) {
@@ -174,6 +166,99 @@ std::string measurement_note(const Measurement& m, const SimulationOptions& opti
 
 }  // namespace
 
+SimulationLog::SimulationLog(Eigen::Index samples)
+    : storage_(new double[static_cast<std::size_t>(samples * kValuesPerSample)]),
+      capacity_(samples) {
+  seat(samples);
+}
+
+SimulationLog::SimulationLog(const SimulationLog& other) : SimulationLog(other.capacity_) {
+  std::copy(other.storage_.get(), other.storage_.get() + capacity_ * kValuesPerSample,
+            storage_.get());
+  seat(other.samples());
+  fell = other.fell;
+  fall_time = other.fall_time;
+  left_floor = other.left_floor;
+  left_floor_time = other.left_floor_time;
+  impact_count = other.impact_count;
+  impact_energy_loss = other.impact_energy_loss;
+  sample_time = other.sample_time;
+  plant_step = other.plant_step;
+}
+
+SimulationLog::SimulationLog(SimulationLog&& other) noexcept
+    : fell(other.fell),
+      fall_time(other.fall_time),
+      left_floor(other.left_floor),
+      left_floor_time(other.left_floor_time),
+      impact_count(other.impact_count),
+      impact_energy_loss(other.impact_energy_loss),
+      sample_time(other.sample_time),
+      plant_step(other.plant_step),
+      storage_(std::move(other.storage_)),
+      capacity_(other.capacity_) {
+  const Eigen::Index rows = other.samples();
+  other.capacity_ = 0;
+  other.seat(0);
+  seat(rows);
+}
+
+SimulationLog& SimulationLog::operator=(SimulationLog other) noexcept {
+  const Eigen::Index rows = other.samples();
+  storage_ = std::move(other.storage_);
+  capacity_ = other.capacity_;
+  other.capacity_ = 0;
+  other.seat(0);
+  seat(rows);
+  fell = other.fell;
+  fall_time = other.fall_time;
+  left_floor = other.left_floor;
+  left_floor_time = other.left_floor_time;
+  impact_count = other.impact_count;
+  impact_energy_loss = other.impact_energy_loss;
+  sample_time = other.sample_time;
+  plant_step = other.plant_step;
+  return *this;
+}
+
+void SimulationLog::truncate(Eigen::Index rows) {
+  if (rows < 0 || rows > samples()) {
+    throw std::invalid_argument("samples must be in 0.." + std::to_string(samples()) + ", got " +
+                                std::to_string(rows));
+  }
+  seat(rows);
+}
+
+void SimulationLog::seat(Eigen::Index rows) {
+  // Column by column, each `capacity_` long, so a view's first `rows` values are contiguous.
+  double* next = storage_.get();
+  const auto vector = [&](Vector& v) {
+    new (&v) Vector(next, rows);  // re-seating a Map is placement new (Eigen's documented way)
+    if (next) next += capacity_;
+  };
+  const auto table = [&](Table& t, Eigen::Index columns) {
+    new (&t) Table(next, rows, columns);
+    if (next) next += capacity_ * columns;
+  };
+  vector(time);
+  for (Table* t : {&q, &dq, &measured_q, &measured_dq}) table(*t, 5);
+  table(currents, 4);
+  table(motor_torques, 4);
+  vector(wheel_force);
+  table(wheel_centre, 2);
+  table(floor_force, 2);
+  for (Vector* v : {&floor_normal_force, &floor_tangential_force, &floor_axle_torque, &wedged}) {
+    vector(*v);
+  }
+  table(cog, 2);
+  table(arm_cog, 2);
+  for (const SignalColumn& c : kSignalColumns) vector(this->*c.column);
+  table(disturbance_estimates, 4);
+  table(cog_command, 2);
+  // Every value of a sample has its place: kValuesPerSample counts them.
+  assert(!storage_ || next == storage_.get() + capacity_ * kValuesPerSample);
+}
+
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
                        const SimulationOptions& options, const FloorProfile& floor,
                        const ProgressCallback& progress) {
@@ -186,23 +271,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
   const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
 
-  SimulationLog log;
+  SimulationLog log(samples);
   log.sample_time = ts;
   log.plant_step = h;
-  for (auto column : kVectors) (log.*column).resize(samples);
-  for (SimulationLog::Matrix* m : {&log.q, &log.dq, &log.measured_q, &log.measured_dq}) {
-    m->resize(samples, 5);
-  }
-  log.currents.resize(samples, 4);
-  log.motor_torques.resize(samples, 4);
-  log.disturbance_estimates.resize(samples, 4);
-  for (SimulationLog::Matrix* m : {&log.cog, &log.arm_cog, &log.cog_command, &log.wheel_centre,
-                                   &log.floor_force}) {
-    m->resize(samples, 2);
-  }
-  // Every sample writes every column (the controller's signals are NaN where it has none), and
-  // a run that ends early is trimmed: nothing needs filling first.
-  for (const SignalColumn& c : kSignalColumns) (log.*c.column).resize(samples);
 
   using State = FloorContact::State;
   State x;
@@ -353,12 +424,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   if (progress) progress(logged, samples);
   log.impact_count = contact.impact_count();
   log.impact_energy_loss = contact.impact_energy_loss();
-  const long n = logged;
-  if (n < samples) {  // a fall: keep the samples taken
-    for (auto column : kVectors) (log.*column).conservativeResize(n);
-    for (const SignalColumn& c : kSignalColumns) (log.*c.column).conservativeResize(n);
-    for (auto matrix : kMatrices) (log.*matrix).conservativeResize(n, (log.*matrix).cols());
-  }
+  if (logged < samples) log.truncate(logged);  // a fall: keep the samples taken
   return log;
 }
 

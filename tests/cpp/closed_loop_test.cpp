@@ -242,6 +242,33 @@ TEST(Simulator, TheDefaultPlantStepIsWithinAnEncoderCountOfConvergedAndTheErrorS
   EXPECT_LT(4.0 / 3.0 * change[0], encoder_count);
 }
 
+// The log's columns are views into one buffer: a copy owns its own, a move hands the buffer
+// over (the source left empty), and truncation keeps the first samples in place.
+TEST(SimulationLog, CopiesDeepMovesTheBufferAndTruncatesInPlace) {
+  ClosedLoopRun run;
+  run.options.duration = 0.5;
+  SimulationLog log = run();
+  ASSERT_EQ(log.samples(), 501);
+  SimulationLog copy = log;
+  copy.q(10, 1) = 123.0;
+  EXPECT_NE(log.q(10, 1), 123.0);
+  EXPECT_EQ(copy.cog_command(500, 1), log.cog_command(500, 1));
+  EXPECT_EQ(copy.fell, log.fell);
+  const double* buffer = log.time.data();
+  SimulationLog moved = std::move(log);
+  EXPECT_EQ(moved.time.data(), buffer);
+  EXPECT_EQ(log.samples(), 0);  // NOLINT(bugprone-use-after-move): the state is specified
+  const double last = moved.pendulum_angle[199];
+  moved.truncate(200);
+  EXPECT_EQ(moved.samples(), 200);
+  EXPECT_EQ(moved.q.rows(), 200);
+  EXPECT_EQ(moved.pendulum_angle[199], last);
+  EXPECT_THROW(moved.truncate(201), std::invalid_argument);
+  copy = moved;
+  EXPECT_EQ(copy.samples(), 200);
+  EXPECT_EQ(copy.time.data() == moved.time.data(), false);
+}
+
 TEST(Simulator, SameScenarioAndSeedGiveBitwiseTheSameLog) {
   ClosedLoopRun run;
   run.options.duration = 2.0;

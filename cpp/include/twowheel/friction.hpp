@@ -36,7 +36,9 @@ struct JointFriction {
 
   /// Friction torque at `velocity` (rad/s), N·m.
   double torque(double velocity) const {
-    const double sign = smoothed_sign(velocity / velocity_band);
+    // 1/v_s does not depend on the velocity, so it is computed off the path from the state to
+    // the acceleration, where v/v_s would put a division.
+    const double sign = smoothed_sign(velocity * (1.0 / velocity_band));
     return velocity >= 0.0 ? coulomb_pos * sign + viscous_pos * velocity
                            : coulomb_neg * sign + viscous_neg * velocity;
   }
