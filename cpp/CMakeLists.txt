@@ -1,4 +1,4 @@
-add_library(twowheel
+add_library(twowheel STATIC
   src/acceleration_controller.cpp
   src/actuator.cpp
   src/arm_cog_controller.cpp
@@ -26,7 +26,8 @@ add_library(twowheel::twowheel ALIAS twowheel)
 target_include_directories(twowheel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(twowheel PUBLIC Eigen3::Eigen PRIVATE twowheel_warnings)
 target_compile_features(twowheel PUBLIC cxx_std_17)
-# The library ends up inside one shared object, the Python module: hidden symbols let its
-# internal calls go direct instead of through the PLT (semantic interposition), about 8 % of
-# a simulation's time measured against a default-visibility -fPIC build.
+# Static: the library ends up inside one shared object, the Python module, where hidden
+# symbols let its
+# internal calls go direct instead of through the PLT (semantic interposition): about 8 % of a
+# simulation's time, measured against a default-visibility -fPIC build.
 set_target_properties(twowheel PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -271,13 +271,18 @@ DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq) co
   return dynamics_terms(kinematics(q), dq);
 }
 
+// The forces and accelerations are checked before q, so that with several bad arguments the
+// message names the same one as before the kinematics overloads existed.
 Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                      double wheel_force) const {
+  require_finite(tau, "tau");
+  require_finite(wheel_force, "wheel_force");
   return forward_dynamics(kinematics(q), dq, tau, wheel_force);
 }
 
 Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq,
                                      const Vector5& ddq) const {
+  require_finite(ddq, "ddq");
   return inverse_dynamics(kinematics(q), dq, ddq);
 }
 
@@ -301,11 +306,14 @@ DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq,
 
 Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
                                      double wheel_force, const CentrePathPoint& path) const {
+  require_finite(tau, "tau");
+  require_finite(wheel_force, "wheel_force");
   return forward_dynamics(kinematics(q, path), dq, tau, wheel_force);
 }
 
 Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq,
                                      const CentrePathPoint& path) const {
+  require_finite(ddq, "ddq");
   return inverse_dynamics(kinematics(q, path), dq, ddq);
 }
 
@@ -415,6 +423,11 @@ FloorReaction RobotModel::floor_reaction(const LinkKinematics& t, const Vector5&
 
 double RobotModel::interactive_torque(const Vector5& q, const Vector5& dq, const Vector5& ddq,
                                       int joint, double nominal_inertia) const {
+  if (joint < 0 || joint >= kNumCoordinates) {
+    throw std::invalid_argument("joint must be in 0..4, got " + std::to_string(joint));
+  }
+  require_finite(nominal_inertia, "nominal_inertia");
+  require_finite(ddq, "ddq");
   return interactive_torque(kinematics(q), dq, ddq, joint, nominal_inertia);
 }
 

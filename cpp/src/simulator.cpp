@@ -81,7 +81,7 @@ void SimulationOptions::validate(double sample_time) const {
     throw std::invalid_argument("sample_time must be a whole multiple of plant_step, got " +
                                 format_value(sample_time) + " s and " +
                                 format_value(plant_step) + " s (ratio " + format_value(ratio) +
-                                ")");
+                                "); set plant_step to the sample time or a whole fraction of it");
   }
   if (duration / sample_time > 1e8) {
     throw std::invalid_argument("duration / sample_time must be <= 1e8 samples, got " +

@@ -2049,7 +2049,9 @@ class FreeFloor(Environment):
 class ConstantWheelForce(Environment):
     """
     A known horizontal force on the wheel over the sample intervals that start in
-    ``[start_time, end_time)`` (switched in ``sample``; no force before the first sample).
+    ``[start_time, end_time)``: switched in ``sample``, so ``wheel_force`` ignores its ``time`` and
+    gives what the last ``sample`` switched on (no force before the first; a window holding no
+    sample instant never acts).
     
     Parameters
     ----------
@@ -2096,7 +2098,7 @@ class SpringDamperContact(Environment):
         Wheel radius R, m.
     start_time, end_time : float
         The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
-        (switched in ``sample``).
+        (switched in ``sample``; ``wheel_force`` ignores its ``time``).
     surface : float, optional
         Surface position, m; by default where the wheel's front is at the first sample at or after
         ``start_time``.

@@ -22,6 +22,7 @@ import copy
 import itertools
 import math
 import os
+import pickle
 import re
 import time
 from collections.abc import Iterable, Mapping, Sequence
@@ -257,6 +258,14 @@ def run_one(scenario: Scenario, keep_result: bool = False):
     from ._core import SimulationError
 
     start = time.perf_counter()
+    # A run changes its environment (the switch state, a surface placed at the start) and a
+    # controller instance: each run takes its own copy, so scenarios that share one object give
+    # the same results on any number of threads. An object that cannot be copied (a Python
+    # subclass without pickle support) is used as given; it must not be shared.
+    try:
+        scenario = copy.deepcopy(scenario)
+    except (TypeError, pickle.PicklingError):
+        pass
     try:
         result = simulate(scenario)
     except (SimulationError, ValueError) as exc:

@@ -25,7 +25,7 @@ import numpy_reference as ref  # noqa: E402
 
 #: Agreement of the NumPy reference with the package, rad, over 5.5 s (through the contact).
 #: Both integrate the same equations by the same RK4 at the same steps; they differ only in the
-#: order of floating-point operations (NumPy's LU against Eigen's LLT, other sums), ~1e-16
+#: order of floating-point operations (NumPy's LU against the package's LDLᵀ, other sums), ~1e-16
 #: relative per step, and the closed loop is stable, so the gap stays near round-off (measured:
 #: 8.9e-16 rad over 10 s at the default h = 1 ms, 1.3e-15 at 0.25 ms). 1e-9 rad leaves room for
 #: other BLAS or compilers, yet a 1 % change of one mass moves q by far more (checked below), so

@@ -6,6 +6,8 @@ at least 1.7x faster than one worker, since simulate() releases the GIL for the 
 """
 
 import concurrent.futures
+import copy
+import dataclasses
 import math
 import os
 import pickle
@@ -146,6 +148,26 @@ def test_the_table_has_one_row_per_scenario_in_input_order(two_hundred, threaded
 
 def test_one_worker_gives_bitwise_the_same_table(two_hundred, threaded):
     assert_same(tw.sweep(two_hundred, workers=1, keep_results=True, progress=False), threaded)
+
+
+def test_scenarios_sharing_one_environment_give_the_same_results_on_any_number_of_threads():
+    # One ConstantWheelForce in every scenario (dataclasses.replace shares it): its switch state
+    # is set at each sample, so runs on two threads at once would see each other's without the
+    # per-run copy (measured before it: 11 of 12 runs differed, by up to 0.35 rad).
+    shared = tw.ConstantWheelForce(15.0, 1.0, 1.2)
+    base = short_paper(2.0).replace(environment=shared)
+    scenarios = []
+    for i in range(12):
+        scenario = dataclasses.replace(base, name=f"run{i}", options=copy.deepcopy(base.options))
+        scenario.options.duration = 2.0 + 0.0625 * i
+        scenarios.append(scenario)
+    assert all(s.environment is shared for s in scenarios)
+    one = tw.sweep(scenarios, workers=1, keep_results=True, progress=False)
+    two = tw.sweep(scenarios, workers=2, keep_results=True, progress=False)
+    for a, b in zip(one["result"], two["result"]):
+        np.testing.assert_array_equal(a.q, b.q)
+        np.testing.assert_array_equal(a.wheel_force, b.wheel_force)
+    assert max(np.max(np.abs(r.wheel_force)) for r in one["result"]) == 15.0  # the push acted
 
 
 def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, threaded):

@@ -40,7 +40,9 @@ class FreeFloor : public Environment {
 
 /// A known horizontal force on the wheel (N, +X) over the sample intervals whose start lies in
 /// [start_time, end_time): a push, a tow, or a calibration load for the reaction torque
-/// observer. The window is decided in sample(); before the first sample there is no force.
+/// observer. The window is decided in sample(): wheel_force ignores its time argument and
+/// gives the force the last sample() switched on (none before the first). A window that holds
+/// no sample instant never acts.
 class ConstantWheelForce : public Environment {
  public:
   ConstantWheelForce(double force, double start_time,
@@ -71,7 +73,8 @@ class ConstantWheelForce : public Environment {
 ///
 /// The surface is either fixed (`surface` finite) or, as in the paper's simulation, placed
 /// where the wheel's front is at the first sample at or after `start_time`; the contact exists
-/// over the sample intervals whose start lies in [start_time, end_time) (decided in sample()).
+/// over the sample intervals whose start lies in [start_time, end_time) (decided in sample():
+/// wheel_force ignores its time argument and acts while the last sample() left it on).
 class SpringDamperContact : public Environment {
  public:
   static constexpr double kPlaceAtStart = std::numeric_limits<double>::quiet_NaN();

@@ -83,7 +83,9 @@ class FloorContact {
   /// this is exactly rk4_step. The stages' kinematics come from the start's anchor by angle
   /// addition (RobotModel::kinematics with `nearby`).
   /// \param start what the caller has already at (t, x) (the simulator, from the logged floor
-  ///        reaction); computed here if null. The result is the same to the bit.
+  ///        reaction); computed here if null, with the direct kinematics at x as the anchor.
+  ///        Given that same anchor, the result is the same to the bit; with an earlier anchor
+  ///        (the simulator's) the stages' sines differ by round-off.
   void step(double t, State& x, double h, const Forces& forces,
             const StepStart* start = nullptr);
 

@@ -97,6 +97,8 @@ class RobotModel {
   /// i.e. coupling, Coriolis/centrifugal and gravity torques plus (M_jj − Mn)·q̈_j.
   /// \param q (5,) rad \param dq (5,) rad/s \param ddq (5,) rad/s² (estimated accelerations)
   /// \param joint index into q (0..4) \param nominal_inertia Mn, kg·m²
+  /// The wheel's row (joint 0) is computed alone, from the φ row of the model in absolute
+  /// coordinates; it throws SimulationError only when that row overflows.
   double interactive_torque(const Vector5& q, const Vector5& dq, const Vector5& ddq, int joint,
                             double nominal_inertia) const;
 

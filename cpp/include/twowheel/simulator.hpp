@@ -59,7 +59,8 @@ const char* to_string(SensorFault::Mode mode);
 struct SimulationOptions {
   double duration = 10.0;   ///< s
   double plant_step = 1e-3;  ///< RK4 step, s; the controller's sample time must be a whole
-                            ///< multiple of it. 1e-3 s (= Ts: one step per sample, the
+                            ///< multiple of it (a controller at another Ts than a whole
+                            ///< number of ms sets it). 1e-3 s (= Ts: one step per sample, the
                             ///< currents held over it): halving it changes the paper
                             ///< scenario's q by 1.8e-5 rad, θ0 by 2.7e-6 rad, the contact
                             ///< force by 3.7 mN; halving again by 1.9e-6 rad
