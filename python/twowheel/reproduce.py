@@ -135,7 +135,7 @@ def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None):
         ax.set_xlim(*xlim)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
-    ax.set_title(title)
+    ax.set_title(title, wrap=True)  # long titles wrap instead of running off the figure
     ax.legend(loc="best")
     return fig
 
@@ -239,7 +239,7 @@ def _experiment_figure(runs: dict[str, ExperimentRun], signal: Callable[[Experim
         _shade_carpets(ax, run.scenario.floor, run)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
-    ax.set_title(title)
+    ax.set_title(title, wrap=True)  # long titles wrap instead of running off the figure
     ax.legend(loc="best", fontsize="small")
     return fig
 
