@@ -566,7 +566,9 @@ state, sensor noise and sensor faults of a run.
 )doc");
   options
       .field("duration", &SimulationOptions::duration, "s.")
-      .field("plant_step", &SimulationOptions::plant_step, "RK4 step, s.")
+      .field("plant_step", &SimulationOptions::plant_step,
+             "The largest RK4 step, s: each sample interval Ts takes ceil(Ts / plant_step) equal "
+             "steps (1e-3: one step per 1 ms sample).")
       .field("fall_angle", &SimulationOptions::fall_angle, "|θ0| beyond this ends the run, rad.")
       .vector("initial_q", &SimulationOptions::initial_q, "(5,) rad.")
       .vector("initial_dq", &SimulationOptions::initial_dq, "(5,) rad/s.")
@@ -604,7 +606,7 @@ Raise ValueError naming the first invalid option.
 Parameters
 ----------
 sample_time : float
-    The controller's sample time, s (must be a whole multiple of plant_step).
+    The controller's sample time, s (at most 1e6 plant steps).
 )doc");
 
   py::class_<SimulationLog> log(m, "SimulationLog", R"doc(
@@ -659,7 +661,7 @@ SimulationResult.
   log.def_readonly("impact_energy_loss", &SimulationLog::impact_energy_loss,
                    "J, kinetic energy removed by the impacts.");
   log.def_readonly("sample_time", &SimulationLog::sample_time, "s.");
-  log.def_readonly("plant_step", &SimulationLog::plant_step, "s.");
+  log.def_readonly("plant_step", &SimulationLog::plant_step, "s, the RK4 step taken.");
 
   m.def(
       "_simulate",

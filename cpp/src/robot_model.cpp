@@ -225,7 +225,7 @@ Vector5 RobotModel::assemble_coriolis_centrifugal(const LinkKinematics& t,
   }
   // h in P: h_φ = m (c'·c'') φ̇² − Σ_j μ_j L_j (c'_x sin α_j + c'_z cos α_j) α̇_j² and
   // h_αi = μ_i L_i (c''_x cos α_i − c''_z sin α_i) φ̇² + Σ_j μ_max(i,j) L_i L_j sin(α_i − α_j) α̇_j².
-  double h[5];
+  Vector5 h;
   h[0] = total_mass_ * (tx * kx + tz * kz) * phi_rate_sq;
   for (int j = 0; j < 4; ++j) {
     h[0] -= link_moment_[j] * (tx * s[j] + tz * c[j]) * omega_sq[j];
@@ -238,14 +238,7 @@ Vector5 RobotModel::assemble_coriolis_centrifugal(const LinkKinematics& t,
       h[1 + j] -= coupling * omega_sq[i];
     }
   }
-  // Tᵀ h.
-  Vector5 out;
-  out[kArm3] = h[4];
-  out[kArm2] = h[3] + out[kArm3];
-  out[kArm1] = h[2] + out[kArm2];
-  out[kBody] = h[0] + h[1] + out[kArm1];
-  out[kWheel] = h[0];
-  return out;
+  return to_joint_space(h);
 }
 
 Vector5 RobotModel::assemble_gravity(const LinkKinematics& t) const {

@@ -65,6 +65,11 @@ void SensorFault::validate(const std::string& name) const {
   }
 }
 
+double SimulationOptions::steps_per_sample(double sample_time) const {
+  // A ratio within 1e-9 of a whole number is that number: 1 ms / 0.25 ms is 4 steps, not 5.
+  return std::max(1.0, std::ceil(sample_time / plant_step * (1.0 - 1e-9)));
+}
+
 void SimulationOptions::validate(double sample_time) const {
   require_positive(duration, "duration");
   require_positive(plant_step, "plant_step");
@@ -76,12 +81,12 @@ void SimulationOptions::validate(double sample_time) const {
     sensor_faults[i].validate("sensor_faults[" + std::to_string(i) + "]");
   }
   require_positive(sample_time, "sample_time");
-  const double ratio = sample_time / plant_step;
-  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
-    throw std::invalid_argument("sample_time must be a whole multiple of plant_step, got " +
-                                format_value(sample_time) + " s and " +
-                                format_value(plant_step) + " s (ratio " + format_value(ratio) +
-                                "); set plant_step to the sample time or a whole fraction of it");
+  const double steps = steps_per_sample(sample_time);
+  if (steps > kMaxStepsPerSample) {
+    throw std::invalid_argument("plant_step must be >= sample_time / " +
+                                format_value(kMaxStepsPerSample) + " (" +
+                                format_value(sample_time / kMaxStepsPerSample) + " s), got " +
+                                format_value(plant_step) + " s");
   }
   if (duration / sample_time > 1e8) {
     throw std::invalid_argument("duration / sample_time must be <= 1e8 samples, got " +
@@ -176,27 +181,12 @@ SimulationLog::SimulationLog(const SimulationLog& other) : SimulationLog(other.c
   std::copy(other.storage_.get(), other.storage_.get() + capacity_ * kValuesPerSample,
             storage_.get());
   seat(other.samples());
-  fell = other.fell;
-  fall_time = other.fall_time;
-  left_floor = other.left_floor;
-  left_floor_time = other.left_floor_time;
-  impact_count = other.impact_count;
-  impact_energy_loss = other.impact_energy_loss;
-  sample_time = other.sample_time;
-  plant_step = other.plant_step;
+  copy_scalars(other);
 }
 
 SimulationLog::SimulationLog(SimulationLog&& other) noexcept
-    : fell(other.fell),
-      fall_time(other.fall_time),
-      left_floor(other.left_floor),
-      left_floor_time(other.left_floor_time),
-      impact_count(other.impact_count),
-      impact_energy_loss(other.impact_energy_loss),
-      sample_time(other.sample_time),
-      plant_step(other.plant_step),
-      storage_(std::move(other.storage_)),
-      capacity_(other.capacity_) {
+    : storage_(std::move(other.storage_)), capacity_(other.capacity_) {
+  copy_scalars(other);
   const Eigen::Index rows = other.samples();
   other.capacity_ = 0;
   other.seat(0);
@@ -210,6 +200,11 @@ SimulationLog& SimulationLog::operator=(SimulationLog other) noexcept {
   other.capacity_ = 0;
   other.seat(0);
   seat(rows);
+  copy_scalars(other);
+  return *this;
+}
+
+void SimulationLog::copy_scalars(const SimulationLog& other) {
   fell = other.fell;
   fall_time = other.fall_time;
   left_floor = other.left_floor;
@@ -218,7 +213,6 @@ SimulationLog& SimulationLog::operator=(SimulationLog other) noexcept {
   impact_energy_loss = other.impact_energy_loss;
   sample_time = other.sample_time;
   plant_step = other.plant_step;
-  return *this;
 }
 
 void SimulationLog::truncate(Eigen::Index rows) {
@@ -266,7 +260,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   const double ts = controller.sample_time();
   options.validate(ts);
   const RobotModel model(plant.robot);
-  const long substeps = std::lround(ts / options.plant_step);
+  const long substeps = static_cast<long>(options.steps_per_sample(ts));
   const double h = ts / static_cast<double>(substeps);
   const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
   const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};

@@ -2336,7 +2336,7 @@ class SimulationOptions:
         Parameters
         ----------
         sample_time : float
-            The controller's sample time, s (must be a whole multiple of plant_step).
+            The controller's sample time, s (at most 1e6 plant steps).
         """
     @property
     def duration(self) -> float:
@@ -2381,7 +2381,7 @@ class SimulationOptions:
     @property
     def plant_step(self) -> float:
         """
-        RK4 step, s.
+        The largest RK4 step, s: each sample interval Ts takes ceil(Ts / plant_step) equal steps (1e-3: one step per 1 ms sample).
         """
     @plant_step.setter
     def plant_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2523,7 +2523,7 @@ class SimulationLog:
     @property
     def plant_step(self) -> float:
         """
-        s.
+        s, the RK4 step taken.
         """
     @property
     def q(self) -> numpy.typing.NDArray[numpy.float64]:

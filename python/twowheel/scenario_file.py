@@ -308,8 +308,6 @@ def _validated(reader: _Reader, prefix: str, check) -> None:
     except ValueError as error:
         field = re.match(r"[A-Za-z_][\w.]*", str(error))
         name = field.group(0) if field else None
-        if name == "sample_time" and "whole multiple of plant_step" in str(error):
-            name = "plant_step"  # the controller's Ts is fixed; the simulation key to change
         dotted = f"{prefix}.{name}" if name else prefix
         raise reader.error(dotted, str(error)) from None
 

@@ -285,14 +285,23 @@ TEST(Simulator, SameScenarioAndSeedGiveBitwiseTheSameLog) {
   EXPECT_FALSE((a.measured_dq.array() == c.measured_dq.array()).all());
 }
 
-TEST(Simulator, RejectsASampleTimeThatIsNotAWholeMultipleOfThePlantStep) {
-  ClosedLoopRun run;
-  run.options.plant_step = 3e-4;  // 1 ms / 0.3 ms = 3.33
+// plant_step is the largest step: an interval of Ts = 1 ms takes ⌈Ts / plant_step⌉ equal steps.
+TEST(Simulator, ThePlantStepIsTheLargestStepThatSplitsTheSampleEvenly) {
+  for (const auto& [requested, taken] : {std::pair{3e-4, 2.5e-4}, std::pair{2.5e-4, 2.5e-4},
+                                         std::pair{2e-3, 1e-3}, std::pair{0.4e-3, 1e-3 / 3}}) {
+    ClosedLoopRun run;
+    run.options.duration = 0.01;
+    run.options.plant_step = requested;
+    EXPECT_DOUBLE_EQ(run().plant_step, taken) << "plant_step " << requested;
+  }
+  ClosedLoopRun tiny;
+  tiny.options.plant_step = 1e-12;
   try {
-    run();
+    tiny();
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("whole multiple of plant_step"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("plant_step must be >= sample_time / 1e+06"),
+              std::string::npos) << e.what();
   }
 }
 

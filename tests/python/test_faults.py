@@ -1,6 +1,6 @@
 """Faults the simulator survives and reports (docs/reliability.md): a sensor that freezes or
 returns NaN, a motor saturated for seconds, the robot falling, the wheel leaving the floor, a
-Python controller that raises, and a sample time that is not a whole multiple of the step."""
+Python controller that raises, and a plant step far below the sample time."""
 
 import traceback
 
@@ -153,11 +153,11 @@ def test_a_python_controller_that_raises_reaches_the_caller_and_everything_stays
     assert result.time.size == 201 and controller.calls == 201
 
 
-def test_a_sample_time_that_is_not_a_multiple_of_the_plant_step_is_rejected_before_the_run():
+def test_a_plant_step_far_below_the_sample_time_is_rejected_before_the_run():
     controller = Raising()
     scenario = short_paper(0.2).replace(controller=controller)
-    scenario.options.plant_step = 3e-4
-    with pytest.raises(ValueError, match=r"sample_time must be a whole multiple of plant_step, got 0.001 s and 3e-04 s"):
+    scenario.options.plant_step = 1e-12
+    with pytest.raises(ValueError, match=r"plant_step must be >= sample_time / 1e\+06 \(1e-09 s\), got 1e-12 s"):
         tw.simulate(scenario)
     assert controller.calls == 0  # rejected up front: the controller never ran
 

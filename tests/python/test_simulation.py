@@ -197,8 +197,8 @@ def test_a_non_finite_environment_force_raises_simulation_error():
 
 def test_bad_scenarios_are_rejected_up_front():
     scenario = tw.paper_scenario()
-    scenario.options.plant_step = 3e-4
-    with pytest.raises(ValueError, match="sample_time must be a whole multiple of plant_step"):
+    scenario.options.plant_step = 1e-12
+    with pytest.raises(ValueError, match="plant_step must be >= sample_time / 1e"):
         tw.simulate(scenario)
     with pytest.raises(TypeError, match="scenario.controller must be a PaperControllerConfig or a Controller"):
         tw.simulate(tw.paper_scenario().replace(controller="paper"))

@@ -92,7 +92,7 @@ def test_random_overrides_are_reproducible_within_their_ranges():
 
 def test_a_failing_run_is_reported_not_raised():
     bad = short_paper()
-    bad.options.plant_step = 3e-4  # not a divisor of Ts = 1 ms: simulate raises ValueError
+    bad.options.plant_step = 1e-12  # a million times below Ts = 1 ms: simulate raises ValueError
     table = tw.sweep([short_paper(), bad], progress=False, workers=1)
     assert pd.isna(table["error"][0]) and "plant_step" in table["error"][1]
     assert math.isnan(table["duration"][1])

@@ -58,10 +58,10 @@ const char* to_string(SensorFault::Mode mode);
 
 struct SimulationOptions {
   double duration = 10.0;   ///< s
-  double plant_step = 1e-3;  ///< RK4 step, s; the controller's sample time must be a whole
-                            ///< multiple of it (a controller at another Ts than a whole
-                            ///< number of ms sets it). 1e-3 s (= Ts: one step per sample, the
-                            ///< currents held over it): halving it changes the paper
+  double plant_step = 1e-3;  ///< the largest RK4 step, s: each controller interval Ts is
+                            ///< split into ⌈Ts / plant_step⌉ equal steps (the log's
+                            ///< plant_step is the step taken). 1e-3 s (at Ts = 1 ms one step
+                            ///< per sample, the currents held over it): halving it changes the paper
                             ///< scenario's q by 1.8e-5 rad, θ0 by 2.7e-6 rad, the contact
                             ///< force by 3.7 mN; halving again by 1.9e-6 rad
                             ///< (tests/cpp/closed_loop_test)
@@ -70,6 +70,10 @@ struct SimulationOptions {
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
   SensorNoise noise;
   std::vector<SensorFault> sensor_faults;  ///< applied after the noise, in order
+  /// RK4 steps per controller interval of `sample_time` (s): ⌈sample_time / plant_step⌉.
+  double steps_per_sample(double sample_time) const;
+  /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
+  static constexpr double kMaxStepsPerSample = 1e6;
   void validate(double sample_time) const;
 };
 
@@ -135,6 +139,7 @@ struct SimulationLog {
  private:
   // Points every column at its place in storage_ (`capacity_` rows a column), `rows` long.
   void seat(Eigen::Index rows);
+  void copy_scalars(const SimulationLog& other);  // the outcome and the steps, not the columns
   std::unique_ptr<double[]> storage_;
   Eigen::Index capacity_ = 0;
 };
