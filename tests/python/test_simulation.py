@@ -195,6 +195,19 @@ def test_a_non_finite_environment_force_raises_simulation_error():
         tw.simulate(scenario)
 
 
+def test_a_controller_at_another_sample_time_runs_with_the_default_plant_step():
+    # plant_step is the largest step: a 0.5 ms controller takes one 0.5 ms step a sample, a
+    # 2.5 ms one three of 0.833 ms.
+    for sample_time, step in ((5e-4, 5e-4), (2.5e-3, 2.5e-3 / 3)):
+        scenario = tw.paper_scenario()
+        scenario.controller.sample_time = sample_time
+        scenario.options.duration = 0.2
+        result = tw.simulate(scenario)
+        assert result.sample_time == sample_time and result.plant_step == pytest.approx(step, rel=1e-15)
+        assert result.outcome == "completed"
+        np.testing.assert_allclose(np.diff(result.time), sample_time, rtol=1e-9)
+
+
 def test_bad_scenarios_are_rejected_up_front():
     scenario = tw.paper_scenario()
     scenario.options.plant_step = 1e-12
