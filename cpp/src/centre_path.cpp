@@ -112,8 +112,8 @@ class CandidateIndex {
 
 CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radius_(wheel_radius) {
   require_positive(wheel_radius, "wheel_radius");
-  if (wheel_radius > 2.0) {
-    throw std::invalid_argument("wheel_radius must be <= 2 m for a floor profile, got " +
+  if (wheel_radius > 2.0 && !profile.is_flat()) {  // a level floor takes any wheel
+    throw std::invalid_argument("wheel_radius must be <= 2 m on a floor with features, got " +
                                 format_value(wheel_radius));
   }
   flat_ = profile.is_flat();

@@ -298,6 +298,12 @@ def load_scenario(path: str | Path) -> Scenario:
 
     _validated(reader, "controller", config.validate)
     _validated(reader, "simulation", lambda: options.validate(config.sample_time))
+    # The wheel on the floor: what simulate() would otherwise reject only when it starts.
+    try:
+        _core.CentrePath(scenario.floor, scenario.plant.robot.wheel_radius)
+    except ValueError as error:
+        key = "robot.wheel_radius" if str(error).startswith("wheel_radius") else "floor"
+        raise reader.error(key, str(error)) from None
     return scenario
 
 

@@ -119,6 +119,18 @@ TEST(CentrePath, StepUpIsLevelKinkArcLevel) {
   }
 }
 
+// The 2 m limit is for floors with features; a level floor takes any wheel (a 3 m wheel made
+// simulate() raise on a flat floor until the property test of scenario files found it).
+TEST(CentrePath, ALevelFloorTakesAnyWheelAFloorWithFeaturesUpToTwoMetres) {
+  const CentrePath level(FloorProfile(), 3.0);
+  EXPECT_TRUE(level.is_flat());
+  EXPECT_EQ(level.at(1.0).position, Vector2(3.0, 3.0));
+  FloorProfile stepped;
+  stepped.add_step(1.0, 0.05);
+  EXPECT_NO_THROW(CentrePath(stepped, 2.0));
+  EXPECT_THROW(CentrePath(stepped, 3.0), std::invalid_argument);
+}
+
 TEST(CentrePath, RejectsAFaceAsHighAsTheWheel) {
   FloorProfile up, down;
   up.add_step(1.0, 0.25);

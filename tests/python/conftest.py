@@ -11,6 +11,19 @@ import twowheel as tw
 STRICT = os.environ.get("TWOWHEEL_STRICT") == "1"
 
 
+# Property tests draw the same examples on every run (derandomize), so a run of the suite is
+# reproducible and CI cannot turn red on a new random draw; HYPOTHESIS_PROFILE=explore draws
+# fresh random examples, more of them, to look for new failures (add what it finds as @example).
+try:
+    from hypothesis import settings as _hypothesis_settings
+except ImportError:  # the numpy-1 run installs hypothesis too; this is for a minimal install
+    _hypothesis_settings = None
+if _hypothesis_settings is not None:
+    _hypothesis_settings.register_profile("reproducible", derandomize=True)
+    _hypothesis_settings.register_profile("explore", derandomize=False, max_examples=2000)
+    _hypothesis_settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "reproducible"))
+
+
 def import_or_skip(name: str):
     """Import an optional test dependency; skip without it, unless the run is strict."""
     if STRICT:

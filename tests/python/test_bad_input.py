@@ -300,6 +300,7 @@ def test_bad_input_raises_the_documented_error_naming_argument_and_value(call, e
 # and the key, and the value.
 SCENARIO_CASES = [
     ("[robot]\nbody_mass = 0.0\n", 2, "robot.body_mass", "got 0"),
+    ("[robot]\nwheel_radius = 3.0\n[[floor]]\nkind = \"step\"\nstart = 1.0\nheight = 0.01\n", 2, "robot.wheel_radius", "on a floor with features, got 3"),
     ("[robot]\nwheel_radius = nan\n", 2, "robot.wheel_radius", "got nan"),
     ("[robot]\ngravity = -inf\n", 2, "robot.gravity", "got -inf"),
     ("[robot]\nlink_masses = []\n", 2, "robot.link_masses", "got 0"),

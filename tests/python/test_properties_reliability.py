@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
@@ -108,6 +108,10 @@ def scenario_texts(draw):
 
 @settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(text=scenario_texts())
+# Found by this test: a 3 m wheel on the level floor loaded, then simulate() raised ValueError
+# (the centre path's 2 m limit applied to a floor without features too).
+@example(text="[simulation]\n[actuators.wheel]\n[robot]\nwheel_radius = 3\n")
+@example(text="[robot]\nwheel_radius = 3\n[[floor]]\nkind = \"step\"\nstart = 1.0\nheight = 0.01\n")
 def test_the_loader_gives_a_scenario_or_a_scenario_file_error_and_runs_never_nan(tmp_path, text):
     path = tmp_path / "random.toml"
     path.write_text(text, encoding="utf-8")

@@ -39,7 +39,8 @@ struct CentrePathPoint {
 
 class CentrePath {
  public:
-  /// \param profile the floor \param wheel_radius R, m, finite, > 0 and <= 2
+  /// \param profile the floor \param wheel_radius R, m, finite, > 0, and <= 2 on a floor with
+  ///        features (any radius on a level floor)
   CentrePath(const FloorProfile& profile, double wheel_radius);
 
   double radius() const { return radius_; }
