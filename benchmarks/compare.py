@@ -53,6 +53,9 @@ import numpy_reference as ref  # noqa: E402
 #: Repeats per measurement; the minimum is reported. On a shared 2-core machine the other
 #: processes only ever add time, so the best of N is the estimate least polluted by them.
 BEST_OF = 5
+#: The paper scenario takes ~10 ms a run, so it gets more repeats: a neighbour's burst that
+#: slows five runs in a row is common, twenty much less so.
+SCENARIO_BEST_OF = 20
 
 #: A target counts as missed only when missed by more than this fraction. Four --quick runs in a
 #: row of the same build on the shared 2-core machine this was written on gave real-time factors
@@ -164,7 +167,8 @@ def measure(quick: bool, kernels_benchmark):
     paper = tw.paper_scenario()
     result = tw.simulate(paper)  # warm-up, and a sanity check of what is timed
     assert not result.fell
-    scenario_row("twowheel: paper scenario (PaperController, C++)", best_of(lambda: tw.simulate(paper)))
+    scenario_row("twowheel: paper scenario (PaperController, C++)",
+                 best_of(lambda: tw.simulate(paper), repeats=SCENARIO_BEST_OF))
 
     scenario, model, law, contact, x0 = ref.reference_setup(DURATION)
     scenario_row(
