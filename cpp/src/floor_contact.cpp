@@ -121,7 +121,7 @@ FloorContact::State FloorContact::derivative(double t, const State& x, const For
                           " at t = " + format_value(t) + " s");
   }
   State dx;
-  dx << dq, acceleration(model_.kinematics(q, path_point(q), nearby), dq, tau, wheel_force);
+  dx << dq, acceleration(kinematics(q, nearby), dq, tau, wheel_force);
   return dx;
 }
 

@@ -1,6 +1,5 @@
 #include "twowheel/robot_model.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
