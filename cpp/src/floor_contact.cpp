@@ -189,8 +189,8 @@ void FloorContact::step(double t, State& x, double h, const Forces& forces,
   }
   StepStart own;
   if (start == nullptr) {
-    own.kinematics = own.anchor = kinematics(x.head<kNumCoordinates>());
-    own.rate = derivative(t, x, forces, own.kinematics);
+    own.anchor = kinematics(x.head<kNumCoordinates>());
+    own.rate = derivative(t, x, forces, own.anchor);
     start = &own;
   }
   // Every stage is near the step's start: its sines and cosines follow from the anchor's.

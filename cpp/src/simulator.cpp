@@ -371,7 +371,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     forces(t, q, dq, tau, force);
     log.wheel_force[k] = force;
     FloorContact::StepStart start;
-    const LinkKinematics& kinematics = start.kinematics = contact.kinematics(q, anchor);
+    const LinkKinematics kinematics = contact.kinematics(q, anchor);
     if (!kinematics.by_angle_addition) anchor = kinematics;
     start.anchor = anchor;
     start.rate << dq, contact.acceleration(kinematics, dq, tau, force);

@@ -447,11 +447,11 @@ TEST(FloorContactTest, AStepGivenItsStartIsTheSameToTheBit) {
   for (int k = 0; k < 2000; ++k) {
     const double t = k * 2.5e-4;
     FloorContact::StepStart start;
-    start.kinematics = start.anchor = given.kinematics(x.head<5>());
+    start.anchor = given.kinematics(x.head<5>());
     Vector5 tau;
     double force;
     push(t, x.head<5>(), x.tail<5>(), tau, force);
-    start.rate << x.tail<5>(), given.acceleration(start.kinematics, x.tail<5>(), tau, force);
+    start.rate << x.tail<5>(), given.acceleration(start.anchor, x.tail<5>(), tau, force);
     given.step(t, x, 2.5e-4, push, &start);
     computed.step(t, y, 2.5e-4, push);
     ASSERT_TRUE((x.array() == y.array()).all()) << "step " << k;

@@ -45,13 +45,21 @@ double element_in_storage_order(const Eigen::MatrixBase<Derived>& v, Eigen::Inde
   return v.coeff(i % v.rows(), i / v.rows());
 }
 
-/// Throws std::invalid_argument naming the first non-finite element of `v`.
+/// Index (storage order) of the first non-finite element of `v`; the last index if all are
+/// finite (callers ask only after all_finite failed).
 template <class Derived>
-[[noreturn]] void throw_not_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
+Eigen::Index first_non_finite(const Eigen::MatrixBase<Derived>& v) {
   Eigen::Index i = 0;
   while (i + 1 < v.size() && element_in_storage_order(v, i) - element_in_storage_order(v, i) == 0.0) {
     ++i;
   }
+  return i;
+}
+
+/// Throws std::invalid_argument naming the first non-finite element of `v`.
+template <class Derived>
+[[noreturn]] void throw_not_finite(const Eigen::MatrixBase<Derived>& v, const char* name) {
+  const Eigen::Index i = first_non_finite(v);
   throw std::invalid_argument(std::string(name) + " must be finite, got " +
                               format_value(element_in_storage_order(v, i)) + " at index " +
                               std::to_string(i));
@@ -67,11 +75,7 @@ inline void require_finite(const Eigen::MatrixBase<Derived>& v, const char* name
 /// Throws SimulationError naming the first non-finite element of `result`.
 template <class Derived>
 [[noreturn]] void throw_overflowed(const Eigen::MatrixBase<Derived>& result, const char* what) {
-  Eigen::Index i = 0;
-  while (i + 1 < result.size() &&
-         element_in_storage_order(result, i) - element_in_storage_order(result, i) == 0.0) {
-    ++i;
-  }
+  const Eigen::Index i = first_non_finite(result);
   throw SimulationError(std::string(what) + " overflowed: element " + std::to_string(i) + " is " +
                         format_value(element_in_storage_order(result, i)) + " for finite inputs");
 }

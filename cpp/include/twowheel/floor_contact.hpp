@@ -24,11 +24,10 @@ class FloorContact {
   using Forces = std::function<void(double t, const Vector5& q, const Vector5& dq, Vector5& tau,
                                     double& wheel_force)>;
 
-  /// At the start of a step (t, x): kinematics(q), ẋ = (q̇, acceleration(...)) in the current
-  /// mode with the forces at t, and the kinematics from sin and cos (by_angle_addition false)
-  /// at or near q that the stages' kinematics come from by angle addition.
+  /// At the start of a step (t, x): ẋ = (q̇, acceleration(...)) in the current mode with the
+  /// forces at t, and the kinematics from sin and cos (by_angle_addition false) at or near q
+  /// that the stages' kinematics come from by angle addition.
   struct StepStart {
-    LinkKinematics kinematics;
     State rate = State::Zero();
     LinkKinematics anchor;
   };
