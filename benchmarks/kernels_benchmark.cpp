@@ -9,11 +9,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "twowheel/controller.hpp"
-#include "twowheel/environment.hpp"
-#include "twowheel/integrators.hpp"
-#include "twowheel/robot_model.hpp"
-#include "twowheel/simulator.hpp"
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/environment.hpp"
+#include "twowheel/model/integrators.hpp"
+#include "twowheel/model/robot_model.hpp"
+#include "twowheel/simulation/simulator.hpp"
 
 namespace {
 

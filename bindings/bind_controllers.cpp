@@ -6,11 +6,12 @@
 #include <pybind11/stl.h>
 
 #include "conversions.hpp"
-#include "twowheel/arm_cog_controller.hpp"
-#include "twowheel/balance_controller.hpp"
-#include "twowheel/errors.hpp"
-#include "twowheel/virtual_pendulum.hpp"
-#include "twowheel/wheel_controller.hpp"
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/control/arm_cog_controller.hpp"
+#include "twowheel/control/balance_controller.hpp"
+#include "twowheel/core/errors.hpp"
+#include "twowheel/model/virtual_pendulum.hpp"
+#include "twowheel/control/wheel_controller.hpp"
 
 namespace twowheel::bindings {
 

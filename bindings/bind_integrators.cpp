@@ -8,7 +8,7 @@
 #include <deque>
 
 #include "conversions.hpp"
-#include "twowheel/integrators.hpp"
+#include "twowheel/model/integrators.hpp"
 
 namespace twowheel::bindings {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "conversions.hpp"
-#include "twowheel/robot_model.hpp"
+#include "twowheel/model/robot_model.hpp"
 
 namespace twowheel::bindings {
 

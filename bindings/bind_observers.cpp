@@ -12,12 +12,12 @@
 #include <string>
 
 #include "conversions.hpp"
-#include "twowheel/acceleration_controller.hpp"
-#include "twowheel/actuator.hpp"
-#include "twowheel/disturbance_observer.hpp"
-#include "twowheel/errors.hpp"
-#include "twowheel/reaction_torque_observer.hpp"
-#include "twowheel/workspace_observer.hpp"
+#include "twowheel/control/acceleration_controller.hpp"
+#include "twowheel/model/actuator.hpp"
+#include "twowheel/observers/disturbance_observer.hpp"
+#include "twowheel/core/errors.hpp"
+#include "twowheel/observers/reaction_torque_observer.hpp"
+#include "twowheel/observers/workspace_observer.hpp"
 
 namespace twowheel::bindings {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "conversions.hpp"
-#include "twowheel/robot_params.hpp"
+#include "twowheel/model/robot_params.hpp"
 
 namespace twowheel::bindings {
 

@@ -11,10 +11,10 @@
 
 #include "conversions.hpp"
 #include "struct_binder.hpp"
-#include "twowheel/controller.hpp"
-#include "twowheel/environment.hpp"
-#include "twowheel/robot_model.hpp"
-#include "twowheel/simulator.hpp"
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/environment.hpp"
+#include "twowheel/model/robot_model.hpp"
+#include "twowheel/simulation/simulator.hpp"
 
 namespace twowheel::bindings {
 

@@ -9,10 +9,10 @@
 #include <string>
 
 #include "conversions.hpp"
-#include "twowheel/centre_path.hpp"
-#include "twowheel/errors.hpp"
-#include "twowheel/floor_profile.hpp"
-#include "twowheel/robot_model.hpp"
+#include "twowheel/terrain/centre_path.hpp"
+#include "twowheel/core/errors.hpp"
+#include "twowheel/terrain/floor_profile.hpp"
+#include "twowheel/model/robot_model.hpp"
 
 namespace twowheel::bindings {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "twowheel/types.hpp"
+#include "twowheel/core/types.hpp"
 
 namespace twowheel::bindings {
 

@@ -2,7 +2,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "twowheel/errors.hpp"
+#include "twowheel/core/errors.hpp"
 
 namespace twowheel::bindings {
 namespace py = pybind11;

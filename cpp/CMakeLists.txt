@@ -1,33 +1,54 @@
-add_library(twowheel STATIC
-  src/acceleration_controller.cpp
-  src/actuator.cpp
-  src/arm_cog_controller.cpp
-  src/balance_controller.cpp
-  src/controller.cpp
-  src/centre_path.cpp
-  src/environment.cpp
-  src/floor_contact.cpp
-  src/floor_profile.cpp
-  src/disturbance_observer.cpp
-  src/errors.cpp
-  src/friction.cpp
-  src/low_pass_filter.cpp
-  src/motion_command.cpp
-  src/reaction_torque_observer.cpp
-  src/workspace_observer.cpp
-  src/integrators.cpp
-  src/robot_model.cpp
-  src/robot_params.cpp
-  src/simulator.cpp
-  src/virtual_pendulum.cpp
-  src/wheel_controller.cpp
-)
+# The C++ library as one static target per layer, each linked only to the layers below it
+# (docs/architecture.md). A layer's headers live under its own include root,
+# <layer>/include/twowheel/<layer>/, so a header of a higher layer is not on a lower layer's
+# include path: an include that runs the wrong way fails to build (tests/cpp/layering).
+#
+#   core        types, errors
+#   model       params, robot model, centre-path point, virtual pendulum, integrators,
+#               actuators, friction                                         -> core
+#   terrain     floor profile, centre path, floor contact                   -> model
+#   observers   low-pass filter, DOB, RTOB, workspace observer              -> model
+#   control     controller interface, balance, wheel, arm COG, motion,
+#               acceleration control, the paper's controller                -> observers
+#   simulation  environments, the closed-loop simulator                     -> control, terrain
+
+# twowheel_add_layer(<layer> SOURCES <file>... [DEPENDS <layer>...])
+function(twowheel_add_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS")
+  set(target twowheel_${layer})
+  list(TRANSFORM arg_SOURCES PREPEND ${layer}/src/)
+  add_library(${target} STATIC ${arg_SOURCES})
+  add_library(twowheel::${layer} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${layer}/include>)
+  list(TRANSFORM arg_DEPENDS PREPEND twowheel_)
+  target_link_libraries(${target} PUBLIC ${arg_DEPENDS} PRIVATE twowheel_warnings)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  # Static: the library ends up inside one shared object, the Python module, where hidden
+  # symbols let its internal calls go direct instead of through the PLT (semantic
+  # interposition): about 8 % of a simulation's time, measured against a default-visibility
+  # -fPIC build.
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                             VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+
+twowheel_add_layer(core SOURCES errors.cpp)
+target_link_libraries(twowheel_core PUBLIC Eigen3::Eigen)
+twowheel_add_layer(model DEPENDS core SOURCES
+  actuator.cpp friction.cpp integrators.cpp robot_model.cpp robot_params.cpp
+  virtual_pendulum.cpp)
+twowheel_add_layer(terrain DEPENDS model SOURCES
+  centre_path.cpp floor_contact.cpp floor_profile.cpp)
+twowheel_add_layer(observers DEPENDS model SOURCES
+  disturbance_observer.cpp low_pass_filter.cpp reaction_torque_observer.cpp
+  workspace_observer.cpp)
+twowheel_add_layer(control DEPENDS observers SOURCES
+  acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp
+  motion_command.cpp paper_controller.cpp wheel_controller.cpp)
+twowheel_add_layer(simulation DEPENDS control terrain SOURCES
+  environment.cpp simulator.cpp)
+
+# Everything: what the Python extension, the tests and the benchmarks link.
+add_library(twowheel INTERFACE)
 add_library(twowheel::twowheel ALIAS twowheel)
-target_include_directories(twowheel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(twowheel PUBLIC Eigen3::Eigen PRIVATE twowheel_warnings)
-target_compile_features(twowheel PUBLIC cxx_std_17)
-# Static: the library ends up inside one shared object, the Python module, where hidden
-# symbols let its
-# internal calls go direct instead of through the PLT (semantic interposition): about 8 % of a
-# simulation's time, measured against a default-visibility -fPIC build.
-set_target_properties(twowheel PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(twowheel INTERFACE twowheel_simulation)

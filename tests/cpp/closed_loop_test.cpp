@@ -7,7 +7,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "twowheel/simulator.hpp"
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/simulator.hpp"
 
 namespace twowheel {
 namespace {

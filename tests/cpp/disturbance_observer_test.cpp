@@ -1,4 +1,4 @@
-#include "twowheel/disturbance_observer.hpp"
+#include "twowheel/observers/disturbance_observer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "motor_plant.hpp"
-#include "twowheel/acceleration_controller.hpp"
+#include "twowheel/control/acceleration_controller.hpp"
 
 namespace twowheel {
 namespace {

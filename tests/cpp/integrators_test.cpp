@@ -1,4 +1,4 @@
-#include "twowheel/integrators.hpp"
+#include "twowheel/model/integrators.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "twowheel/controller.hpp"
-#include "twowheel/environment.hpp"
-#include "twowheel/floor_contact.hpp"
-#include "twowheel/integrators.hpp"
-#include "twowheel/robot_model.hpp"
-#include "twowheel/simulator.hpp"
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/environment.hpp"
+#include "twowheel/terrain/floor_contact.hpp"
+#include "twowheel/model/integrators.hpp"
+#include "twowheel/model/robot_model.hpp"
+#include "twowheel/simulation/simulator.hpp"
 
 namespace twowheel {
 namespace {

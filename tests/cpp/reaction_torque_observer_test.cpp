@@ -1,4 +1,4 @@
-#include "twowheel/reaction_torque_observer.hpp"
+#include "twowheel/observers/reaction_torque_observer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "motor_plant.hpp"
-#include "twowheel/workspace_observer.hpp"
+#include "twowheel/observers/workspace_observer.hpp"
 
 namespace twowheel {
 namespace {

@@ -1,7 +1,7 @@
 // Physics tests of the closed-form dynamics: each compares the model with an independent
 // computation (geometry, finite differences, a conservation law) rather than with itself.
 
-#include "twowheel/robot_model.hpp"
+#include "twowheel/model/robot_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "twowheel/errors.hpp"
-#include "twowheel/integrators.hpp"
+#include "twowheel/core/errors.hpp"
+#include "twowheel/model/integrators.hpp"
 
 namespace twowheel {
 namespace {

@@ -1,4 +1,4 @@
-#include "twowheel/robot_params.hpp"
+#include "twowheel/model/robot_params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "twowheel/robot_model.hpp"
+#include "twowheel/model/robot_model.hpp"
 
 namespace twowheel {
 namespace {

@@ -9,10 +9,10 @@
 
 #include <Eigen/Cholesky>
 
-#include "twowheel/centre_path.hpp"
-#include "twowheel/floor_contact.hpp"
-#include "twowheel/floor_profile.hpp"
-#include "twowheel/robot_model.hpp"
+#include "twowheel/terrain/centre_path.hpp"
+#include "twowheel/terrain/floor_contact.hpp"
+#include "twowheel/terrain/floor_profile.hpp"
+#include "twowheel/model/robot_model.hpp"
 
 namespace twowheel {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "twowheel/types.hpp"
+#include "twowheel/core/types.hpp"
 
 namespace twowheel::testing {
 

@@ -1,7 +1,7 @@
 // The virtual double pendulum (corrected (8)–(12)) against the full model, the COG kinematics
 // against finite differences, and the weighted pseudo-inverse.
 
-#include "twowheel/virtual_pendulum.hpp"
+#include "twowheel/model/virtual_pendulum.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "test_support.hpp"
-#include "twowheel/arm_cog_controller.hpp"
+#include "twowheel/control/arm_cog_controller.hpp"
 
 namespace twowheel {
 namespace {

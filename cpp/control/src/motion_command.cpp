@@ -1,0 +1,58 @@
+#include "twowheel/control/motion_command.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "twowheel/core/errors.hpp"
+
+namespace twowheel {
+
+MotionSample MotionProfile::evaluate(double t) const {
+  const double tau = t - start_time;
+  if (tau <= 0.0 || speed == 0.0 || distance == 0.0) return MotionSample{};
+  const double v = std::abs(speed), a = acceleration;
+  const double sign = speed > 0 ? 1.0 : -1.0;
+  double t_ramp = v / a, d_ramp = 0.5 * v * t_ramp;
+  double v_peak = v;
+  if (2.0 * d_ramp > distance) {  // triangular profile: never reaches the speed
+    t_ramp = std::sqrt(distance / a);
+    v_peak = a * t_ramp;
+    d_ramp = 0.5 * distance;
+  }
+  const double t_cruise = (distance - 2.0 * d_ramp) / v_peak;
+  double s = 0.0, ds = 0.0, dds = 0.0;
+  if (tau < t_ramp) {
+    s = 0.5 * a * tau * tau, ds = a * tau, dds = a;
+  } else if (tau < t_ramp + t_cruise) {
+    s = d_ramp + v_peak * (tau - t_ramp), ds = v_peak;
+  } else if (tau < 2.0 * t_ramp + t_cruise) {
+    const double r = 2.0 * t_ramp + t_cruise - tau;
+    s = distance - 0.5 * a * r * r, ds = a * r, dds = -a;
+  } else {
+    s = distance;
+  }
+  return MotionSample{sign * s, sign * ds, sign * dds};
+}
+
+void MotionProfile::validate() const {
+  if (std::isnan(start_time) || start_time == -std::numeric_limits<double>::infinity()) {
+    throw std::invalid_argument("motion.start_time must be a time in s (inf: never moves), got " +
+                                format_value(start_time));
+  }
+  require_finite(speed, "motion.speed");
+  require_positive(acceleration, "motion.acceleration");
+  if (!(distance >= 0.0)) {  // +inf allowed: never stops
+    throw std::invalid_argument("motion.distance must be >= 0 (inf: never stops), got " +
+                                format_value(distance));
+  }
+}
+
+void MotionGains::validate() const {
+  require_non_negative(position_gain, "motion_gains.position_gain");
+  require_non_negative(velocity_gain, "motion_gains.velocity_gain");
+  require_non_negative(hold_velocity_gain, "motion_gains.hold_velocity_gain");
+  require_positive(max_acceleration, "motion_gains.max_acceleration");
+}
+
+}  // namespace twowheel

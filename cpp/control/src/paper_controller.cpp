@@ -1,0 +1,209 @@
+#include "twowheel/control/paper_controller.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "twowheel/core/errors.hpp"
+#include "twowheel/model/virtual_pendulum.hpp"
+
+namespace twowheel {
+
+void PaperControllerConfig::validate() const {
+  require_positive(sample_time, "sample_time");
+  model.validate();
+  balance.validate();
+  wheel.validate();
+  compliance.validate();
+  arm.validate();
+  motion.validate();
+  motion_gains.validate();
+  for (int j = 0; j < 4; ++j) {
+    const std::string index = "[" + std::to_string(j) + "]";
+    require_non_negative(nominal_inertias[j], ("nominal_inertias" + index).c_str());
+    require_positive(nominal_torque_constants[j], ("nominal_torque_constants" + index).c_str());
+    if (!(current_limits[j] > 0.0)) {
+      throw std::invalid_argument("current_limits" + index + " must be > 0, got " +
+                                  format_value(current_limits[j]));
+    }
+  }
+  rtob_friction.validate("rtob_friction");
+  // The observers check their gain·sample_time range themselves; check here to name them.
+  validate_observer_timing(dob_gain, sample_time, "dob_gain");
+  validate_observer_timing(rtob_gain, sample_time, "rtob_gain");
+  validate_observer_timing(arm.workspace_gain, sample_time, "arm.workspace_gain");
+}
+
+PaperController::PaperController(const PaperControllerConfig& config)
+    : config_(config), model_(config.model) {
+  config_.validate();
+}
+
+namespace {
+constexpr int kMotorJoint[4] = {kWheel, kArm1, kArm2, kArm3};
+}
+
+void PaperController::reset(const Measurement& m) {
+  require_finite(m.q, "q");
+  require_finite(m.dq, "dq");
+  const RobotParams& p = model_.params();
+  const double ts = config_.sample_time;
+  posture_ = m.q.tail<3>();
+
+  // Nominal inertias: the inertia each motor feels with all other joints free, at the
+  // initial arm posture and an upright body.
+  Vector5 nominal_q = m.q;
+  nominal_q[kBody] = 0.0;
+  const Matrix5 inverse = model_.mass_matrix(nominal_q).inverse();
+  for (int j = 0; j < 4; ++j) {
+    nominal_inertias_[j] = config_.nominal_inertias[j] > 0.0
+                               ? config_.nominal_inertias[j]
+                               : 1.0 / inverse(kMotorJoint[j], kMotorJoint[j]);
+    if (!(std::isfinite(nominal_inertias_[j]) && nominal_inertias_[j] > 0.0)) {
+      // An automatic Mn from a mass matrix too ill-conditioned to invert (e.g. a body_mass of
+      // 1e308 next to 1 kg links): a numerical failure, not a value the caller passed.
+      throw SimulationError("PaperController.reset: the automatic nominal_inertias[" +
+                            std::to_string(j) + "] = 1 / (M^-1)_jj of the controller's model is " +
+                            format_value(nominal_inertias_[j]) +
+                            " (its mass matrix cannot be inverted accurately at the initial "
+                            "posture); give nominal_inertias explicitly or check the model's masses");
+    }
+    motors_[j].emplace(DisturbanceObserver(config_.dob_gain, nominal_inertias_[j],
+                                           config_.nominal_torque_constants[j], ts),
+                       config_.current_limits[j], config_.disturbance_compensation);
+    motors_[j]->reset(m.dq[kMotorJoint[j]]);
+  }
+  rtob_.emplace(config_.rtob_gain, nominal_inertias_[0], config_.nominal_torque_constants[0], ts,
+                config_.rtob_friction);
+  rtob_->reset(m.dq[kWheel]);
+
+  balance_.emplace(config_.balance, ts);
+  balance_->reset(m.q[kWheel] + m.q[kBody], m.dq[kWheel] + m.dq[kBody]);
+  wheel_.emplace(config_.wheel, config_.compliance, ts);
+  Vector3 weights(nominal_inertias_[1], nominal_inertias_[2], nominal_inertias_[3]);
+  arm_.emplace(config_.arm, weights, ts, posture_);
+  arm_->reset(model_, m.q, m.dq);
+
+  start_position_ = p.wheel_radius * (m.q[kWheel] + m.q[kBody]);
+  motion_started_ = false;
+  const Vector2 nominal_cog = model_.cog(nominal_q);
+  cog_height_ = nominal_cog.y();
+  cog_lean_offset_ = std::atan2(nominal_cog.x(), nominal_cog.y());
+  arm_cog_command_ = Vector2(0.0, model_.arm_cog(nominal_q).norm());
+  const VirtualPendulumState vdip = virtual_pendulum(model_, m.q);
+  pendulum_angle_ = vdip.angle;
+  pendulum_rate_ = 0.0;
+  currents_.setZero();
+  previous_ = m;
+  anchor_ = model_.kinematics(m.q);
+  started_ = true;
+}
+
+Vector4 PaperController::update(const Measurement& m) {
+  if (!started_) reset(m);
+  require_finite(m.q, "q");
+  require_finite(m.dq, "dq");
+  const RobotParams& p = model_.params();
+  const double ts = config_.sample_time, r = p.wheel_radius;
+  ControllerSignals s;
+
+  // Accelerations over the last interval by backward difference (pseudo-differentiation).
+  const Vector5 acceleration = (m.dq - previous_.dq) / ts;
+
+  // One set of sines and cosines at q serves the whole update (the pendulum, the arm's COG
+  // task); it and the interval's midpoint's come by angle addition from the anchor while q
+  // stays within a series step of it.
+  const LinkKinematics kinematics = model_.kinematics(m.q, anchor_);
+  if (!kinematics.by_angle_addition) anchor_ = kinematics;
+
+  // Reaction torque observer on the wheel motor (48)-(49), F_env of (23).
+  double interactive = 0.0;
+  if (config_.rtob_interactive_torque) {
+    const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), anchor_);
+    interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), acceleration,
+                                            kWheel, nominal_inertias_[0]);
+  }
+  rtob_->update(currents_[0], m.dq[kWheel], interactive);
+  const double environment_force = rtob_->environment_force(r);
+
+  // Motion outer loop: acceleration wanted → COG lean → body-angle command.
+  const double x = r * (m.q[kWheel] + m.q[kBody]);
+  const double v = r * (m.dq[kWheel] + m.dq[kBody]);
+  const MotionGains& mg = config_.motion_gains;
+  double x_ref = std::numeric_limits<double>::quiet_NaN(), v_ref = 0.0, wanted;
+  if (m.time < config_.motion.start_time) {
+    wanted = -mg.hold_velocity_gain * v;  // balancing in place: only damp the drift
+  } else {
+    if (!motion_started_) {
+      motion_started_ = true;
+      start_position_ = x;  // the profile starts from where the robot stands
+    }
+    const MotionSample ref = config_.motion.evaluate(m.time);
+    x_ref = start_position_ + ref.position;
+    v_ref = ref.velocity;
+    wanted = ref.acceleration + mg.position_gain * (x_ref - x) + mg.velocity_gain * (v_ref - v);
+  }
+  wanted = std::clamp(wanted, -mg.max_acceleration, mg.max_acceleration);
+  // An inverted pendulum accelerates by leaning its COG forward by z·a/g. With the COG task
+  // the arm's COG stays above the shoulder and the body leans; the lean that moves the whole
+  // COG by z·a/g is a·z / (g·l0): a lean θ0 moves the carried COG by l0·θ0 ((m0 + M1) l0 θ0
+  // over m0 + M1).
+  // With the arm's joints held, the lean also corrects the COG offset of the arm's posture.
+  const double lean = std::atan2(wanted * cog_height_, p.gravity * p.body_length);
+  const double body_command = config_.arm_cog_control ? lean : lean - cog_lean_offset_;
+  const Vector2 cog_command = arm_cog_command_;
+
+  // Virtual double pendulum and the interactive term of (15).
+  const VirtualPendulumState vdip = virtual_pendulum(model_, kinematics);
+  const double pendulum_rate = (vdip.angle - pendulum_angle_) / ts;
+  const double pendulum_acceleration = (pendulum_rate - pendulum_rate_) / ts;
+  pendulum_angle_ = vdip.angle;
+  pendulum_rate_ = pendulum_rate;
+  const double interaction =
+      config_.pendulum_interaction
+          ? vdip.arm_mass * vdip.length * pendulum_acceleration /
+                ((p.body_mass + vdip.arm_mass) * r)
+          : 0.0;
+
+  // Balance (15), command integration (18)-(21), compliant wheel PD (25).
+  const double wheel_command =
+      balance_->update(m.q[kBody], m.dq[kBody], body_command, 0.0, interaction);
+  const double x_cmd = r * balance_->angle_command(), v_cmd = r * balance_->rate_command();
+  const double x_ddot_ref = wheel_->update(x_cmd, v_cmd, r * wheel_command, x, v, environment_force);
+  // The loop is closed on the travel R(θw + θ0); the motor turns θw relative to the body.
+  const double motor_reference = x_ddot_ref / r - acceleration[kBody];
+  currents_[0] = motors_[0]->update(motor_reference, m.dq[kWheel]);
+
+  // Arm: COG task (or a joint hold), then DOB acceleration control of each joint.
+  Vector3 arm_reference;
+  if (config_.arm_cog_control) {
+    arm_reference = arm_->update(model_, kinematics, m.dq, cog_command, Vector2::Zero());
+  } else {
+    arm_reference = config_.arm.khp * (posture_ - m.q.tail<3>()) - config_.arm.khv * m.dq.tail<3>();
+  }
+  for (int i = 0; i < 3; ++i) {
+    currents_[1 + i] = motors_[1 + i]->update(arm_reference[i], m.dq[kArm1 + i]);
+  }
+
+  s.reference_position = x_ref;
+  s.reference_velocity = v_ref;
+  s.body_angle_command = body_command;
+  s.wheel_acceleration_command = wheel_command;
+  s.wheel_position_command = x_cmd;
+  s.wheel_velocity_command = v_cmd;
+  s.wheel_acceleration_reference = x_ddot_ref;
+  s.reaction_torque_estimate = rtob_->estimate();
+  s.environment_force_estimate = environment_force;
+  s.compliance_position = wheel_->compliance_position();
+  for (int j = 0; j < 4; ++j) s.disturbance_estimates[j] = motors_[j]->observer().estimate();
+  s.cog = arm_->cog();
+  s.cog_command = cog_command;
+  s.pendulum_length = vdip.length;
+  s.pendulum_angle = vdip.angle;
+  signals_ = s;
+  previous_ = m;
+  return currents_;
+}
+
+}  // namespace twowheel

@@ -1,0 +1,72 @@
+#include "twowheel/simulation/environment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "twowheel/core/errors.hpp"
+
+namespace twowheel {
+
+ConstantWheelForce::ConstantWheelForce(double force, double start_time, double end_time)
+    : force_(force), start_time_(start_time), end_time_(end_time) {
+  require_finite(force, "force");
+  if (std::isnan(start_time) || std::isnan(end_time) || !(end_time >= start_time)) {
+    throw std::invalid_argument("end_time must be >= start_time (both not NaN), got start_time = " +
+                                format_value(start_time) + ", end_time = " +
+                                format_value(end_time));
+  }
+}
+
+SpringDamperContact::SpringDamperContact(double stiffness, double damping, double radius,
+                                         double start_time, double end_time, double surface)
+    : stiffness_(stiffness),
+      damping_(damping),
+      radius_(radius),
+      start_time_(start_time),
+      end_time_(end_time),
+      surface_(surface),
+      placed_(surface) {
+  require_non_negative(stiffness, "stiffness");
+  require_non_negative(damping, "damping");
+  require_positive(radius, "radius");
+  if (std::isnan(start_time) || std::isnan(end_time) || !(end_time >= start_time)) {
+    throw std::invalid_argument("end_time must be >= start_time (both not NaN), got start_time = " +
+                                format_value(start_time) + ", end_time = " +
+                                format_value(end_time));
+  }
+  if (std::isinf(surface)) {
+    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
+                                format_value(surface));
+  }
+}
+
+SpringDamperContact SpringDamperContact::paper_injection(double radius) {
+  return SpringDamperContact(6000.0, 600.0, radius, 4.5, 5.0);
+}
+
+void SpringDamperContact::reset() {
+  placed_ = surface_;
+  active_ = false;
+}
+
+void SpringDamperContact::sample(double time, const Vector5& q, const Vector5&) {
+  active_ = time >= start_time_ && time < end_time_;
+  if (std::isnan(placed_) && time >= start_time_) {
+    placed_ = radius_ * (q[kWheel] + q[kBody]) + radius_;
+  }
+}
+
+double SpringDamperContact::wheel_force(double, const Vector5& q, const Vector5& dq) const {
+  if (!active_ || std::isnan(placed_)) return 0.0;
+  const double penetration = radius_ * (q[kWheel] + q[kBody]) + radius_ - placed_;
+  if (penetration <= 0.0) return 0.0;
+  const double rate = radius_ * (dq[kWheel] + dq[kBody]);
+  // The damper engages over the first kDampingDepth of penetration: (52) as printed jumps by
+  // −D·ṗ at first touch, a discontinuity in the state that no fixed-step integrator converges
+  // through (RK4 dropped to first order); the ramp keeps the force continuous.
+  const double damping = damping_ * std::min(1.0, penetration / kDampingDepth);
+  return std::min(0.0, -(stiffness_ * penetration + damping * rate));
+}
+
+}  // namespace twowheel

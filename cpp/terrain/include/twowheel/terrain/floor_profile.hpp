@@ -1,0 +1,103 @@
+#pragma once
+/// \file floor_profile.hpp
+/// The floor's height profile z(x) under the wheel: flat, or made of steps, ramps, bumps and
+/// seeded random roughness, laid out left to right. The profile is a chain of straight pieces
+/// and circular arcs (rounded corners); `CentrePath` turns it into the path of a wheel's centre.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "twowheel/core/types.hpp"
+
+namespace twowheel {
+
+/// One feature of a profile, as the user gave it (the profile's pickle form).
+struct FloorFeature {
+  enum class Kind { kStep, kRamp, kBump, kRoughness };
+  Kind kind = Kind::kStep;
+  double start = 0.0;   ///< m: the step's edge, the ramp's foot, the bump's or roughness's start
+  double length = 0.0;  ///< m along x: 0 for a step; the ramp's, bump's or roughness's extent
+  double height = 0.0;  ///< m: the rise (negative: down); a bump's peak; roughness's amplitude
+  double cell = 0.0;    ///< m: roughness only, the spacing of its random heights
+  std::uint64_t seed = 0;  ///< roughness only
+};
+
+/// "step", "ramp", "bump" or "roughness": the kind's name in messages and scenario files.
+const char* to_string(FloorFeature::Kind kind);
+
+/// A piece of the profile: a straight segment from `start` to `end`, or a circular arc of
+/// `radius` about `centre` from `start` to `end` (concave: the floor bends up, a valley).
+struct ProfilePiece {
+  bool is_arc = false;
+  bool concave = false;
+  Vector2 start = Vector2::Zero(), end = Vector2::Zero();  ///< (x, z), m
+  Vector2 centre = Vector2::Zero();                          ///< (x, z), m, arcs only
+  double radius = 0.0;                                       ///< m, arcs only
+};
+
+/// The floor under the wheel, z(x) in m, flat z = 0 left of the first feature and level after
+/// the last one at the height the features left it. Features are added in increasing x and must
+/// not overlap (std::invalid_argument names the feature and the positions otherwise).
+class FloorProfile {
+ public:
+  /// Bounds on a profile, so that its centre path (built at <= 1 mm) stays cheap: every
+  /// feature within |x| <= kMaxExtent m, a roughness of at most kMaxRoughnessCells heights.
+  static constexpr double kMaxExtent = 1e3;
+  static constexpr double kMaxRoughnessCells = 1e4;
+
+  /// A flat floor at z = 0.
+  FloorProfile() = default;
+
+  /// A vertical step at x = `position` (m) of `height` (m; negative: a step down).
+  FloorProfile& add_step(double position, double height);
+  /// A straight ramp from x = `start` over `length` (m) rising by `rise` (m; negative: down),
+  /// with sharp corners at both ends.
+  FloorProfile& add_ramp(double start, double length, double rise);
+  /// A smooth bump (negative `height`: a dip) from x = `start` over `width` (m), peaking at
+  /// `height` in its middle: four tangent circular arcs of one radius (bump_radius), concave at
+  /// the feet and convex at the crest, so the profile's slope is continuous. A wheel whose
+  /// radius is below that radius rolls over it on a smooth path; a larger one meets kinks.
+  FloorProfile& add_bump(double start, double width, double height);
+  /// Random roughness from x = `start` over `length` (m): heights drawn uniformly in
+  /// [−amplitude, amplitude] (m) about every `cell` (m; the spacing is length/⌈length/cell⌉,
+  /// so that a whole number fits) from a seeded generator (bitwise the same
+  /// profile for the same seed everywhere), joined by straight pieces, back to the base height
+  /// at the end.
+  FloorProfile& add_roughness(double start, double length, double amplitude, double cell,
+                              std::uint64_t seed);
+  /// Adds a feature given as data (used by the scenario files and unpickling).
+  FloorProfile& add(const FloorFeature& feature);
+
+  /// The radius of the arcs of add_bump(·, width, height), m: (w² + 4h²)/(16|h|).
+  static double bump_radius(double width, double height);
+
+  bool is_flat() const { return features_.empty(); }
+  const std::vector<FloorFeature>& features() const { return features_; }
+  /// The profile as pieces, left to right, starting and ending on the level floor.
+  const std::vector<ProfilePiece>& pieces() const { return pieces_; }
+  /// z(x), m (the highest point where a step is vertical).
+  double height(double x) const;
+  /// The height after the last feature, m.
+  double final_height() const { return level_; }
+  /// x where the last feature ends, m (−inf when flat).
+  double end() const { return end_; }
+
+ private:
+  struct Vertex {
+    Vector2 point;
+    double fillet = 0.0;  // radius of the arc rounding this corner, m; 0 = sharp
+  };
+  void append(const FloorFeature& feature, const std::vector<Vertex>& vertices, double end,
+              double level);
+  void rebuild_pieces();
+
+  std::vector<FloorFeature> features_;
+  std::vector<Vertex> vertices_;
+  std::vector<ProfilePiece> pieces_;
+  double level_ = 0.0;
+  double end_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace twowheel

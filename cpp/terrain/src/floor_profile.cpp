@@ -1,0 +1,231 @@
+#include "twowheel/terrain/floor_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "twowheel/core/errors.hpp"
+
+namespace twowheel {
+
+namespace {
+
+double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+}  // namespace
+
+const char* to_string(FloorFeature::Kind kind) {
+  switch (kind) {
+    case FloorFeature::Kind::kStep: return "step";
+    case FloorFeature::Kind::kRamp: return "ramp";
+    case FloorFeature::Kind::kBump: return "bump";
+    case FloorFeature::Kind::kRoughness: return "roughness";
+  }
+  return "feature";
+}
+
+double FloorProfile::bump_radius(double width, double height) {
+  require_positive(width, "width");
+  require_finite(height, "height");
+  if (height == 0.0) throw std::invalid_argument("bump height must be nonzero, got 0");
+  if (!(std::abs(height) < 0.5 * width)) {
+    throw std::invalid_argument("bump height must be below half its width (|height| < width/2 = " +
+                                format_value(0.5 * width) + " m), got " + format_value(height));
+  }
+  // Each half is an S of two arcs of one radius ρ, each turning by θ: 2ρ sin θ = w/2 and
+  // 2ρ (1 − cos θ) = |h|, so tan(θ/2) = 2|h|/w.
+  const double half = 0.5 * width;
+  const double turn = 2.0 * std::atan(std::abs(height) / half);
+  return half / (2.0 * std::sin(turn));
+}
+
+FloorProfile& FloorProfile::add_step(double position, double height) {
+  return add(FloorFeature{FloorFeature::Kind::kStep, position, 0.0, height, 0.0, 0});
+}
+
+FloorProfile& FloorProfile::add_ramp(double start, double length, double rise) {
+  return add(FloorFeature{FloorFeature::Kind::kRamp, start, length, rise, 0.0, 0});
+}
+
+FloorProfile& FloorProfile::add_bump(double start, double width, double height) {
+  return add(FloorFeature{FloorFeature::Kind::kBump, start, width, height, 0.0, 0});
+}
+
+FloorProfile& FloorProfile::add_roughness(double start, double length, double amplitude,
+                                          double cell, std::uint64_t seed) {
+  return add(FloorFeature{FloorFeature::Kind::kRoughness, start, length, amplitude, cell, seed});
+}
+
+FloorProfile& FloorProfile::add(const FloorFeature& f) {
+  const std::string name = std::string(to_string(f.kind)) + " ";
+  require_finite(f.start, (name + "start").c_str());
+  require_finite(f.height, (name + "height").c_str());
+  require_finite(f.length, (name + "length").c_str());
+  // A centre path is built over the whole profile at <= 1 mm: bound its extent and detail.
+  if (std::abs(f.start) > kMaxExtent || std::abs(f.start + f.length) > kMaxExtent ||
+      std::abs(f.height) > 1e3) {
+    throw std::invalid_argument(name + "must lie within |x| <= " + format_value(kMaxExtent) +
+                                " m and |height| <= 1e3 m, got start = " + format_value(f.start) +
+                                " m, length = " + format_value(f.length) + " m, height = " +
+                                format_value(f.height) + " m");
+  }
+  if (f.start < end_) {
+    throw std::invalid_argument(name + "at x = " + format_value(f.start) +
+                                " m overlaps the previous feature, which ends at x = " +
+                                format_value(end_) + " m (features go left to right)");
+  }
+  const double z = level_;
+  std::vector<Vertex> added;
+  double end = f.start, level = z;
+  switch (f.kind) {
+    case FloorFeature::Kind::kStep:
+      if (f.height == 0.0) throw std::invalid_argument("step height must be nonzero, got 0");
+      added = {{Vector2(f.start, z)}, {Vector2(f.start, z + f.height)}};
+      level = z + f.height;
+      break;
+    case FloorFeature::Kind::kRamp:
+      require_positive(f.length, "ramp length");
+      added = {{Vector2(f.start, z)}, {Vector2(f.start + f.length, z + f.height)}};
+      end = f.start + f.length;
+      level = z + f.height;
+      break;
+    case FloorFeature::Kind::kBump: {
+      const double rho = bump_radius(f.length, f.height);
+      const double half = 0.5 * f.length;
+      const double turn = 2.0 * std::atan(std::abs(f.height) / half);
+      // The corners whose rounding gives the S arcs: the feet where the level floor meets the
+      // tangent at the inflection, the crest where the two tangents meet.
+      const double foot = rho * std::tan(0.5 * turn);
+      const double apex = std::copysign(0.5 * std::abs(f.height) + 0.5 * half * std::tan(turn), f.height);
+      added = {{Vector2(f.start + foot, z), rho},
+               {Vector2(f.start + half, z + apex), rho},
+               {Vector2(f.start + f.length - foot, z), rho}};
+      end = f.start + f.length;
+      break;
+    }
+    case FloorFeature::Kind::kRoughness: {
+      require_positive(f.length, "roughness length");
+      require_positive(f.cell, "roughness cell");
+      require_non_negative(f.height, "roughness amplitude");
+      const double cells = std::ceil(f.length / f.cell - 1e-9);
+      if (cells > kMaxRoughnessCells) {
+        throw std::invalid_argument("roughness length / cell must be <= " +
+                                    format_value(kMaxRoughnessCells) + ", got " +
+                                    format_value(f.length / f.cell));
+      }
+      const int n = std::max(1, static_cast<int>(cells));
+      std::mt19937_64 engine(f.seed);
+      added.push_back({Vector2(f.start, z)});
+      for (int k = 1; k < n; ++k) {
+        // 53 random bits to [-1, 1): the same sequence with every standard library.
+        const double u = static_cast<double>(engine() >> 11) * 0x1.0p-53;
+        added.push_back({Vector2(f.start + k * (f.length / n), z + f.height * (2.0 * u - 1.0))});
+      }
+      added.push_back({Vector2(f.start + f.length, z)});
+      end = f.start + f.length;
+      break;
+    }
+  }
+  append(f, added, end, level);
+  return *this;
+}
+
+void FloorProfile::append(const FloorFeature& feature, const std::vector<Vertex>& vertices,
+                          double end, double level) {
+  // Build on a copy and keep it only if every corner fits: a rejected feature leaves the
+  // profile as it was.
+  FloorProfile next = *this;
+  for (const Vertex& v : vertices) {
+    if (!next.vertices_.empty() && (next.vertices_.back().point - v.point).norm() < 1e-12) {
+      next.vertices_.back().fillet = std::max(next.vertices_.back().fillet, v.fillet);
+      continue;
+    }
+    next.vertices_.push_back(v);
+  }
+  next.features_.push_back(feature);
+  next.end_ = end;
+  next.level_ = level;
+  next.rebuild_pieces();
+  *this = std::move(next);
+}
+
+void FloorProfile::rebuild_pieces() {
+  pieces_.clear();
+  if (vertices_.empty()) return;
+  // The level floor joins on both sides: 5 m of it (more than two radii of any wheel
+  // CentrePath accepts) start and end the chain.
+  std::vector<Vertex> chain;
+  chain.push_back({vertices_.front().point - Vector2(5.0, 0.0)});
+  chain.insert(chain.end(), vertices_.begin(), vertices_.end());
+  chain.push_back({Vector2(vertices_.back().point.x() + 5.0, level_)});
+
+  const std::size_t n = chain.size();
+  std::vector<double> cut_in(n, 0.0), cut_out(n, 0.0);  // tangent lengths taken by fillets
+  std::vector<ProfilePiece> arcs(n);
+  std::vector<bool> has_arc(n, false);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vector2 d1 = (chain[i].point - chain[i - 1].point).normalized();
+    const Vector2 d2 = (chain[i + 1].point - chain[i].point).normalized();
+    const double turn = std::atan2(cross(d1, d2), d1.dot(d2));
+    if (std::abs(std::abs(turn) - M_PI) < 1e-9) {
+      throw std::invalid_argument("the floor folds back on itself at x = " +
+                                  format_value(chain[i].point.x()) +
+                                  " m (a step up and down at the same place?)");
+    }
+    const double rho = chain[i].fillet;
+    if (rho <= 0.0 || std::abs(turn) < 1e-12) continue;
+    const double t = rho * std::tan(0.5 * std::abs(turn));
+    cut_in[i] = cut_out[i] = t;
+    ProfilePiece arc;
+    arc.is_arc = true;
+    arc.concave = turn > 0.0;  // a left (counter-clockwise) turn bends the floor up
+    arc.radius = rho;
+    arc.start = chain[i].point - t * d1;
+    arc.end = chain[i].point + t * d2;
+    const Vector2 left_normal(-d1.y(), d1.x());
+    arc.centre = arc.start + (arc.concave ? rho : -rho) * left_normal;
+    arcs[i] = arc;
+    has_arc[i] = true;
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Vector2 a = chain[i].point, b = chain[i + 1].point;
+    const double length = (b - a).norm();
+    if (cut_out[i] + cut_in[i + 1] > length * (1.0 + 1e-9) + 1e-12) {
+      throw std::invalid_argument("the rounded corners at x = " + format_value(a.x()) + " and " +
+                                  format_value(b.x()) + " m do not fit on the piece between them");
+    }
+    const Vector2 d = (b - a) / length;
+    if (has_arc[i]) pieces_.push_back(arcs[i]);
+    ProfilePiece line;
+    line.start = a + cut_out[i] * d;
+    line.end = b - cut_in[i + 1] * d;
+    if ((line.end - line.start).norm() > 1e-12) pieces_.push_back(line);
+  }
+}
+
+double FloorProfile::height(double x) const {
+  if (pieces_.empty() || x < pieces_.front().start.x()) return 0.0;
+  if (x > pieces_.back().end.x()) return level_;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const ProfilePiece& p : pieces_) {
+    const double x0 = std::min(p.start.x(), p.end.x()), x1 = std::max(p.start.x(), p.end.x());
+    if (x < x0 || x > x1) continue;
+    double z;
+    if (!p.is_arc) {
+      z = x1 - x0 < 1e-15 ? std::max(p.start.y(), p.end.y())
+                          : p.start.y() + (p.end.y() - p.start.y()) * (x - p.start.x()) /
+                                              (p.end.x() - p.start.x());
+    } else {
+      const double dx = x - p.centre.x();
+      const double root = std::sqrt(std::max(0.0, p.radius * p.radius - dx * dx));
+      z = p.concave ? p.centre.y() - root : p.centre.y() + root;
+    }
+    best = std::max(best, z);
+  }
+  return best;
+}
+
+}  // namespace twowheel
