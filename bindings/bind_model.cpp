@@ -1,4 +1,5 @@
-// RobotModel: the closed-form dynamics, with array-like inputs checked for shape.
+// RobotModel: the closed-form dynamics, with array-like inputs checked for shape; the
+// centre-path point and floor reaction it takes and returns; its overloads on a floor profile.
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
@@ -8,11 +9,55 @@
 #include <string>
 
 #include "conversions.hpp"
+#include "twowheel/core/errors.hpp"
 #include "twowheel/model/robot_model.hpp"
 
 namespace twowheel::bindings {
 
 void bind_model(py::module_& m) {
+  py::class_<CentrePathPoint>(m, "CentrePathPoint", R"doc(
+The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
+(m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
+a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
+:meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
+)doc")
+      .def(py::init<>())
+      .def_readwrite("position", &CentrePathPoint::position, "(2,) (x, z), m.")
+      .def_readwrite("tangent", &CentrePathPoint::tangent, "(2,) m/rad.")
+      .def_readwrite("curvature", &CentrePathPoint::curvature, "(2,) m/rad².")
+      .def_static(
+          "flat",
+          [](double radius, double wheel_angle) {
+            require_positive(radius, "radius");
+            require_finite(wheel_angle, "wheel_angle");
+            return CentrePathPoint::flat(radius, wheel_angle);
+          },
+          py::arg("radius"), py::arg("wheel_angle"),
+                  R"doc(
+The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
+
+Parameters
+----------
+radius : float
+    R, m.
+wheel_angle : float
+    φ = θw + θ0, rad.
+)doc")
+      .def("__repr__", [](const CentrePathPoint& p) {
+        return "CentrePathPoint(position=(" + format_value(p.position.x()) + ", " +
+               format_value(p.position.y()) + "), tangent=(" + format_value(p.tangent.x()) + ", " +
+               format_value(p.tangent.y()) + "))";
+      });
+
+  py::class_<FloorReaction>(m, "FloorReaction", R"doc(
+The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
+parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
+)doc")
+      .def_readonly("force", &FloorReaction::force, "(2,) N.")
+      .def_readonly("normal", &FloorReaction::normal, "N.")
+      .def_readonly("tangential", &FloorReaction::tangential, "N.")
+      .def_readonly("axle_torque", &FloorReaction::axle_torque, "N·m.");
+
   py::class_<RobotModel> cls(m, "RobotModel", R"doc(
 Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot on a flat
 floor, rolling without slip (paper eq. (1)-(4)).
@@ -352,6 +397,109 @@ numpy.ndarray, shape (5, 2)
                      [](const py::tuple& state) {
                        return RobotModel(state[0].cast<RobotParams>());
                      }));
+
+  // On a floor profile: the level floor's methods with the axle on a CentrePathPoint.
+  cls
+      .def(
+          "mass_matrix",
+          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
+            return self.mass_matrix(self.kinematics(to_vector5(q, "q"), path));
+          },
+          py::arg("q"), py::arg("path"), "M(q) with the axle on `path`, (5, 5).")
+      .def(
+          "coriolis_centrifugal",
+          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq,
+             const CentrePathPoint& path) {
+            const Vector5 rates = to_vector5(dq, "dq");
+            return self.coriolis_centrifugal(self.kinematics(to_vector5(q, "q"), path), rates);
+          },
+          py::arg("q"), py::arg("dq"), py::arg("path"), "H(q, dq) on `path`, (5,) N·m.")
+      .def(
+          "gravity",
+          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
+            return self.gravity(self.kinematics(to_vector5(q, "q"), path));
+          },
+          py::arg("q"), py::arg("path"), "G(q) on `path`, (5,) N·m; G[0] = g m c'_z.")
+      .def(
+          "forward_dynamics",
+          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& tau,
+             double wheel_force, const CentrePathPoint& path) {
+            const Vector5 configuration = to_vector5(q, "q"), rates = to_vector5(dq, "dq"),
+                          torques = to_vector5(tau, "tau");
+            // The forces are checked before q, as the level floor's shorthand does.
+            require_finite(torques, "tau");
+            require_finite(wheel_force, "wheel_force");
+            return self.forward_dynamics(self.kinematics(configuration, path), rates, torques,
+                                         wheel_force);
+          },
+          py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("wheel_force"), py::arg("path"),
+          "ddq on `path`, (5,) rad/s².")
+      .def(
+          "potential_energy",
+          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
+            return self.potential_energy(self.kinematics(to_vector5(q, "q"), path));
+          },
+          py::arg("q"), py::arg("path"), "J, the axle at path.position.")
+      .def(
+          "kinetic_energy",
+          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq,
+             const CentrePathPoint& path) {
+            const Vector5 rates = to_vector5(dq, "dq");
+            return self.kinetic_energy(self.kinematics(to_vector5(q, "q"), path), rates);
+          },
+          py::arg("q"), py::arg("dq"), py::arg("path"), "J.")
+      .def(
+          "mass_positions",
+          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
+            return self.mass_positions(self.kinematics(to_vector5(q, "q"), path));
+          },
+          py::arg("q"), py::arg("path"), "(5, 2) m, the axle at path.position.")
+      .def(
+          "floor_reaction",
+          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& ddq,
+             double wheel_force, const CentrePathPoint& path) {
+            const Vector5 configuration = to_vector5(q, "q"), rates = to_vector5(dq, "dq"),
+                          accelerations = to_vector5(ddq, "ddq");
+            return self.floor_reaction(self.kinematics(configuration, path), rates,
+                                       accelerations, wheel_force);
+          },
+          py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("wheel_force"), py::arg("path"),
+          R"doc(
+The floor's reaction on the wheel for a motion: a FloorReaction.
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad.
+dq : array_like, shape (5,)
+    rad/s.
+ddq : array_like, shape (5,)
+    rad/s².
+wheel_force : float
+    The environment's horizontal force on the axle, N (+X).
+path : CentrePathPoint
+    The centre path at φ = q[0] + q[1].
+)doc")
+      .def(
+          "impact_momentum_map",
+          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& before,
+             const ArrayLike& after) {
+            return self.impact_momentum_map(to_vector5(q, "q"), to_vector(before, "tangent_before", 2),
+                                            to_vector(after, "tangent_after", 2));
+          },
+          py::arg("q"), py::arg("tangent_before"), py::arg("tangent_after"), R"doc(
+The momentum map N (5, 5) of a plastic impact: the velocity after solves
+``M(q, after) dq⁺ = N dq⁻``.
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad.
+tangent_before : array_like, shape (2,)
+    dc/dφ before the kink, m/rad.
+tangent_after : array_like, shape (2,)
+    dc/dφ after it, m/rad.
+)doc");
 }
 
 }  // namespace twowheel::bindings

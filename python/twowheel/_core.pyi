@@ -172,6 +172,78 @@ class RobotParams:
     @wheel_radius.setter
     def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class CentrePathPoint:
+    """
+    The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
+    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
+    a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
+    :meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
+    """
+    @staticmethod
+    def flat(radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
+        """
+        The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
+        
+        Parameters
+        ----------
+        radius : float
+            R, m.
+        wheel_angle : float
+            φ = θw + θ0, rad.
+        """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/rad².
+        """
+    @curvature.setter
+    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) (x, z), m.
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/rad.
+        """
+    @tangent.setter
+    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class FloorReaction:
+    """
+    The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
+    parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
+    """
+    @property
+    def axle_torque(self) -> float:
+        """
+        N·m.
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) N.
+        """
+    @property
+    def normal(self) -> float:
+        """
+        N.
+        """
+    @property
+    def tangential(self) -> float:
+        """
+        N.
+        """
 class RobotModel:
     """
     Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot on a flat
@@ -641,53 +713,6 @@ class FloorProfile:
         """
         No features.
         """
-class CentrePathPoint:
-    """
-    The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
-    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
-    a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
-    :meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
-    """
-    @staticmethod
-    def flat(radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
-        """
-        The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
-        
-        Parameters
-        ----------
-        radius : float
-            R, m.
-        wheel_angle : float
-            φ = θw + θ0, rad.
-        """
-    def __init__(self) -> None:
-        ...
-    def __repr__(self) -> str:
-        ...
-    @property
-    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) m/rad².
-        """
-    @curvature.setter
-    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) (x, z), m.
-        """
-    @position.setter
-    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) m/rad.
-        """
-    @tangent.setter
-    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
 class CentrePath:
     """
     The path of the centre of a wheel of radius R rolling on a floor profile: the floor offset by R,
@@ -739,31 +764,6 @@ class CentrePath:
     def radius(self) -> float:
         """
         R, m.
-        """
-class FloorReaction:
-    """
-    The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
-    parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
-    """
-    @property
-    def axle_torque(self) -> float:
-        """
-        N·m.
-        """
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) N.
-        """
-    @property
-    def normal(self) -> float:
-        """
-        N.
-        """
-    @property
-    def tangential(self) -> float:
-        """
-        N.
         """
 class JointFriction:
     """

@@ -165,12 +165,12 @@ TEST(TerrainDynamics, LevelPathEqualsTheFlatFloorModel) {
     Vector5 q, dq, tau;
     for (int i = 0; i < 5; ++i) q[i] = 2.0 * u(rng), dq[i] = 3.0 * u(rng), tau[i] = 5.0 * u(rng);
     const CentrePathPoint p = path.at(q[0] + q[1]);
-    EXPECT_LE((model.mass_matrix(q, p) - model.mass_matrix(q)).norm(), 1e-12);
-    EXPECT_LE((model.coriolis_centrifugal(q, dq, p) - model.coriolis_centrifugal(q, dq)).norm(), 1e-12);
-    EXPECT_LE((model.gravity(q, p) - model.gravity(q)).norm(), 1e-12);
-    EXPECT_LE((model.forward_dynamics(q, dq, tau, 3.0, p) - model.forward_dynamics(q, dq, tau, 3.0)).norm(),
+    EXPECT_LE((model.mass_matrix(model.kinematics(q, p)) - model.mass_matrix(q)).norm(), 1e-12);
+    EXPECT_LE((model.coriolis_centrifugal(model.kinematics(q, p), dq) - model.coriolis_centrifugal(q, dq)).norm(), 1e-12);
+    EXPECT_LE((model.gravity(model.kinematics(q, p)) - model.gravity(q)).norm(), 1e-12);
+    EXPECT_LE((model.forward_dynamics(model.kinematics(q, p), dq, tau, 3.0) - model.forward_dynamics(q, dq, tau, 3.0)).norm(),
               1e-12);
-    EXPECT_LE((model.mass_positions(q, p) - model.mass_positions(q)).norm(), 1e-12);
+    EXPECT_LE((model.mass_positions(model.kinematics(q, p)) - model.mass_positions(q)).norm(), 1e-12);
   }
 }
 
@@ -191,7 +191,7 @@ TEST(TerrainDynamics, MassMatrixIsTheKineticEnergyOfTheMassesOnThePath) {
     for (int i = 0; i < 5; ++i) q[i] = u(rng), dq[i] = 2.0 * u(rng);
     q[0] = (0.4 + 0.3 * u(rng)) / params.wheel_radius - q[1];  // on the bump
     const auto positions = [&](const Vector5& qq) {
-      return model.mass_positions(qq, path.at(qq[0] + qq[1]));
+      return model.mass_positions(model.kinematics(qq, path.at(qq[0] + qq[1])));
     };
     const double d = 1e-6;
     const MassPositions v = (positions(q + d * dq) - positions(q - d * dq)) / (2.0 * d);
@@ -209,15 +209,15 @@ TEST(TerrainDynamics, MassMatrixIsTheKineticEnergyOfTheMassesOnThePath) {
     energy += 0.5 * params.rotor_inertias[0] * dq[0] * dq[0];
     for (int j = 0; j < 3; ++j) energy += 0.5 * params.rotor_inertias[1 + j] * dq[2 + j] * dq[2 + j];
     const CentrePathPoint p = path.at(q[0] + q[1]);
-    EXPECT_NEAR(model.kinetic_energy(q, dq, p), energy, 1e-7 * std::max(1.0, energy));
+    EXPECT_NEAR(model.kinetic_energy(model.kinematics(q, p), dq), energy, 1e-7 * std::max(1.0, energy));
     // G is the gradient of the potential energy along the path.
     for (int i = 0; i < 5; ++i) {
       Vector5 e = Vector5::Zero();
       e[i] = d;
-      const double numeric = (model.potential_energy(q + e, path.at(q[0] + q[1] + e[0] + e[1])) -
-                              model.potential_energy(q - e, path.at(q[0] + q[1] - e[0] - e[1]))) /
+      const double numeric = (model.potential_energy(model.kinematics(q + e, path.at(q[0] + q[1] + e[0] + e[1]))) -
+                              model.potential_energy(model.kinematics(q - e, path.at(q[0] + q[1] - e[0] - e[1])))) /
                              (2.0 * d);
-      EXPECT_NEAR(model.gravity(q, p)[i], numeric, 1e-6);
+      EXPECT_NEAR(model.gravity(model.kinematics(q, p))[i], numeric, 1e-6);
     }
   }
 }
@@ -240,8 +240,8 @@ TEST(TerrainDynamics, FloorReactionBalancesTheWheelsRotationAndCarriesTheWeight)
     q[0] = (0.4 + 0.4 * u(rng)) / params.wheel_radius - q[1];
     const CentrePathPoint p = path.at(q[0] + q[1]);
     const double force = 5.0 * u(rng);
-    const Vector5 ddq = model.forward_dynamics(q, dq, tau, force, p);
-    const FloorReaction r = model.floor_reaction(q, dq, ddq, force, p);
+    const Vector5 ddq = model.forward_dynamics(model.kinematics(q, p), dq, tau, force);
+    const FloorReaction r = model.floor_reaction(model.kinematics(q, p), dq, ddq, force);
     EXPECT_NEAR(params.wheel_inertia * (ddq[0] + ddq[1]), tau[0] + r.axle_torque, 1e-9);
     EXPECT_NEAR(r.force.norm(), std::hypot(r.normal, r.tangential), 1e-9);
   }
@@ -249,7 +249,7 @@ TEST(TerrainDynamics, FloorReactionBalancesTheWheelsRotationAndCarriesTheWeight)
   const Vector5 hanging = posture(0.0, kPi);
   const CentrePathPoint level = CentrePathPoint::flat(params.wheel_radius, hanging[0] + hanging[1]);
   const FloorReaction rest =
-      model.floor_reaction(hanging, Vector5::Zero(), Vector5::Zero(), 0.0, level);
+      model.floor_reaction(model.kinematics(hanging, level), Vector5::Zero(), Vector5::Zero(), 0.0);
   EXPECT_NEAR(rest.normal, model.total_mass() * params.gravity, 1e-9);
   EXPECT_NEAR(rest.tangential, 0.0, 1e-12);
 }
@@ -299,9 +299,9 @@ TEST(FloorContactTest, ClimbingAStepRaisesThePotentialByMghAndBalancesEnergy) {
   FloorContact contact(model, floor);
   const Vector5 q0 = posture(0.0, kPi);
   // Potential of the same posture below and on top of the step.
-  const double below = model.potential_energy(q0, contact.path().at(q0[0] + q0[1]));
+  const double below = model.potential_energy(model.kinematics(q0, contact.path().at(q0[0] + q0[1])));
   Vector5 q_top = posture(wheel_angle(1.5, r), kPi);
-  const double above = model.potential_energy(q_top, contact.path().at(q_top[0] + q_top[1]));
+  const double above = model.potential_energy(model.kinematics(q_top, contact.path().at(q_top[0] + q_top[1])));
   EXPECT_NEAR(above - below, model.total_mass() * params.gravity * h, 1e-10);
 
   FloorContact::State x;
@@ -339,7 +339,7 @@ TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
     const double phi = contact.path().kinks()[0] / r;
     const Vector5 q = posture(phi, kPi);
     const CentrePathPoint edge = contact.path().at(phi, 1);
-    const double holding = model.gravity(q, edge)[kWheel] / edge.tangent.x();
+    const double holding = model.gravity(model.kinematics(q, edge))[kWheel] / edge.tangent.x();
     // The issue asks for 2 %; on the exact centre path the two agree to round-off.
     EXPECT_NEAR(holding, statics, 1e-9 * statics) << "h = " << h;
     // Dynamically: from rest in the corner, 2 % less force leaves it there, 2 % more climbs.
@@ -472,12 +472,12 @@ TEST(FloorContactTest, ImpactsNeverGainEnergy) {
     const Vector2 before(r * std::cos(a), r * std::sin(a)), after(r * std::cos(b), r * std::sin(b));
     CentrePathPoint p;
     p.tangent = after;
-    const Vector5 post = model.mass_matrix(q, p).llt().solve(model.impact_momentum_map(q, before, after) * dq);
+    const Vector5 post = model.mass_matrix(model.kinematics(q, p)).llt().solve(model.impact_momentum_map(q, before, after) * dq);
     CentrePathPoint pre;
     pre.tangent = before;
-    EXPECT_LE(model.kinetic_energy(q, post, p), model.kinetic_energy(q, dq, pre) + 1e-12);
+    EXPECT_LE(model.kinetic_energy(model.kinematics(q, p), post), model.kinetic_energy(model.kinematics(q, pre), dq) + 1e-12);
     // Equal tangents: no impact at all.
-    EXPECT_LE((model.impact_momentum_map(q, before, before) - model.mass_matrix(q, pre)).norm(), 1e-12);
+    EXPECT_LE((model.impact_momentum_map(q, before, before) - model.mass_matrix(model.kinematics(q, pre))).norm(), 1e-12);
   }
 }
 

@@ -251,18 +251,6 @@ Vector5 RobotModel::assemble_gravity(const LinkKinematics& t) const {
 
 // The q versions: one LinkKinematics each.
 
-Matrix5 RobotModel::mass_matrix(const Vector5& q) const { return mass_matrix(kinematics(q)); }
-
-Vector5 RobotModel::coriolis_centrifugal(const Vector5& q, const Vector5& dq) const {
-  return coriolis_centrifugal(kinematics(q), dq);
-}
-
-Vector5 RobotModel::gravity(const Vector5& q) const { return gravity(kinematics(q)); }
-
-DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq) const {
-  return dynamics_terms(kinematics(q), dq);
-}
-
 // The forces and accelerations are checked before q, so that with several bad arguments the
 // message names the same one as before the kinematics overloads existed.
 Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
@@ -276,37 +264,6 @@ Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq,
                                      const Vector5& ddq) const {
   require_finite(ddq, "ddq");
   return inverse_dynamics(kinematics(q), dq, ddq);
-}
-
-Matrix5 RobotModel::mass_matrix(const Vector5& q, const CentrePathPoint& path) const {
-  return mass_matrix(kinematics(q, path));
-}
-
-Vector5 RobotModel::coriolis_centrifugal(const Vector5& q, const Vector5& dq,
-                                         const CentrePathPoint& path) const {
-  return coriolis_centrifugal(kinematics(q, path), dq);
-}
-
-Vector5 RobotModel::gravity(const Vector5& q, const CentrePathPoint& path) const {
-  return gravity(kinematics(q, path));
-}
-
-DynamicsTerms RobotModel::dynamics_terms(const Vector5& q, const Vector5& dq,
-                                         const CentrePathPoint& path) const {
-  return dynamics_terms(kinematics(q, path), dq);
-}
-
-Vector5 RobotModel::forward_dynamics(const Vector5& q, const Vector5& dq, const Vector5& tau,
-                                     double wheel_force, const CentrePathPoint& path) const {
-  require_finite(tau, "tau");
-  require_finite(wheel_force, "wheel_force");
-  return forward_dynamics(kinematics(q, path), dq, tau, wheel_force);
-}
-
-Vector5 RobotModel::inverse_dynamics(const Vector5& q, const Vector5& dq, const Vector5& ddq,
-                                     const CentrePathPoint& path) const {
-  require_finite(ddq, "ddq");
-  return inverse_dynamics(kinematics(q, path), dq, ddq);
 }
 
 // The kinematics versions.
@@ -376,11 +333,6 @@ Matrix5 RobotModel::impact_momentum_map(const Vector5& q, const Vector2& tangent
   const Matrix5& tmap = coordinate_map();
   m += tmap.transpose() * na * tmap;
   return require_finite_result(m, "impact_momentum_map");
-}
-
-FloorReaction RobotModel::floor_reaction(const Vector5& q, const Vector5& dq, const Vector5& ddq,
-                                         double wheel_force, const CentrePathPoint& path) const {
-  return floor_reaction(kinematics(q, path), dq, ddq, wheel_force);
 }
 
 FloorReaction RobotModel::floor_reaction(const LinkKinematics& t, const Vector5& dq,
@@ -464,63 +416,23 @@ Vector5 RobotModel::wheel_jacobian() const {
   return j;
 }
 
-Vector5 RobotModel::wheel_jacobian(const CentrePathPoint& path) const {
+Vector5 RobotModel::wheel_jacobian(const LinkKinematics& k) const {
   Vector5 j = Vector5::Zero();
-  j[kWheel] = j[kBody] = path.tangent.x();
+  j[kWheel] = j[kBody] = k.path.tangent.x();
   return j;
 }
 
-double RobotModel::kinetic_energy(const Vector5& q, const Vector5& dq) const {
-  return kinetic_energy(q, dq, flat_path(q));
-}
-
-double RobotModel::kinetic_energy(const Vector5& q, const Vector5& dq,
-                                  const CentrePathPoint& path) const {
+double RobotModel::kinetic_energy(const LinkKinematics& k, const Vector5& dq) const {
   require_finite(dq, "dq");
-  const double energy = 0.5 * dq.dot(mass_matrix(q, path) * dq);
+  const double energy = 0.5 * dq.dot(mass_matrix(k) * dq);
   return require_finite_result(Eigen::Matrix<double, 1, 1>(energy), "kinetic_energy")(0);
 }
 
-double RobotModel::potential_energy(const Vector5& q) const {
-  return potential_energy(q, flat_path(q));
-}
-
-double RobotModel::potential_energy(const Vector5& q, const CentrePathPoint& path) const {
-  const MassPositions p = mass_positions(q, path);
+double RobotModel::potential_energy(const LinkKinematics& k) const {
+  const MassPositions p = mass_positions(k);
   double weighted_height = params_.wheel_mass * p(0, 1);
-  for (int k = 0; k < 4; ++k) weighted_height += mass_[k] * p(1 + k, 1);
+  for (int i = 0; i < 4; ++i) weighted_height += mass_[i] * p(1 + i, 1);
   return params_.gravity * weighted_height;
-}
-
-Vector2 RobotModel::cog(const Vector5& q, bool include_wheel) const {
-  return cog(kinematics(q), include_wheel);
-}
-
-Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::cog_jacobian(const Vector5& q) const {
-  return cog_jacobian(kinematics(q));
-}
-
-Vector2 RobotModel::cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
-  return cog_acceleration_bias(kinematics(q), dq);
-}
-
-Vector2 RobotModel::arm_cog(const Vector5& q) const { return arm_cog(kinematics(q)); }
-
-Eigen::Matrix<double, 2, kNumCoordinates> RobotModel::arm_cog_jacobian(const Vector5& q) const {
-  return arm_cog_jacobian(kinematics(q));
-}
-
-Vector2 RobotModel::arm_cog_acceleration_bias(const Vector5& q, const Vector5& dq) const {
-  return arm_cog_acceleration_bias(kinematics(q), dq);
-}
-
-MassPositions RobotModel::mass_positions(const Vector5& q) const {
-  return mass_positions(kinematics(q));
-}
-
-MassPositions RobotModel::mass_positions(const Vector5& q, const CentrePathPoint& path) const {
-  require_finite(path.position, "path.position");
-  return mass_positions(kinematics(q, path));
 }
 
 // cog = Σ_j (μ_j / Σm) L_j (sin α_j, cos α_j): each link vector weighted by the mass it carries.

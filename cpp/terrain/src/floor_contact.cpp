@@ -103,11 +103,11 @@ FloorReaction FloorContact::reaction(const LinkKinematics& k, const Vector5& dq,
 }
 
 double FloorContact::kinetic_energy(const Vector5& q, const Vector5& dq) const {
-  return model_.kinetic_energy(q, dq, path_point(q));
+  return model_.kinetic_energy(model_.kinematics(q, path_point(q)), dq);
 }
 
 double FloorContact::potential_energy(const Vector5& q) const {
-  return model_.potential_energy(q, path_point(q));
+  return model_.potential_energy(model_.kinematics(q, path_point(q)));
 }
 
 FloorContact::State FloorContact::derivative(double t, const State& x, const Forces& forces,
@@ -134,7 +134,7 @@ void FloorContact::impact(State& x, int kink, int direction, bool come_to_rest) 
   const int next = direction > 0 ? kink + 1 : kink;
   const CentrePathPoint after = path_.at(phi, next);
   const Vector5 rolled =
-      model_.mass_matrix(q, after).llt().solve(
+      model_.mass_matrix(model_.kinematics(q, after)).llt().solve(
           model_.impact_momentum_map(q, tangent_before, after.tangent) * before);
   const double phi_rate = rolled[kWheel] + rolled[kBody];
   Vector5 velocity;
@@ -149,7 +149,7 @@ void FloorContact::impact(State& x, int kink, int direction, bool come_to_rest) 
     CentrePathPoint fixed;
     fixed.position = after.position;
     const Eigen::Matrix<double, 4, 4> reduced =
-        p.transpose() * model_.mass_matrix(q, fixed) * p;
+        p.transpose() * model_.mass_matrix(model_.kinematics(q, fixed)) * p;
     const Eigen::Matrix<double, 4, 1> momentum =
         p.transpose() * model_.impact_momentum_map(q, tangent_before, Vector2::Zero()) * before;
     velocity = p * reduced.llt().solve(momentum);
@@ -168,7 +168,8 @@ void FloorContact::leave_wedge_if_free(double t, const State& x, const Forces& f
   forces(t, q, dq, tau, wheel_force);
   const double phi = path_.kinks()[kink_] / path_.radius();
   const auto free_acceleration = [&](int stretch) {
-    const Vector5 ddq = model_.forward_dynamics(q, dq, tau, wheel_force, path_.at(phi, stretch));
+    const Vector5 ddq = model_.forward_dynamics(model_.kinematics(q, path_.at(phi, stretch)), dq, tau,
+                                                 wheel_force);
     return ddq[kWheel] + ddq[kBody];
   };
   const int stretch = free_acceleration(kink_ + 1) > 0.0 ? kink_ + 1
