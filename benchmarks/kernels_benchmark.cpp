@@ -1,7 +1,9 @@
 /// \file kernels_benchmark.cpp
 /// Time per call of the kernels the closed loop spends its time in: M, H, G, all three at once,
 /// forward dynamics, one PaperController update, one RK4 plant step, and the whole 10 s paper
-/// scenario (the C++ twin of python/twowheel/simulation.py's paper_scenario()).
+/// scenario (the C++ twin of python/twowheel/simulation.py's paper_scenario()); and building a
+/// floor profile of n features (linear in n: the fitted complexity is printed) and one height
+/// query on a profile of 1e5 features (logarithmic).
 ///
 /// Each kernel runs on a state of the paper scenario's posture with a non-zero velocity, so no
 /// term is trivially zero. Results go through benchmark::DoNotOptimize so the compiler cannot
@@ -14,6 +16,7 @@
 #include "twowheel/model/integrators.hpp"
 #include "twowheel/model/robot_model.hpp"
 #include "twowheel/simulation/simulator.hpp"
+#include "twowheel/terrain/floor_profile.hpp"
 
 namespace {
 
@@ -164,6 +167,37 @@ void BM_PaperScenario10s(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PaperScenario10s)->Unit(benchmark::kMillisecond);
+
+/// A profile of n alternating 1 mm steps up and down, 1 cm apart (the extent limit allows up
+/// to 1e5 of them).
+twowheel::FloorProfile stepped_floor(int n) {
+  twowheel::FloorProfile floor;
+  for (int i = 0; i < n; ++i) floor.add_step(0.01 * i, i % 2 == 0 ? 1e-3 : -1e-3);
+  return floor;
+}
+
+/// Building a profile feature by feature: each add rebuilds only its own pieces.
+void BM_FloorProfileBuild(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    twowheel::FloorProfile floor = stepped_floor(n);
+    benchmark::DoNotOptimize(floor.pieces().data());
+  }
+  state.SetComplexityN(n);
+}
+BENCHMARK(BM_FloorProfileBuild)->RangeMultiplier(10)->Range(1000, 100000)->Complexity()
+    ->Unit(benchmark::kMillisecond);
+
+/// One height query on a profile of 1e5 features (a bisection over its pieces).
+void BM_FloorHeight(benchmark::State& state) {
+  const twowheel::FloorProfile floor = stepped_floor(100000);
+  double x = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(floor.height(x));
+    x = x < 999.0 ? x + 0.37 : 0.0;
+  }
+}
+BENCHMARK(BM_FloorHeight);
 
 }  // namespace
 

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -85,6 +87,121 @@ TEST(FloorProfile, RoughnessIsSeeded) {
     differs = std::max(differs, std::abs(a.height(x) - c.height(x)));
   }
   EXPECT_GT(differs, 1e-3);
+}
+
+// A profile of every kind of feature, `n` of each in turn, from a seeded generator.
+FloorProfile mixed_profile(int n, unsigned seed) {
+  std::mt19937 engine(seed);
+  std::uniform_real_distribution<double> height(-0.03, 0.03), gap(0.05, 0.4);
+  FloorProfile floor;
+  double x = 0.5;
+  for (int i = 0; i < n; ++i) {
+    double h = height(engine);
+    if (std::abs(h) < 1e-3) h = 1e-3;
+    switch (i % 4) {
+      case 0: floor.add_step(x, h); x += gap(engine); break;
+      case 1: floor.add_ramp(x, 0.3, h); x += 0.3 + gap(engine); break;
+      case 2: floor.add_bump(x, 0.4, 0.5 * h); x += 0.4 + gap(engine); break;
+      default: floor.add_roughness(x, 0.5, std::abs(h), 0.05, seed + i); x += 0.5 + gap(engine);
+    }
+  }
+  return floor;
+}
+
+// The profile's height as the highest piece over x, every piece looked at (the definition).
+double height_of_every_piece(const FloorProfile& floor, double x) {
+  const auto& pieces = floor.pieces();
+  if (pieces.empty() || x < pieces.front().start.x()) return 0.0;
+  if (x > pieces.back().end.x()) return floor.final_height();
+  double best = -std::numeric_limits<double>::infinity();
+  for (const ProfilePiece& p : pieces) {
+    const double x0 = std::min(p.start.x(), p.end.x()), x1 = std::max(p.start.x(), p.end.x());
+    if (x < x0 || x > x1) continue;
+    double z;
+    if (!p.is_arc) {
+      z = x1 - x0 < 1e-15 ? std::max(p.start.y(), p.end.y())
+                          : p.start.y() + (p.end.y() - p.start.y()) * (x - p.start.x()) /
+                                              (p.end.x() - p.start.x());
+    } else {
+      const double dx = x - p.centre.x();
+      const double root = std::sqrt(std::max(0.0, p.radius * p.radius - dx * dx));
+      z = p.concave ? p.centre.y() - root : p.centre.y() + root;
+    }
+    best = std::max(best, z);
+  }
+  return best;
+}
+
+TEST(FloorProfile, BisectedHeightEqualsTheHighestPieceEverywhere) {
+  const FloorProfile floor = mixed_profile(40, 3);
+  std::mt19937 engine(5);
+  std::uniform_real_distribution<double> where(-1.0, floor.end() + 1.0);
+  for (int i = 0; i < 5000; ++i) {
+    const double x = where(engine);
+    ASSERT_EQ(floor.height(x), height_of_every_piece(floor, x)) << "x = " << x;
+  }
+  // On the vertices themselves, where a vertical step has two pieces at one x.
+  for (const ProfilePiece& p : floor.pieces()) {
+    for (const double x : {p.start.x(), p.end.x()}) {
+      ASSERT_EQ(floor.height(x), height_of_every_piece(floor, x)) << "x = " << x;
+    }
+  }
+}
+
+TEST(FloorProfile, PiecesJoinEndToEndAndRunLeftToRight) {
+  const FloorProfile floor = mixed_profile(60, 11);
+  const auto& pieces = floor.pieces();
+  ASSERT_GT(pieces.size(), 250u);
+  for (std::size_t i = 1; i < pieces.size(); ++i) {
+    ASSERT_LE((pieces[i].start - pieces[i - 1].end).norm(), 1e-12) << "piece " << i;
+    ASSERT_GE(pieces[i].end.x(), pieces[i].start.x() - 1e-15) << "piece " << i;
+  }
+}
+
+TEST(FloorProfile, ARejectedFeatureLeavesTheProfileAsItWas) {
+  FloorProfile floor = mixed_profile(9, 2);
+  const double x = floor.end() + 0.5;
+  floor.add_step(x, 0.02);
+  const std::vector<ProfilePiece> before = floor.pieces();
+  const std::vector<FloorFeature> features = floor.features();
+  const double end = floor.end(), level = floor.final_height();
+  // A step down at the same place folds the floor back: rejected after its vertices went in
+  // (the last vertex's merge included), so every part must be restored.
+  EXPECT_THROW(floor.add_step(x, -0.02), std::invalid_argument);
+  ASSERT_EQ(floor.pieces().size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(floor.pieces()[i].start, before[i].start) << "piece " << i;
+    EXPECT_EQ(floor.pieces()[i].end, before[i].end) << "piece " << i;
+    EXPECT_EQ(floor.pieces()[i].is_arc, before[i].is_arc) << "piece " << i;
+  }
+  EXPECT_EQ(floor.features().size(), features.size());
+  EXPECT_EQ(floor.end(), end);
+  EXPECT_EQ(floor.final_height(), level);
+  // The profile still takes features after the rejection, as if it never happened.
+  FloorProfile twin = mixed_profile(9, 2);
+  twin.add_step(x, 0.02).add_bump(x + 0.5, 0.4, 0.01);
+  floor.add_bump(x + 0.5, 0.4, 0.01);
+  ASSERT_EQ(floor.pieces().size(), twin.pieces().size());
+  for (std::size_t i = 0; i < twin.pieces().size(); ++i) {
+    EXPECT_EQ(floor.pieces()[i].end, twin.pieces()[i].end) << "piece " << i;
+  }
+}
+
+TEST(FloorProfile, AddingAFeatureRebuildsOnlyTheLastPieces) {
+  // What makes building linear in the features (benchmarks: BM_FloorProfileBuild): adding a
+  // step to a long profile leaves every piece but the last two (the level floor's end, and the
+  // line into it shortened by a new fillet) as it was, bit for bit.
+  FloorProfile floor = mixed_profile(200, 7);
+  const std::vector<ProfilePiece> before = floor.pieces();
+  floor.add_step(floor.end() + 0.5, 0.01);
+  const auto& after = floor.pieces();
+  ASSERT_GT(after.size(), before.size());
+  std::size_t unchanged = 0;
+  while (unchanged < before.size() && after[unchanged].start == before[unchanged].start &&
+         after[unchanged].end == before[unchanged].end) {
+    ++unchanged;
+  }
+  EXPECT_GE(unchanged + 2, before.size());
 }
 
 // The centre path of a step of height h < R: level at R, a kink where the wheel touches the

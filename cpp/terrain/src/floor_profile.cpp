@@ -135,73 +135,101 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
 
 void FloorProfile::append(const FloorFeature& feature, const std::vector<Vertex>& vertices,
                           double end, double level) {
-  // Build on a copy and keep it only if every corner fits: a rejected feature leaves the
-  // profile as it was.
-  FloorProfile next = *this;
+  // Chain vertex j's pieces read vertices j−1 .. j+2 of the chain (the arc at j, the line to
+  // j+1 shortened by the arcs at both ends), and the chain changes from the last vertex on (its
+  // fillet may merge with the first new one's, the level floor after it moves): only the pieces
+  // from the vertex before it are rebuilt, so a profile of n features costs O(n) to build.
+  const std::size_t old_count = vertices_.size();
+  const std::size_t from = old_count == 0 ? 0 : old_count - 1;
+  const std::size_t kept_pieces = from < first_piece_.size() ? first_piece_[from] : 0;
+  // What a rejected feature must restore: the profile stays as it was.
+  const std::vector<ProfilePiece> old_tail(pieces_.begin() + kept_pieces, pieces_.end());
+  const std::vector<std::size_t> old_first(first_piece_.begin() + std::min(from, first_piece_.size()),
+                                           first_piece_.end());
+  const double old_fillet = old_count == 0 ? 0.0 : vertices_.back().fillet;
+  const double old_end = end_, old_level = level_;
   for (const Vertex& v : vertices) {
-    if (!next.vertices_.empty() && (next.vertices_.back().point - v.point).norm() < 1e-12) {
-      next.vertices_.back().fillet = std::max(next.vertices_.back().fillet, v.fillet);
+    if (!vertices_.empty() && (vertices_.back().point - v.point).norm() < 1e-12) {
+      vertices_.back().fillet = std::max(vertices_.back().fillet, v.fillet);
       continue;
     }
-    next.vertices_.push_back(v);
+    vertices_.push_back(v);
   }
-  next.features_.push_back(feature);
-  next.end_ = end;
-  next.level_ = level;
-  next.rebuild_pieces();
-  *this = std::move(next);
+  end_ = end;
+  level_ = level;
+  try {
+    rebuild_pieces(from);
+  } catch (...) {
+    vertices_.resize(old_count);
+    if (old_count > 0) vertices_.back().fillet = old_fillet;
+    end_ = old_end;
+    level_ = old_level;
+    pieces_.resize(kept_pieces);
+    pieces_.insert(pieces_.end(), old_tail.begin(), old_tail.end());
+    first_piece_.resize(std::min(from, first_piece_.size()));
+    first_piece_.insert(first_piece_.end(), old_first.begin(), old_first.end());
+    throw;
+  }
+  features_.push_back(feature);
 }
 
-void FloorProfile::rebuild_pieces() {
-  pieces_.clear();
-  if (vertices_.empty()) return;
+FloorProfile::Vertex FloorProfile::chain_vertex(std::size_t i) const {
   // The level floor joins on both sides: 5 m of it (more than two radii of any wheel
   // CentrePath accepts) start and end the chain.
-  std::vector<Vertex> chain;
-  chain.push_back({vertices_.front().point - Vector2(5.0, 0.0)});
-  chain.insert(chain.end(), vertices_.begin(), vertices_.end());
-  chain.push_back({Vector2(vertices_.back().point.x() + 5.0, level_)});
+  if (i == 0) return {vertices_.front().point - Vector2(5.0, 0.0)};
+  if (i == vertices_.size() + 1) return {Vector2(vertices_.back().point.x() + 5.0, level_)};
+  return vertices_[i - 1];
+}
 
-  const std::size_t n = chain.size();
-  std::vector<double> cut_in(n, 0.0), cut_out(n, 0.0);  // tangent lengths taken by fillets
-  std::vector<ProfilePiece> arcs(n);
-  std::vector<bool> has_arc(n, false);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Vector2 d1 = (chain[i].point - chain[i - 1].point).normalized();
-    const Vector2 d2 = (chain[i + 1].point - chain[i].point).normalized();
+void FloorProfile::rebuild_pieces(std::size_t from) {
+  pieces_.resize(from < first_piece_.size() ? first_piece_[from] : 0);
+  first_piece_.resize(std::min(from, first_piece_.size()));
+  if (vertices_.empty()) return;
+  const std::size_t n = vertices_.size() + 2;  // chain vertices
+  // The arcs rounding chain vertices from .. n−2 and the tangent lengths they take.
+  const std::size_t count = n - from;
+  std::vector<double> cut(count, 0.0);
+  std::vector<ProfilePiece> arcs(count);
+  std::vector<bool> has_arc(count, false);
+  for (std::size_t i = std::max<std::size_t>(from, 1); i + 1 < n; ++i) {
+    const Vertex previous = chain_vertex(i - 1), here = chain_vertex(i), next = chain_vertex(i + 1);
+    const Vector2 d1 = (here.point - previous.point).normalized();
+    const Vector2 d2 = (next.point - here.point).normalized();
     const double turn = std::atan2(cross(d1, d2), d1.dot(d2));
     if (std::abs(std::abs(turn) - M_PI) < 1e-9) {
       throw std::invalid_argument("the floor folds back on itself at x = " +
-                                  format_value(chain[i].point.x()) +
+                                  format_value(here.point.x()) +
                                   " m (a step up and down at the same place?)");
     }
-    const double rho = chain[i].fillet;
+    const double rho = here.fillet;
     if (rho <= 0.0 || std::abs(turn) < 1e-12) continue;
     const double t = rho * std::tan(0.5 * std::abs(turn));
-    cut_in[i] = cut_out[i] = t;
     ProfilePiece arc;
     arc.is_arc = true;
     arc.concave = turn > 0.0;  // a left (counter-clockwise) turn bends the floor up
     arc.radius = rho;
-    arc.start = chain[i].point - t * d1;
-    arc.end = chain[i].point + t * d2;
+    arc.start = here.point - t * d1;
+    arc.end = here.point + t * d2;
     const Vector2 left_normal(-d1.y(), d1.x());
     arc.centre = arc.start + (arc.concave ? rho : -rho) * left_normal;
-    arcs[i] = arc;
-    has_arc[i] = true;
+    cut[i - from] = t;
+    arcs[i - from] = arc;
+    has_arc[i - from] = true;
   }
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Vector2 a = chain[i].point, b = chain[i + 1].point;
+  for (std::size_t i = from; i + 1 < n; ++i) {
+    const Vector2 a = chain_vertex(i).point, b = chain_vertex(i + 1).point;
     const double length = (b - a).norm();
-    if (cut_out[i] + cut_in[i + 1] > length * (1.0 + 1e-9) + 1e-12) {
+    const double cut_out = cut[i - from], cut_in = cut[i + 1 - from];
+    if (cut_out + cut_in > length * (1.0 + 1e-9) + 1e-12) {
       throw std::invalid_argument("the rounded corners at x = " + format_value(a.x()) + " and " +
                                   format_value(b.x()) + " m do not fit on the piece between them");
     }
+    first_piece_.push_back(pieces_.size());
     const Vector2 d = (b - a) / length;
-    if (has_arc[i]) pieces_.push_back(arcs[i]);
+    if (has_arc[i - from]) pieces_.push_back(arcs[i - from]);
     ProfilePiece line;
-    line.start = a + cut_out[i] * d;
-    line.end = b - cut_in[i + 1] * d;
+    line.start = a + cut_out * d;
+    line.end = b - cut_in * d;
     if ((line.end - line.start).norm() > 1e-12) pieces_.push_back(line);
   }
 }
@@ -209,10 +237,18 @@ void FloorProfile::rebuild_pieces() {
 double FloorProfile::height(double x) const {
   if (pieces_.empty() || x < pieces_.front().start.x()) return 0.0;
   if (x > pieces_.back().end.x()) return level_;
+  // The chain runs left to right (features in increasing x, none folding back), so the pieces'
+  // x ranges are sorted: the ones that hold x are a run found by bisection, more than one only
+  // where a vertical step stands at x.
+  const auto first = std::lower_bound(
+      pieces_.begin(), pieces_.end(), x,
+      [](const ProfilePiece& p, double value) { return std::max(p.start.x(), p.end.x()) < value; });
   double best = -std::numeric_limits<double>::infinity();
-  for (const ProfilePiece& p : pieces_) {
+  for (auto it = first; it != pieces_.end(); ++it) {
+    const ProfilePiece& p = *it;
     const double x0 = std::min(p.start.x(), p.end.x()), x1 = std::max(p.start.x(), p.end.x());
-    if (x < x0 || x > x1) continue;
+    if (x0 > x) break;
+    if (x > x1) continue;
     double z;
     if (!p.is_arc) {
       z = x1 - x0 < 1e-15 ? std::max(p.start.y(), p.end.y())

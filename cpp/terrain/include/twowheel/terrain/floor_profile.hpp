@@ -67,7 +67,8 @@ class FloorProfile {
   /// at the end.
   FloorProfile& add_roughness(double start, double length, double amplitude, double cell,
                               std::uint64_t seed);
-  /// Adds a feature given as data (used by the scenario files and unpickling).
+  /// Adds a feature given as data (used by the scenario files and unpickling). Adding a feature
+  /// costs O(its own pieces): a profile of n features builds in O(n).
   FloorProfile& add(const FloorFeature& feature);
 
   /// The radius of the arcs of add_bump(·, width, height), m: (w² + 4h²)/(16|h|).
@@ -77,7 +78,7 @@ class FloorProfile {
   const std::vector<FloorFeature>& features() const { return features_; }
   /// The profile as pieces, left to right, starting and ending on the level floor.
   const std::vector<ProfilePiece>& pieces() const { return pieces_; }
-  /// z(x), m (the highest point where a step is vertical).
+  /// z(x), m (the highest point where a step is vertical); O(log n) in the pieces.
   double height(double x) const;
   /// The height after the last feature, m.
   double final_height() const { return level_; }
@@ -91,11 +92,16 @@ class FloorProfile {
   };
   void append(const FloorFeature& feature, const std::vector<Vertex>& vertices, double end,
               double level);
-  void rebuild_pieces();
+  // Vertex i of the chain the pieces are built on: 5 m of level floor, the vertices, 5 m of
+  // level floor (i = 0 .. vertices_.size() + 1).
+  Vertex chain_vertex(std::size_t i) const;
+  // Rebuilds the pieces of chain vertices `from` and after, keeping the earlier ones.
+  void rebuild_pieces(std::size_t from);
 
   std::vector<FloorFeature> features_;
   std::vector<Vertex> vertices_;
   std::vector<ProfilePiece> pieces_;
+  std::vector<std::size_t> first_piece_;  // per chain vertex: the index of its first piece
   double level_ = 0.0;
   double end_ = -std::numeric_limits<double>::infinity();
 };
