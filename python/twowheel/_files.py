@@ -1,9 +1,11 @@
-"""Writing files so that an interrupted run never leaves a half-written one."""
+"""Reading only files that can be read, and writing so that an interrupted run never leaves a
+half-written one."""
 
 from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -32,3 +34,32 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         os.replace(tmp, target)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+_KINDS = (
+    (stat.S_ISDIR, "a directory"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISFIFO, "a named pipe"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+def unreadable_reason(path: Path, max_bytes: int) -> str | None:
+    """Why ``path`` is not a regular file of at most ``max_bytes`` bytes, or None if it is.
+
+    Checked before the file is opened: a named pipe would block the reader forever and a device
+    such as ``/dev/zero`` never ends, so neither is opened at all.
+    """
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        return "no such file"
+    except OSError as error:
+        return f"cannot read: {error.strerror or error}"
+    if not stat.S_ISREG(info.st_mode):
+        kind = next((name for test, name in _KINDS if test(info.st_mode)), "not a regular file")
+        return f"not a regular file ({kind})"
+    if info.st_size > max_bytes:
+        return f"{info.st_size} bytes, more than the {max_bytes} bytes this reader accepts"
+    return None

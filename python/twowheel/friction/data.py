@@ -5,9 +5,15 @@ from __future__ import annotations
 import csv
 import dataclasses
 import math
+import re
 from pathlib import Path
 
 import numpy as np
+
+from .._files import unreadable_reason
+
+# The largest friction log read, bytes: a day of 1 kHz samples of a few columns is ~100 MB.
+MAX_FILE_BYTES = 1 << 30
 
 
 class FrictionDataError(ValueError):
@@ -84,11 +90,18 @@ def steady_segments(time, velocity, torque, *, window: float = 0.2, tolerance: f
     return FrictionData(np.array(velocities), np.array(torques), source)
 
 
+# A decimal number as a log writes it: Python's float() also takes "1_0" (as 10), " nan " and
+# "infinity", which no logger means.
+_DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
+
+
 def _number(text: str, path: Path, line: int, column: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise FrictionDataError(f"{path}, line {line}: column {column!r}: not a number: {text!r}") from None
+    stripped = text.strip()
+    if stripped.lower() in ("nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "+infinity", "-infinity"):
+        raise FrictionDataError(f"{path}, line {line}: column {column!r}: {stripped} is not a finite number")
+    if not _DECIMAL.fullmatch(stripped):
+        raise FrictionDataError(f"{path}, line {line}: column {column!r}: not a number: {text!r}")
+    value = float(stripped)
     if math.isnan(value) or math.isinf(value):
         raise FrictionDataError(f"{path}, line {line}: column {column!r}: {text.strip()} is not a finite number")
     return value
@@ -96,6 +109,12 @@ def _number(text: str, path: Path, line: int, column: str) -> float:
 
 def _columns(names, path: Path):
     names = [n.strip().lower() for n in names]
+    repeated = sorted({n for n in names if n in ("time", "velocity", "torque") and names.count(n) > 1})
+    if repeated:
+        raise FrictionDataError(
+            f"{path}, line 1: column{'s' if len(repeated) > 1 else ''} {', '.join(map(repr, repeated))} "
+            f"appear{'s' if len(repeated) == 1 else ''} more than once (which one to read is ambiguous)"
+        )
     missing = [c for c in ("velocity", "torque") if c not in names]
     if missing:
         raise FrictionDataError(
@@ -120,8 +139,9 @@ def load_friction_data(path: str | Path, **segment_options) -> FrictionData:
         its line), or arrays of different lengths.
     """
     path = Path(path)
-    if not path.is_file():
-        raise FrictionDataError(f"{path}: no such file")
+    reason = unreadable_reason(path, MAX_FILE_BYTES)
+    if reason is not None:
+        raise FrictionDataError(f"{path}: {reason}")
     if path.suffix.lower() == ".npz":
         try:
             with np.load(path, allow_pickle=False) as archive:
@@ -143,7 +163,8 @@ def load_friction_data(path: str | Path, **segment_options) -> FrictionData:
         return FrictionData(arrays["velocity"], arrays["torque"], str(path))
 
     try:
-        with path.open(newline="", encoding="utf-8") as handle:
+        # utf-8-sig: a spreadsheet's CSV export often starts with a byte-order mark.
+        with path.open(newline="", encoding="utf-8-sig") as handle:
             rows = list(csv.reader(handle))
     except (OSError, UnicodeDecodeError) as error:
         raise FrictionDataError(f"{path}: cannot read: {error}") from None
