@@ -51,7 +51,8 @@ from ._core import (
 from . import friction
 from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, simulate
-from .sweep import sweep
+from . import sweep  # the module (callable as before, with a DeprecationWarning)
+from .sweep import run_sweep
 
 __all__ = [
     "AccelerationController",
@@ -99,6 +100,7 @@ __all__ = [
     "paper_scenario",
     "reduced_pendulum_model",
     "rk4_step",
+    "run_sweep",
     "simulate",
     "sweep",
     "virtual_pendulum",

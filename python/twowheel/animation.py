@@ -128,8 +128,8 @@ def _positive_finite(name: str, value: Any, upper: float = math.inf) -> float:
     return float(value)
 
 
-def frame_indices(result: SimulationResult, fps: float = 25, speed: float = 1.0, max_frames: int | None = None) -> np.ndarray:
-    """Sample indices of the frames, (m,) int.
+def frame_indices(result: SimulationResult, *, fps: float = 25, speed: float = 1.0, max_frames: int | None = None) -> np.ndarray:
+    """Sample indices of the frames, (m,) int; the options are keyword-only.
 
     Frames are ``speed / fps`` s of simulated time apart from the first sample, plus the last
     sample when the spacing does not land on it (so the last frame shows how the run ended).
@@ -192,12 +192,15 @@ def animate(
     result: SimulationResult,
     scenario: Scenario,
     path: str | Path,
+    *,
     fps: float = 25,
     speed: float = 1.0,
     max_frames: int | None = None,
     progress: bool = False,
 ) -> Path:
     """Write a GIF of ``result`` (the run of ``scenario``) to ``path``; return the path.
+
+    The options after ``path`` are keyword-only: ``animate(result, scenario, "run.gif", fps=10)``.
 
     Parameters
     ----------
@@ -231,7 +234,7 @@ def animate(
     if target.suffix.lower() != ".gif":
         raise ValueError(f"path must end in .gif, got {str(path)!r}")
     geometry = _Geometry(result, scenario)
-    indices = frame_indices(result, fps, speed, max_frames)
+    indices = frame_indices(result, fps=fps, speed=speed, max_frames=max_frames)
     fps = float(fps)
     frames = [geometry.at(int(k)) for k in indices]
 

@@ -312,11 +312,11 @@ def experiment_summary(runs: dict[str, ExperimentRun]) -> dict[str, Any]:
 
 def step_height_sweep(heights: Sequence[float] = SWEEP_HEIGHTS, executor=None, progress: bool = False):
     """Both controllers over the carpets at each height (m), run in parallel by
-    :func:`twowheel.sweep`. Returns a DataFrame: controller, height_m, passed, outcome,
+    :func:`twowheel.run_sweep`. Returns a DataFrame: controller, height_m, passed, outcome,
     final_x_m, max_incline_angle_rad."""
     import pandas as pd
 
-    from .sweep import sweep
+    from .sweep import run_sweep
 
     scenarios, keys = [], []
     for height in heights:
@@ -325,7 +325,7 @@ def step_height_sweep(heights: Sequence[float] = SWEEP_HEIGHTS, executor=None, p
             scenario.name = f"{controller} h={height:g}"
             scenarios.append(scenario)
             keys.append((controller, float(height)))
-    table = sweep(scenarios, executor=executor, progress=progress, keep_results=True)
+    table = run_sweep(scenarios, executor=executor, progress=progress, keep_results=True)
     rows = []
     for (controller, height), scenario, result, error in zip(keys, scenarios, table["result"], table["error"]):
         if result is None:  # the run raised: a failure to cross, with the reason kept

@@ -270,14 +270,14 @@ def _controller_for(scenario: Scenario) -> Controller:
     )
 
 
-def simulate(scenario: Scenario | None = None, progress: bool | Any = False) -> SimulationResult:
+def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False) -> SimulationResult:
     """Run a scenario (the paper's by default) and return its result.
 
     Parameters
     ----------
     scenario : Scenario, optional
         The paper's (:func:`paper_scenario`) by default.
-    progress : bool or callable, optional
+    progress : bool or callable, optional, keyword-only
         True: a tqdm progress bar in simulated seconds, shown only once the run has taken
         more than a second. A callable is called as ``progress(samples_done, samples_total)``
         every 1000 samples and at the end.

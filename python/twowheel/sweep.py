@@ -1,6 +1,6 @@
 """Many scenarios at once, on a thread pool or any ``concurrent.futures.Executor``.
 
-:func:`sweep` runs each scenario with :func:`twowheel.simulate` (which releases the GIL for
+:func:`run_sweep` runs each scenario with :func:`twowheel.simulate` (which releases the GIL for
 the whole C++ run, so threads use every core) and returns a pandas DataFrame with one row of
 summary numbers per scenario, in input order. The executor is the default thread pool over the
 machine's cores, or any other: a ``ProcessPoolExecutor``, or a Dask distributed client's
@@ -13,6 +13,15 @@ does not depend on the executor or the number of workers, apart from the ``wall_
 overrides named by dotted paths into it, e.g. ``"options.duration"``,
 ``"controller.compliance.stiffness"``, ``"options.initial_q[1]"`` or
 ``"plant.actuators[0].torque_constant"``; the overridden values become columns of the table.
+
+The names: the function is :func:`run_sweep` (``tw.run_sweep``), and ``twowheel.sweep`` is this
+module, so ``tw.sweep.grid`` works. The function used to be called ``sweep`` and hid the module
+(``tw.sweep.grid`` raised AttributeError). Calling the module, ``tw.sweep(...)``, and calling
+``twowheel.sweep.sweep(...)`` still run :func:`run_sweep`, with a DeprecationWarning. The module
+keeps its name and the function got a new one because the other way round does not work:
+a module file kept at the old path ``twowheel/sweep.py`` would replace the package's ``sweep``
+attribute with itself when first imported, so ``tw.sweep`` would be a function or a module
+depending on what had been imported before.
 """
 
 from __future__ import annotations
@@ -24,7 +33,10 @@ import math
 import os
 import pickle
 import re
+import sys
 import time
+import types
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
@@ -32,9 +44,9 @@ import numpy as np
 
 from .simulation import Scenario, SimulationResult, simulate
 
-__all__ = ["ScenarioSet", "grid", "random_overrides", "set_path", "summarize", "sweep"]
+__all__ = ["ScenarioSet", "grid", "random_overrides", "run_sweep", "set_path", "summarize"]
 
-#: The summary columns of :func:`sweep`'s table, after ``name`` and the override columns.
+#: The summary columns of :func:`run_sweep`'s table, after ``name`` and the override columns.
 SUMMARY_COLUMNS = (
     "outcome",               # "completed", "fell" or "left_floor"
     "fell",                  # bool: |θ0| passed the fall angle
@@ -52,7 +64,7 @@ SUMMARY_COLUMNS = (
 
 
 class ScenarioSet(Sequence):
-    """Scenarios with the override values that made each, for :func:`sweep`'s columns.
+    """Scenarios with the override values that made each, for :func:`run_sweep`'s columns.
 
     Attributes
     ----------
@@ -279,9 +291,12 @@ def run_one(scenario: Scenario, keep_result: bool = False):
     return summary, result if keep_result else None
 
 
-def sweep(scenarios, executor: concurrent.futures.Executor | None = None, progress: bool = True,
-          keep_results: bool = False, workers: int | None = None):
+def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None, progress: bool = True,
+              keep_results: bool = False, workers: int | None = None):
     """Run many scenarios and tabulate them.
+
+    The scenarios are positional, the options keyword-only:
+    ``run_sweep(scenarios, workers=2, progress=False)``.
 
     Parameters
     ----------
@@ -347,3 +362,26 @@ def sweep(scenarios, executor: concurrent.futures.Executor | None = None, progre
     if keep_results:
         frame["result"] = pd.Series([result for _, result in outcomes], dtype=object)
     return frame
+
+
+def sweep(scenarios, *args, **options):
+    """Deprecated: :func:`run_sweep` under its old name (the same arguments, keyword-only options).
+
+    Warns with a DeprecationWarning, then runs :func:`run_sweep`.
+    """
+    warnings.warn("twowheel.sweep.sweep() is deprecated; call twowheel.run_sweep()",
+                  DeprecationWarning, stacklevel=2)
+    return run_sweep(scenarios, *args, **options)
+
+
+class _CallableModule(types.ModuleType):
+    """This module, callable as the function that once shadowed it: ``tw.sweep(scenarios)``
+    still runs a sweep (with a DeprecationWarning) while ``tw.sweep.grid`` reaches the module."""
+
+    def __call__(self, scenarios, *args, **options):
+        warnings.warn("calling twowheel.sweep(...) is deprecated: twowheel.sweep is the module; "
+                      "call twowheel.run_sweep(...)", DeprecationWarning, stacklevel=2)
+        return run_sweep(scenarios, *args, **options)  # options given positionally: its TypeError
+
+
+sys.modules[__name__].__class__ = _CallableModule

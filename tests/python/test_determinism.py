@@ -1,5 +1,5 @@
 """Determinism: the same scenario and seed give bitwise identical results in-process, in a
-fresh (spawned) process, on a thread pool and through sweep() with any number of workers."""
+fresh (spawned) process, on a thread pool and through run_sweep() with any number of workers."""
 
 import concurrent.futures
 import multiprocessing
@@ -56,6 +56,6 @@ def test_sweep_tables_do_not_depend_on_the_number_of_workers():
     base = noisy_scenario()
     base.options.duration = 0.3
     runs = random_overrides(base, 4, seed=3, **{"options.initial_q[1]": (-0.05, 0.05)})
-    one = tw.sweep(runs, workers=1, progress=False).drop(columns="wall_time")
-    two = tw.sweep(runs, workers=2, progress=False).drop(columns="wall_time")
+    one = tw.run_sweep(runs, workers=1, progress=False).drop(columns="wall_time")
+    two = tw.run_sweep(runs, workers=2, progress=False).drop(columns="wall_time")
     assert one.equals(two)

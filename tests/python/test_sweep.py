@@ -64,7 +64,7 @@ def test_set_path_rejects_unknown_fields_and_malformed_paths(path, error):
 def test_an_override_changes_the_outcome_and_the_base_is_untouched():
     base = short_paper(1.0)
     scenarios = grid(base, {"options.initial_q[1]": [0.0, 0.1]})
-    table = tw.sweep(scenarios, progress=False)
+    table = tw.run_sweep(scenarios, progress=False)
     assert list(table["options.initial_q[1]"]) == [0.0, 0.1]
     assert table["max_abs_body_angle"][1] > table["max_abs_body_angle"][0] + 0.04
     assert base.options.initial_q[1] == 0.05
@@ -93,16 +93,16 @@ def test_random_overrides_are_reproducible_within_their_ranges():
 def test_a_failing_run_is_reported_not_raised():
     bad = short_paper()
     bad.options.plant_step = 1e-12  # a million times below Ts = 1 ms: simulate raises ValueError
-    table = tw.sweep([short_paper(), bad], progress=False, workers=1)
+    table = tw.run_sweep([short_paper(), bad], progress=False, workers=1)
     assert pd.isna(table["error"][0]) and "plant_step" in table["error"][1]
     assert math.isnan(table["duration"][1])
 
 
 def test_sweep_rejects_a_single_scenario_and_workers_with_an_executor():
     with pytest.raises(TypeError):
-        tw.sweep(short_paper(), progress=False)
+        tw.run_sweep(short_paper(), progress=False)
     with concurrent.futures.ThreadPoolExecutor(1) as pool, pytest.raises(TypeError):
-        tw.sweep([short_paper()], executor=pool, workers=2, progress=False)
+        tw.run_sweep([short_paper()], executor=pool, workers=2, progress=False)
 
 
 # --- executors -------------------------------------------------------------------------------
@@ -118,7 +118,7 @@ def two_hundred():
 @pytest.fixture(scope="module")
 def threaded(two_hundred):
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        return tw.sweep(two_hundred, executor=pool, keep_results=True, progress=True)
+        return tw.run_sweep(two_hundred, executor=pool, keep_results=True, progress=True)
 
 
 def assert_same(table, reference):
@@ -147,7 +147,7 @@ def test_the_table_has_one_row_per_scenario_in_input_order(two_hundred, threaded
 
 
 def test_one_worker_gives_bitwise_the_same_table(two_hundred, threaded):
-    assert_same(tw.sweep(two_hundred, workers=1, keep_results=True, progress=False), threaded)
+    assert_same(tw.run_sweep(two_hundred, workers=1, keep_results=True, progress=False), threaded)
 
 
 def test_scenarios_sharing_one_environment_give_the_same_results_on_any_number_of_threads():
@@ -162,8 +162,8 @@ def test_scenarios_sharing_one_environment_give_the_same_results_on_any_number_o
         scenario.options.duration = 2.0 + 0.0625 * i
         scenarios.append(scenario)
     assert all(s.environment is shared for s in scenarios)
-    one = tw.sweep(scenarios, workers=1, keep_results=True, progress=False)
-    two = tw.sweep(scenarios, workers=2, keep_results=True, progress=False)
+    one = tw.run_sweep(scenarios, workers=1, keep_results=True, progress=False)
+    two = tw.run_sweep(scenarios, workers=2, keep_results=True, progress=False)
     for a, b in zip(one["result"], two["result"]):
         np.testing.assert_array_equal(a.q, b.q)
         np.testing.assert_array_equal(a.wheel_force, b.wheel_force)
@@ -175,7 +175,7 @@ def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, thread
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        table = tw.sweep(two_hundred, executor=client.get_executor(), keep_results=True,
+        table = tw.run_sweep(two_hundred, executor=client.get_executor(), keep_results=True,
                          progress=False)
     assert_same(table, threaded)
 
@@ -192,7 +192,7 @@ def test_two_threads_are_at_least_1_7_times_faster_than_one():
 
     def timed(**kwargs):
         start = time.perf_counter()
-        tw.sweep(scenarios, progress=False, **kwargs)
+        tw.run_sweep(scenarios, progress=False, **kwargs)
         return time.perf_counter() - start
 
     one = two = math.inf
