@@ -1,6 +1,7 @@
 """Times twowheel against the alternatives in one run on one machine and checks the targets.
 
-    python benchmarks/compare.py [--quick] [--json PATH] [--targets NAME,NAME] [--rtf-target X]
+    python benchmarks/compare.py [--quick] [--json PATH] [--report PATH] [--targets NAME,NAME]
+                                 [--rtf-target X] [--speedup-target X]
 
 Rows (best of N repeats each; see BEST_OF):
 
@@ -18,13 +19,23 @@ Rows (best of N repeats each; see BEST_OF):
   ``pin.aba`` on the model tests/python/test_pinocchio_crosscheck.py builds (the same robot as
   an unconstrained 6-joint tree);
 - the Python call overhead of ``forward_dynamics``: the Python call minus the C++ kernel's time
-  from ``kernels_benchmark`` (only when that binary is found, see --kernels-benchmark).
+  from ``kernels_benchmark`` (only when that binary is found, see --kernels-benchmark);
+- ``twowheel.run_sweep`` of 64 short paper scenarios (5 s each; 32 with ``--quick``) on one
+  worker and on a pool of two threads (only on a machine with at least 2 cores): the speed-up
+  from releasing the GIL for the C++ run.
 
 ``--quick`` simulates 1 s of the NumPy references instead of 10 s and multiplies by 10 (said in
 the table); the first second has no contact, which the slow references spend more steps on, so
 the quick estimate of their time is low and the ratios against them are conservative.
 
-Exit status 1 when a checked target is missed by more than NOISE_MARGIN.
+Exit status 1 when a checked target is missed by more than NOISE_MARGIN, 2 for bad arguments.
+``--report PATH`` judges the numbers of an earlier ``--json PATH`` again instead of measuring
+(other thresholds, other targets), which takes no time and does not depend on the machine.
+
+The targets are checked here and not in the test suite: a timing on a shared machine says as
+much about the neighbours as about the code, and a correct change must not fail its tests
+because another build was running. tests/python/test_compare.py only checks that this script
+runs and writes a well-formed report, and that a missed target gives exit status 1.
 """
 
 from __future__ import annotations
@@ -71,8 +82,19 @@ TARGETS = {
     "fd_vs_pinocchio": "forward dynamics no slower than Pinocchio's ABA (ratio pin.aba / ours >= 1)",
     "real_time_1000x": "10 s paper scenario at >= 1000x real time on one core",
     "vs_solve_ivp_50x": "10 s paper scenario >= 50x faster than NumPy + solve_ivp",
+    "sweep_two_threads_1_7x": "run_sweep on 2 threads >= 1.7x faster than on 1 worker (needs 2 cores)",
 }
-DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0}
+DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0,
+                      "sweep_two_threads_1_7x": 1.7}
+
+#: The sweep rows: runs of this many simulated seconds. A 5 s run is ~5 ms of C++ with the GIL
+#: released at the default 1 ms plant step, and the Python around each run, which holds the GIL,
+#: measured 0.5 ms, so Amdahl allows about 1.8x on 2 threads. 64 runs make a round last ~0.35 s,
+#: long enough for the pool's start-up not to count. (10 s runs would not do: their Python part
+#: measured 2.4 ms.)
+SWEEP_RUN_DURATION = 5.0
+SWEEP_RUNS = 64
+SWEEP_RUNS_QUICK = 32
 
 DURATION = 10.0  # s, the paper scenario
 
@@ -96,6 +118,32 @@ def best_of(run, repeats=BEST_OF):
 def per_call(statement, number, repeats=BEST_OF):
     """Minimum time per call of ``statement()`` over ``repeats`` loops of ``number`` calls, s."""
     return min(timeit.repeat(statement, number=number, repeat=repeats)) / number
+
+
+def sweep_seconds(quick: bool, rounds: int):
+    """Best wall time of ``run_sweep`` on 1 worker and on 2 threads, s, as (one, two).
+
+    The rounds interleave the two, so a neighbour's burst of load falls on both alike; the
+    minimum of each is kept, since load only ever adds time.
+    """
+    runs = SWEEP_RUNS_QUICK if quick else SWEEP_RUNS
+    base = tw.paper_scenario()
+    base.options.duration = SWEEP_RUN_DURATION
+    scenarios = tw.sweep.grid(base, {"options.initial_q[1]": list(np.linspace(-0.1, 0.1, runs))})
+
+    def timed(workers):
+        start = time.perf_counter()
+        table = tw.run_sweep(scenarios, workers=workers, progress=False)
+        seconds = time.perf_counter() - start
+        assert table["error"].isna().all(), table["error"].dropna().iloc[0]
+        return seconds
+
+    timed(2)  # warm-up: thread start-up and first-call costs
+    one = two = math.inf
+    for _ in range(rounds):
+        one = min(one, timed(1))
+        two = min(two, timed(2))
+    return runs, one, two
 
 
 def load_pinocchio_builder():
@@ -215,17 +263,24 @@ def measure(quick: bool, kernels_benchmark):
         rows.append({"name": "twowheel: forward_dynamics call overhead (Python - C++)",
                      "seconds": fd - kernel, "per": "call", "real_time_factor": None,
                      "note": f"C++ kernel {kernel * 1e9:.0f} ns (kernels_benchmark)"})
+    if (os.cpu_count() or 1) >= 2:
+        runs, one, two = sweep_seconds(quick, rounds=3 if quick else BEST_OF)
+        per = f"sweep of {runs} x {SWEEP_RUN_DURATION:g} s runs"
+        rows.append({"name": "twowheel: run_sweep, 1 worker", "seconds": one, "per": per,
+                     "real_time_factor": None, "note": ""})
+        rows.append({"name": "twowheel: run_sweep, 2 threads", "seconds": two, "per": per,
+                     "real_time_factor": None, "note": f"speed-up {one / two:.2f}"})
     return rows
 
 
 def ratios(rows):
-    """Each row's time relative to the package's row of the same kind ("x slower")."""
-    by_name = {r["name"]: r for r in rows}
-    package = rows[0]["seconds"]
-    fd = by_name["twowheel: RobotModel.forward_dynamics (Python call)"]["seconds"]
+    """Each row's time relative to the package's first row of the same kind ("x slower"): the
+    paper scenario, forward_dynamics, or the sweep on one worker."""
+    first_of_kind = {}
     for r in rows:
-        r["ratio"] = r["seconds"] / (package if r["per"] == "10 s scenario" else fd)
-    return by_name
+        first_of_kind.setdefault(r["per"], r["seconds"])
+        r["ratio"] = r["seconds"] / first_of_kind[r["per"]]
+    return {r["name"]: r for r in rows}
 
 
 def evaluate_targets(rows, thresholds, margin):
@@ -233,18 +288,23 @@ def evaluate_targets(rows, thresholds, margin):
     package = rows[0]
     pin_row = by_name.get("Pinocchio: pin.aba (Python call)")
     ivp_row = next(r for r in rows if r["name"].startswith("NumPy reference + solve_ivp"))
+    one, two = by_name.get("twowheel: run_sweep, 1 worker"), by_name.get("twowheel: run_sweep, 2 threads")
     values = {
         "fd_vs_pinocchio": None if pin_row is None else pin_row["ratio"],
         "real_time_1000x": package["real_time_factor"],
         "vs_solve_ivp_50x": ivp_row["ratio"],
+        "sweep_two_threads_1_7x": None if one is None or two is None else one["seconds"] / two["seconds"],
     }
+    # Targets that cannot apply on this machine: not measured, and not a miss.
+    not_applicable = {"sweep_two_threads_1_7x": "needs 2 cores"} if values["sweep_two_threads_1_7x"] is None else {}
     results = {}
     for name, threshold in thresholds.items():
         value = values[name]
         met = value is not None and value >= threshold
         within_noise = value is not None and value >= threshold / (1.0 + margin)
         results[name] = {"description": TARGETS[name], "value": value, "threshold": threshold,
-                         "met": met, "passed_with_margin": within_noise}
+                         "met": met, "passed_with_margin": within_noise or name in not_applicable,
+                         "not_applicable": not_applicable.get(name)}
     return results
 
 
@@ -276,7 +336,8 @@ def print_table(rows, targets, machine, quick):
     print()
     for name, t in targets.items():
         value = "n/a" if t["value"] is None else f"{t['value']:.3g}"
-        status = "met" if t["met"] else ("within noise margin" if t["passed_with_margin"] else "MISSED")
+        status = ("met" if t["met"] else f"not applicable ({t['not_applicable']})" if t["not_applicable"]
+                  else "within noise margin" if t["passed_with_margin"] else "MISSED")
         print(f"target {name}: {value} vs >= {t['threshold']:g} -> {status}  ({t['description']})")
 
 
@@ -285,11 +346,16 @@ def main(argv=None):
     parser.add_argument("--quick", action="store_true",
                         help="simulate 1 s of the NumPy references and scale (whole run < 60 s)")
     parser.add_argument("--json", type=Path, help="write the numbers to this file")
+    parser.add_argument("--report", type=Path, help="judge the rows of an earlier --json file "
+                        "instead of measuring")
     parser.add_argument("--targets", default=",".join(TARGETS),
                         help="comma-separated targets whose miss fails the run (default: all; "
                              f"'' for none): {', '.join(TARGETS)}")
     parser.add_argument("--rtf-target", type=float, default=DEFAULT_THRESHOLDS["real_time_1000x"],
                         help="real-time factor the paper scenario must reach (default 1000)")
+    parser.add_argument("--speedup-target", type=float,
+                        default=DEFAULT_THRESHOLDS["sweep_two_threads_1_7x"],
+                        help="speed-up of run_sweep on 2 threads over 1 worker (default 1.7)")
     parser.add_argument("--margin", type=float, default=NOISE_MARGIN,
                         help=f"noise margin, a fraction (default {NOISE_MARGIN})")
     parser.add_argument("--kernels-benchmark", help="path of the kernels_benchmark binary "
@@ -300,16 +366,30 @@ def main(argv=None):
     if unknown:
         parser.error(f"unknown targets {unknown}; choose from {list(TARGETS)}")
 
-    machine = machine_description()
-    rows = measure(args.quick, find_kernels_benchmark(args.kernels_benchmark))
-    ratios(rows)
-    thresholds = dict(DEFAULT_THRESHOLDS, real_time_1000x=args.rtf_target)
-    targets = evaluate_targets(rows, thresholds, args.margin)
-    print_table(rows, targets, machine, args.quick)
+    for name in ("rtf_target", "speedup_target", "margin"):
+        value = getattr(args, name)
+        if math.isnan(value) or value < 0:
+            parser.error(f"--{name.replace('_', '-')} must be a number >= 0, got {value!r}")
+    thresholds = dict(DEFAULT_THRESHOLDS, real_time_1000x=args.rtf_target,
+                      sweep_two_threads_1_7x=args.speedup_target)
+    if args.report is not None:
+        try:
+            earlier = json.loads(args.report.read_text(encoding="utf-8"))
+            machine, quick, rows = earlier["machine"], earlier["quick"], earlier["rows"]
+            targets = evaluate_targets(rows, thresholds, args.margin)
+        except (OSError, ValueError, KeyError, TypeError, IndexError, StopIteration) as error:
+            parser.error(f"--report {str(args.report)!r} is not a report of this script: "
+                         f"{type(error).__name__}: {error}")
+    else:
+        machine, quick = machine_description(), args.quick
+        rows = measure(args.quick, find_kernels_benchmark(args.kernels_benchmark))
+        ratios(rows)
+        targets = evaluate_targets(rows, thresholds, args.margin)
+    print_table(rows, targets, machine, quick)
     failed = [name for name in checked if not targets[name]["passed_with_margin"]]
     if args.json:
         args.json.write_text(json.dumps(
-            {"machine": machine, "quick": args.quick, "margin": args.margin, "rows": rows,
+            {"machine": machine, "quick": quick, "margin": args.margin, "rows": rows,
              "targets": targets, "checked": checked, "failed": failed}, indent=2))
     if failed:
         print(f"FAILED targets (beyond the {args.margin:.0%} noise margin): {', '.join(failed)}")

@@ -14,13 +14,17 @@ STRICT = os.environ.get("TWOWHEEL_STRICT") == "1"
 # Property tests draw the same examples on every run (derandomize), so a run of the suite is
 # reproducible and CI cannot turn red on a new random draw; HYPOTHESIS_PROFILE=explore draws
 # fresh random examples, more of them, to look for new failures (add what it finds as @example).
+# Neither profile times the examples (no deadline, no too_slow health check): on a loaded
+# machine a slow example is the neighbours' doing, not a failure of the code.
 try:
+    from hypothesis import HealthCheck as _HealthCheck
     from hypothesis import settings as _hypothesis_settings
 except ImportError:  # the numpy-1 run installs hypothesis too; this is for a minimal install
     _hypothesis_settings = None
 if _hypothesis_settings is not None:
-    _hypothesis_settings.register_profile("reproducible", derandomize=True)
-    _hypothesis_settings.register_profile("explore", derandomize=False, max_examples=2000)
+    _untimed = {"deadline": None, "suppress_health_check": [_HealthCheck.too_slow]}
+    _hypothesis_settings.register_profile("reproducible", derandomize=True, **_untimed)
+    _hypothesis_settings.register_profile("explore", derandomize=False, max_examples=2000, **_untimed)
     _hypothesis_settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "reproducible"))
 
 
@@ -46,8 +50,7 @@ def rng():
 # memory access is checked) or spend their time in numpy rather than in twowheel are `slow`.
 SANITIZED = os.environ.get("TWOWHEEL_SANITIZED") == "1"
 _SLOW_UNDER_SANITIZERS = (
-    "test_compare.py::",  # timings and the NumPy reference's own RK4 loop
-    "test_sweep.py::test_two_threads_are_at_least_1_7_times_faster_than_one",
+    "test_compare.py::",  # compare.py's timings and the NumPy reference's own RK4 loop
     "test_sweep.py::test_a_dask_process_cluster_gives_bitwise_the_same_table",
 )
 

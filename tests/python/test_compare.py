@@ -2,10 +2,14 @@
 
 The reference (benchmarks/numpy_reference.py) is checked against twowheel.simulate on the paper
 plant with the same state-feedback controller on both sides, so the timings compare the same
-computation. Then ``compare.py --quick`` runs once and its exit status and JSON are checked.
+computation. Then ``compare.py --quick`` runs once, with no target checked, and its JSON is
+checked for form; the verdicts on its targets are judged from that report against thresholds
+that any machine meets or none can. The speed targets themselves are compare.py's to check (its
+own exit status): no test here passes or fails with the machine's load.
 """
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -71,49 +75,88 @@ def test_solve_ivp_reference_agrees_with_the_fixed_step_loop(setup, package_run)
     np.testing.assert_allclose(run.q, package_run.q[:n], rtol=0, atol=1e-6)
 
 
-#: Rounds of compare.py --quick before the targets count as missed. The machine is shared: in
-#: one CI run every row of a round came out 20-55 % slower than usual (the paper scenario 13 ms
-#: against 9.5-9.8 ms in the rounds before and after), which no margin on a single round covers.
-#: Load only ever adds time, so the best round is what the code can do; a real regression (2x)
-#: fails all three.
-ROUNDS = 3
-
-
 @pytest.fixture(scope="module")
 def quick_report(tmp_path_factory):
+    """compare.py --quick with no target checked: its verdict cannot depend on the machine.
+
+    The timeout only guards against a hang (a quick run takes ~30 s on an idle 2-core machine).
+    """
     path = tmp_path_factory.mktemp("compare") / "compare.json"
-    checked = "fd_vs_pinocchio,real_time_1000x,vs_solve_ivp_50x"
-    for _ in range(ROUNDS):
-        completed = subprocess.run(
-            [sys.executable, str(BENCHMARKS / "compare.py"), "--quick", "--json", str(path),
-             "--targets", checked],
-            capture_output=True, text=True, timeout=120,
-        )
-        print(completed.stdout, completed.stderr)
-        if completed.returncode == 0:
-            break
-    return completed, json.loads(path.read_text())
+    completed = subprocess.run(
+        [sys.executable, str(BENCHMARKS / "compare.py"), "--quick", "--json", str(path), "--targets", ""],
+        capture_output=True, text=True, timeout=900,
+    )
+    print(completed.stdout, completed.stderr)
+    return completed, path
 
 
-def test_compare_quick_meets_the_checked_targets(quick_report):
-    completed, report = quick_report
+def judge(report_path, *arguments):
+    """compare.py judging an earlier report again (no measuring): (exit status, stdout)."""
+    completed = subprocess.run(
+        [sys.executable, str(BENCHMARKS / "compare.py"), "--report", str(report_path), *arguments],
+        capture_output=True, text=True, timeout=120,
+    )
+    return completed.returncode, completed.stdout + completed.stderr
+
+
+def test_compare_quick_runs_and_writes_a_well_formed_report(quick_report):
+    completed, path = quick_report
     assert completed.returncode == 0, completed.stdout + completed.stderr
-    assert report["quick"] and report["failed"] == []
-    assert report["checked"] == ["fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x"]
-    for name in report["checked"]:
-        target = report["targets"][name]
-        assert target["passed_with_margin"], (name, target)
+    report = json.loads(path.read_text())
+    assert report["quick"] is True and report["checked"] == [] and report["failed"] == []
+    assert set(report["machine"]) >= {"cpu", "cores", "python", "numpy", "twowheel"}
     names = [row["name"] for row in report["rows"]]
+    assert names[0] == "twowheel: paper scenario (PaperController, C++)"
     assert any(n.startswith("NumPy reference + solve_ivp") for n in names)
     assert "Pinocchio: pin.aba (Python call)" in names
+    if (report["machine"]["cores"] or 1) >= 2:
+        assert {"twowheel: run_sweep, 1 worker", "twowheel: run_sweep, 2 threads"} <= set(names)
+    for row in report["rows"]:
+        assert set(row) >= {"name", "seconds", "per", "real_time_factor", "ratio", "note"}
+        if "overhead" not in row["name"]:  # a difference of two timings may come out < 0
+            assert math.isfinite(row["seconds"]) and row["seconds"] > 0, row
+    assert report["rows"][0]["ratio"] == 1.0
+    paper = report["rows"][0]
+    assert paper["real_time_factor"] == pytest.approx(10.0 / paper["seconds"], rel=1e-12)
+    # Every target is reported, each with a value, its threshold and a verdict.
+    assert set(report["targets"]) == {"fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x",
+                                      "sweep_two_threads_1_7x"}
+    for name, target in report["targets"].items():
+        assert isinstance(target["met"], bool) and isinstance(target["passed_with_margin"], bool), name
+        assert target["threshold"] > 0 and target["description"]
+        assert target["value"] is None or math.isfinite(target["value"]), (name, target)
+        if target["value"] is not None:
+            assert target["met"] == (target["value"] >= target["threshold"])
+    assert report["targets"]["real_time_1000x"]["value"] == paper["real_time_factor"]
+    for name in report["targets"]:
+        assert f"target {name}:" in completed.stdout
 
 
 def test_compare_exits_nonzero_when_a_target_is_missed(quick_report):
-    # The same report judged against an unreachable threshold: compare.py must fail.
-    completed = subprocess.run(
-        [sys.executable, str(BENCHMARKS / "compare.py"), "--quick", "--targets",
-         "real_time_1000x", "--rtf-target", "1e9"],
-        capture_output=True, text=True, timeout=120,
-    )
-    assert completed.returncode == 1
-    assert "FAILED targets" in completed.stdout and "real_time_1000x" in completed.stdout
+    # The same report judged again: against a threshold no finite time can meet it fails,
+    # against one every time meets it passes. Neither verdict depends on the machine.
+    _, path = quick_report
+    status, out = judge(path, "--targets", "real_time_1000x", "--rtf-target", "inf")
+    assert status == 1, out
+    assert "FAILED targets" in out and "real_time_1000x" in out
+    status, out = judge(path, "--targets", "real_time_1000x", "--rtf-target", "0")
+    assert status == 0, out
+    assert "FAILED" not in out and "target real_time_1000x:" in out
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["--targets", "fastest"], "unknown targets"),
+    (["--rtf-target", "nan"], "--rtf-target must be a number >= 0"),
+    (["--speedup-target", "-1"], "--speedup-target must be a number >= 0"),
+])
+def test_compare_refuses_bad_arguments(quick_report, arguments, message):
+    _, path = quick_report
+    status, out = judge(path, *arguments)
+    assert status == 2 and message in out, out
+
+
+def test_compare_refuses_a_report_that_is_not_one(tmp_path):
+    path = tmp_path / "not_a_report.json"
+    path.write_text('{"rows": []}')
+    status, out = judge(path)
+    assert status == 2 and "not a report of this script" in out and "not_a_report.json" in out, out

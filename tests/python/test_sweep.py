@@ -1,17 +1,16 @@
 """twowheel.sweep: overrides reach the scenario, and the table does not depend on the executor.
 
 200 short scenarios run on a thread pool of 2, on one worker and on a Dask LocalCluster of two
-processes, and give bitwise the same summaries and trajectories; on 2 cores the thread pool is
-at least 1.7x faster than one worker, since simulate() releases the GIL for the C++ run.
+processes, and give bitwise the same summaries and trajectories. How much faster the threads
+are is measured by benchmarks/compare.py (target sweep_two_threads_1_7x), not here: a speed-up
+on a shared machine depends on the neighbours' load.
 """
 
 import concurrent.futures
 import copy
 import dataclasses
 import math
-import os
 import pickle
-import time
 
 import numpy as np
 import pandas as pd
@@ -178,29 +177,3 @@ def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, thread
         table = tw.run_sweep(two_hundred, executor=client.get_executor(), keep_results=True,
                          progress=False)
     assert_same(table, threaded)
-
-
-@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
-def test_two_threads_are_at_least_1_7_times_faster_than_one():
-    # 5 s runs (~10 ms of C++ each at the default 1 ms plant step, the GIL released; the Python
-    # around each run, which holds it, measured 0.5 ms, so Amdahl allows 1.9), so the pool's
-    # overhead is small. 64 of them make a round last ~0.7 s, as 24 did at the earlier 0.25 ms
-    # step (~27 ms each). (10 s runs would not do: their Python part measured 2.4 ms.) The CI machine has 2 cores shared with other jobs: a neighbour's
-    # compile takes a core for seconds and only ever slows the 2-thread run, so the best times
-    # over up to 5 interleaved rounds are compared (stopping once the target is reached).
-    scenarios = grid(short_paper(5.0), {"options.initial_q[1]": list(np.linspace(-0.1, 0.1, 64))})
-
-    def timed(**kwargs):
-        start = time.perf_counter()
-        tw.run_sweep(scenarios, progress=False, **kwargs)
-        return time.perf_counter() - start
-
-    one = two = math.inf
-    for _ in range(5):
-        one = min(one, timed(workers=1))
-        two = min(two, timed(workers=2))
-        if one / two >= 1.7:
-            break
-    print(f"64 runs of 5 s: 1 worker {one:.3f} s, 2 threads {two:.3f} s, speedup {one / two:.2f}, "
-          f"load average {os.getloadavg()}")
-    assert one / two >= 1.7
