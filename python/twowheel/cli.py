@@ -1,18 +1,75 @@
-"""The ``twowheel`` command line."""
+"""The ``twowheel`` command line.
+
+Errors are one line on stderr, ``twowheel <command>: error: <message>``, with exit status 2 and
+no traceback: a bad value (ValueError) names the argument and the value; a file that cannot be
+read or written (any OSError: a missing input, an output folder that is a file or not writable,
+a figure path that is a folder) names the path. Output folders and figure paths are checked
+before the run, so a long run is not wasted on a path that cannot be written. A figure's format
+is the suffix of its own file name (``--plot run.v2/fit`` writes PNG, the default, to ``fit``
+in the folder ``run.v2``).
+"""
 
 from __future__ import annotations
 
 import argparse
+import errno
 import sys
+import tempfile
 from pathlib import Path
 
 from .simulation import paper_scenario
 
 
+def _output_folder(path: str | Path) -> Path:
+    """``path`` as a folder that exists and takes new files (created if needed), else OSError
+    naming it."""
+    folder = Path(path)
+    if folder.exists() and not folder.is_dir():
+        raise NotADirectoryError(errno.ENOTDIR, "exists and is not a folder", str(folder))
+    folder.mkdir(parents=True, exist_ok=True)
+    # Writing is the only reliable test (os.access says yes to root, also on read-only mounts).
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as error:  # it names the temporary file; the user knows the folder
+        raise type(error)(error.errno, f"cannot create files in this folder: {error.strerror}", str(folder)) from None
+    return folder
+
+
+def _output_file(path: str | Path) -> Path:
+    """``path`` as a file that can be written: not a folder, in a folder that takes new files."""
+    target = Path(path)
+    if target.is_dir():
+        raise IsADirectoryError(errno.EISDIR, "is a folder, not a file", str(target))
+    _output_folder(target.parent)
+    return target
+
+
+def _figure_format(path: Path) -> str:
+    """The figure format from the file's own suffix (PNG without one), checked against what
+    matplotlib can write; ValueError naming the path otherwise."""
+    from matplotlib.figure import Figure
+
+    fmt = path.suffix[1:].lower() or "png"
+    supported = Figure().canvas.get_supported_filetypes()
+    if fmt not in supported:
+        raise ValueError(f"{path}: unknown figure format {fmt!r} (from the file's suffix); "
+                         f"use one of {', '.join(sorted(supported))}")
+    return fmt
+
+
+def _os_error_message(error: OSError) -> str:
+    """``"<path>: <reason>"`` on one line. ``os.replace(tmp, target)`` names both paths: the
+    target is the one the user gave, the first a temporary file beside it."""
+    path = error.filename2 if error.filename2 is not None else error.filename
+    reason = error.strerror or str(error).splitlines()[0]
+    return f"{path}: {reason}" if path is not None else reason
+
+
 def _demo(args: argparse.Namespace) -> int:
     from .demo import free_fall, plot_free_fall
 
-    out = Path(args.out)
+    out = _output_folder(args.out)
     _run_and_report(paper_scenario(), out, "demo_paper_scenario")
     result = free_fall(tilt=args.tilt, duration=args.duration)
     print()
@@ -70,7 +127,7 @@ def _simulate(args: argparse.Namespace) -> int:
     from .scenario_file import load_scenario
 
     scenario = load_scenario(args.scenario)
-    _run_and_report(scenario, Path(args.out), Path(args.scenario).stem)
+    _run_and_report(scenario, _output_folder(args.out), Path(args.scenario).stem)
     return 0
 
 
@@ -91,7 +148,7 @@ def _animate(args: argparse.Namespace) -> int:
         options.duration = args.duration
         scenario.options = options
     result = simulate(scenario, progress=True)
-    path = Path(args.out) if args.out else Path(f"{stem}.gif")
+    path = _output_file(args.out if args.out else f"{stem}.gif")
     animate(result, scenario, path, fps=args.fps, speed=args.speed, progress=True)
     print(f"Scenario {scenario.name!r}: {result.outcome} after {result.time[-1]:.2f} s; animation: {path}")
     return 0
@@ -100,7 +157,7 @@ def _animate(args: argparse.Namespace) -> int:
 def _reproduce(args: argparse.Namespace) -> int:
     from .reproduce import reproduce
 
-    summary = reproduce(args.out, format=args.format, experiment=not args.no_experiment,
+    summary = reproduce(_output_folder(args.out), format=args.format, experiment=not args.no_experiment,
                         progress=True, log=lambda line: print(line, flush=True))
     paper = summary["paper_simulation"]
     print(f"Paper simulation: {paper['outcome']}; peak environment torque {paper['peak_environment_torque_Nm']:.2f} N·m, "
@@ -123,6 +180,10 @@ def _fit_friction(args: argparse.Namespace) -> int:
     from .friction import fit_friction, load_friction_data
 
     data = load_friction_data(args.data)
+    plot = None
+    if args.plot:
+        _figure_format(Path(args.plot))
+        plot = _output_file(args.plot)
     fit = fit_friction(data, directions=args.directions, loss=args.loss, stribeck=args.stribeck)
     if args.json:
         print(json.dumps(fit.to_dict(), indent=2))
@@ -135,14 +196,16 @@ def _fit_friction(args: argparse.Namespace) -> int:
                 print(f"  {name:<12} {value:12.6g} ± {error:.3g} {unit}")
         if fit.stribeck:
             print(f"  stribeck     {fit.stribeck}")
-    if args.plot:
-        _plot_friction(data, fit, args.plot)
+    if plot is not None:
+        _plot_friction(data, fit, plot)
         if not args.json:
-            print(f"Figure: {args.plot}")
+            print(f"Figure: {plot}")
     return 0
 
 
-def _plot_friction(data, fit, path) -> None:
+def _plot_friction(data, fit, path: Path) -> None:
+    """Data and fit, torque (N·m) against velocity (rad/s), written to ``path`` in the format of
+    its suffix (PNG without one)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -163,7 +226,7 @@ def _plot_friction(data, fit, path) -> None:
     ax.set_title("Coulomb + viscous friction per direction")
     ax.legend()
     with atomic_path(path) as tmp:
-        fig.savefig(tmp, format=str(path).rsplit(".", 1)[-1] if "." in str(path) else "png", dpi=120)
+        fig.savefig(tmp, format=_figure_format(path), dpi=120)
     plt.close(fig)
 
 
@@ -197,7 +260,8 @@ def build_parser() -> argparse.ArgumentParser:
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")
     fit.add_argument("--json", action="store_true", help="print the fit as JSON")
-    fit.add_argument("--plot", metavar="FIG", help="write a figure of data and fit (png, pdf, svg)")
+    fit.add_argument("--plot", metavar="FIG", help="write a figure of data and fit, in the format of "
+                     "its suffix (png, pdf, svg, ...; png without one)")
     fit.add_argument("--loss", choices=("huber", "linear"), default="huber", help="default: %(default)s")
     fit.add_argument("--directions", choices=("both", "positive", "negative"), default="both")
     fit.add_argument("--stribeck", action="store_true", help="also fit a Stribeck term")
@@ -211,6 +275,9 @@ def main(argv: list[str] | None = None) -> int:
         return args.handler(args)
     except ValueError as error:
         print(f"twowheel {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except OSError as error:
+        print(f"twowheel {args.command}: error: {_os_error_message(error)}", file=sys.stderr)
         return 2
 
 

@@ -1,8 +1,15 @@
 """The command line: demo, simulate, errors."""
 
+import errno
 import json
+import os
 import shutil
 import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
 
 from twowheel.cli import main
 
@@ -56,3 +63,122 @@ def test_animate_writes_a_gif_of_a_scenario_file(tmp_path, capsys):
     assert oct(out.stat().st_mode & 0o777) != oct(0o600), "written with mkstemp's private mode"
     assert main(["animate", str(scenario), "--out", str(tmp_path / "x.gif"), "--fps", "-1"]) == 2
     assert "fps" in capsys.readouterr().err
+
+
+# --- errors from the file system: one line naming the path, exit status 2 (issue 17, item 6) --
+# Each runs the command line in a subprocess, as a user would, and reads its stderr whole.
+FRICTION_CSV = "velocity,torque\n-2,-1.5\n-1,-1.3\n-0.5,-1.2\n0.5,1.2\n1,1.3\n2,1.5\n"
+
+
+def run_cli(*arguments, cwd):
+    return subprocess.run([sys.executable, "-m", "twowheel.cli", *map(str, arguments)],
+                          capture_output=True, text=True, cwd=cwd, timeout=600,
+                          env={**os.environ, "MPLBACKEND": "Agg"})
+
+
+def assert_one_line_error(completed, command, *fragments):
+    err = completed.stderr
+    assert completed.returncode == 2, (completed.returncode, completed.stdout, err)
+    assert "Traceback" not in err and err.count("\n") == 1, err
+    assert err.startswith(f"twowheel {command}: error: "), err
+    for fragment in fragments:
+        assert str(fragment) in err, (fragment, err)
+
+
+@pytest.fixture
+def short_toml(tmp_path):
+    path = tmp_path / "short.toml"
+    path.write_text("[simulation]\nduration = 0.1\n")
+    return path
+
+
+@pytest.fixture
+def friction_csv(tmp_path):
+    path = tmp_path / "stand.csv"
+    path.write_text(FRICTION_CSV)
+    return path
+
+
+@pytest.fixture
+def unwritable_folder(tmp_path):
+    """A folder in which no file can be created, also for root (which chmod does not stop)."""
+    folder = tmp_path / "read-only"
+    folder.mkdir()
+    folder.chmod(0o555)
+    candidates = [folder, Path("/sys/kernel")]
+    try:
+        for candidate in candidates:
+            try:
+                with tempfile.TemporaryFile(dir=candidate):
+                    pass
+            except OSError:
+                yield candidate
+                return
+        pytest.skip("no folder here refuses new files (root without a read-only /sys)")
+    finally:
+        folder.chmod(0o755)
+
+
+@pytest.mark.parametrize("command", ["simulate", "demo", "reproduce"])
+def test_an_output_folder_that_is_a_file_is_named(tmp_path, short_toml, command):
+    taken = tmp_path / "taken"
+    taken.write_text("not a folder")
+    arguments = [short_toml] if command == "simulate" else []
+    completed = run_cli(command, *arguments, "--out", taken, cwd=tmp_path)
+    assert_one_line_error(completed, command, taken, "not a folder")
+    assert taken.read_text() == "not a folder"
+    # A folder below a file: the error names the folder asked for.
+    completed = run_cli(command, *arguments, "--out", taken / "sub", cwd=tmp_path)
+    assert_one_line_error(completed, command, taken / "sub", "Not a directory")
+
+
+def test_an_output_folder_that_is_not_writable_is_named(tmp_path, short_toml, unwritable_folder):
+    completed = run_cli("simulate", short_toml, "--out", unwritable_folder, cwd=tmp_path)
+    assert_one_line_error(completed, "simulate", unwritable_folder)
+    assert "denied" in completed.stderr.lower() or "read-only" in completed.stderr.lower()
+    gif = unwritable_folder / "run.gif"
+    completed = run_cli("animate", short_toml, "--out", gif, cwd=tmp_path)
+    assert_one_line_error(completed, "animate", unwritable_folder)
+
+
+def test_a_figure_or_gif_path_that_is_a_folder_is_named(tmp_path, short_toml, friction_csv):
+    folder = tmp_path / "fit.png"
+    folder.mkdir()
+    completed = run_cli("fit-friction", friction_csv, "--plot", folder, cwd=tmp_path)
+    assert_one_line_error(completed, "fit-friction", folder, "is a folder")
+    gif = tmp_path / "run.gif"
+    gif.mkdir()
+    completed = run_cli("animate", short_toml, "--out", gif, cwd=tmp_path)
+    assert_one_line_error(completed, "animate", gif, "is a folder")
+
+
+@pytest.mark.parametrize("command", ["simulate", "animate", "fit-friction"])
+def test_a_missing_input_is_named(tmp_path, command):
+    missing = tmp_path / "nowhere" / ("data.csv" if command == "fit-friction" else "run.toml")
+    completed = run_cli(command, missing, cwd=tmp_path)
+    assert_one_line_error(completed, command, missing)
+
+
+def test_the_figure_format_is_the_files_own_suffix(tmp_path, friction_csv):
+    # The folder's dot is not the file's suffix: "run.v2/fit" is a PNG called "fit".
+    completed = run_cli("fit-friction", friction_csv, "--plot", "run.v2/fit", cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    assert (tmp_path / "run.v2" / "fit").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    completed = run_cli("fit-friction", friction_csv, "--plot", "run.v2/fit.svg", cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    assert b"<svg" in (tmp_path / "run.v2" / "fit.svg").read_bytes()[:500]
+    completed = run_cli("fit-friction", friction_csv, "--plot", "out.d/fit.xyz", cwd=tmp_path)
+    assert_one_line_error(completed, "fit-friction", "fit.xyz", "unknown figure format 'xyz'")
+    assert not (tmp_path / "out.d").exists(), "nothing is written for a refused figure"
+
+
+def test_an_os_error_during_the_run_is_one_line_naming_the_target(monkeypatch, capsys):
+    # os.replace(temporary, target) fails naming both: the message names the user's target.
+    from twowheel import cli
+
+    def fails(args):
+        raise IsADirectoryError(errno.EISDIR, "Is a directory", "/out/.fit.png.x.tmp", None, "/out/fit.png")
+
+    monkeypatch.setattr(cli, "_demo", fails)  # build_parser binds the handler when main calls it
+    assert cli.main(["demo"]) == 2
+    assert capsys.readouterr().err == "twowheel demo: error: /out/fit.png: Is a directory\n"
