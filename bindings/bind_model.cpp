@@ -14,8 +14,9 @@ namespace twowheel::bindings {
 
 void bind_model(py::module_& m) {
   py::class_<RobotModel> cls(m, "RobotModel", R"doc(
-Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot on a flat
-floor, rolling without slip (paper eq. (1)-(4)).
+Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot rolling without
+slip (paper eq. (1)-(4)): on the flat floor by default, on a floor profile through the overloads
+that take the axle's ``CentrePathPoint`` (``CentrePath.at``).
 
 Coordinates ``q = (θw, θ0, θ1, θ2, θ3)``, rad: θw the wheel angle relative to the body (the
 motor's encoder), θ0 the passive body angle from the vertical, θ1..θ3 the arm joints each

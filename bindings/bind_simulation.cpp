@@ -400,7 +400,9 @@ float
     N, +X.
 )doc");
 
-  py::classh<FreeFloor, Environment>(m, "FreeFloor", "A flat floor with nothing on it.")
+  py::classh<FreeFloor, Environment>(m, "FreeFloor",
+                                     "No environment force: the wheel meets only the floor (the "
+                                     "scenario's FloorProfile, flat by default).")
       .def(py::init<>())
       .def(py::pickle([](const FreeFloor&) { return py::tuple(); },
                       [](const py::tuple&) { return FreeFloor(); }));
@@ -561,8 +563,8 @@ the fault.
       "Raise ValueError naming the first invalid field.");
 
   StructBinder<SimulationOptions> options(m, "SimulationOptions", R"doc(
-Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
-state, sensor noise and sensor faults of a run.
+Duration, largest RK4 plant step (each sample interval takes ceil(Ts / plant_step) equal steps),
+fall limit, initial state, sensor noise and sensor faults of a run.
 )doc");
   options
       .field("duration", &SimulationOptions::duration, "s.")

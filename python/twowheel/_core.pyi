@@ -174,8 +174,9 @@ class RobotParams:
         ...
 class RobotModel:
     """
-    Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot on a flat
-    floor, rolling without slip (paper eq. (1)-(4)).
+    Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot rolling without
+    slip (paper eq. (1)-(4)): on the flat floor by default, on a floor profile through the overloads
+    that take the axle's ``CentrePathPoint`` (``CentrePath.at``).
     
     Coordinates ``q = (θw, θ0, θ1, θ2, θ3)``, rad: θw the wheel angle relative to the body (the
     motor's encoder), θ0 the passive body angle from the vertical, θ1..θ3 the arm joints each
@@ -2038,7 +2039,7 @@ class Environment:
         """
 class FreeFloor(Environment):
     """
-    A flat floor with nothing on it.
+    No environment force: the wheel meets only the floor (the scenario's FloorProfile, flat by default).
     """
     def __getstate__(self) -> tuple:
         ...
@@ -2307,8 +2308,8 @@ class SensorFault:
         ...
 class SimulationOptions:
     """
-    Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
-    state, sensor noise and sensor faults of a run.
+    Duration, largest RK4 plant step (each sample interval takes ceil(Ts / plant_step) equal steps),
+    fall limit, initial state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SimulationOptions:

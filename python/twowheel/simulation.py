@@ -3,8 +3,9 @@
 A :class:`Scenario` is plain data (it pickles): the plant, the controller (a
 :class:`PaperControllerConfig` or any :class:`Controller`, including a Python subclass), the
 environment and the run options. :func:`simulate` runs it in C++ with the GIL released and
-returns a :class:`SimulationResult` whose signals are owned numpy arrays sampled at the
-controller's sample time.
+returns a :class:`SimulationResult` whose signals are numpy arrays sampled at the controller's
+sample time: views of the run's own log (no copy), or computed from it; no other result shares
+their memory.
 """
 
 from __future__ import annotations
@@ -93,7 +94,10 @@ def paper_scenario() -> Scenario:
 
 @dataclasses.dataclass
 class SimulationResult:
-    """Signals of one run, sampled at t_k = k·Ts (rows), as owned numpy arrays.
+    """Signals of one run, sampled at t_k = k·Ts (rows): numpy views of the run's own log.
+
+    ``wheel_position``, ``wedged`` and ``wheel_force_estimate`` are computed from the log; the
+    other arrays view it without a copy. No other result shares either.
 
     Attributes
     ----------

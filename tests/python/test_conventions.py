@@ -10,6 +10,7 @@ import importlib
 import inspect
 import warnings
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -94,3 +95,25 @@ def test_the_deprecated_call_still_checks_its_arguments():
     with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="workers must be >= 1, got 0"):
         tw.sweep([short_paper()], workers=0)
 
+
+# --- the docstrings that had gone stale (issue 18, item 7) ----------------------------------
+def test_plant_step_is_the_largest_step_as_its_docstring_says():
+    doc = tw.SimulationOptions.__doc__
+    assert "whole multiple" not in doc and "ceil(Ts / plant_step)" in doc
+    scenario = short_paper()
+    scenario.options.plant_step = 0.4e-3  # Ts = 1 ms is not a whole multiple of it
+    result = tw.simulate(scenario)
+    assert result.plant_step == pytest.approx(1e-3 / 3, rel=1e-12)  # ceil(2.5) = 3 equal steps
+
+
+def test_the_result_views_its_own_log_as_its_docstring_says():
+    assert "owned" not in tw.SimulationResult.__doc__ and "view" in tw.SimulationResult.__doc__
+    a, b = tw.simulate(short_paper()), tw.simulate(short_paper())
+    assert a.q.base is not None and a.time.base is not None  # views, not copies
+    assert not np.shares_memory(a.q, b.q)  # no other result shares them
+
+
+def test_free_floor_and_robot_model_no_longer_claim_a_flat_floor_only():
+    assert "flat floor with nothing" not in tw.FreeFloor.__doc__
+    assert "FloorProfile" in tw.FreeFloor.__doc__
+    assert "on a flat\nfloor" not in tw.RobotModel.__doc__ and "CentrePathPoint" in tw.RobotModel.__doc__
