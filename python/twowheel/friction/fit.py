@@ -82,33 +82,61 @@ class FrictionFit:
         return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in d.items()}
 
 
-def _robust_lstsq(x: np.ndarray, y: np.ndarray, loss: str):
-    """Coefficients, residuals and weights of an OLS or Huber (IRLS) fit of y ≈ x·b."""
+def _robust_scale(residual: np.ndarray) -> float:
+    """The residuals' standard deviation estimated from their median absolute deviation
+    (1.4826 MAD: σ for Gaussian residuals), in the residuals' unit; the outliers that the
+    Huber weights down-weight barely move it."""
+    return float(1.4826 * np.median(np.abs(residual - np.median(residual))))
+
+
+def _huber_fit(solve, residual_of, y: np.ndarray, loss: str):
+    """The one robust fit of this module: ordinary or Huber least squares of a model to ``y``.
+
+    ``solve(weights)`` returns the parameters minimizing Σ weights·residual² (for the linear
+    model, weighted least squares; for the Stribeck model, nonlinear least squares from the
+    previous parameters); ``residual_of(parameters)`` returns y − model, (n,) in y's unit.
+    With ``loss="huber"`` the weights are Huber's, min(1, k·s / |r|) with k = HUBER_K and the
+    scale s re-estimated from the MAD at each pass (iteratively reweighted least squares), until
+    the parameters stop changing (relative 1e-12) or 100 passes.
+
+    Returns (parameters, residual (n,), weights (n,)).
+    """
     weights = np.ones_like(y)
-    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    params = solve(weights)
     if loss == "huber":
         for _ in range(100):
-            residual = y - x @ coef
-            # Scale from the median absolute deviation (robust to the outliers being down-weighted).
-            scale = 1.4826 * np.median(np.abs(residual - np.median(residual)))
+            residual = residual_of(params)
+            scale = _robust_scale(residual)
             if scale <= 1e-15 * (1.0 + np.max(np.abs(y))):
                 break  # an exact fit: nothing to down-weight
             u = np.abs(residual) / (HUBER_K * scale)
-            new_weights = np.where(u <= 1.0, 1.0, 1.0 / u)
-            sw = np.sqrt(new_weights)
-            new_coef, *_ = np.linalg.lstsq(x * sw[:, None], y * sw, rcond=None)
-            converged = np.allclose(new_coef, coef, rtol=1e-12, atol=1e-14)
-            coef, weights = new_coef, new_weights
+            new_weights = np.where(u <= 1.0, 1.0, 1.0 / np.maximum(u, 1.0))
+            new_params = solve(new_weights)
+            converged = np.allclose(new_params, params, rtol=1e-12, atol=1e-14)
+            params, weights = new_params, new_weights
             if converged:
                 break
-    return coef, y - x @ coef, weights
+    return params, residual_of(params), weights
 
 
-def _stderr(x: np.ndarray, residual: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    n, p = x.shape
+def _linear_fit(x: np.ndarray, y: np.ndarray, loss: str):
+    """Coefficients, residuals and weights of an OLS or Huber fit of y ≈ x·b, x (n, p)."""
+
+    def solve(weights):
+        sw = np.sqrt(weights)
+        coef, *_ = np.linalg.lstsq(x * sw[:, None], y * sw, rcond=None)
+        return coef
+
+    return _huber_fit(solve, lambda coef: y - x @ coef, y, loss)
+
+
+def _stderr(jacobian: np.ndarray, residual: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Standard errors of a (weighted) least-squares fit, (p,), from the model's Jacobian
+    d model / d parameters (n, p) at the solution (x itself for a linear model)."""
+    n, p = jacobian.shape
     if n <= p:
         return np.full(p, np.nan)
-    xw = x * np.sqrt(weights)[:, None]
+    xw = jacobian * np.sqrt(weights)[:, None]
     sigma2 = float(np.sum(weights * residual**2) / (n - p))
     try:
         cov = sigma2 * np.linalg.inv(xw.T @ xw)
@@ -210,7 +238,7 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
         sign = 1.0 if direction == "positive" else -1.0
         suffix = "pos" if direction == "positive" else "neg"
         x = np.column_stack((np.full(vv.size, sign), vv))
-        coef, residual, weights = _robust_lstsq(x, tt, loss)
+        coef, residual, weights = _linear_fit(x, tt, loss)
         se = _stderr(x, residual, weights)
         if stribeck:
             coef, se, residual, extra = _fit_stribeck(vv, tt, sign, coef, loss)
@@ -234,7 +262,9 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
 
 
 def _fit_stribeck(v, t, sign, start, loss):
-    """τ = sign·(F_c + (F_s − F_c) e^{−(v/v_s)²}) + D v by nonlinear least squares."""
+    """τ = sign·(F_c + (F_s − F_c) e^{−(v/v_s)²}) + D v by nonlinear least squares, through the
+    same Huber fit as the linear model. Returns ((F_c, D), their standard errors, residual (n,),
+    (F_s, v_s))."""
     from scipy.optimize import least_squares
 
     def model(p):
@@ -242,24 +272,20 @@ def _fit_stribeck(v, t, sign, start, loss):
         return sign * (fc + (fs - fc) * np.exp(-((v / vs) ** 2))) + d * v
 
     vs0 = max(np.min(np.abs(v)), 1e-3)
-    p0 = np.array([start[0], start[1], start[0] * 1.2, vs0])
-    linear_residual = t - (sign * start[0] + start[1] * v)
-    scale = 1.4826 * np.median(np.abs(linear_residual - np.median(linear_residual)))
-    robust = loss == "huber" and scale > 1e-12
-    result = least_squares(
-        lambda p: model(p) - t, p0, loss="huber" if robust else "linear",
-        f_scale=HUBER_K * scale if robust else 1.0,
-        bounds=([-np.inf, -np.inf, -np.inf, 1e-6], np.inf), xtol=1e-15, ftol=1e-15, gtol=1e-15,
-    )
-    p = result.x
-    residual = t - model(p)
-    n, k = v.size, 4
-    jac = result.jac
-    se = np.full(4, np.nan)
-    if n > k:
-        try:
-            cov = np.sum(residual**2) / (n - k) * np.linalg.inv(jac.T @ jac)
-            se = np.sqrt(np.maximum(np.diag(cov), 0.0))
-        except np.linalg.LinAlgError:
-            pass
+    last = {"p": np.array([start[0], start[1], start[0] * 1.2, vs0]), "jac": None}
+
+    def solve(weights):
+        sw = np.sqrt(weights)
+        result = least_squares(
+            lambda p: sw * (model(p) - t), last["p"],
+            bounds=([-np.inf, -np.inf, -np.inf, 1e-6], np.inf), xtol=1e-15, ftol=1e-15, gtol=1e-15,
+        )
+        # Each pass starts from the previous solution; the model's own Jacobian (the weights
+        # divided out, all > 0) gives the standard errors.
+        last["p"], last["jac"] = result.x, result.jac / sw[:, None]
+        return result.x
+
+    # _huber_fit returns the parameters of its last solve, so last["jac"] is taken at them.
+    p, residual, weights = _huber_fit(solve, lambda p: t - model(p), t, loss)
+    se = _stderr(last["jac"], residual, weights)
     return p[:2], se[:2], residual, (float(p[2]), float(p[3]))
