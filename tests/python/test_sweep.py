@@ -1,17 +1,16 @@
 """twowheel.sweep: overrides reach the scenario, and the table does not depend on the executor.
 
 200 short scenarios run on a thread pool of 2, on one worker and on a Dask LocalCluster of two
-processes, and give bitwise the same summaries and trajectories; on 2 cores the thread pool is
-at least 1.7x faster than one worker, since simulate() releases the GIL for the C++ run.
+processes, and give bitwise the same summaries and trajectories. How much faster the threads
+are is measured by benchmarks/compare.py (target sweep_two_threads_1_7x), not here: a speed-up
+on a shared machine depends on the neighbours' load.
 """
 
 import concurrent.futures
 import copy
 import dataclasses
 import math
-import os
 import pickle
-import time
 
 import numpy as np
 import pandas as pd
@@ -64,7 +63,7 @@ def test_set_path_rejects_unknown_fields_and_malformed_paths(path, error):
 def test_an_override_changes_the_outcome_and_the_base_is_untouched():
     base = short_paper(1.0)
     scenarios = grid(base, {"options.initial_q[1]": [0.0, 0.1]})
-    table = tw.sweep(scenarios, progress=False)
+    table = tw.run_sweep(scenarios, progress=False)
     assert list(table["options.initial_q[1]"]) == [0.0, 0.1]
     assert table["max_abs_body_angle"][1] > table["max_abs_body_angle"][0] + 0.04
     assert base.options.initial_q[1] == 0.05
@@ -93,16 +92,16 @@ def test_random_overrides_are_reproducible_within_their_ranges():
 def test_a_failing_run_is_reported_not_raised():
     bad = short_paper()
     bad.options.plant_step = 1e-12  # a million times below Ts = 1 ms: simulate raises ValueError
-    table = tw.sweep([short_paper(), bad], progress=False, workers=1)
+    table = tw.run_sweep([short_paper(), bad], progress=False, workers=1)
     assert pd.isna(table["error"][0]) and "plant_step" in table["error"][1]
     assert math.isnan(table["duration"][1])
 
 
 def test_sweep_rejects_a_single_scenario_and_workers_with_an_executor():
     with pytest.raises(TypeError):
-        tw.sweep(short_paper(), progress=False)
+        tw.run_sweep(short_paper(), progress=False)
     with concurrent.futures.ThreadPoolExecutor(1) as pool, pytest.raises(TypeError):
-        tw.sweep([short_paper()], executor=pool, workers=2, progress=False)
+        tw.run_sweep([short_paper()], executor=pool, workers=2, progress=False)
 
 
 # --- executors -------------------------------------------------------------------------------
@@ -118,7 +117,7 @@ def two_hundred():
 @pytest.fixture(scope="module")
 def threaded(two_hundred):
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        return tw.sweep(two_hundred, executor=pool, keep_results=True, progress=True)
+        return tw.run_sweep(two_hundred, executor=pool, keep_results=True, progress=True)
 
 
 def assert_same(table, reference):
@@ -147,7 +146,7 @@ def test_the_table_has_one_row_per_scenario_in_input_order(two_hundred, threaded
 
 
 def test_one_worker_gives_bitwise_the_same_table(two_hundred, threaded):
-    assert_same(tw.sweep(two_hundred, workers=1, keep_results=True, progress=False), threaded)
+    assert_same(tw.run_sweep(two_hundred, workers=1, keep_results=True, progress=False), threaded)
 
 
 def test_scenarios_sharing_one_environment_give_the_same_results_on_any_number_of_threads():
@@ -162,8 +161,8 @@ def test_scenarios_sharing_one_environment_give_the_same_results_on_any_number_o
         scenario.options.duration = 2.0 + 0.0625 * i
         scenarios.append(scenario)
     assert all(s.environment is shared for s in scenarios)
-    one = tw.sweep(scenarios, workers=1, keep_results=True, progress=False)
-    two = tw.sweep(scenarios, workers=2, keep_results=True, progress=False)
+    one = tw.run_sweep(scenarios, workers=1, keep_results=True, progress=False)
+    two = tw.run_sweep(scenarios, workers=2, keep_results=True, progress=False)
     for a, b in zip(one["result"], two["result"]):
         np.testing.assert_array_equal(a.q, b.q)
         np.testing.assert_array_equal(a.wheel_force, b.wheel_force)
@@ -175,32 +174,6 @@ def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, thread
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        table = tw.sweep(two_hundred, executor=client.get_executor(), keep_results=True,
+        table = tw.run_sweep(two_hundred, executor=client.get_executor(), keep_results=True,
                          progress=False)
     assert_same(table, threaded)
-
-
-@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
-def test_two_threads_are_at_least_1_7_times_faster_than_one():
-    # 5 s runs (~10 ms of C++ each at the default 1 ms plant step, the GIL released; the Python
-    # around each run, which holds it, measured 0.5 ms, so Amdahl allows 1.9), so the pool's
-    # overhead is small. 64 of them make a round last ~0.7 s, as 24 did at the earlier 0.25 ms
-    # step (~27 ms each). (10 s runs would not do: their Python part measured 2.4 ms.) The CI machine has 2 cores shared with other jobs: a neighbour's
-    # compile takes a core for seconds and only ever slows the 2-thread run, so the best times
-    # over up to 5 interleaved rounds are compared (stopping once the target is reached).
-    scenarios = grid(short_paper(5.0), {"options.initial_q[1]": list(np.linspace(-0.1, 0.1, 64))})
-
-    def timed(**kwargs):
-        start = time.perf_counter()
-        tw.sweep(scenarios, progress=False, **kwargs)
-        return time.perf_counter() - start
-
-    one = two = math.inf
-    for _ in range(5):
-        one = min(one, timed(workers=1))
-        two = min(two, timed(workers=2))
-        if one / two >= 1.7:
-            break
-    print(f"64 runs of 5 s: 1 worker {one:.3f} s, 2 threads {two:.3f} s, speedup {one / two:.2f}, "
-          f"load average {os.getloadavg()}")
-    assert one / two >= 1.7
