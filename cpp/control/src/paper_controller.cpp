@@ -104,12 +104,10 @@ Vector4 PaperController::update(const Measurement& m) {
   if (!started_) reset(m);
   require_finite(m.q, "q");
   require_finite(m.dq, "dq");
-  const RobotParams& p = model_.params();
-  const double ts = config_.sample_time, r = p.wheel_radius;
-  ControllerSignals s;
+  const double r = model_.params().wheel_radius;
 
   // Accelerations over the last interval by backward difference (pseudo-differentiation).
-  const Vector5 acceleration = (m.dq - previous_.dq) / ts;
+  const Vector5 acceleration = (m.dq - previous_.dq) / config_.sample_time;
 
   // One set of sines and cosines at q serves the whole update (the pendulum, the arm's COG
   // task); it and the interval's midpoint's come by angle addition from the anchor while q
@@ -117,32 +115,33 @@ Vector4 PaperController::update(const Measurement& m) {
   const LinkKinematics kinematics = model_.kinematics(m.q, anchor_);
   if (!kinematics.by_angle_addition) anchor_ = kinematics;
 
-  // Reaction torque observer on the wheel motor (48)-(49), F_env of (23).
-  double interactive = 0.0;
-  if (config_.rtob_interactive_torque) {
-    const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), anchor_);
-    interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), acceleration,
-                                            kWheel, nominal_inertias_[0]);
-  }
-  rtob_->update(currents_[0], m.dq[kWheel], interactive);
-  const double environment_force = rtob_->environment_force(r);
+  // The travel R(θw + θ0) and its rate: the motion and wheel loops are closed on it.
+  const Travel travel{r * (m.q[kWheel] + m.q[kBody]), r * (m.dq[kWheel] + m.dq[kBody])};
+  const double body_command = motion_step(m.time, travel);
+  wheel_step(m, acceleration, kinematics, travel, body_command);
+  arm_step(m, kinematics);
+  for (int j = 0; j < 4; ++j) signals_.disturbance_estimates[j] = motors_[j]->observer().estimate();
+  previous_ = m;
+  return currents_;
+}
 
+double PaperController::motion_step(double time, const Travel& travel) {
+  const RobotParams& p = model_.params();
   // Motion outer loop: acceleration wanted → COG lean → body-angle command.
-  const double x = r * (m.q[kWheel] + m.q[kBody]);
-  const double v = r * (m.dq[kWheel] + m.dq[kBody]);
   const MotionGains& mg = config_.motion_gains;
   double x_ref = std::numeric_limits<double>::quiet_NaN(), v_ref = 0.0, wanted;
-  if (m.time < config_.motion.start_time) {
-    wanted = -mg.hold_velocity_gain * v;  // balancing in place: only damp the drift
+  if (time < config_.motion.start_time) {
+    wanted = -mg.hold_velocity_gain * travel.velocity;  // balancing in place: only damp the drift
   } else {
     if (!motion_started_) {
       motion_started_ = true;
-      start_position_ = x;  // the profile starts from where the robot stands
+      start_position_ = travel.position;  // the profile starts from where the robot stands
     }
-    const MotionSample ref = config_.motion.evaluate(m.time);
+    const MotionSample ref = config_.motion.evaluate(time);
     x_ref = start_position_ + ref.position;
     v_ref = ref.velocity;
-    wanted = ref.acceleration + mg.position_gain * (x_ref - x) + mg.velocity_gain * (v_ref - v);
+    wanted = ref.acceleration + mg.position_gain * (x_ref - travel.position) +
+             mg.velocity_gain * (v_ref - travel.velocity);
   }
   wanted = std::clamp(wanted, -mg.max_acceleration, mg.max_acceleration);
   // An inverted pendulum accelerates by leaning its COG forward by z·a/g. With the COG task
@@ -152,7 +151,27 @@ Vector4 PaperController::update(const Measurement& m) {
   // With the arm's joints held, the lean also corrects the COG offset of the arm's posture.
   const double lean = std::atan2(wanted * cog_height_, p.gravity * p.body_length);
   const double body_command = config_.arm_cog_control ? lean : lean - cog_lean_offset_;
-  const Vector2 cog_command = arm_cog_command_;
+  signals_.reference_position = x_ref;
+  signals_.reference_velocity = v_ref;
+  signals_.body_angle_command = body_command;
+  return body_command;
+}
+
+void PaperController::wheel_step(const Measurement& m, const Vector5& acceleration,
+                                 const LinkKinematics& kinematics, const Travel& travel,
+                                 double body_command) {
+  const RobotParams& p = model_.params();
+  const double ts = config_.sample_time, r = p.wheel_radius;
+  // Reaction torque observer on the wheel motor (48)-(49), F_env of (23), from the current
+  // held over the last interval.
+  double interactive = 0.0;
+  if (config_.rtob_interactive_torque) {
+    const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), anchor_);
+    interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), acceleration,
+                                            kWheel, nominal_inertias_[0]);
+  }
+  rtob_->update(currents_[0], m.dq[kWheel], interactive);
+  const double environment_force = rtob_->environment_force(r);
 
   // Virtual double pendulum and the interactive term of (15).
   const VirtualPendulumState vdip = virtual_pendulum(model_, kinematics);
@@ -170,40 +189,36 @@ Vector4 PaperController::update(const Measurement& m) {
   const double wheel_command =
       balance_->update(m.q[kBody], m.dq[kBody], body_command, 0.0, interaction);
   const double x_cmd = r * balance_->angle_command(), v_cmd = r * balance_->rate_command();
-  const double x_ddot_ref = wheel_->update(x_cmd, v_cmd, r * wheel_command, x, v, environment_force);
+  const double x_ddot_ref = wheel_->update(x_cmd, v_cmd, r * wheel_command, travel.position,
+                                           travel.velocity, environment_force);
   // The loop is closed on the travel R(θw + θ0); the motor turns θw relative to the body.
   const double motor_reference = x_ddot_ref / r - acceleration[kBody];
   currents_[0] = motors_[0]->update(motor_reference, m.dq[kWheel]);
 
+  signals_.wheel_acceleration_command = wheel_command;
+  signals_.wheel_position_command = x_cmd;
+  signals_.wheel_velocity_command = v_cmd;
+  signals_.wheel_acceleration_reference = x_ddot_ref;
+  signals_.reaction_torque_estimate = rtob_->estimate();
+  signals_.environment_force_estimate = environment_force;
+  signals_.compliance_position = wheel_->compliance_position();
+  signals_.pendulum_length = vdip.length;
+  signals_.pendulum_angle = vdip.angle;
+}
+
+void PaperController::arm_step(const Measurement& m, const LinkKinematics& kinematics) {
   // Arm: COG task (or a joint hold), then DOB acceleration control of each joint.
   Vector3 arm_reference;
   if (config_.arm_cog_control) {
-    arm_reference = arm_->update(model_, kinematics, m.dq, cog_command, Vector2::Zero());
+    arm_reference = arm_->update(model_, kinematics, m.dq, arm_cog_command_, Vector2::Zero());
   } else {
     arm_reference = config_.arm.khp * (posture_ - m.q.tail<3>()) - config_.arm.khv * m.dq.tail<3>();
   }
   for (int i = 0; i < 3; ++i) {
     currents_[1 + i] = motors_[1 + i]->update(arm_reference[i], m.dq[kArm1 + i]);
   }
-
-  s.reference_position = x_ref;
-  s.reference_velocity = v_ref;
-  s.body_angle_command = body_command;
-  s.wheel_acceleration_command = wheel_command;
-  s.wheel_position_command = x_cmd;
-  s.wheel_velocity_command = v_cmd;
-  s.wheel_acceleration_reference = x_ddot_ref;
-  s.reaction_torque_estimate = rtob_->estimate();
-  s.environment_force_estimate = environment_force;
-  s.compliance_position = wheel_->compliance_position();
-  for (int j = 0; j < 4; ++j) s.disturbance_estimates[j] = motors_[j]->observer().estimate();
-  s.cog = arm_->cog();
-  s.cog_command = cog_command;
-  s.pendulum_length = vdip.length;
-  s.pendulum_angle = vdip.angle;
-  signals_ = s;
-  previous_ = m;
-  return currents_;
+  signals_.cog = arm_->cog();
+  signals_.cog_command = arm_cog_command_;
 }
 
 }  // namespace twowheel

@@ -63,6 +63,23 @@ class PaperController : public Controller {
   const std::array<double, 4>& nominal_inertias() const { return nominal_inertias_; }
 
  private:
+  /// The axle's travel R(θw + θ0), m, and its rate, m/s: the motion and wheel loops close on it.
+  struct Travel {
+    double position;
+    double velocity;
+  };
+  // update()'s three steps, in the order it runs them; each writes its signals into signals_.
+  /// The motion outer loop at `time` (s): the body-angle command θ0_cmd, rad, that leans the
+  /// COG for the acceleration the motion profile wants.
+  double motion_step(double time, const Travel& travel);
+  /// The wheel: the RTOB's force (23), the virtual pendulum's term and balance (15) towards
+  /// `body_command` (rad), the compliant PD (25), the wheel motor's current. `acceleration`:
+  /// (5,) rad/s² by backward difference; `kinematics` at m.q.
+  void wheel_step(const Measurement& m, const Vector5& acceleration,
+                  const LinkKinematics& kinematics, const Travel& travel, double body_command);
+  /// The arm: the COG task (32)-(36) (or a joint hold), then the three arm motors' currents.
+  void arm_step(const Measurement& m, const LinkKinematics& kinematics);
+
   PaperControllerConfig config_;
   RobotModel model_;
   std::array<double, 4> nominal_inertias_{};
