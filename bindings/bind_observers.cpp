@@ -98,7 +98,7 @@ velocity_band : float, optional
   cls.def(
       "torque",
       [](const JointFriction& self,
-         const py::array_t<double, py::array::forcecast>& velocity) -> py::object {
+         const py::array_t<double, py::array::c_style | py::array::forcecast>& velocity) -> py::object {
         const double* v = velocity.data();
         for (py::ssize_t i = 0; i < velocity.size(); ++i) {
           if (!std::isfinite(v[i])) {

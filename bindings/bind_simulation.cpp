@@ -7,7 +7,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "conversions.hpp"
 #include "struct_binder.hpp"
@@ -20,21 +22,23 @@ namespace twowheel::bindings {
 
 namespace {
 
-// A numpy view of a column of the log `owner` holds: (n,) for a vector, (n, k) for a row-major
-// matrix, with `owner` as the array's base so the log lives as long as the view.
-py::array_t<double> log_view(const py::object& owner, const SimulationLog::Vector& column) {
-  if (column.size() == 0) return py::array_t<double>(0);
-  return py::array_t<double>({column.size()}, {static_cast<py::ssize_t>(sizeof(double))},
-                             column.data(), owner);
+// Numpy views of the log `owner` holds, with `owner` as the array's base so the log lives as
+// long as the view: a channel as (n,); a group of k channels as (k, n), python-control's
+// orientation (the log is sample-major, so both step a whole sample along time).
+py::array_t<double> log_view(const py::object& owner, const SimulationLog::Vector& channel) {
+  if (channel.size() == 0) return py::array_t<double>(0);
+  return py::array_t<double>({channel.size()},
+                             {static_cast<py::ssize_t>(channel.innerStride() * sizeof(double))},
+                             channel.data(), owner);
 }
 
-py::array_t<double> log_view(const py::object& owner, const SimulationLog::Table& matrix) {
-  const py::ssize_t rows = matrix.rows(), cols = matrix.cols();
-  if (matrix.size() == 0) return py::array_t<double>({rows, cols});
-  return py::array_t<double>({rows, cols},
-                             {cols * static_cast<py::ssize_t>(sizeof(double)),
-                              static_cast<py::ssize_t>(sizeof(double))},
-                             matrix.data(), owner);
+py::array_t<double> log_view(const py::object& owner, const SimulationLog::Table& channels) {
+  const py::ssize_t rows = channels.cols(), samples = channels.rows();
+  if (channels.size() == 0) return py::array_t<double>({rows, samples});
+  return py::array_t<double>({rows, samples},
+                             {static_cast<py::ssize_t>(sizeof(double)),
+                              static_cast<py::ssize_t>(channels.outerStride() * sizeof(double))},
+                             channels.data(), owner);
 }
 
 // Python subclasses of Controller. Each call into Python takes the GIL (simulate() runs
@@ -53,6 +57,39 @@ class PyController : public Controller, public py::trampoline_self_life_support 
     if (!override) throw py::type_error("Controller subclasses must define update(measurement)");
     py::object currents = override(measurement);
     return to_vector(currents, "the currents returned by update", 4);
+  }
+  // Named signals: signal_names() once per run, signals() once per sample after update().
+  std::vector<std::string> signal_names() const override {
+    py::gil_scoped_acquire gil;
+    py::function override = py::get_override(static_cast<const Controller*>(this), "signal_names");
+    if (!override) return {};
+    py::object names = override();
+    const auto type_name = [](const py::handle& value) {
+      return std::string(py::str(py::type::handle_of(value).attr("__name__")));
+    };
+    if (!py::isinstance<py::sequence>(names) || py::isinstance<py::str>(names)) {
+      throw py::type_error("signal_names() must return a sequence of str, got " + type_name(names));
+    }
+    const auto items = names.cast<py::sequence>();
+    std::vector<std::string> result;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      py::object item = items[i];
+      if (!py::isinstance<py::str>(item)) {
+        throw py::type_error("signal_names()[" + std::to_string(i) + "] must be a str, got " +
+                             type_name(item));
+      }
+      result.push_back(item.cast<std::string>());
+    }
+    return result;
+  }
+  void write_signals(SignalValues values) const override {
+    py::gil_scoped_acquire gil;
+    py::function override = py::get_override(static_cast<const Controller*>(this), "signals");
+    if (!override) {
+      throw py::type_error("a Controller subclass that declares signal_names() must define "
+                           "signals() returning one value per name");
+    }
+    values = to_vector(override(), "the values returned by signals()", values.size());
   }
 };
 
@@ -331,6 +368,33 @@ Returns
 -------
 numpy.ndarray, shape (4,)
     Current references, A.
+)doc")
+      .def("signal_names", &Controller::signal_names, R"doc(
+The names of the signals the controller logs (none unless overridden), read once per run
+before ``reset``: they label the result's outputs after the plant's, so each must be a
+non-empty str, unique, and none of the result's own labels.
+
+Returns
+-------
+list of str
+)doc")
+      .def(
+          "signals",
+          [](const Controller& self) {
+            const std::size_t count = self.signal_names().size();
+            Eigen::VectorXd values = Eigen::VectorXd::Constant(
+                static_cast<Eigen::Index>(count), std::numeric_limits<double>::quiet_NaN());
+            if (count > 0) self.write_signals(values);
+            return values;
+          },
+          R"doc(
+The values of the signals after the last ``update``, one per name of ``signal_names()`` (NaN
+for a value not written). A Python subclass that declares signal names overrides this; the
+simulator calls it once per sample after ``update``, a second GIL round trip.
+
+Returns
+-------
+numpy.ndarray, shape (len(signal_names()),)
 )doc");
 
   py::classh<PaperController, Controller>(m, "PaperController", R"doc(
@@ -610,48 +674,38 @@ sample_time : float
 )doc");
 
   py::class_<SimulationLog> log(m, "SimulationLog", R"doc(
-The raw log of a run, sampled at the controller's instants; every array property is a view of
-the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
-SimulationResult.
+The raw log of a run, sampled at the controller's instants, in python-control's orientation:
+one row per channel. Every array property is a view of the log's memory (no copy; it keeps the
+log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
 )doc");
-  // Views, not copies: a 10 s run's log is 60 columns of 10⁴ samples, and copying them cost as
-  // much as a tenth of the run.
-#define TWOWHEEL_LOG_FIELD(name, doc)                                                      \
-  log.def_property_readonly(                                                               \
-      #name, [](const py::object& self) { return log_view(self, self.cast<const SimulationLog&>().name); }, doc)
-#define TWOWHEEL_LOG_VECTOR(name, doc) TWOWHEEL_LOG_FIELD(name, doc)
-  TWOWHEEL_LOG_VECTOR(time, "(n,) s.");
-  TWOWHEEL_LOG_FIELD(q, "(n,5) rad, true.");
-  TWOWHEEL_LOG_FIELD(dq, "(n,5) rad/s, true.");
-  TWOWHEEL_LOG_FIELD(measured_q, "(n,5) rad, as the controller saw it.");
-  TWOWHEEL_LOG_FIELD(measured_dq, "(n,5) rad/s, as the controller saw it.");
-  TWOWHEEL_LOG_FIELD(currents, "(n,4) A.");
-  TWOWHEEL_LOG_FIELD(motor_torques, "(n,4) N·m.");
-  TWOWHEEL_LOG_VECTOR(wheel_force, "(n,) N, the true force on the wheel.");
-  TWOWHEEL_LOG_FIELD(wheel_centre, "(n,2) m, the axle's (x, z).");
-  TWOWHEEL_LOG_FIELD(floor_force, "(n,2) N, the floor's reaction on the wheel, (x, z).");
-  TWOWHEEL_LOG_VECTOR(floor_normal_force, "(n,) N.");
-  TWOWHEEL_LOG_VECTOR(floor_tangential_force, "(n,) N.");
-  TWOWHEEL_LOG_VECTOR(floor_axle_torque, "(n,) N·m, the floor's torque on the wheel about the axle.");
-  TWOWHEEL_LOG_VECTOR(wedged, "(n,) 1 where the wheel sits in a kink (against a step), else 0.");
-  TWOWHEEL_LOG_FIELD(cog, "(n,2) m, true COG relative to the axle.");
-  TWOWHEEL_LOG_FIELD(arm_cog, "(n,2) m, true arm COG relative to the shoulder.");
-  TWOWHEEL_LOG_VECTOR(reference_position, "(n,) m.");
-  TWOWHEEL_LOG_VECTOR(reference_velocity, "(n,) m/s.");
-  TWOWHEEL_LOG_VECTOR(body_angle_command, "(n,) rad.");
-  TWOWHEEL_LOG_VECTOR(wheel_acceleration_command, "(n,) rad/s².");
-  TWOWHEEL_LOG_VECTOR(wheel_position_command, "(n,) m.");
-  TWOWHEEL_LOG_VECTOR(wheel_velocity_command, "(n,) m/s.");
-  TWOWHEEL_LOG_VECTOR(wheel_acceleration_reference, "(n,) m/s².");
-  TWOWHEEL_LOG_VECTOR(reaction_torque_estimate, "(n,) N·m.");
-  TWOWHEEL_LOG_VECTOR(environment_force_estimate, "(n,) N, F_env (force on the environment).");
-  TWOWHEEL_LOG_VECTOR(compliance_position, "(n,) m.");
-  TWOWHEEL_LOG_VECTOR(pendulum_length, "(n,) m.");
-  TWOWHEEL_LOG_VECTOR(pendulum_angle, "(n,) rad.");
-  TWOWHEEL_LOG_FIELD(disturbance_estimates, "(n,4) N·m.");
-  TWOWHEEL_LOG_FIELD(cog_command, "(n,2) m (arm COG rel. shoulder).");
-#undef TWOWHEEL_LOG_FIELD
-#undef TWOWHEEL_LOG_VECTOR
+  // Views, not copies: a 10 s run's log is 56 channels of 10⁴ samples, and copying them cost
+  // as much as a tenth of the run.
+  const auto view = [&log](const char* name, auto channels, const char* doc) {
+    log.def_property_readonly(
+        name,
+        [channels](const py::object& self) {
+          return log_view(self, channels(self.cast<const SimulationLog&>()));
+        },
+        doc);
+  };
+  view("time", [](const SimulationLog& l) { return l.time; }, "(n,) s.");
+  view("states", [](const SimulationLog& l) { return l.states(); },
+       "(10, n) the true q (rad) then dq (rad/s), labelled by state_labels.");
+  view("inputs", [](const SimulationLog& l) { return l.inputs(); },
+       "(4, n) the current references, A, labelled by input_labels.");
+  view("outputs", [](const SimulationLog& l) { return l.outputs(); },
+       "(m, n) the plant's outputs then the controller's signals, labelled by output_labels.");
+  log.def_property_readonly_static(
+      "state_labels", [](const py::object&) { return SimulationLog::state_labels(); },
+      "list of str, one per row of states.");
+  log.def_property_readonly_static(
+      "input_labels", [](const py::object&) { return SimulationLog::input_labels(); },
+      "list of str, one per row of inputs.");
+  log.def_property_readonly("output_labels", &SimulationLog::output_labels,
+                            "list of str, one per row of outputs.");
+  log.def_property_readonly(
+      "signal_names", [](const SimulationLog& self) { return self.signal_names(); },
+      "list of str, the controller's signals (the last rows of outputs).");
   log.def_readonly("fell", &SimulationLog::fell, "Whether |θ0| passed the fall angle.");
   log.def_readonly("fall_time", &SimulationLog::fall_time, "s, NaN if it did not fall.");
   log.def_readonly("left_floor", &SimulationLog::left_floor,

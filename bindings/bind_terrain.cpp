@@ -189,7 +189,8 @@ height : float
 )doc")
       .def(
           "height",
-          [](const FloorProfile& self, const py::array_t<double, py::array::forcecast>& x) {
+          [](const FloorProfile& self,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& x) {
             py::array_t<double> out(x.request().shape);
             const double* in = x.data();
             double* o = out.mutable_data();
@@ -299,7 +300,8 @@ wheel_angle : float
 )doc")
       .def(
           "centre",
-          [](const CentrePath& self, const py::array_t<double, py::array::forcecast>& arc_length) {
+          [](const CentrePath& self,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& arc_length) {
             const py::ssize_t n = arc_length.size();
             Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> out(n, 2);
             for (py::ssize_t i = 0; i < n; ++i) {

@@ -10,7 +10,7 @@
 #   observers   low-pass filter, DOB, RTOB, workspace observer              -> model
 #   control     controller interface, balance, wheel, arm COG, motion,
 #               acceleration control, the paper's controller                -> observers
-#   simulation  environments, the closed-loop simulator                     -> control, terrain
+#   simulation  environments, the closed-loop simulator and its log         -> control, terrain
 
 # twowheel_add_layer(<layer> SOURCES <file>... [DEPENDS <layer>...])
 function(twowheel_add_layer layer)
@@ -46,7 +46,7 @@ twowheel_add_layer(control DEPENDS observers SOURCES
   acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp
   motion_command.cpp paper_controller.cpp wheel_controller.cpp)
 twowheel_add_layer(simulation DEPENDS control terrain SOURCES
-  environment.cpp simulator.cpp)
+  environment.cpp simulation_log.cpp simulator.cpp)
 
 # Everything: what the Python extension, the tests and the benchmarks link.
 add_library(twowheel INTERFACE)

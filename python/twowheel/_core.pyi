@@ -1955,6 +1955,26 @@ class Controller:
         """
         Ts, s.
         """
+    def signal_names(self) -> list[str]:
+        """
+        The names of the signals the controller logs (none unless overridden), read once per run
+        before ``reset``: they label the result's outputs after the plant's, so each must be a
+        non-empty str, unique, and none of the result's own labels.
+        
+        Returns
+        -------
+        list of str
+        """
+    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The values of the signals after the last ``update``, one per name of ``signal_names()`` (NaN
+        for a value not written). A Python subclass that declares signal names overrides this; the
+        simulator calls it once per sample after ``update``, a second GIL round trip.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (len(signal_names()),)
+        """
     def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         One sample.
@@ -2396,55 +2416,12 @@ class SimulationOptions:
         ...
 class SimulationLog:
     """
-    The raw log of a run, sampled at the controller's instants; every array property is a view of
-    the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
-    SimulationResult.
+    The raw log of a run, sampled at the controller's instants, in python-control's orientation:
+    one row per channel. Every array property is a view of the log's memory (no copy; it keeps the
+    log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
     """
-    @property
-    def arm_cog(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m, true arm COG relative to the shoulder.
-        """
-    @property
-    def body_angle_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) rad.
-        """
-    @property
-    def cog(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m, true COG relative to the axle.
-        """
-    @property
-    def cog_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m (arm COG rel. shoulder).
-        """
-    @property
-    def compliance_position(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
-        """
-    @property
-    def currents(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,4) A.
-        """
-    @property
-    def disturbance_estimates(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,4) N·m.
-        """
-    @property
-    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,5) rad/s, true.
-        """
-    @property
-    def environment_force_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N, F_env (force on the environment).
-        """
+    input_labels: typing.ClassVar[list] = ['current_wheel', 'current_arm_1', 'current_arm_2', 'current_arm_3']
+    state_labels: typing.ClassVar[list] = ['theta_w', 'theta_0', 'theta_1', 'theta_2', 'theta_3', 'dtheta_w', 'dtheta_0', 'dtheta_1', 'dtheta_2', 'dtheta_3']
     @property
     def fall_time(self) -> float:
         """
@@ -2454,26 +2431,6 @@ class SimulationLog:
     def fell(self) -> bool:
         """
         Whether |θ0| passed the fall angle.
-        """
-    @property
-    def floor_axle_torque(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N·m, the floor's torque on the wheel about the axle.
-        """
-    @property
-    def floor_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) N, the floor's reaction on the wheel, (x, z).
-        """
-    @property
-    def floor_normal_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N.
-        """
-    @property
-    def floor_tangential_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N.
         """
     @property
     def impact_count(self) -> int:
@@ -2486,6 +2443,11 @@ class SimulationLog:
         J, kinetic energy removed by the impacts.
         """
     @property
+    def inputs(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4, n) the current references, A, labelled by input_labels.
+        """
+    @property
     def left_floor(self) -> bool:
         """
         Whether the floor's normal force went negative (the run ends there).
@@ -2496,29 +2458,14 @@ class SimulationLog:
         s, NaN if it did not.
         """
     @property
-    def measured_dq(self) -> numpy.typing.NDArray[numpy.float64]:
+    def output_labels(self) -> list[str]:
         """
-        (n,5) rad/s, as the controller saw it.
-        """
-    @property
-    def measured_q(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,5) rad, as the controller saw it.
+        list of str, one per row of outputs.
         """
     @property
-    def motor_torques(self) -> numpy.typing.NDArray[numpy.float64]:
+    def outputs(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (n,4) N·m.
-        """
-    @property
-    def pendulum_angle(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) rad.
-        """
-    @property
-    def pendulum_length(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
+        (m, n) the plant's outputs then the controller's signals, labelled by output_labels.
         """
     @property
     def plant_step(self) -> float:
@@ -2526,69 +2473,24 @@ class SimulationLog:
         s, the RK4 step taken.
         """
     @property
-    def q(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,5) rad, true.
-        """
-    @property
-    def reaction_torque_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N·m.
-        """
-    @property
-    def reference_position(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
-        """
-    @property
-    def reference_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m/s.
-        """
-    @property
     def sample_time(self) -> float:
         """
         s.
         """
     @property
+    def signal_names(self) -> list[str]:
+        """
+        list of str, the controller's signals (the last rows of outputs).
+        """
+    @property
+    def states(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (10, n) the true q (rad) then dq (rad/s), labelled by state_labels.
+        """
+    @property
     def time(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) s.
-        """
-    @property
-    def wedged(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) 1 where the wheel sits in a kink (against a step), else 0.
-        """
-    @property
-    def wheel_acceleration_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) rad/s².
-        """
-    @property
-    def wheel_acceleration_reference(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m/s².
-        """
-    @property
-    def wheel_centre(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m, the axle's (x, z).
-        """
-    @property
-    def wheel_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N, the true force on the wheel.
-        """
-    @property
-    def wheel_position_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
-        """
-    @property
-    def wheel_velocity_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m/s.
         """
 class BalanceController:
     """

@@ -3,19 +3,15 @@
 A :class:`Scenario` is plain data (it pickles): the plant, the controller (a
 :class:`PaperControllerConfig` or any :class:`Controller`, including a Python subclass), the
 environment and the run options. :func:`simulate` runs it in C++ with the GIL released and
-returns a :class:`SimulationResult` whose signals are owned numpy arrays sampled at the
-controller's sample time.
+returns a :class:`SimulationResult` (:mod:`twowheel.result`): time, states, inputs and labelled
+outputs sampled at the controller's sample time, views of the run's log.
 """
 
 from __future__ import annotations
 
 import copy
 import dataclasses
-import math
-from collections.abc import Iterator
 from typing import Any
-
-import numpy as np
 
 from . import _core
 from ._core import (
@@ -29,6 +25,9 @@ from ._core import (
     SimulationOptions,
     SpringDamperContact,
 )
+from .result import SimulationResult
+
+
 
 
 @dataclasses.dataclass
@@ -89,173 +88,6 @@ def paper_scenario() -> Scenario:
         options=options,
         name="paper",
     )
-
-
-@dataclasses.dataclass
-class SimulationResult:
-    """Signals of one run, sampled at t_k = k·Ts (rows), as owned numpy arrays.
-
-    Attributes
-    ----------
-    time : ndarray (n,)
-        s.
-    q, dq : ndarray (n, 5)
-        True coordinates (rad) and velocities (rad/s).
-    measured_q, measured_dq : ndarray (n, 5)
-        What the controller saw (with sensor noise).
-    currents : ndarray (n, 4)
-        Current references, A (wheel, arm 1-3), held until the next sample.
-    motor_torques : ndarray (n, 4)
-        ``Kt·clip(I)``, N·m.
-    wheel_torque : ndarray (n,)
-        The wheel motor's torque, N·m.
-    wheel_position : ndarray (n,)
-        The axle's travel ``R (θw + θ0)``, m: x on a flat floor, the arc length along the
-        wheel centre's path on a profile.
-    wheel_centre : ndarray (n, 2)
-        The axle's (x, z), m.
-    floor_force : ndarray (n, 2)
-        The floor's reaction on the wheel, (x, z), N.
-    floor_normal_force, floor_tangential_force : ndarray (n,)
-        Its components along the path's normal and tangent, N.
-    floor_axle_torque : ndarray (n,)
-        Its torque on the wheel about the axle, N·m (positive as the wheel's angle).
-    wedged : ndarray (n,) of bool
-        Where the wheel sat in a kink (against a step it could not climb).
-    wheel_force : ndarray (n,)
-        The true environment force on the wheel, N (+X).
-    wheel_force_estimate : ndarray (n,)
-        The RTOB's estimate of that force, ``−τ̂_reac / R``, N.
-    environment_force_estimate : ndarray (n,)
-        The paper's ``F_env = τ̂_reac / R`` (the force on the environment), N.
-    reaction_torque_estimate : ndarray (n,)
-        τ̂_reac of the wheel motor, N·m.
-    disturbance_estimates : ndarray (n, 4)
-        τ̂_dis per motor, N·m.
-    cog : ndarray (n, 2)
-        True COG of body and arm relative to the axle, m.
-    arm_cog, arm_cog_command : ndarray (n, 2)
-        The virtual second pendulum (arm COG relative to the shoulder) and its command, m.
-    pendulum_length, pendulum_angle : ndarray (n,)
-        l_d (m) and θ_d (rad, absolute) of the virtual double pendulum.
-    body_angle_command, reference_position, wheel_position_command : ndarray (n,)
-        θ0_cmd (rad), the motion profile's x_ref (m, NaN before it starts), x_cmd (m).
-    compliance_position : ndarray (n,)
-        x_e of the compliance filter, m.
-    fell : bool
-        Whether |θ0| passed the fall angle (the run then ends there).
-    fall_time : float or None
-        s.
-    left_floor : bool
-        Whether the floor's normal force went negative: the wheel would leave the floor (the
-        run ends there; the model has no flight phase).
-    left_floor_time : float or None
-        s.
-    impact_count : int
-        Impacts at kinks of the floor (plastic; every strike counts).
-    impact_energy_loss : float
-        J, the kinetic energy those impacts removed.
-    sample_time, plant_step : float
-        s.
-    name : str
-    """
-
-    time: np.ndarray
-    q: np.ndarray
-    dq: np.ndarray
-    measured_q: np.ndarray
-    measured_dq: np.ndarray
-    currents: np.ndarray
-    motor_torques: np.ndarray
-    wheel_position: np.ndarray
-    wheel_centre: np.ndarray
-    floor_force: np.ndarray
-    floor_normal_force: np.ndarray
-    floor_tangential_force: np.ndarray
-    floor_axle_torque: np.ndarray
-    wedged: np.ndarray
-    wheel_force: np.ndarray
-    wheel_force_estimate: np.ndarray
-    environment_force_estimate: np.ndarray
-    reaction_torque_estimate: np.ndarray
-    disturbance_estimates: np.ndarray
-    cog: np.ndarray
-    arm_cog: np.ndarray
-    arm_cog_command: np.ndarray
-    pendulum_length: np.ndarray
-    pendulum_angle: np.ndarray
-    body_angle_command: np.ndarray
-    reference_position: np.ndarray
-    wheel_position_command: np.ndarray
-    compliance_position: np.ndarray
-    fell: bool
-    fall_time: float | None
-    left_floor: bool
-    left_floor_time: float | None
-    impact_count: int
-    impact_energy_loss: float
-    sample_time: float
-    plant_step: float
-    name: str = "scenario"
-
-    @property
-    def wheel_torque(self) -> np.ndarray:
-        """The wheel motor's torque, N·m, (n,)."""
-        return self.motor_torques[:, 0]
-
-    @property
-    def outcome(self) -> str:
-        """``"fell"``, ``"left_floor"`` or ``"completed"``."""
-        return "fell" if self.fell else "left_floor" if self.left_floor else "completed"
-
-    @property
-    def body_angle(self) -> np.ndarray:
-        """θ0, rad, (n,)."""
-        return self.q[:, 1]
-
-    def __iter__(self) -> Iterator[np.ndarray]:
-        """``t, q = result``, as python-control's responses unpack."""
-        return iter((self.time, self.q))
-
-    def to_pandas(self):
-        """The signals as a pandas DataFrame indexed by time (one column per component)."""
-        import pandas as pd
-
-        columns: dict[str, np.ndarray] = {}
-        names = {"q": ["theta_w", "theta_0", "theta_1", "theta_2", "theta_3"]}
-        for field in dataclasses.fields(self):
-            value = getattr(self, field.name)
-            if field.name == "time" or not isinstance(value, np.ndarray):
-                continue
-            if value.ndim == 1:
-                columns[field.name] = value
-            else:
-                labels = names.get(field.name) or [str(i) for i in range(value.shape[1])]
-                for i, label in enumerate(labels):
-                    columns[f"{field.name}[{label}]" if field.name != "q" else label] = value[:, i]
-        frame = pd.DataFrame(columns, index=pd.Index(self.time, name="time (s)"))
-        return frame
-
-    def plot(self, ax=None):
-        """Body angle (rad), wheel torque (N·m) and wheel force with its estimate (N) against
-        time (s), on three stacked axes (created if ``ax`` is None). Returns the axes."""
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7), constrained_layout=True)
-        ax[0].plot(self.time, self.body_angle, label="θ0")
-        ax[0].plot(self.time, self.body_angle_command, "--", label="θ0 command")
-        ax[0].set_ylabel("body angle (rad)")
-        ax[1].plot(self.time, self.wheel_torque)
-        ax[1].set_ylabel("wheel torque (N·m)")
-        ax[2].plot(self.time, self.wheel_force, label="true")
-        ax[2].plot(self.time, self.wheel_force_estimate, "--", label="RTOB estimate")
-        ax[2].set_ylabel("force on the wheel (N)")
-        ax[2].set_xlabel("time (s)")
-        for a in ax:
-            a.legend(loc="best") if a.get_legend_handles_labels()[0] else None
-        ax[0].set_title(self.name)
-        return ax
 
 
 def _controller_for(scenario: Scenario) -> Controller:
@@ -325,45 +157,4 @@ def simulate(scenario: Scenario | None = None, progress: bool | Any = False) -> 
     finally:
         if bar is not None:
             bar.close()
-    radius = scenario.plant.robot.wheel_radius
-    q = log.q
-    env_force = log.environment_force_estimate
-    return SimulationResult(
-        time=log.time,
-        q=q,
-        dq=log.dq,
-        measured_q=log.measured_q,
-        measured_dq=log.measured_dq,
-        currents=log.currents,
-        motor_torques=log.motor_torques,
-        wheel_position=radius * (q[:, 0] + q[:, 1]),
-        wheel_centre=log.wheel_centre,
-        floor_force=log.floor_force,
-        floor_normal_force=log.floor_normal_force,
-        floor_tangential_force=log.floor_tangential_force,
-        floor_axle_torque=log.floor_axle_torque,
-        wedged=log.wedged > 0.5,
-        wheel_force=log.wheel_force,
-        wheel_force_estimate=-env_force,
-        environment_force_estimate=env_force,
-        reaction_torque_estimate=log.reaction_torque_estimate,
-        disturbance_estimates=log.disturbance_estimates,
-        cog=log.cog,
-        arm_cog=log.arm_cog,
-        arm_cog_command=log.cog_command,
-        pendulum_length=log.pendulum_length,
-        pendulum_angle=log.pendulum_angle,
-        body_angle_command=log.body_angle_command,
-        reference_position=log.reference_position,
-        wheel_position_command=log.wheel_position_command,
-        compliance_position=log.compliance_position,
-        fell=bool(log.fell),
-        fall_time=None if math.isnan(log.fall_time) else float(log.fall_time),
-        left_floor=bool(log.left_floor),
-        left_floor_time=None if math.isnan(log.left_floor_time) else float(log.left_floor_time),
-        impact_count=int(log.impact_count),
-        impact_energy_loss=float(log.impact_energy_loss),
-        sample_time=log.sample_time,
-        plant_step=log.plant_step,
-        name=scenario.name,
-    )
+    return SimulationResult._from_log(log, scenario.name)

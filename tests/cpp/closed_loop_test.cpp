@@ -80,9 +80,10 @@ ObserverRun run_with_drag(bool interactive, bool friction) {
   EXPECT_FALSE(log.fell);
   double steady = 0.0, squares = 0.0;
   int n_steady = 0, n_all = 0;
+  const SimulationLog::Vector environment_force = log.signal("environment_force_estimate");
   for (Eigen::Index k = 0; k < log.time.size(); ++k) {
     // −F_env is the RTOB's estimate of the force on the wheel.
-    const double estimate = -log.environment_force_estimate[k];
+    const double estimate = -environment_force[k];
     if (log.time[k] >= 8.0) steady += estimate, ++n_steady;
     if (log.time[k] >= 3.0) {
       squares += (estimate - log.wheel_force[k]) * (estimate - log.wheel_force[k]);
@@ -118,9 +119,12 @@ double steady_cog_error(bool projector, bool observer) {
   run.options.duration = 6.0;
   const SimulationLog log = run();
   EXPECT_FALSE(log.fell);
+  const SimulationLog::Vector command_x = log.signal("cog_command_x"),
+                              command_z = log.signal("cog_command_z");
   double worst = 0.0;
   for (Eigen::Index k = 0; k < log.time.size(); ++k) {
-    if (log.time[k] >= 4.0) worst = std::max(worst, (log.arm_cog.row(k) - log.cog_command.row(k)).norm());
+    const Eigen::RowVector2d command(command_x[k], command_z[k]);
+    if (log.time[k] >= 4.0) worst = std::max(worst, (log.arm_cog.row(k) - command).norm());
   }
   return worst;
 }
@@ -149,9 +153,10 @@ TEST(ClosedLoop, FollowsAStraightLineOnceBalanced) {
   const Eigen::Index start = 2000, end = log.time.size() - 1;
   const double travel = r * (log.q(end, kWheel) + log.q(end, kBody)) -
                         r * (log.q(start, kWheel) + log.q(start, kBody));
+  const SimulationLog::Vector reference = log.signal("reference_position");
   double worst = 0.0;
   for (Eigen::Index k = start; k <= end; ++k) {
-    worst = std::max(worst, std::abs(log.reference_position[k] -
+    worst = std::max(worst, std::abs(reference[k] -
                                      r * (log.q(k, kWheel) + log.q(k, kBody))));
   }
   std::printf("0.5 m line: travelled %.4f m by 15 s, largest tracking error %.4f m\n", travel,
@@ -253,17 +258,17 @@ TEST(SimulationLog, CopiesDeepMovesTheBufferAndTruncatesInPlace) {
   SimulationLog copy = log;
   copy.q(10, 1) = 123.0;
   EXPECT_NE(log.q(10, 1), 123.0);
-  EXPECT_EQ(copy.cog_command(500, 1), log.cog_command(500, 1));
+  EXPECT_EQ(copy.signal("cog_command_z")[500], log.signal("cog_command_z")[500]);
   EXPECT_EQ(copy.fell, log.fell);
   const double* buffer = log.time.data();
   SimulationLog moved = std::move(log);
   EXPECT_EQ(moved.time.data(), buffer);
   EXPECT_EQ(log.samples(), 0);  // NOLINT(bugprone-use-after-move): the state is specified
-  const double last = moved.pendulum_angle[199];
+  const double last = moved.signal("pendulum_angle")[199];
   moved.truncate(200);
   EXPECT_EQ(moved.samples(), 200);
   EXPECT_EQ(moved.q.rows(), 200);
-  EXPECT_EQ(moved.pendulum_angle[199], last);
+  EXPECT_EQ(moved.signal("pendulum_angle")[199], last);
   EXPECT_THROW(moved.truncate(201), std::invalid_argument);
   copy = moved;
   EXPECT_EQ(copy.samples(), 200);

@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include "twowheel/core/errors.hpp"
@@ -42,6 +44,33 @@ PaperController::PaperController(const PaperControllerConfig& config)
 
 namespace {
 constexpr int kMotorJoint[4] = {kWheel, kArm1, kArm2, kArm3};
+
+// In the order write_signals() fills them; units in paper_controller.hpp.
+constexpr const char* kSignalNames[] = {
+    "reference_position",         "body_angle_command",         "wheel_position_command",
+    "reaction_torque_estimate",   "environment_force_estimate", "compliance_position",
+    "disturbance_estimate_wheel", "disturbance_estimate_arm_1", "disturbance_estimate_arm_2",
+    "disturbance_estimate_arm_3", "cog_command_x",              "cog_command_z",
+    "pendulum_length",            "pendulum_angle"};
+constexpr Eigen::Index kSignalCount = sizeof(kSignalNames) / sizeof(kSignalNames[0]);
+}  // namespace
+
+std::vector<std::string> PaperController::signal_names() const {
+  return std::vector<std::string>(std::begin(kSignalNames), std::end(kSignalNames));
+}
+
+void PaperController::write_signals(SignalValues values) const {
+  if (values.size() != kSignalCount) {
+    throw std::invalid_argument("values must have " + std::to_string(kSignalCount) +
+                                " entries (one per signal name), got " +
+                                std::to_string(values.size()));
+  }
+  const LoggedSignals& s = signals_;
+  values.head<6>() << s.reference_position, s.body_angle_command, s.wheel_position_command,
+      s.reaction_torque_estimate, s.environment_force_estimate, s.compliance_position;
+  values.segment<4>(6) = s.disturbance_estimates;
+  values.segment<2>(10) = s.cog_command;
+  values.tail<2>() << s.pendulum_length, s.pendulum_angle;
 }
 
 void PaperController::reset(const Measurement& m) {
@@ -152,7 +181,6 @@ double PaperController::motion_step(double time, const Travel& travel) {
   const double lean = std::atan2(wanted * cog_height_, p.gravity * p.body_length);
   const double body_command = config_.arm_cog_control ? lean : lean - cog_lean_offset_;
   signals_.reference_position = x_ref;
-  signals_.reference_velocity = v_ref;
   signals_.body_angle_command = body_command;
   return body_command;
 }
@@ -195,10 +223,7 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& accelerati
   const double motor_reference = x_ddot_ref / r - acceleration[kBody];
   currents_[0] = motors_[0]->update(motor_reference, m.dq[kWheel]);
 
-  signals_.wheel_acceleration_command = wheel_command;
   signals_.wheel_position_command = x_cmd;
-  signals_.wheel_velocity_command = v_cmd;
-  signals_.wheel_acceleration_reference = x_ddot_ref;
   signals_.reaction_torque_estimate = rtob_->estimate();
   signals_.environment_force_estimate = environment_force;
   signals_.compliance_position = wheel_->compliance_position();
@@ -217,7 +242,6 @@ void PaperController::arm_step(const Measurement& m, const LinkKinematics& kinem
   for (int i = 0; i < 3; ++i) {
     currents_[1 + i] = motors_[1 + i]->update(arm_reference[i], m.dq[kArm1 + i]);
   }
-  signals_.cog = arm_->cog();
   signals_.cog_command = arm_cog_command_;
 }
 

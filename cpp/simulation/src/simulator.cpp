@@ -1,9 +1,7 @@
 #include "twowheel/simulation/simulator.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
-#include <new>
 #include <random>
 #include <string>
 #include <utility>
@@ -126,26 +124,6 @@ class NormalSource {
 const char* kStateNames[10] = {"q[0]", "q[1]", "q[2]", "q[3]", "q[4]",
                                "dq[0]", "dq[1]", "dq[2]", "dq[3]", "dq[4]"};
 
-// The controller's scalar signals and the log columns they fill.
-struct SignalColumn {
-  SimulationLog::Vector SimulationLog::*column;
-  double ControllerSignals::*signal;
-};
-constexpr SignalColumn kSignalColumns[] = {
-    {&SimulationLog::reference_position, &ControllerSignals::reference_position},
-    {&SimulationLog::reference_velocity, &ControllerSignals::reference_velocity},
-    {&SimulationLog::body_angle_command, &ControllerSignals::body_angle_command},
-    {&SimulationLog::wheel_acceleration_command, &ControllerSignals::wheel_acceleration_command},
-    {&SimulationLog::wheel_position_command, &ControllerSignals::wheel_position_command},
-    {&SimulationLog::wheel_velocity_command, &ControllerSignals::wheel_velocity_command},
-    {&SimulationLog::wheel_acceleration_reference,
-     &ControllerSignals::wheel_acceleration_reference},
-    {&SimulationLog::reaction_torque_estimate, &ControllerSignals::reaction_torque_estimate},
-    {&SimulationLog::environment_force_estimate, &ControllerSignals::environment_force_estimate},
-    {&SimulationLog::compliance_position, &ControllerSignals::compliance_position},
-    {&SimulationLog::pendulum_length, &ControllerSignals::pendulum_length},
-    {&SimulationLog::pendulum_angle, &ControllerSignals::pendulum_angle},
-};
 // What made a measurement non-finite, for SimulationError messages: "" if it is finite, else
 // "; the measurement had q[1] = nan (sensor_faults[0]: nan from 0.3 s to 0.5 s)".
 std::string measurement_note(const Measurement& m, const SimulationOptions& options) {
@@ -171,88 +149,6 @@ std::string measurement_note(const Measurement& m, const SimulationOptions& opti
 
 }  // namespace
 
-SimulationLog::SimulationLog(Eigen::Index samples)
-    : storage_(new double[static_cast<std::size_t>(samples * kValuesPerSample)]),
-      capacity_(samples) {
-  seat(samples);
-}
-
-SimulationLog::SimulationLog(const SimulationLog& other) : SimulationLog(other.capacity_) {
-  std::copy(other.storage_.get(), other.storage_.get() + capacity_ * kValuesPerSample,
-            storage_.get());
-  seat(other.samples());
-  copy_scalars(other);
-}
-
-SimulationLog::SimulationLog(SimulationLog&& other) noexcept
-    : storage_(std::move(other.storage_)), capacity_(other.capacity_) {
-  copy_scalars(other);
-  const Eigen::Index rows = other.samples();
-  other.capacity_ = 0;
-  other.seat(0);
-  seat(rows);
-}
-
-SimulationLog& SimulationLog::operator=(SimulationLog other) noexcept {
-  const Eigen::Index rows = other.samples();
-  storage_ = std::move(other.storage_);
-  capacity_ = other.capacity_;
-  other.capacity_ = 0;
-  other.seat(0);
-  seat(rows);
-  copy_scalars(other);
-  return *this;
-}
-
-void SimulationLog::copy_scalars(const SimulationLog& other) {
-  fell = other.fell;
-  fall_time = other.fall_time;
-  left_floor = other.left_floor;
-  left_floor_time = other.left_floor_time;
-  impact_count = other.impact_count;
-  impact_energy_loss = other.impact_energy_loss;
-  sample_time = other.sample_time;
-  plant_step = other.plant_step;
-}
-
-void SimulationLog::truncate(Eigen::Index rows) {
-  if (rows < 0 || rows > samples()) {
-    throw std::invalid_argument("samples must be in 0.." + std::to_string(samples()) + ", got " +
-                                std::to_string(rows));
-  }
-  seat(rows);
-}
-
-void SimulationLog::seat(Eigen::Index rows) {
-  // Column by column, each `capacity_` long, so a view's first `rows` values are contiguous.
-  double* next = storage_.get();
-  const auto vector = [&](Vector& v) {
-    new (&v) Vector(next, rows);  // re-seating a Map is placement new (Eigen's documented way)
-    if (next) next += capacity_;
-  };
-  const auto table = [&](Table& t, Eigen::Index columns) {
-    new (&t) Table(next, rows, columns);
-    if (next) next += capacity_ * columns;
-  };
-  vector(time);
-  for (Table* t : {&q, &dq, &measured_q, &measured_dq}) table(*t, 5);
-  table(currents, 4);
-  table(motor_torques, 4);
-  vector(wheel_force);
-  table(wheel_centre, 2);
-  table(floor_force, 2);
-  for (Vector* v : {&floor_normal_force, &floor_tangential_force, &floor_axle_torque, &wedged}) {
-    vector(*v);
-  }
-  table(cog, 2);
-  table(arm_cog, 2);
-  for (const SignalColumn& c : kSignalColumns) vector(this->*c.column);
-  table(disturbance_estimates, 4);
-  table(cog_command, 2);
-  // Every value of a sample has its place: kValuesPerSample counts them.
-  assert(!storage_ || next == storage_.get() + capacity_ * kValuesPerSample);
-}
-
 SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
                        const SimulationOptions& options, const FloorProfile& floor,
                        const ProgressCallback& progress) {
@@ -265,7 +161,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
   const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
 
-  SimulationLog log(samples);
+  SimulationLog log(samples, controller.signal_names());
   log.sample_time = ts;
   log.plant_step = h;
 
@@ -356,20 +252,21 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
                               " (t = " + format_value(t) + " s)" + measurement_note(m, options));
       }
     }
-    // Log sample k.
-    log.time[k] = t;
-    log.q.row(k) = q.transpose();
-    log.dq.row(k) = dq.transpose();
-    log.measured_q.row(k) = m.q.transpose();
-    log.measured_dq.row(k) = m.dq.transpose();
-    log.currents.row(k) = currents.transpose();
-    for (int j = 0; j < 4; ++j) log.motor_torques(k, j) = plant.actuators[j].motor_torque(currents[j]);
-    // The forces and q̈ at t_k give the floor's reaction and are also the first RK4 stage of
-    // the step from t_k; one set of sines and cosines serves them and the COGs.
+    // Log sample k. The forces and q̈ at t_k give the floor's reaction and are also the
+    // first RK4 stage of the step from t_k; one set of sines and cosines serves them and the
+    // COGs.
+    LogSample sample;
+    sample.time = t;
+    sample.q = q;
+    sample.dq = dq;
+    sample.measurement = m;
+    sample.currents = currents;
+    for (int j = 0; j < 4; ++j) sample.motor_torques[j] = plant.actuators[j].motor_torque(currents[j]);
+    sample.wheel_position = plant.robot.wheel_radius * (q[kWheel] + q[kBody]);
     Vector5 tau;
     double force = 0.0;
     forces(t, q, dq, tau, force);
-    log.wheel_force[k] = force;
+    sample.wheel_force = force;
     FloorContact::StepStart start;
     const LinkKinematics kinematics = contact.kinematics(q, anchor);
     if (!kinematics.by_angle_addition) anchor = kinematics;
@@ -377,18 +274,13 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     start.rate << dq, contact.acceleration(kinematics, dq, tau, force);
     const FloorReaction reaction =
         contact.reaction(kinematics, dq, start.rate.tail<5>(), tau, force);
-    log.wheel_centre.row(k) = kinematics.path.position.transpose();
-    log.floor_force.row(k) = reaction.force.transpose();
-    log.floor_normal_force[k] = reaction.normal;
-    log.floor_tangential_force[k] = reaction.tangential;
-    log.floor_axle_torque[k] = reaction.axle_torque;
-    log.wedged[k] = contact.wedged() ? 1.0 : 0.0;
-    log.cog.row(k) = model.cog(kinematics).transpose();
-    log.arm_cog.row(k) = model.arm_cog(kinematics).transpose();
-    const ControllerSignals s = controller.signals();
-    for (const SignalColumn& c : kSignalColumns) (log.*c.column)[k] = s.*c.signal;
-    log.disturbance_estimates.row(k) = s.disturbance_estimates.transpose();
-    log.cog_command.row(k) = s.cog_command.transpose();
+    sample.wheel_centre = kinematics.path.position;
+    sample.floor = reaction;
+    sample.wedged = contact.wedged();
+    sample.cog = model.cog(kinematics);
+    sample.arm_cog = model.arm_cog(kinematics);
+    log.write(k, sample);
+    log.write_signals(k, controller);
     logged = k + 1;
 
     if (std::abs(q[kBody]) > options.fall_angle) {

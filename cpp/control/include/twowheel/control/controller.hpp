@@ -1,9 +1,10 @@
 #pragma once
 /// \file controller.hpp
 /// The controller interface the simulator runs: what a controller sees, what it returns and
-/// what it reports.
+/// the signals it declares and logs.
 
-#include <limits>
+#include <string>
+#include <vector>
 
 #include "twowheel/core/types.hpp"
 
@@ -20,27 +21,15 @@ struct Measurement {
   Vector5 dq = Vector5::Zero();  ///< (5,) rad/s
 };
 
-/// Internal signals of a controller at one sample, for logging (NaN where not applicable).
-struct ControllerSignals {
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  double reference_position = kNaN;          ///< x_ref of the motion profile, m
-  double reference_velocity = kNaN;          ///< ẋ_ref, m/s
-  double body_angle_command = kNaN;          ///< θ0_cmd, rad
-  double wheel_acceleration_command = kNaN;  ///< θ̈w_cmd of (15) (absolute), rad/s²
-  double wheel_position_command = kNaN;      ///< x_cmd = R θw_cmd, m
-  double wheel_velocity_command = kNaN;      ///< ẋ_cmd, m/s
-  double wheel_acceleration_reference = kNaN;  ///< ẍ_ref of (25), m/s²
-  double reaction_torque_estimate = kNaN;    ///< τ̂_reac of the wheel motor, N·m
-  double environment_force_estimate = kNaN;  ///< F_env = τ̂_reac / R, N (force on the environment)
-  double compliance_position = kNaN;         ///< x_e, m
-  Vector4 disturbance_estimates = Vector4::Constant(kNaN);  ///< τ̂_dis per motor, N·m
-  Vector2 cog = Vector2::Constant(kNaN);          ///< arm COG rel. shoulder (measured), m
-  Vector2 cog_command = Vector2::Constant(kNaN);  ///< its command, m
-  double pendulum_length = kNaN;  ///< l_d, m
-  double pendulum_angle = kNaN;   ///< θ_d (absolute), rad
-};
+/// Where a controller writes its signals at one sample: (signal_names().size(),), one value
+/// per name in that order, each in the unit the controller's docs give.
+using SignalValues = Eigen::Ref<Eigen::VectorXd>;
 
 /// A sampled controller: reset once with the first measurement, then update once per sample.
+///
+/// Named signals: a controller that logs internal signals declares them in signal_names()
+/// and writes their values in write_signals(); the simulator logs them as labelled output
+/// channels (SimulationLog::controller_signals).
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -49,7 +38,15 @@ class Controller {
   virtual void reset(const Measurement& measurement) = 0;
   /// Current references (A) to hold until the next sample.
   virtual Vector4 update(const Measurement& measurement) = 0;
-  virtual ControllerSignals signals() const { return ControllerSignals{}; }
+  /// The names of the signals it logs (none by default), read once per run before reset():
+  /// the labels of the log's columns, so each is non-empty, unique and none of the log's own
+  /// labels (SimulationLog's constructor checks).
+  virtual std::vector<std::string> signal_names() const { return {}; }
+  /// Writes the signals of the last update() into `values`, (signal_names().size(),). Called
+  /// after every update() when there are signals; `values` arrives filled with NaN, so a
+  /// value left unwritten (not applicable at this sample) logs as NaN. It runs every sample:
+  /// it must not allocate.
+  virtual void write_signals(SignalValues values) const { static_cast<void>(values); }
 };
 
 }  // namespace twowheel

@@ -4,7 +4,10 @@
 /// DOB acceleration control.
 
 #include <array>
+#include <limits>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "twowheel/control/acceleration_controller.hpp"
 #include "twowheel/control/arm_cog_controller.hpp"
@@ -56,7 +59,19 @@ class PaperController : public Controller {
   double sample_time() const override { return config_.sample_time; }
   void reset(const Measurement& measurement) override;
   Vector4 update(const Measurement& measurement) override;
-  ControllerSignals signals() const override { return signals_; }
+  /// The signals it logs, in this order (NaN before the first update):
+  ///   reference_position          x_ref of the motion profile, m (NaN before it starts)
+  ///   body_angle_command          θ0_cmd, rad
+  ///   wheel_position_command      x_cmd = R θw_cmd, m
+  ///   reaction_torque_estimate    τ̂_reac of the wheel motor, N·m
+  ///   environment_force_estimate  F_env = τ̂_reac / R, N (the force on the environment)
+  ///   compliance_position         x_e of the compliance filter, m
+  ///   disturbance_estimate_wheel, _arm_1, _arm_2, _arm_3   τ̂_dis per motor, N·m
+  ///   cog_command_x, cog_command_z  the arm COG's command rel. the shoulder, m
+  ///   pendulum_length             l_d of the virtual double pendulum, m
+  ///   pendulum_angle              θ_d (absolute), rad
+  std::vector<std::string> signal_names() const override;
+  void write_signals(SignalValues values) const override;
 
   const PaperControllerConfig& config() const { return config_; }
   /// Mn per motor in use (after the automatic choice), kg·m².
@@ -99,7 +114,17 @@ class PaperController : public Controller {
   double pendulum_angle_ = 0.0, pendulum_rate_ = 0.0;
   bool started_ = false;
   bool motion_started_ = false;
-  ControllerSignals signals_;
+  // The values signal_names() lists, from the last update (NaN before the first).
+  struct LoggedSignals {
+    static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    double reference_position = kNaN, body_angle_command = kNaN, wheel_position_command = kNaN;
+    double reaction_torque_estimate = kNaN, environment_force_estimate = kNaN;
+    double compliance_position = kNaN;
+    Vector4 disturbance_estimates = Vector4::Constant(kNaN);
+    Vector2 cog_command = Vector2::Constant(kNaN);
+    double pendulum_length = kNaN, pendulum_angle = kNaN;
+  };
+  LoggedSignals signals_;
 };
 
 }  // namespace twowheel

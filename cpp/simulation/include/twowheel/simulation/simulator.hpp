@@ -7,13 +7,13 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "twowheel/model/actuator.hpp"
 #include "twowheel/control/controller.hpp"
 #include "twowheel/simulation/environment.hpp"
+#include "twowheel/simulation/simulation_log.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
 #include "twowheel/model/robot_model.hpp"
 
@@ -77,75 +77,9 @@ struct SimulationOptions {
   void validate(double sample_time) const;
 };
 
-/// Logs sampled at the controller's instants t_k = k·Ts, k = 0..n−1 (row k). The state is the
-/// true one (before sensor noise); the controller's view is in `measured_q`, `measured_dq`.
-///
-/// Every column is a view into one buffer the log owns (60 doubles a sample). One allocation
-/// rather than forty is what lets the C allocator keep the memory for the next run instead of
-/// returning it to the system: a fresh log's pages cost a tenth of a 10 s run in page faults.
-struct SimulationLog {
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  using Vector = Eigen::Map<Eigen::VectorXd>;  ///< (n,) view of a column
-  using Table = Eigen::Map<Matrix>;            ///< (n, k) row-major view of k columns
-
-  Vector time{nullptr, 0};
-  Table q{nullptr, 0, 5}, dq{nullptr, 0, 5};                    ///< (n,5) rad, rad/s
-  Table measured_q{nullptr, 0, 5}, measured_dq{nullptr, 0, 5};  ///< (n,5)
-  Table currents{nullptr, 0, 4};       ///< (n,4) A, the references (held until t_{k+1})
-  Table motor_torques{nullptr, 0, 4};  ///< (n,4) N·m, Kt·clip(I)
-  Vector wheel_force{nullptr, 0};      ///< (n,) N, true force on the wheel (+X), at t_k
-  Table wheel_centre{nullptr, 0, 2};   ///< (n,2) m, the axle's (x, z)
-  Table floor_force{nullptr, 0, 2};    ///< (n,2) N, the floor's reaction on the wheel
-  Vector floor_normal_force{nullptr, 0}, floor_tangential_force{nullptr, 0};  ///< (n,) N
-  Vector floor_axle_torque{nullptr, 0};  ///< (n,) N·m, the floor's torque about the axle
-  Vector wedged{nullptr, 0};             ///< (n,) 1 where the wheel sits in a kink, else 0
-  Table cog{nullptr, 0, 2};              ///< (n,2) m, true COG rel. axle
-  Table arm_cog{nullptr, 0, 2};          ///< (n,2) m, true arm COG rel. shoulder
-  // Controller signals (NaN for controllers that report none).
-  Vector reference_position{nullptr, 0}, reference_velocity{nullptr, 0},
-      body_angle_command{nullptr, 0}, wheel_acceleration_command{nullptr, 0},
-      wheel_position_command{nullptr, 0}, wheel_velocity_command{nullptr, 0},
-      wheel_acceleration_reference{nullptr, 0}, reaction_torque_estimate{nullptr, 0},
-      environment_force_estimate{nullptr, 0}, compliance_position{nullptr, 0},
-      pendulum_length{nullptr, 0}, pendulum_angle{nullptr, 0};
-  Table disturbance_estimates{nullptr, 0, 4};  ///< (n,4) N·m
-  Table cog_command{nullptr, 0, 2};            ///< (n,2) m
-  bool fell = false;
-  double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< s, NaN if it did not fall
-  /// The floor's normal force went negative: the wheel would leave the floor, and the run ends
-  /// at that sample (the model has no flight phase).
-  bool left_floor = false;
-  double left_floor_time = std::numeric_limits<double>::quiet_NaN();  ///< s
-  int impact_count = 0;             ///< impacts at kinks (plastic; every strike counts)
-  double impact_energy_loss = 0.0;  ///< J, kinetic energy the impacts removed
-  double sample_time = 0.0, plant_step = 0.0;
-
-  /// Doubles a sample takes in the buffer.
-  static constexpr Eigen::Index kValuesPerSample = 60;
-
-  SimulationLog() = default;
-  /// Room for `samples` samples, every column of that length (values unset).
-  explicit SimulationLog(Eigen::Index samples);
-  SimulationLog(const SimulationLog& other);  ///< a deep copy
-  SimulationLog(SimulationLog&& other) noexcept;  ///< leaves `other` empty (0 samples)
-  SimulationLog& operator=(SimulationLog other) noexcept;
-  ~SimulationLog() = default;
-
-  /// Samples logged (the columns' length).
-  Eigen::Index samples() const { return time.size(); }
-  /// Keeps the first `samples` samples (a run that ended early).
-  void truncate(Eigen::Index samples);
-
- private:
-  // Points every column at its place in storage_ (`capacity_` rows a column), `rows` long.
-  void seat(Eigen::Index rows);
-  void copy_scalars(const SimulationLog& other);  // the outcome and the steps, not the columns
-  std::unique_ptr<double[]> storage_;
-  Eigen::Index capacity_ = 0;
-};
-
 /// Runs `controller` against the plant in `environment`, the wheel rolling on `floor`.
-/// Deterministic: the same inputs give bitwise the same log. Throws std::invalid_argument for
+/// Deterministic: the same inputs give bitwise the same log. The log's outputs end with the
+/// controller's signals, under the names its signal_names() gives (read once, before reset()). Throws std::invalid_argument for
 /// bad options and SimulationError if a current or the state becomes non-finite, or if the
 /// controller rejects a non-finite measurement (a `nan` sensor fault), naming the step, the
 /// time and the signal (and the fault). A fall and a wheel leaving the floor are outcomes: the log
