@@ -153,7 +153,7 @@ void BM_PaperScenario10s(benchmark::State& state) {
   for (auto _ : state) {
     twowheel::PaperController controller(config);
     twowheel::SpringDamperContact contact =
-        twowheel::SpringDamperContact::paper_injection(plant.robot.wheel_radius);
+        twowheel::SpringDamperContact::paper_injection();
     twowheel::SimulationLog log = twowheel::simulate(plant, controller, contact, options);
     benchmark::DoNotOptimize(log.q.data());
     if (log.fell) state.SkipWithError("the robot fell in the paper scenario");

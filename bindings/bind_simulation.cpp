@@ -1,5 +1,5 @@
-// The controller's configuration, the controller and environment interfaces (subclassable from
-// Python), the plant, and simulate().
+// The controller's configuration, the controller interface (subclassable from Python), the
+// plant, and simulate(). The environments are in bind_environments.cpp.
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -7,12 +7,13 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "conversions.hpp"
 #include "struct_binder.hpp"
 #include "twowheel/control/paper_controller.hpp"
-#include "twowheel/simulation/environment.hpp"
 #include "twowheel/model/robot_model.hpp"
 #include "twowheel/simulation/simulator.hpp"
 
@@ -53,17 +54,6 @@ class PyController : public Controller, public py::trampoline_self_life_support 
     if (!override) throw py::type_error("Controller subclasses must define update(measurement)");
     py::object currents = override(measurement);
     return to_vector(currents, "the currents returned by update", 4);
-  }
-};
-
-class PyEnvironment : public Environment, public py::trampoline_self_life_support {
- public:
-  void reset() override { PYBIND11_OVERRIDE(void, Environment, reset, ); }
-  void sample(double time, const Vector5& q, const Vector5& dq) override {
-    PYBIND11_OVERRIDE(void, Environment, sample, time, q, dq);
-  }
-  double wheel_force(double time, const Vector5& q, const Vector5& dq) const override {
-    PYBIND11_OVERRIDE_PURE(double, Environment, wheel_force, time, q, dq);
   }
 };
 
@@ -358,132 +348,6 @@ config : PaperControllerConfig, optional
           "Mn per motor in use after reset, kg·m².");
 }
 
-void bind_environments(py::module_& m) {
-  py::classh<Environment, PyEnvironment>(m, "Environment", R"doc(
-What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
-called at every integrator stage, so it must depend only on its arguments and on state set in
-``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
-Switch a force on or off in ``sample``, not by ``time`` in ``wheel_force``: the last stage of
-the interval before a switch at a sample instant lands on it, or just past it, and the force
-would leak into that interval (a first-order error in the plant step).
-)doc")
-      .def(py::init<>())
-      .def("reset", &Environment::reset, "Called before a run.")
-      .def("sample", &Environment::sample, py::arg("time"), py::arg("q"), py::arg("dq"), R"doc(
-Called at each controller sample with the true state.
-
-Parameters
-----------
-time : float
-    s.
-q : numpy.ndarray, shape (5,)
-    rad.
-dq : numpy.ndarray, shape (5,)
-    rad/s.
-)doc")
-      .def("wheel_force", &Environment::wheel_force, py::arg("time"), py::arg("q"), py::arg("dq"),
-           R"doc(
-Horizontal force on the wheel centre.
-
-Parameters
-----------
-time : float
-    s.
-q : numpy.ndarray, shape (5,)
-    rad.
-dq : numpy.ndarray, shape (5,)
-    rad/s.
-
-Returns
--------
-float
-    N, +X.
-)doc");
-
-  py::classh<FreeFloor, Environment>(m, "FreeFloor", "A flat floor with nothing on it.")
-      .def(py::init<>())
-      .def(py::pickle([](const FreeFloor&) { return py::tuple(); },
-                      [](const py::tuple&) { return FreeFloor(); }));
-
-  py::classh<ConstantWheelForce, Environment>(m, "ConstantWheelForce", R"doc(
-A known horizontal force on the wheel over the sample intervals that start in
-``[start_time, end_time)``: switched in ``sample``, so ``wheel_force`` ignores its ``time`` and
-gives what the last ``sample`` switched on (no force before the first; a window holding no
-sample instant never acts).
-
-Parameters
-----------
-force : float
-    N, +X.
-start_time : float
-    s.
-end_time : float, optional
-    s (inf by default).
-)doc")
-      .def(py::init<double, double, double>(), py::arg("force"), py::arg("start_time"),
-           py::arg("end_time") = py::float_(INFINITY))
-      .def_property_readonly("force", &ConstantWheelForce::force, "N.")
-      .def_property_readonly("start_time", &ConstantWheelForce::start_time, "s.")
-      .def_property_readonly("end_time", &ConstantWheelForce::end_time, "s.")
-      .def(py::pickle(
-          [](const ConstantWheelForce& e) {
-            return py::make_tuple(e.force(), e.start_time(), e.end_time());
-          },
-          [](const py::tuple& t) {
-            return ConstantWheelForce(t[0].cast<double>(), t[1].cast<double>(),
-                                      t[2].cast<double>());
-          }));
-
-  py::classh<SpringDamperContact, Environment>(m, "SpringDamperContact", R"doc(
-Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
-front passes the surface by p > 0, ``F = −(K_e p + D_e ṗ)``, clipped to push only.
-
-Parameters
-----------
-stiffness : float
-    K_e, N/m (Table 5: 6000).
-damping : float
-    D_e, N·s/m (Table 5: 600).
-radius : float
-    Wheel radius R, m.
-start_time, end_time : float
-    The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
-    (switched in ``sample``; ``wheel_force`` ignores its ``time``).
-surface : float, optional
-    Surface position, m; by default where the wheel's front is at the first sample at or after
-    ``start_time``.
-)doc")
-      .def(py::init<double, double, double, double, double, double>(), py::arg("stiffness"),
-           py::arg("damping"), py::arg("radius"), py::arg("start_time"), py::arg("end_time"),
-           py::arg("surface") = py::float_(NAN))
-      .def_static("paper_injection", &SpringDamperContact::paper_injection,
-                  py::arg("radius") = 0.2, R"doc(
-The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s.
-
-Parameters
-----------
-radius : float, optional
-    Wheel radius, m.
-)doc")
-      .def_property_readonly("stiffness", &SpringDamperContact::stiffness, "N/m.")
-      .def_property_readonly("damping", &SpringDamperContact::damping, "N·s/m.")
-      .def_property_readonly("start_time", &SpringDamperContact::start_time, "s.")
-      .def_property_readonly("end_time", &SpringDamperContact::end_time, "s.")
-      .def_property_readonly("surface", &SpringDamperContact::surface,
-                             "Surface position in use, m (NaN until placed).")
-      .def_property_readonly("radius", &SpringDamperContact::radius, "m.")
-      .def(py::pickle(
-          [](const SpringDamperContact& e) {
-            return py::make_tuple(e.stiffness(), e.damping(), e.radius(), e.start_time(),
-                                  e.end_time(), e.configured_surface());
-          },
-          [](const py::tuple& t) {
-            return SpringDamperContact(t[0].cast<double>(), t[1].cast<double>(),
-                                       t[2].cast<double>(), t[3].cast<double>(),
-                                       t[4].cast<double>(), t[5].cast<double>());
-          }));
-}
-
 #undef TWOWHEEL_GEOMETRY_DOC
 
 void bind_plant_and_run(py::module_& m) {
@@ -665,8 +529,11 @@ SimulationResult.
 
   m.def(
       "_simulate",
-      [](const PlantParams& plant_params, Controller& controller, Environment& environment,
-         const SimulationOptions& run_options, const FloorProfile& floor, const py::object& progress) {
+      // The plant, the options and the floor arrive as copies (by value), the environment is
+      // cloned and a PaperController copied here, under the GIL: the run reads only what it
+      // owns, so another thread may change or run the same objects meanwhile.
+      [](const PlantParams plant_params, Controller& controller, const Environment& environment,
+         const SimulationOptions run_options, const FloorProfile floor, const py::object& progress) {
         ProgressCallback report;
         if (!progress.is_none()) {
           // Called without the GIL (the run releases it); take it for the Python call.
@@ -675,12 +542,22 @@ SimulationResult.
             progress(done, total);
           };
         }
+        const std::unique_ptr<Environment> run_environment = environment.clone();
+        std::optional<PaperController> own_controller;
+        if (const auto* paper = dynamic_cast<const PaperController*>(&controller)) {
+          own_controller.emplace(*paper);
+        }
+        Controller& run_controller = own_controller ? *own_controller : controller;
         py::gil_scoped_release release;
-        return simulate(plant_params, controller, environment, run_options, floor, report);
+        return simulate(plant_params, run_controller, *run_environment, run_options, floor, report);
       },
       py::arg("plant"), py::arg("controller"), py::arg("environment"), py::arg("options"),
       py::arg("floor") = FloorProfile(), py::arg("progress") = py::none(), R"doc(
 Run a controller against the plant (the GIL is released; Python overrides take it back).
+
+The run copies the plant, the options, the floor, the environment and a PaperController before
+it releases the GIL; a Python controller or environment is called in place (``twowheel.simulate``
+gives each run a copy of it).
 
 Parameters
 ----------
@@ -704,7 +581,6 @@ SimulationLog
 void bind_simulation(py::module_& m) {
   bind_gains(m);
   bind_controllers(m);
-  bind_environments(m);
   bind_plant_and_run(m);
 }
 

@@ -11,6 +11,7 @@ void bind_model(py::module_& m);
 void bind_terrain(py::module_& m);
 void bind_integrators(py::module_& m);
 void bind_observers(py::module_& m);
+void bind_environments(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_controllers_parts(py::module_& m);
 }  // namespace twowheel::bindings
@@ -28,6 +29,7 @@ PYBIND11_MODULE(_core, m) {
   twowheel::bindings::bind_terrain(m);
   twowheel::bindings::bind_integrators(m);
   twowheel::bindings::bind_observers(m);
+  twowheel::bindings::bind_environments(m);
   twowheel::bindings::bind_simulation(m);
   twowheel::bindings::bind_controllers_parts(m);
 }

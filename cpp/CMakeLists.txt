@@ -46,7 +46,7 @@ twowheel_add_layer(control DEPENDS observers SOURCES
   acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp
   motion_command.cpp paper_controller.cpp wheel_controller.cpp)
 twowheel_add_layer(simulation DEPENDS control terrain SOURCES
-  environment.cpp simulator.cpp)
+  environment.cpp sensors.cpp simulator.cpp)
 
 # Everything: what the Python extension, the tests and the benchmarks link.
 add_library(twowheel INTERFACE)

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -1235,6 +1235,235 @@ class AccelerationController:
         """
         Whether the last update hit the limit.
         """
+class ContactState:
+    """
+    Where the wheel is, as the simulator's floor contact has it: what an environment acts on.
+    Read from the contact (right on a floor profile), with the plant's wheel radius.
+    """
+    @staticmethod
+    def level(wheel_radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_angle_rate: typing.SupportsFloat | typing.SupportsIndex) -> ContactState:
+        """
+        The level floor at wheel angle φ = θw + θ0.
+        
+        Parameters
+        ----------
+        wheel_radius : float
+            R, m.
+        wheel_angle : float
+            φ, rad.
+        wheel_angle_rate : float
+            φ̇, rad/s.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m, the wheel centre's (x, z).
+        """
+    @property
+    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/s (zero while wedged).
+        """
+    @property
+    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
+        """
+    @property
+    def wedged(self) -> bool:
+        """
+        Whether the wheel sits in a kink.
+        """
+    @property
+    def wheel_radius(self) -> float:
+        """
+        R, m (the plant's).
+        """
+class Environment:
+    """
+    What the world does to the wheel, as parameters: :func:`twowheel.simulate` runs a copy of the
+    environment, so one instance serves any number of runs (also at once) and is never written.
+    Subclass it and define ``wheel_force(time, q, dq, contact)`` (N, +X, called at every
+    integrator stage, so it must depend only on its arguments and on state set in ``sample``);
+    optionally ``sample(time, q, dq, contact)`` (once per controller sample) and ``reset()``.
+    ``contact`` is a :class:`ContactState` (an override of the older ``(time, q, dq)`` form is
+    called without it). A Python subclass is copied for each run (``copy.deepcopy`` of its
+    attributes, or its own ``__deepcopy__``). Switch a force on or off in ``sample``, not by
+    ``time`` in ``wheel_force``: the last stage of the interval before a switch at a sample instant
+    lands on it, or just past it, and the force would leak into that interval (a first-order error
+    in the plant step).
+    """
+    def __init__(self) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Called before a run.
+        """
+    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> None:
+        """
+        Called at each controller sample with the true state.
+        
+        Parameters
+        ----------
+        time : float
+            s.
+        q : numpy.ndarray, shape (5,)
+            rad.
+        dq : numpy.ndarray, shape (5,)
+            rad/s.
+        contact : ContactState
+            The wheel as the floor contact has it (axle position and velocity, floor point, R).
+        """
+    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> float:
+        """
+        Horizontal force on the wheel centre.
+        
+        Parameters
+        ----------
+        time : float
+            s.
+        q : numpy.ndarray, shape (5,)
+            rad.
+        dq : numpy.ndarray, shape (5,)
+            rad/s.
+        contact : ContactState
+            The wheel as the floor contact has it at this integrator stage.
+        
+        Returns
+        -------
+        float
+            N, +X.
+        """
+class FreeFloor(Environment):
+    """
+    A flat floor with nothing on it.
+    """
+    def __getstate__(self) -> tuple:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+class ConstantWheelForce(Environment):
+    """
+    A known horizontal force on the wheel over the sample intervals that start in
+    ``[start_time, end_time)``: switched in ``sample``, so ``wheel_force`` ignores its ``time`` and
+    gives what the last ``sample`` switched on (no force before the first; a window holding no
+    sample instant never acts).
+    
+    Parameters
+    ----------
+    force : float
+        N, +X.
+    start_time : float
+        s.
+    end_time : float, optional
+        s (inf by default).
+    """
+    def __getstate__(self) -> tuple[float, float, float]:
+        ...
+    def __init__(self, force: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def force(self) -> float:
+        """
+        N.
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+class SpringDamperContact(Environment):
+    """
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+    front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
+    ``F = −(K_e p + D_e ṗ)``, clipped to push only.
+    
+    Parameters
+    ----------
+    stiffness : float
+        K_e, N/m (Table 5: 6000).
+    damping : float
+        D_e, N·s/m (Table 5: 600).
+    start_time, end_time : float
+        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
+        (switched in ``sample``; ``wheel_force`` ignores its ``time``). Keyword-only unless the
+        deprecated ``radius`` is given.
+    surface : float, optional
+        Surface position, m; by default where the wheel's front is at the first sample at or after
+        ``start_time``.
+    radius : float, optional
+        Deprecated and ignored (DeprecationWarning): the contact uses the plant's wheel radius.
+        The older positional form ``(stiffness, damping, radius, start_time, end_time[, surface])``
+        still works.
+    """
+    @staticmethod
+    def paper_injection(radius: typing.Any = None) -> SpringDamperContact:
+        """
+        The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface where
+        the wheel's front is at 4.5 s.
+        
+        Parameters
+        ----------
+        radius : float, optional
+            Deprecated and ignored (DeprecationWarning): the plant's wheel radius is used.
+        """
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    @typing.overload
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    @typing.overload
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def damping(self) -> float:
+        """
+        N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def placed_surface(self) -> float:
+        """
+        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position as configured, m (NaN: placed at start_time).
+        """
 class BalanceGains:
     """
     Gains of the balance law (15): ``θ̈w = Kpd (θ0 − θ0_cmd) + Kvd θ̇0 − …``.
@@ -1990,165 +2219,6 @@ class PaperController(Controller):
         """
         Mn per motor in use after reset, kg·m².
         """
-class Environment:
-    """
-    What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
-    called at every integrator stage, so it must depend only on its arguments and on state set in
-    ``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
-    Switch a force on or off in ``sample``, not by ``time`` in ``wheel_force``: the last stage of
-    the interval before a switch at a sample instant lands on it, or just past it, and the force
-    would leak into that interval (a first-order error in the plant step).
-    """
-    def __init__(self) -> None:
-        ...
-    def reset(self) -> None:
-        """
-        Called before a run.
-        """
-    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
-        """
-        Called at each controller sample with the true state.
-        
-        Parameters
-        ----------
-        time : float
-            s.
-        q : numpy.ndarray, shape (5,)
-            rad.
-        dq : numpy.ndarray, shape (5,)
-            rad/s.
-        """
-    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> float:
-        """
-        Horizontal force on the wheel centre.
-        
-        Parameters
-        ----------
-        time : float
-            s.
-        q : numpy.ndarray, shape (5,)
-            rad.
-        dq : numpy.ndarray, shape (5,)
-            rad/s.
-        
-        Returns
-        -------
-        float
-            N, +X.
-        """
-class FreeFloor(Environment):
-    """
-    A flat floor with nothing on it.
-    """
-    def __getstate__(self) -> tuple:
-        ...
-    def __init__(self) -> None:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-class ConstantWheelForce(Environment):
-    """
-    A known horizontal force on the wheel over the sample intervals that start in
-    ``[start_time, end_time)``: switched in ``sample``, so ``wheel_force`` ignores its ``time`` and
-    gives what the last ``sample`` switched on (no force before the first; a window holding no
-    sample instant never acts).
-    
-    Parameters
-    ----------
-    force : float
-        N, +X.
-    start_time : float
-        s.
-    end_time : float, optional
-        s (inf by default).
-    """
-    def __getstate__(self) -> tuple[float, float, float]:
-        ...
-    def __init__(self, force: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def force(self) -> float:
-        """
-        N.
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-class SpringDamperContact(Environment):
-    """
-    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
-    front passes the surface by p > 0, ``F = −(K_e p + D_e ṗ)``, clipped to push only.
-    
-    Parameters
-    ----------
-    stiffness : float
-        K_e, N/m (Table 5: 6000).
-    damping : float
-        D_e, N·s/m (Table 5: 600).
-    radius : float
-        Wheel radius R, m.
-    start_time, end_time : float
-        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
-        (switched in ``sample``; ``wheel_force`` ignores its ``time``).
-    surface : float, optional
-        Surface position, m; by default where the wheel's front is at the first sample at or after
-        ``start_time``.
-    """
-    @staticmethod
-    def paper_injection(radius: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> SpringDamperContact:
-        """
-        The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s.
-        
-        Parameters
-        ----------
-        radius : float, optional
-            Wheel radius, m.
-        """
-    def __getstate__(self) -> tuple[float, float, float, float, float, float]:
-        ...
-    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-    @property
-    def damping(self) -> float:
-        """
-        N·s/m.
-        """
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def radius(self) -> float:
-        """
-        m.
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def stiffness(self) -> float:
-        """
-        N/m.
-        """
-    @property
-    def surface(self) -> float:
-        """
-        Surface position in use, m (NaN until placed).
-        """
 class PlantParams:
     """
     The plant: the robot's rigid-body parameters and one ActuatorParams per motor (wheel, arm 1-3).
@@ -2774,6 +2844,10 @@ class ArmCogController:
 def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
+    
+    The run copies the plant, the options, the floor, the environment and a PaperController before
+    it releases the GIL; a Python controller or environment is called in place (``twowheel.simulate``
+    gives each run a copy of it).
     
     Parameters
     ----------

@@ -325,11 +325,11 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
         raise reader.error("environment.type", f"must be a string, got {type(kind).__name__} {kind!r}")
     builders = {
         "free": ((), lambda: _core.FreeFloor()),
-        "paper_injection": ((), lambda: _core.SpringDamperContact.paper_injection(robot.wheel_radius)),
+        "paper_injection": ((), lambda: _core.SpringDamperContact.paper_injection()),
         "spring_damper": (
             ("stiffness", "damping", "start_time", "end_time", "surface"),
             lambda stiffness=6000.0, damping=600.0, start_time=4.5, end_time=5.0, surface=math.nan: _core.SpringDamperContact(
-                stiffness, damping, robot.wheel_radius, start_time, end_time, surface
+                stiffness, damping, start_time=start_time, end_time=end_time, surface=surface
             ),
         ),
         "constant_force": (

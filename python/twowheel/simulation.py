@@ -40,10 +40,11 @@ class Scenario:
     plant : PlantParams
         The true robot and motors.
     controller : PaperControllerConfig or Controller
-        A configuration of the paper's controller, or a controller object (a fresh copy of a
-        ``PaperControllerConfig`` is built for every run, so runs never share state).
+        A configuration of the paper's controller, or a controller object. Every run has its
+        own controller (a fresh one built from a ``PaperControllerConfig``, a copy of a
+        controller object), so runs never share state and the object given is never written.
     environment : Environment
-        What acts on the wheel (``FreeFloor()``: nothing).
+        What acts on the wheel (``FreeFloor()``: nothing); each run uses its own copy.
     options : SimulationOptions
         Duration (s), plant step (s), fall angle (rad), initial state, sensor noise and seed.
     name : str
@@ -85,7 +86,7 @@ def paper_scenario() -> Scenario:
     return Scenario(
         plant=plant,
         controller=config,
-        environment=SpringDamperContact.paper_injection(plant.robot.wheel_radius),
+        environment=SpringDamperContact.paper_injection(),
         options=options,
         name="paper",
     )
@@ -258,12 +259,43 @@ class SimulationResult:
         return ax
 
 
+def _copy_for_run(value: Any, field: str) -> Any:
+    """A run's own copy of a Python subclass of Controller or Environment: a fresh instance of
+    its class with a deep copy of its attributes (or the class's own ``__deepcopy__``). The
+    built-in C++ ones are copied by the run itself, before it releases the GIL."""
+    cls = type(value)
+    if cls.__module__ == _core.__name__:
+        return value
+    base = Controller if isinstance(value, Controller) else Environment
+    native = next(c for c in cls.__mro__ if c.__module__ == _core.__name__)
+    if native is not base and not hasattr(cls, "__deepcopy__"):
+        # A subclass of a built-in (PaperController, SpringDamperContact, ...): its C++ part
+        # cannot be copied from Python, and sharing it would race.
+        raise TypeError(
+            f"scenario.{field} ({cls.__name__}) subclasses the built-in {native.__name__} and "
+            f"cannot be copied for the run; define __deepcopy__, or subclass {base.__name__}"
+        )
+    try:
+        if hasattr(cls, "__deepcopy__"):
+            return copy.deepcopy(value)
+        copied = cls.__new__(cls)
+        base.__init__(copied)
+        copied.__dict__.update(copy.deepcopy(value.__dict__))
+        return copied
+    except Exception as error:
+        raise TypeError(
+            f"scenario.{field} ({cls.__name__}) cannot be copied for the run, and runs never "
+            f"share a {base.__name__}: {type(error).__name__}: {error}; define __deepcopy__ "
+            "for it"
+        ) from error
+
+
 def _controller_for(scenario: Scenario) -> Controller:
     controller = scenario.controller
     if isinstance(controller, PaperControllerConfig):
         return PaperController(controller)
     if isinstance(controller, Controller):
-        return controller
+        return _copy_for_run(controller, "controller")
     raise TypeError(
         "scenario.controller must be a PaperControllerConfig or a Controller, "
         f"got {type(controller).__name__}"
@@ -300,6 +332,7 @@ def simulate(scenario: Scenario | None = None, progress: bool | Any = False) -> 
             raise TypeError(f"scenario.{field} must be a {kind.__name__}, got {type(value).__name__}")
     if not isinstance(scenario.floor, FloorProfile):
         raise TypeError(f"scenario.floor must be a FloorProfile, got {type(scenario.floor).__name__}")
+    environment = _copy_for_run(scenario.environment, "environment")
     bar = None
     if progress is True:
         from tqdm.auto import tqdm
@@ -320,7 +353,7 @@ def simulate(scenario: Scenario | None = None, progress: bool | Any = False) -> 
     else:
         raise TypeError(f"progress must be a bool or a callable, got {type(progress).__name__}")
     try:
-        log = _core._simulate(scenario.plant, controller, scenario.environment, scenario.options,
+        log = _core._simulate(scenario.plant, controller, environment, scenario.options,
                               scenario.floor, callback)
     finally:
         if bar is not None:

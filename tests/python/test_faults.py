@@ -147,10 +147,10 @@ def test_a_python_controller_that_raises_reaches_the_caller_and_everything_stays
         with pytest.raises(ZeroDivisionError, match="divided by zero") as info:
             tw.simulate(scenario)
         assert "update" in [frame.name for frame in traceback.extract_tb(info.value.__traceback__)]
-        assert controller.calls == 51
-    controller.fail_at = None
+        assert controller.calls == 0  # each run updates its own copy of the controller
+    controller.fail_at = None  # read by the next run's copy
     result = tw.simulate(scenario)
-    assert result.time.size == 201 and controller.calls == 201
+    assert result.time.size == 201 and controller.calls == 0
 
 
 def test_a_plant_step_far_below_the_sample_time_is_rejected_before_the_run():

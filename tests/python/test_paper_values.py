@@ -44,41 +44,43 @@ def test_default_balance_design_keeps_the_papers_natural_frequency_with_unit_dam
     assert gains.kpd == pytest.approx(108.6, abs=0.05) and gains.kvd == pytest.approx(12.2, abs=0.01)
 
 
-def _contact_state(travel: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
-    """q, dq with the axle at x = travel (m) moving at rate (m/s), body upright."""
+def _contact_state(travel: float, rate: float) -> tuple[np.ndarray, np.ndarray, tw.ContactState]:
+    """q, dq and the contact state with the axle at x = travel (m) moving at rate (m/s) on the
+    level floor, body upright, R = 0.2 m."""
     q, dq = np.zeros(5), np.zeros(5)
     q[0], dq[0] = travel / 0.2, rate / 0.2
-    return q, dq
+    return q, dq, tw.ContactState.level(0.2, q[0], dq[0])
 
 
 @pytest.mark.parametrize("penetration, rate", [(0.002, 0.1), (0.0005, 0.1), (0.003, -0.05), (0.01, -1.0)])
 def test_contact_law_52_acts_on_the_actual_position_pushes_only_and_ramps_its_damping(penetration, rate):
     # The surface at x_s = 1.0 m: the wheel's front is x + R.
-    contact = tw.SpringDamperContact(6000.0, 600.0, 0.2, 0.0, 10.0, 1.0)
-    q, dq = _contact_state(1.0 - 0.2 + penetration, rate)
+    contact = tw.SpringDamperContact(6000.0, 600.0, start_time=0.0, end_time=10.0, surface=1.0)
+    q, dq, c = _contact_state(1.0 - 0.2 + penetration, rate)
     ramp = min(1.0, penetration / 1e-3)
     expected = min(0.0, -(6000.0 * penetration + 600.0 * ramp * rate))
-    contact.sample(1.0, q, dq)
-    assert contact.wheel_force(1.0, q, dq) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    contact.sample(1.0, q, dq, c)
+    assert contact.wheel_force(1.0, q, dq, c) == pytest.approx(expected, rel=1e-12, abs=1e-12)
 
 
 def test_contact_law_is_zero_apart_and_outside_its_time_window():
-    contact = tw.SpringDamperContact(6000.0, 600.0, 0.2, 1.0, 2.0, 1.0)
-    q, dq = _contact_state(1.0 - 0.2 + 0.002, 0.1)
-    assert contact.wheel_force(1.5, q, dq) == 0.0  # not sampled yet: no contact
+    contact = tw.SpringDamperContact(6000.0, 600.0, start_time=1.0, end_time=2.0, surface=1.0)
+    q, dq, c = _contact_state(1.0 - 0.2 + 0.002, 0.1)
+    assert contact.wheel_force(1.5, q, dq, c) == 0.0  # not sampled yet: no contact
     window = {}
     for t in (0.5, 0.999, 1.0, 1.5, 1.999, 2.0, 3.0):  # the window is decided at each sample
-        contact.sample(t, q, dq)
-        window[t] = contact.wheel_force(t, q, dq) != 0.0
+        contact.sample(t, q, dq, c)
+        window[t] = contact.wheel_force(t, q, dq, c) != 0.0
     assert window == {0.5: False, 0.999: False, 1.0: True, 1.5: True, 1.999: True, 2.0: False, 3.0: False}
-    contact.sample(1.5, q, dq)
-    apart, _ = _contact_state(1.0 - 0.2 - 0.001, 0.1)
-    assert contact.wheel_force(1.5, apart, dq) == 0.0
+    contact.sample(1.5, q, dq, c)
+    apart, _, c_apart = _contact_state(1.0 - 0.2 - 0.001, 0.1)
+    assert contact.wheel_force(1.5, apart, dq, c_apart) == 0.0
     # Placed where the wheel's front is at the start time, as the paper's simulation does.
     placed = tw.SpringDamperContact.paper_injection()
-    q0, dq0 = _contact_state(0.37, 0.1)
-    placed.sample(4.5, q0, dq0)
-    assert placed.surface == pytest.approx(0.37 + 0.2)
+    q0, dq0, c0 = _contact_state(0.37, 0.1)
+    placed.sample(4.5, q0, dq0, c0)
+    assert placed.placed_surface == pytest.approx(0.37 + 0.2)
+    assert math.isnan(placed.surface)  # the parameter: placed at the start time
 
 
 def _balancing_in_place(duration: float = 5.0) -> tw.Scenario:

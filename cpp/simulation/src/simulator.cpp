@@ -4,7 +4,6 @@
 #include <cassert>
 #include <cmath>
 #include <new>
-#include <random>
 #include <string>
 #include <utility>
 
@@ -26,43 +25,6 @@ void PlantParams::validate() const {
   robot.validate();
   const char* names[4] = {"actuators[0]", "actuators[1]", "actuators[2]", "actuators[3]"};
   for (int j = 0; j < 4; ++j) actuators[j].validate(names[j]);
-}
-
-void SensorNoise::validate() const {
-  require_finite(angle_std, "noise.angle_std");
-  require_finite(rate_std, "noise.rate_std");
-  for (int i = 0; i < 5; ++i) {
-    for (const auto& [values, name] : {std::pair{&angle_std, "noise.angle_std"},
-                                       std::pair{&rate_std, "noise.rate_std"}}) {
-      if ((*values)[i] < 0.0) {
-        throw std::invalid_argument(std::string(name) + " must be >= 0 (rad, rad/s), got " +
-                                    format_value((*values)[i]) + " at index " +
-                                    std::to_string(i));
-      }
-    }
-  }
-}
-
-const char* to_string(SensorFault::Mode mode) {
-  return mode == SensorFault::Mode::nan ? "nan" : "freeze";
-}
-
-void SensorFault::validate(const std::string& name) const {
-  const std::string prefix = name.empty() ? "" : name + ".";
-  if (coordinate < 0 || coordinate > 4) {
-    throw std::invalid_argument(prefix + "coordinate must be an index of q in 0..4, got " +
-                                std::to_string(coordinate));
-  }
-  require_non_negative(start_time, (prefix + "start_time").c_str());
-  if (!(end_time > start_time)) {  // inf is allowed: until the end of the run
-    throw std::invalid_argument(prefix + "end_time must be > start_time (" +
-                                format_value(start_time) + " s) or inf, got " +
-                                format_value(end_time));
-  }
-  if (mode != Mode::freeze && mode != Mode::nan) {
-    throw std::invalid_argument(prefix + "mode must be freeze or nan, got " +
-                                std::to_string(static_cast<int>(mode)));
-  }
 }
 
 double SimulationOptions::steps_per_sample(double sample_time) const {
@@ -96,36 +58,6 @@ void SimulationOptions::validate(double sample_time) const {
 
 namespace {
 
-// Standard normal deviates from mt19937_64 by Box–Muller: unlike std::normal_distribution,
-// whose algorithm each standard library chooses, the sequence is the same everywhere.
-class NormalSource {
- public:
-  explicit NormalSource(std::uint64_t seed) : engine_(seed) {}
-  double next() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    double u1 = uniform();
-    while (u1 <= 0.0) u1 = uniform();
-    const double u2 = uniform();
-    const double radius = std::sqrt(-2.0 * std::log(u1));
-    const double angle = 6.283185307179586 * u2;
-    spare_ = radius * std::sin(angle);
-    has_spare_ = true;
-    return radius * std::cos(angle);
-  }
-
- private:
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  std::mt19937_64 engine_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
-};
-
-const char* kStateNames[10] = {"q[0]", "q[1]", "q[2]", "q[3]", "q[4]",
-                               "dq[0]", "dq[1]", "dq[2]", "dq[3]", "dq[4]"};
-
 // The controller's scalar signals and the log columns they fill.
 struct SignalColumn {
   SimulationLog::Vector SimulationLog::*column;
@@ -146,27 +78,80 @@ constexpr SignalColumn kSignalColumns[] = {
     {&SimulationLog::pendulum_length, &ControllerSignals::pendulum_length},
     {&SimulationLog::pendulum_angle, &ControllerSignals::pendulum_angle},
 };
-// What made a measurement non-finite, for SimulationError messages: "" if it is finite, else
-// "; the measurement had q[1] = nan (sensor_faults[0]: nan from 0.3 s to 0.5 s)".
-std::string measurement_note(const Measurement& m, const SimulationOptions& options) {
-  for (int i = 0; i < 10; ++i) {
-    const double v = i < 5 ? m.q[i] : m.dq[i - 5];
-    if (std::isfinite(v)) continue;
-    const int coordinate = i % 5;
-    std::string note = std::string("; the measurement had ") + kStateNames[i] + " = " +
-                       format_value(v);
-    for (std::size_t f = 0; f < options.sensor_faults.size(); ++f) {
-      const SensorFault& fault = options.sensor_faults[f];
-      if (fault.coordinate == coordinate && fault.active(m.time)) {
-        note += " (sensor_faults[" + std::to_string(f) + "]: " + to_string(fault.mode) +
-                " on q[" + std::to_string(coordinate) + "] from " + format_value(fault.start_time) +
-                " s to " + format_value(fault.end_time) + " s)";
-        break;
-      }
+// The wheel as the floor contact has it at (q, q̇): the centre path's point (the kink's while
+// wedged), its velocity from the path's tangent, and the touching point R below along the normal.
+ContactState contact_state(const FloorContact& contact, double wheel_radius, const Vector5& q,
+                           const Vector5& dq) {
+  const CentrePathPoint point = contact.path_point(q);
+  ContactState state;
+  state.axle_position = point.position;
+  state.axle_velocity = point.tangent * (dq[kWheel] + dq[kBody]);
+  state.wheel_radius = wheel_radius;
+  state.wedged = contact.wedged();
+  // Wedged, the point's tangent is zero: the floor under the wheel is the stretch before the kink.
+  const Vector2 tangent =
+      state.wedged ? contact.path()
+                         .at(contact.path().kinks()[contact.kink()] / wheel_radius, contact.kink())
+                         .tangent
+                   : point.tangent;
+  const Vector2 normal = Vector2(-tangent.y(), tangent.x()) / tangent.norm();
+  state.floor_point = point.position - wheel_radius * normal;
+  return state;
+}
+
+// One sample of the controller: reset() first at step 0, then update(). A rejected
+// measurement or a non-finite current is a SimulationError naming step k, the time and, where
+// a sensor fault made the measurement non-finite, the fault.
+Vector4 controller_step(Controller& controller, const Measurement& m, bool first, long k,
+                        const Sensors& sensors) {
+  const double t = m.time;
+  Vector4 currents;
+  bool resetting = first;
+  try {
+    if (resetting) controller.reset(m);
+    resetting = false;
+    currents = controller.update(m);
+  } catch (const std::invalid_argument& error) {
+    // A controller that rejects a non-finite measurement (a sensor fault), or whose own
+    // signals went non-finite inside update(), is a failure of the run, not a bad argument
+    // of the caller's; reset() with a finite measurement is where a bad configuration shows.
+    const std::string note = sensors.non_finite_note(m);
+    if (resetting && note.empty()) throw;
+    if (!note.empty()) {
+      throw SimulationError("controller rejected the measurement at step " + std::to_string(k) +
+                            " (t = " + format_value(t) + " s)" + note + ": " + error.what());
     }
-    return note;
+    throw SimulationError("controller failed at step " + std::to_string(k) + " (t = " +
+                          format_value(t) + " s): " + error.what());
   }
-  return "";
+  for (int j = 0; j < 4; ++j) {
+    if (!std::isfinite(currents[j])) {
+      throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
+                            format_value(currents[j]) + " at step " + std::to_string(k) +
+                            " (t = " + format_value(t) + " s)" + sensors.non_finite_note(m));
+    }
+  }
+  return currents;
+}
+
+// The plant over controller interval k, [t, t + ts] (s), in `substeps` RK4 steps, the first
+// from `start` (what sample k computed at t). A non-finite state is a SimulationError naming
+// the entry, the step and the interval.
+void advance_interval(FloorContact& contact, FloorContact::State& x, double t, double ts,
+                      long substeps, const FloorContact::Forces& forces,
+                      const FloorContact::StepStart& start, long k) {
+  const double h = ts / static_cast<double>(substeps);
+  for (long i = 0; i < substeps; ++i) {
+    contact.step(t + static_cast<double>(i) * h, x, h, forces, i == 0 ? &start : nullptr);
+  }
+  for (int i = 0; i < 10; ++i) {
+    if (!std::isfinite(x[i])) {
+      throw SimulationError("plant state " + std::string(state_entry_name(i)) + " became " +
+                            format_value(x[i]) + " during step " + std::to_string(k) +
+                            " (t = " + format_value(t) + " s to " + format_value(t + ts) +
+                            " s)");
+    }
+  }
 }
 
 }  // namespace
@@ -253,7 +238,8 @@ void SimulationLog::seat(Eigen::Index rows) {
   assert(!storage_ || next == storage_.get() + capacity_ * kValuesPerSample);
 }
 
-SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
+SimulationLog simulate(const PlantParams& plant, Controller& controller,
+                       const Environment& environment_parameters,
                        const SimulationOptions& options, const FloorProfile& floor,
                        const ProgressCallback& progress) {
   plant.validate();
@@ -272,44 +258,13 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   using State = FloorContact::State;
   State x;
   x << options.initial_q, options.initial_dq;
-  NormalSource noise(options.noise.seed);
-  const bool noisy = (options.noise.angle_std.array() > 0).any() ||
-                     (options.noise.rate_std.array() > 0).any();
-  // The last good reading of each coordinate (angle, rate): taken while no fault was active.
-  Vector5 held_q = Vector5::Zero(), held_dq = Vector5::Zero();
-  bool first_measurement = true;
-  const auto measure = [&](double t) {
-    Measurement m{t, x.head<5>(), x.tail<5>()};
-    if (noisy) {
-      for (int i = 0; i < 5; ++i) m.q[i] += options.noise.angle_std[i] * noise.next();
-      for (int i = 0; i < 5; ++i) m.dq[i] += options.noise.rate_std[i] * noise.next();
-    }
-    if (options.sensor_faults.empty()) return m;
-    bool faulty[5] = {false, false, false, false, false};
-    for (const SensorFault& fault : options.sensor_faults) {
-      if (fault.active(t)) faulty[fault.coordinate] = true;
-    }
-    for (int i = 0; i < 5; ++i) {
-      if (!faulty[i] || first_measurement) {
-        held_q[i] = m.q[i];
-        held_dq[i] = m.dq[i];
-      }
-    }
-    first_measurement = false;
-    for (const SensorFault& fault : options.sensor_faults) {
-      if (!fault.active(t)) continue;
-      const int i = fault.coordinate;
-      if (fault.mode == SensorFault::Mode::freeze) {
-        m.q[i] = held_q[i];
-        m.dq[i] = held_dq[i];
-      } else {
-        m.q[i] = m.dq[i] = std::numeric_limits<double>::quiet_NaN();
-      }
-    }
-    return m;
-  };
+  Sensors sensors(options.noise, options.sensor_faults);
 
+  // The run's own environment: its switches and placements never reach the caller's instance.
+  const std::unique_ptr<Environment> run_environment = environment_parameters.clone();
+  Environment& environment = *run_environment;
   environment.reset();
+  const double wheel_radius = plant.robot.wheel_radius;
   FloorContact contact(model, floor);
   contact.reset(options.initial_q);
   Vector4 currents = Vector4::Zero();
@@ -319,7 +274,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     for (int j = 0; j < 4; ++j) {
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
-    force = environment.wheel_force(t, q, dq);
+    force = environment.wheel_force(t, q, dq, contact_state(contact, wheel_radius, q, dq));
   };
 
   // The last sample's kinematics computed by sin and cos: later samples within a series step
@@ -329,33 +284,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
-    environment.sample(t, q, dq);
-    const Measurement m = measure(t);
-    bool resetting = k == 0;
-    try {
-      if (resetting) controller.reset(m);
-      resetting = false;
-      currents = controller.update(m);
-    } catch (const std::invalid_argument& error) {
-      // A controller that rejects a non-finite measurement (a sensor fault), or whose own
-      // signals went non-finite inside update(), is a failure of the run, not a bad argument
-      // of the caller's; reset() with a finite measurement is where a bad configuration shows.
-      const std::string note = measurement_note(m, options);
-      if (resetting && note.empty()) throw;
-      if (!note.empty()) {
-        throw SimulationError("controller rejected the measurement at step " + std::to_string(k) +
-                              " (t = " + format_value(t) + " s)" + note + ": " + error.what());
-      }
-      throw SimulationError("controller failed at step " + std::to_string(k) + " (t = " +
-                            format_value(t) + " s): " + error.what());
-    }
-    for (int j = 0; j < 4; ++j) {
-      if (!std::isfinite(currents[j])) {
-        throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
-                              format_value(currents[j]) + " at step " + std::to_string(k) +
-                              " (t = " + format_value(t) + " s)" + measurement_note(m, options));
-      }
-    }
+    environment.sample(t, q, dq, contact_state(contact, wheel_radius, q, dq));
+    const Measurement m = sensors.measure(t, q, dq);
+    currents = controller_step(controller, m, k == 0, k, sensors);
     // Log sample k.
     log.time[k] = t;
     log.q.row(k) = q.transpose();
@@ -403,17 +334,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller, Environ
     }
     if (k + 1 == samples) break;
     if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
-    for (long i = 0; i < substeps; ++i) {
-      contact.step(t + static_cast<double>(i) * h, x, h, forces, i == 0 ? &start : nullptr);
-    }
-    for (int i = 0; i < 10; ++i) {
-      if (!std::isfinite(x[i])) {
-        throw SimulationError("plant state " + std::string(kStateNames[i]) + " became " +
-                              format_value(x[i]) + " during step " + std::to_string(k) +
-                              " (t = " + format_value(t) + " s to " + format_value(t + ts) +
-                              " s)");
-      }
-    }
+    advance_interval(contact, x, t, ts, substeps, forces, start, k);
   }
   if (progress) progress(logged, samples);
   log.impact_count = contact.impact_count();

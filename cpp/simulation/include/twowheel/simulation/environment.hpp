@@ -1,17 +1,41 @@
 #pragma once
 /// \file environment.hpp
-/// What the world does to the wheel: the interface the simulator calls, and the paper's
-/// spring–damper contact (eq. (52)–(53), corrected to act on the wheel's actual position).
+/// What the world does to the wheel: the interface the simulator calls, the contact state it
+/// hands over, and the paper's spring–damper contact (eq. (52)–(53), corrected to act on the
+/// wheel's actual position).
 
 #include <limits>
+#include <memory>
 
 #include "twowheel/core/types.hpp"
 
 namespace twowheel {
 
-/// The environment's action on the robot. The simulator calls sample() once per controller
-/// sample (where stateful environments may update), and wheel_force() at every integrator
-/// stage; wheel_force must depend only on its arguments and the state set in sample().
+/// Where the wheel is, as the simulator's floor contact has it at one instant: what an
+/// environment acts on. Read from the contact, never re-derived from the angles, so that it is
+/// right on a floor profile and the wheel radius has one source (the plant's RobotParams).
+struct ContactState {
+  Vector2 axle_position = Vector2::Zero();  ///< (x, z) of the wheel centre, m
+  Vector2 axle_velocity = Vector2::Zero();  ///< its (ẋ, ż), m/s (zero while wedged)
+  /// (x, z) where the wheel touches the floor, m: below the axle by R along the path's normal
+  /// (wedged in a kink: the contact on the stretch before the kink).
+  Vector2 floor_point = Vector2::Zero();
+  double wheel_radius = 0.0;  ///< R, m (the plant's)
+  bool wedged = false;        ///< the wheel sits in a kink of the floor, its centre fixed
+
+  /// The level floor at wheel angle φ = θw + θ0 (rad) and its rate φ̇ (rad/s):
+  /// axle (R φ, R), velocity (R φ̇, 0), floor point (R φ, 0). For tests and direct calls.
+  static ContactState level(double wheel_radius, double wheel_angle, double wheel_angle_rate);
+};
+
+/// The environment's action on the robot, as parameters: an instance describes the law and
+/// never changes during a run. simulate() runs its own clone() (made at the start, reset before
+/// the first sample), so whatever a run switches or places lives in that copy, and one instance
+/// can serve any number of runs, also at once.
+///
+/// The run's copy is called at each controller sample with sample() (where stateful
+/// environments may update), and at every integrator stage with wheel_force(), which must
+/// depend only on its arguments and the state set in sample().
 ///
 /// A force switched on or off at an instant is switched in sample(), not by the stage times
 /// in wheel_force: a switch at a sample instant T then holds over whole intervals, and the run
@@ -22,20 +46,29 @@ namespace twowheel {
 class Environment {
  public:
   virtual ~Environment() = default;
+  /// A copy holding the same parameters, for one run (its state is reset by the run).
+  virtual std::unique_ptr<Environment> clone() const = 0;
+  /// Called once before the first sample of a run.
   virtual void reset() {}
   /// Called at each controller sample k, t = k·Ts (s), with the true state.
-  virtual void sample(double time, const Vector5& q, const Vector5& dq) {
-    (void)time, (void)q, (void)dq;
+  /// \param q (5,) rad \param dq (5,) rad/s \param contact the wheel at t
+  virtual void sample(double time, const Vector5& q, const Vector5& dq,
+                      const ContactState& contact) {
+    (void)time, (void)q, (void)dq, (void)contact;
   }
   /// Horizontal force on the wheel centre, N, +X. \param time s \param q (5,) rad
-  /// \param dq (5,) rad/s
-  virtual double wheel_force(double time, const Vector5& q, const Vector5& dq) const = 0;
+  /// \param dq (5,) rad/s \param contact the wheel at this stage
+  virtual double wheel_force(double time, const Vector5& q, const Vector5& dq,
+                             const ContactState& contact) const = 0;
 };
 
 /// Flat, free floor: no force.
 class FreeFloor : public Environment {
  public:
-  double wheel_force(double, const Vector5&, const Vector5&) const override { return 0.0; }
+  std::unique_ptr<Environment> clone() const override { return std::make_unique<FreeFloor>(*this); }
+  double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
+    return 0.0;
+  }
 };
 
 /// A known horizontal force on the wheel (N, +X) over the sample intervals whose start lies in
@@ -45,18 +78,23 @@ class FreeFloor : public Environment {
 /// no sample instant never acts.
 class ConstantWheelForce : public Environment {
  public:
+  /// \param force N, +X \param start_time, end_time s, end_time >= start_time
   ConstantWheelForce(double force, double start_time,
                      double end_time = std::numeric_limits<double>::infinity());
+  std::unique_ptr<Environment> clone() const override;
   void reset() override { active_ = false; }
-  void sample(double time, const Vector5&, const Vector5&) override {
+  void sample(double time, const Vector5&, const Vector5&, const ContactState&) override {
     active_ = time >= start_time_ && time < end_time_;
   }
-  double wheel_force(double, const Vector5&, const Vector5&) const override {
+  double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
     return active_ ? force_ : 0.0;
   }
   double force() const { return force_; }
   double start_time() const { return start_time_; }
   double end_time() const { return end_time_; }
+  /// Whether the last sample() switched the force on (this instance's own calls; a run's
+  /// are made on its copy).
+  bool active() const { return active_; }
 
  private:
   double force_, start_time_, end_time_;
@@ -67,6 +105,7 @@ class ConstantWheelForce : public Environment {
 /// penetration p = x + R − x_s > 0, the surface pushes back with
 ///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ), clipped to F ≤ 0 (a contact pushes, never pulls);
 /// the damping ramps in over the first millimetre so that F is continuous at first touch.
+/// x, ẋ and R are the contact state's axle position, velocity and wheel radius.
 /// The paper's (53) measures Δx from the controller's reference x^ref; a physical surface acts
 /// on the wheel's actual position (errata 9), as here. K_e is a stiffness (N/m) and D_e a
 /// damping (N·s/m), though the paper calls them damping and viscosity.
@@ -83,31 +122,33 @@ class SpringDamperContact : public Environment {
   static constexpr double kDampingDepth = 1e-3;
 
   /// \param stiffness K_e, N/m (Table 5: 6000) \param damping D_e, N·s/m (Table 5: 600)
-  /// \param radius wheel radius R, m \param start_time, end_time s
-  /// \param surface x_s, m, or kPlaceAtStart
-  SpringDamperContact(double stiffness, double damping, double radius, double start_time,
-                      double end_time, double surface = kPlaceAtStart);
+  /// \param start_time, end_time s \param surface x_s, m, or kPlaceAtStart
+  SpringDamperContact(double stiffness, double damping, double start_time, double end_time,
+                      double surface = kPlaceAtStart);
 
   /// The paper's force injection: contact from 4.5 s to 5.0 s, Table 5's K_e and D_e,
-  /// the surface where the wheel is at 4.5 s.
-  static SpringDamperContact paper_injection(double radius = 0.2);
+  /// the surface where the wheel's front is at 4.5 s.
+  static SpringDamperContact paper_injection();
 
+  std::unique_ptr<Environment> clone() const override;
   void reset() override;
-  void sample(double time, const Vector5& q, const Vector5& dq) override;
-  double wheel_force(double time, const Vector5& q, const Vector5& dq) const override;
+  void sample(double time, const Vector5& q, const Vector5& dq,
+              const ContactState& contact) override;
+  double wheel_force(double time, const Vector5& q, const Vector5& dq,
+                     const ContactState& contact) const override;
 
   double stiffness() const { return stiffness_; }
   double damping() const { return damping_; }
   double start_time() const { return start_time_; }
   double end_time() const { return end_time_; }
-  double radius() const { return radius_; }
-  /// The surface position in use, m (NaN until placed).
-  double surface() const { return placed_; }
   /// The surface position as configured, m (NaN: placed at start_time).
-  double configured_surface() const { return surface_; }
+  double surface() const { return surface_; }
+  /// The surface this instance's own sample() calls placed, m (NaN until placed; a run places
+  /// it in its copy, never here).
+  double placed_surface() const { return placed_; }
 
  private:
-  double stiffness_, damping_, radius_, start_time_, end_time_, surface_;
+  double stiffness_, damping_, start_time_, end_time_, surface_;
   double placed_;
   bool active_ = false;
 };

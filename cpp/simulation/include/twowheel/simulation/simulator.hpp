@@ -14,6 +14,7 @@
 #include "twowheel/model/actuator.hpp"
 #include "twowheel/control/controller.hpp"
 #include "twowheel/simulation/environment.hpp"
+#include "twowheel/simulation/sensors.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
 #include "twowheel/model/robot_model.hpp"
 
@@ -29,32 +30,6 @@ struct PlantParams {
   static PlantParams paper();
   void validate() const;
 };
-
-/// Gaussian sensor noise, per coordinate, with its own seeded generator.
-struct SensorNoise {
-  Vector5 angle_std = Vector5::Zero();  ///< rad
-  Vector5 rate_std = Vector5::Zero();   ///< rad/s
-  std::uint64_t seed = 0;
-  void validate() const;
-};
-
-/// A sensor fault on one coordinate (its angle and its rate) during [start_time, end_time):
-/// `freeze` holds the last measurement before the fault (the sensor's first reading if the
-/// fault starts at t = 0); `nan` feeds NaN to the controller. The noise sequence of the other
-/// coordinates is the same with and without faults.
-struct SensorFault {
-  enum class Mode { freeze, nan };
-  int coordinate = 1;  ///< index into q: 0 θw, 1 θ0 (the inclination sensor), 2..4 the arm
-  double start_time = 0.0;                                     ///< s
-  double end_time = std::numeric_limits<double>::infinity();  ///< s
-  Mode mode = Mode::freeze;
-  bool active(double t) const { return t >= start_time && t < end_time; }
-  /// Throws std::invalid_argument naming `name`.field, the expected form and the value.
-  void validate(const std::string& name) const;
-};
-
-/// "freeze" or "nan".
-const char* to_string(SensorFault::Mode mode);
 
 struct SimulationOptions {
   double duration = 10.0;   ///< s
@@ -145,6 +120,9 @@ struct SimulationLog {
 };
 
 /// Runs `controller` against the plant in `environment`, the wheel rolling on `floor`.
+/// The run reads its own clone of `environment` (its state starts afresh, the caller's instance
+/// is never written); `controller` is the run's: reset at the start and updated every sample,
+/// so concurrent runs each need their own (PaperController copies).
 /// Deterministic: the same inputs give bitwise the same log. Throws std::invalid_argument for
 /// bad options and SimulationError if a current or the state becomes non-finite, or if the
 /// controller rejects a non-finite measurement (a `nan` sensor fault), naming the step, the
@@ -154,7 +132,7 @@ struct SimulationLog {
 /// samples and once at the end; it may throw to stop the run.
 using ProgressCallback = std::function<void(long done, long total)>;
 inline constexpr long kProgressInterval = 1000;
-SimulationLog simulate(const PlantParams& plant, Controller& controller, Environment& environment,
+SimulationLog simulate(const PlantParams& plant, Controller& controller, const Environment& environment,
                        const SimulationOptions& options, const FloorProfile& floor = FloorProfile(),
                        const ProgressCallback& progress = nullptr);
 

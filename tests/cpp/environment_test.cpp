@@ -1,0 +1,157 @@
+// Environments as parameters: the contact state they act on (read from the floor contact, the
+// plant's wheel radius), their run state kept in the run's clone, and runs that share one
+// environment and one controller configuration from several threads.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/environment.hpp"
+#include "twowheel/simulation/simulator.hpp"
+
+namespace twowheel {
+namespace {
+
+// The (52) law at penetration p (m) and rate ṗ (m/s), with the damping ramp.
+double contact_law(double p, double rate) {
+  if (p <= 0.0) return 0.0;
+  return std::min(0.0, -(6000.0 * p + 600.0 * std::min(1.0, p / 1e-3) * rate));
+}
+
+TEST(ContactState, LevelFloorPutsTheAxleAtHeightRAndTheFloorPointBelowIt) {
+  const ContactState c = ContactState::level(0.25, 2.0, -0.4);
+  EXPECT_EQ(c.axle_position, Vector2(0.5, 0.25));
+  EXPECT_EQ(c.axle_velocity, Vector2(-0.1, 0.0));
+  EXPECT_EQ(c.floor_point, Vector2(0.5, 0.0));
+  EXPECT_EQ(c.wheel_radius, 0.25);
+  EXPECT_FALSE(c.wedged);
+  EXPECT_THROW(ContactState::level(0.0, 0.0, 0.0), std::invalid_argument);
+}
+
+TEST(SpringDamperContact, ActsOnTheContactStatesAxleAndWheelRadiusNotOnTheAngles) {
+  SpringDamperContact contact(6000.0, 600.0, 0.0, 10.0, 1.0);
+  const Vector5 q = Vector5::Zero(), dq = Vector5::Zero();  // the angles say x = 0: ignored
+  ContactState c;
+  c.axle_position = Vector2(0.752, 0.3);  // front at 0.752 + 0.25 = 1.002: 2 mm in
+  c.axle_velocity = Vector2(0.1, 0.0);
+  c.wheel_radius = 0.25;
+  contact.sample(1.0, q, dq, c);
+  EXPECT_NEAR(contact.wheel_force(1.0, q, dq, c), contact_law(0.002, 0.1), 1e-9);
+  c.wheel_radius = 0.2;  // a smaller wheel's front is 48 mm short of the surface
+  EXPECT_EQ(contact.wheel_force(1.0, q, dq, c), 0.0);
+}
+
+TEST(SpringDamperContact, PlacesTheSurfaceAtTheWheelsFrontInItsOwnStateOnly) {
+  const SpringDamperContact parameters = SpringDamperContact::paper_injection();
+  std::unique_ptr<Environment> run = parameters.clone();
+  run->reset();
+  const ContactState c = ContactState::level(0.25, 1.48, 0.0);  // axle at x = 0.37 m
+  run->sample(4.5, Vector5::Zero(), Vector5::Zero(), c);
+  EXPECT_EQ(static_cast<SpringDamperContact&>(*run).placed_surface(), 0.37 + 0.25);
+  EXPECT_TRUE(std::isnan(parameters.placed_surface()));  // the parameters never change
+  EXPECT_TRUE(std::isnan(parameters.surface()));
+  EXPECT_THROW(SpringDamperContact(6000.0, 600.0, 5.0, 4.5), std::invalid_argument);
+}
+
+// Records what the run gave it at each sample, into storage its clones share.
+class Recorder : public Environment {
+ public:
+  struct Record {
+    double time;
+    ContactState contact;
+  };
+  std::shared_ptr<std::vector<Record>> records = std::make_shared<std::vector<Record>>();
+  std::unique_ptr<Environment> clone() const override { return std::make_unique<Recorder>(*this); }
+  void sample(double time, const Vector5&, const Vector5&, const ContactState& contact) override {
+    records->push_back({time, contact});
+  }
+  double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
+    return 0.0;
+  }
+};
+
+struct PaperRun {
+  PlantParams plant = PlantParams::paper();
+  PaperControllerConfig config;
+  SimulationOptions options;
+  PaperRun() { config.model = plant.robot; }
+  SimulationLog operator()(const Environment& environment,
+                           const FloorProfile& floor = FloorProfile()) const {
+    PaperController controller(config);
+    return simulate(plant, controller, environment, options, floor);
+  }
+};
+
+TEST(Simulator, GivesTheEnvironmentTheFloorContactsAxleOnAProfile) {
+  PaperRun run;
+  run.options.duration = 6.0;  // drives forward at 0.1 m/s from 2 s onto the ramp
+  FloorProfile ramp;
+  ramp.add_ramp(0.1, 1.0, 0.05);
+  const Recorder recorder;
+  const SimulationLog log = run(recorder, ramp);
+  ASSERT_FALSE(log.fell || log.left_floor);
+  ASSERT_EQ(static_cast<Eigen::Index>(recorder.records->size()), log.samples());
+  double highest = 0.0, off_level = 0.0;  // m: climbed, and |x − R (θw + θ0)|
+  for (Eigen::Index k = 0; k < log.samples(); ++k) {
+    const Recorder::Record& r = (*recorder.records)[static_cast<std::size_t>(k)];
+    EXPECT_EQ(r.time, log.time[k]);
+    // The very point the simulator logs for the axle, not R (θw + θ0).
+    EXPECT_EQ(r.contact.axle_position, log.wheel_centre.row(k).transpose()) << "sample " << k;
+    EXPECT_EQ(r.contact.wheel_radius, run.plant.robot.wheel_radius);
+    EXPECT_NEAR((r.contact.axle_position - r.contact.floor_point).norm(),
+                run.plant.robot.wheel_radius, 1e-12);
+    EXPECT_NEAR(r.contact.floor_point.y(), ramp.height(r.contact.floor_point.x()), 1e-12);
+    highest = std::max(highest, r.contact.axle_position.y() - run.plant.robot.wheel_radius);
+    const double level_x = run.plant.robot.wheel_radius * (log.q(k, kWheel) + log.q(k, kBody));
+    off_level = std::max(off_level, std::abs(r.contact.axle_position.x() - level_x));
+  }
+  // On the ramp the axle is not where the level floor's x = R (θw + θ0) would put it (the
+  // re-derivation environments did before): otherwise the test would prove nothing.
+  EXPECT_GT(highest, 0.002);
+  EXPECT_GT(off_level, 1e-6);
+}
+
+TEST(Simulator, LeavesTheCallersEnvironmentUnwrittenAndRunsFromAFreshCopyEachTime) {
+  PaperRun run;
+  run.options.duration = 5.0;
+  const SpringDamperContact contact = SpringDamperContact::paper_injection();
+  const SimulationLog first = run(contact);
+  EXPECT_TRUE(std::isnan(contact.placed_surface()));
+  EXPECT_LT(first.wheel_force.minCoeff(), -1.0) << "the contact never acted";
+  const SimulationLog second = run(contact);
+  EXPECT_EQ(first.q, second.q);
+  EXPECT_EQ(first.wheel_force, second.wheel_force);
+}
+
+// One environment instance and one plant, options and floor read by four runs at once (each
+// with its own copy of one controller): every run is bitwise the serial one.
+TEST(Simulator, FourThreadsSharingOneEnvironmentGiveTheSerialResultBitwise) {
+  PaperRun run;
+  run.options.duration = 6.0;
+  run.options.noise.angle_std.setConstant(1e-4);
+  run.options.noise.seed = 3;
+  const SpringDamperContact contact = SpringDamperContact::paper_injection();
+  const PaperController shared(run.config);
+  const auto one_run = [&] {
+    PaperController own = shared;
+    return simulate(run.plant, own, contact, run.options);
+  };
+  const SimulationLog serial = one_run();
+  ASSERT_LT(serial.wheel_force.minCoeff(), -1.0) << "the contact never acted";
+  std::vector<SimulationLog> logs(4);
+  std::vector<std::thread> threads;
+  for (auto& log : logs) threads.emplace_back([&log, &one_run] { log = one_run(); });
+  for (auto& thread : threads) thread.join();
+  for (const SimulationLog& log : logs) {
+    EXPECT_EQ(log.q, serial.q);
+    EXPECT_EQ(log.wheel_force, serial.wheel_force);
+    EXPECT_EQ(log.currents, serial.currents);
+  }
+}
+
+}  // namespace
+}  // namespace twowheel
