@@ -94,8 +94,8 @@ ContactState contact_state(const FloorContact& contact, double wheel_radius, con
                          .at(contact.path().kinks()[contact.kink()] / wheel_radius, contact.kink())
                          .tangent
                    : point.tangent;
-  const Vector2 normal = Vector2(-tangent.y(), tangent.x()) / tangent.norm();
-  state.floor_point = point.position - wheel_radius * normal;
+  // |dc/dφ| = R while rolling: R·n̂ is the tangent turned a quarter (no square root per stage).
+  state.floor_point = point.position - Vector2(-tangent.y(), tangent.x());
   return state;
 }
 
