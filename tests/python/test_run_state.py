@@ -236,3 +236,26 @@ def test_the_deprecated_radius_is_ignored_with_a_warning_and_gives_the_same_run(
     new = tw.SpringDamperContact.paper_injection()
     assert repr(old) == repr(old_paper) == repr(new)
     assert copy.deepcopy(old) is not old and repr(copy.deepcopy(old)) == repr(new)
+
+
+class ArrayForce(tw.Environment):
+    def wheel_force(self, time, q, dq, contact):
+        return np.zeros(2)
+
+
+def test_an_environment_returning_an_array_is_a_type_error_naming_the_method():
+    with pytest.raises(TypeError, match=r"ArrayForce.wheel_force must return a float \(N\), got ndarray"):
+        tw.simulate(short_paper(0.1).replace(environment=ArrayForce()))
+
+
+def test_an_environment_of_the_older_three_argument_form_runs_as_before():
+    class OldDrag(tw.Environment):
+        def sample(self, time, q, dq):
+            self.on = time >= 0.05
+
+        def wheel_force(self, time, q, dq):
+            return -10.0 if getattr(self, "on", False) else 0.0
+
+    old = tw.simulate(short_paper(0.2).replace(environment=OldDrag()))
+    new = tw.simulate(short_paper(0.2).replace(environment=tw.ConstantWheelForce(-10.0, 0.05)))
+    assert_same_run(old, new)
