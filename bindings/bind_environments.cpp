@@ -56,14 +56,8 @@ class PyEnvironment : public Environment, public py::trampoline_self_life_suppor
                            " must define wheel_force(time, q, dq, contact) (Environment subclass)");
     }
     const py::object force = call(override, time, q, dq, contact);
-    if (!py::isinstance<py::float_>(force) && !py::isinstance<py::int_>(force)) {
-      try {  // numpy scalars and other objects with __float__, but not arrays
-        if (py::hasattr(force, "__len__")) throw py::type_error("");
-        return force.cast<double>();
-      } catch (const py::error_already_set&) {
-      } catch (const py::cast_error&) {
-      } catch (const py::type_error&) {
-      }
+    // A number (float, int, a numpy scalar); an array or a string is the override's mistake.
+    if (!py::hasattr(force, "__float__") || py::hasattr(force, "__len__")) {
       throw py::type_error(type_name(py::cast(this)) +
                            ".wheel_force must return a float (N), got " + type_name(force));
     }

@@ -259,3 +259,11 @@ def test_an_environment_of_the_older_three_argument_form_runs_as_before():
     old = tw.simulate(short_paper(0.2).replace(environment=OldDrag()))
     new = tw.simulate(short_paper(0.2).replace(environment=tw.ConstantWheelForce(-10.0, 0.05)))
     assert_same_run(old, new)
+
+
+def test_an_environment_without_wheel_force_is_a_type_error_naming_it():
+    class Forgetful(tw.Environment):
+        pass
+
+    with pytest.raises(TypeError, match=r"Forgetful must define wheel_force\(time, q, dq, contact\)"):
+        tw.simulate(short_paper(0.1).replace(environment=Forgetful()))
