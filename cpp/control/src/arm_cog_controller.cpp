@@ -1,6 +1,7 @@
 #include "twowheel/control/arm_cog_controller.hpp"
 
 #include <Eigen/LU>
+#include <string>
 
 #include "twowheel/core/errors.hpp"
 
@@ -16,14 +17,23 @@ void ArmCogGains::validate() const {
 
 Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 2, 3>& jacobian,
                                                     const Vector3& weights) {
+  require_finite(jacobian, "jacobian");
   require_finite(weights, "weights");
-  if ((weights.array() <= 0.0).any()) {
-    throw std::invalid_argument("weights must all be > 0");
+  for (int i = 0; i < 3; ++i) {
+    if (!(weights[i] > 0.0)) {
+      throw std::invalid_argument("weights must all be > 0, got " + format_value(weights[i]) +
+                                  " at index " + std::to_string(i));
+    }
   }
   const Eigen::Matrix<double, 3, 2> weighted = weights.cwiseInverse().asDiagonal() *
                                                jacobian.transpose();
   const Eigen::Matrix2d gram = jacobian * weighted;
-  return weighted * gram.inverse();
+  const Eigen::Matrix<double, 3, 2> result = weighted * gram.inverse();
+  if (!all_finite(result)) {  // a singular Gram matrix inverts to inf/NaN
+    throw std::invalid_argument("jacobian must have rank 2 (J W^-1 J^T invertible), got a "
+                                "singular one: J W^-1 J^T has no finite inverse");
+  }
+  return result;
 }
 
 ArmCogController::ArmCogController(const ArmCogGains& gains, const Vector3& weights,
@@ -32,13 +42,21 @@ ArmCogController::ArmCogController(const ArmCogGains& gains, const Vector3& weig
       weights_(weights),
       sample_time_(sample_time),
       posture_command_(posture_command),
-      observer_(gains.workspace_gain, sample_time) {
-  gains_.validate();
+      observer_(checked_observer(gains, sample_time)) {
   require_finite(posture_command, "posture_command");
   weighted_pseudo_inverse(Eigen::Matrix<double, 2, 3>::Identity(), weights_);  // validates
 }
 
+WorkspaceObserver ArmCogController::checked_observer(const ArmCogGains& gains,
+                                                     double sample_time) {
+  // Before the observer is built, so that its range check names the gain as the caller knows it.
+  gains.validate();
+  validate_observer_timing(gains.workspace_gain, sample_time, "workspace_gain");
+  return WorkspaceObserver(gains.workspace_gain, sample_time);
+}
+
 void ArmCogController::reset(const RobotModel& model, const Vector5& q, const Vector5& dq) {
+  require_finite(dq, "dq");  // q is checked by the model
   cog_ = model.arm_cog(q);
   cog_velocity_ = model.arm_cog_jacobian(q) * dq;
   observer_.reset(cog_velocity_);
@@ -54,6 +72,10 @@ Vector3 ArmCogController::update(const RobotModel& model, const Vector5& q, cons
 Vector3 ArmCogController::update(const RobotModel& model, const LinkKinematics& kinematics,
                                  const Vector5& dq, const Vector2& cog_command,
                                  const Vector2& cog_velocity_command) {
+  // The kinematics were built from a checked q; the rest is checked here (no allocation).
+  require_finite(dq, "dq");
+  require_finite(cog_command, "cog_command");
+  require_finite(cog_velocity_command, "cog_velocity_command");
   const Vector5& q = kinematics.q;
   const Eigen::Matrix<double, 2, kNumCoordinates> jacobian = model.arm_cog_jacobian(kinematics);
   cog_ = model.arm_cog(kinematics);

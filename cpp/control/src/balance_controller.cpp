@@ -77,6 +77,13 @@ BalanceController::BalanceController(const BalanceGains& gains, double sample_ti
 
 double BalanceController::update(double body_angle, double body_rate, double angle_command,
                                  double rate_command, double interaction) {
+  // Checked here, not in the bindings, so C++ callers get the same messages; a non-finite
+  // input would otherwise poison the integrated command for the rest of the run.
+  require_finite(body_angle, "body_angle");
+  require_finite(body_rate, "body_rate");
+  require_finite(angle_command, "angle_command");
+  require_finite(rate_command, "rate_command");
+  require_finite(interaction, "interaction");
   // Bring the integrated command to this sample under the previous, held acceleration; the
   // new acceleration is held until the next sample.
   angle_ += sample_time_ * rate_ + 0.5 * sample_time_ * sample_time_ * acceleration_;
@@ -87,6 +94,8 @@ double BalanceController::update(double body_angle, double body_rate, double ang
 }
 
 void BalanceController::reset(double wheel_angle, double wheel_rate) {
+  require_finite(wheel_angle, "wheel_angle");
+  require_finite(wheel_rate, "wheel_rate");
   angle_ = wheel_angle;
   rate_ = wheel_rate;
   acceleration_ = 0.0;

@@ -1,5 +1,6 @@
 #include "twowheel/control/motion_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -9,6 +10,9 @@
 namespace twowheel {
 
 MotionSample MotionProfile::evaluate(double t) const {
+  // A NaN time fails every comparison below and would read as "stopped at the end".
+  if (std::isnan(t)) throw std::invalid_argument("t must be a time in s, got nan");
+  validate();  // the fields are public: a zero acceleration would give NaN ramps
   const double tau = t - start_time;
   if (tau <= 0.0 || speed == 0.0 || distance == 0.0) return MotionSample{};
   const double v = std::abs(speed), a = acceleration;
@@ -46,6 +50,25 @@ void MotionProfile::validate() const {
     throw std::invalid_argument("motion.distance must be >= 0 (inf: never stops), got " +
                                 format_value(distance));
   }
+}
+
+double MotionGains::hold_acceleration(double velocity) const {
+  validate();  // the fields are public, and std::clamp needs −max <= max
+  require_finite(velocity, "velocity");
+  return std::clamp(-hold_velocity_gain * velocity, -max_acceleration, max_acceleration);
+}
+
+double MotionGains::tracking_acceleration(const MotionSample& reference, double position,
+                                          double velocity) const {
+  validate();
+  require_finite(reference.position, "reference.position");
+  require_finite(reference.velocity, "reference.velocity");
+  require_finite(reference.acceleration, "reference.acceleration");
+  require_finite(position, "position");
+  require_finite(velocity, "velocity");
+  const double wanted = reference.acceleration + position_gain * (reference.position - position) +
+                        velocity_gain * (reference.velocity - velocity);
+  return std::clamp(wanted, -max_acceleration, max_acceleration);
 }
 
 void MotionGains::validate() const {

@@ -46,7 +46,7 @@ void ComplianceParams::validate() const {
 CompliantWheelController::CompliantWheelController(const WheelGains& gains,
                                                    const ComplianceParams& compliance,
                                                    double sample_time)
-    : gains_(gains), compliance_(compliance) {
+    : gains_(gains), compliance_(compliance), sample_time_(sample_time) {
   gains_.validate();
   compliance_.validate();
   require_positive(sample_time, "sample_time");
@@ -69,6 +69,13 @@ CompliantWheelController::CompliantWheelController(const WheelGains& gains,
 double CompliantWheelController::update(double position_command, double velocity_command,
                                         double acceleration_command, double position,
                                         double velocity, double environment_force) {
+  // Checked here, not in the bindings, so C++ callers get the same messages; a non-finite
+  // force would otherwise stay in the compliance filter's state for the rest of the run.
+  require_finite(position_command, "position_command");
+  require_finite(velocity_command, "velocity_command");
+  require_finite(acceleration_command, "acceleration_command");
+  require_finite(position, "position");
+  require_finite(velocity, "velocity");
   require_finite(environment_force, "environment_force");
   now_.setZero();
   acceleration_ = 0.0;

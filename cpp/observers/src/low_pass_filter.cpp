@@ -26,4 +26,9 @@ LowPassFilter::LowPassFilter(double gain, double sample_time)
   pole_ = std::exp(-gain * sample_time);
 }
 
+void LowPassFilter::reset(double output) {
+  require_finite(output, "output");
+  output_ = output;
+}
+
 }  // namespace twowheel

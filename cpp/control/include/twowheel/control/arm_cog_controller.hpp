@@ -24,7 +24,8 @@ struct ArmCogGains {
 };
 
 /// Weighted right pseudo-inverse J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹ (the paper's (33) is misprinted).
-/// \param jacobian (2,3) \param weights (3,) the diagonal of W, > 0
+/// \param jacobian (2,3), finite, rank 2 \param weights (3,) the diagonal of W, finite and > 0
+/// \return (3,2). Throws std::invalid_argument naming the argument otherwise.
 Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 2, 3>& jacobian,
                                                     const Vector3& weights);
 
@@ -41,13 +42,17 @@ Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 
 /// with J_a the COG Jacobian over (θ1, θ2, θ3) and W the arm's nominal inertias.
 class ArmCogController {
  public:
-  /// \param posture_command q_cmd of the null-space term, (3,) rad
+  /// \param gains validated (ArmCogGains::validate), workspace_gain·sample_time within
+  /// kMaxGainTimesSampleTime \param weights (3,) the diagonal of W, kg·m², finite and > 0
+  /// \param sample_time Ts, s, > 0 \param posture_command q_cmd of the null-space term, (3,) rad,
+  /// finite. Bad values throw std::invalid_argument naming the argument.
   ArmCogController(const ArmCogGains& gains, const Vector3& weights, double sample_time,
                    const Vector3& posture_command);
 
   /// \param model the controller's (nominal) model \param q (5,) rad, dq (5,) rad/s measured
   /// \param cog_command (2,) m, arm COG rel. shoulder \param cog_velocity_command (2,) m/s
-  /// \return q̈_ref of the arm joints, (3,) rad/s²
+  /// \return q̈_ref of the arm joints, (3,) rad/s². Every vector must be finite
+  /// (std::invalid_argument naming it).
   Vector3 update(const RobotModel& model, const Vector5& q, const Vector5& dq,
                  const Vector2& cog_command, const Vector2& cog_velocity_command);
   /// The same with the model's kinematics at q (RobotModel::kinematics).
@@ -61,8 +66,16 @@ class ArmCogController {
   const Vector2& cog_velocity() const { return cog_velocity_; }
   const ArmCogGains& gains() const { return gains_; }
   const WorkspaceObserver& observer() const { return observer_; }
+  /// The diagonal of W, (3,) kg·m².
+  const Vector3& weights() const { return weights_; }
+  /// Ts, s.
+  double sample_time() const { return sample_time_; }
+  /// q_cmd of the null-space term, (3,) rad.
+  const Vector3& posture_command() const { return posture_command_; }
 
  private:
+  static WorkspaceObserver checked_observer(const ArmCogGains& gains, double sample_time);
+
   ArmCogGains gains_;
   Vector3 weights_;
   double sample_time_;

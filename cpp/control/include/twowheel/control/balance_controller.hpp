@@ -57,21 +57,26 @@ struct BalanceGains {
 /// θw here is the wheel's absolute angle (the travel is R θw, as (14) assumes).
 class BalanceController {
  public:
+  /// \param gains finite \param sample_time Ts, s, finite and > 0 (std::invalid_argument naming
+  /// the argument otherwise)
   BalanceController(const BalanceGains& gains, double sample_time);
 
   /// \param body_angle θ0, rad \param body_rate θ̇0, rad/s \param angle_command θ0_cmd, rad
   /// \param rate_command θ̇0_cmd, rad/s \param interaction M1 l_d θ̈_d / ((m0+M1) R), rad/s²
-  /// \return θ̈w_cmd, rad/s²
+  /// \return θ̈w_cmd, rad/s². Every argument must be finite (std::invalid_argument naming it).
   double update(double body_angle, double body_rate, double angle_command, double rate_command,
                 double interaction);
 
-  /// Starts the integrated command at the wheel's measured angle (rad) and rate (rad/s).
+  /// Starts the integrated command at the wheel's measured angle (rad) and rate (rad/s), both
+  /// finite.
   void reset(double wheel_angle, double wheel_rate);
 
   double acceleration_command() const { return acceleration_; }
   double rate_command() const { return rate_; }
   double angle_command() const { return angle_; }
   const BalanceGains& gains() const { return gains_; }
+  /// Ts, s.
+  double sample_time() const { return sample_time_; }
 
  private:
   BalanceGains gains_;

@@ -21,7 +21,10 @@ struct MotionProfile {
   double acceleration = 0.2;   ///< m/s², > 0
   double distance = std::numeric_limits<double>::infinity();  ///< m (inf: never stops)
 
-  /// The reference at time t (s), the travel relative to the start position.
+  /// The reference at time t (s; not NaN, ±inf allowed), the travel relative to the start
+  /// position. Checks the profile first (validate()). With τ = t − start_time, v = |speed|,
+  /// a = acceleration, d = distance: ramp ½aτ² up to τ = v/a, cruise at v, ramp down, rest at d;
+  /// when d < v²/a the profile is triangular, peaking at √(a d) after √(d/a).
   MotionSample evaluate(double t) const;
   void validate() const;
 };
@@ -41,6 +44,16 @@ struct MotionGains {
   /// for the drift left by a 0.05 rad start. s⁻¹.
   double hold_velocity_gain = 0.1;
   double max_acceleration = 1.0;  ///< m/s²
+
+  /// Both accelerations check the gains first (validate()).
+  /// Before the profile starts: a = −k_hold ẋ, clipped to ±max_acceleration, m/s².
+  /// \param velocity ẋ, m/s, finite
+  double hold_acceleration(double velocity) const;
+  /// While following the profile: a = a_ref + k_x (x_ref − x) + k_v (ẋ_ref − ẋ), clipped to
+  /// ±max_acceleration, m/s². \param reference x_ref (m, absolute travel), ẋ_ref (m/s),
+  /// a_ref (m/s²) \param position x, m \param velocity ẋ, m/s; all finite
+  double tracking_acceleration(const MotionSample& reference, double position,
+                               double velocity) const;
   void validate() const;
 };
 

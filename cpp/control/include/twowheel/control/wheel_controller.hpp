@@ -53,6 +53,7 @@ class CompliantWheelController {
   CompliantWheelController(const WheelGains& gains, const ComplianceParams& compliance,
                            double sample_time);
 
+  /// Every argument must be finite (std::invalid_argument naming it otherwise).
   /// \param position_command x_cmd, m \param velocity_command ẋ_cmd, m/s
   /// \param acceleration_command ẍ_cmd, m/s² (used with acceleration_feedforward)
   /// \param position x, m \param velocity ẋ, m/s \param environment_force F_env, N (the force
@@ -68,10 +69,13 @@ class CompliantWheelController {
   double compliance_acceleration() const { return acceleration_; }
   const WheelGains& gains() const { return gains_; }
   const ComplianceParams& compliance() const { return compliance_; }
+  /// Ts, s.
+  double sample_time() const { return sample_time_; }
 
  private:
   WheelGains gains_;
   ComplianceParams compliance_;
+  double sample_time_;
   Eigen::Matrix2d transition_;    // exp(A Ts)
   Eigen::Vector2d input_gain_;    // ∫₀^Ts exp(A s) ds · B
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();  // filter state at the next sample

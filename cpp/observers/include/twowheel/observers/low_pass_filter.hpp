@@ -19,16 +19,18 @@ void validate_observer_timing(double gain, double sample_time, const char* gain_
 /// reached with the continuous filter's time constant 1/g, sampled without error.
 class LowPassFilter {
  public:
-  /// \param gain g, rad/s  \param sample_time Ts, s
+  /// \param gain g, rad/s  \param sample_time Ts, s (checked by validate_observer_timing)
   LowPassFilter(double gain, double sample_time);
 
   /// Advances one sample with input `input` (held over the sample); returns the new output.
+  /// Unchecked, inline: the per-sample path of every observer, whose callers check their inputs.
   double update(double input) {
     output_ = pole_ * output_ + (1.0 - pole_) * input;
     return output_;
   }
   double output() const { return output_; }
-  void reset(double output = 0.0) { output_ = output; }
+  /// Sets the output (the filter's state); finite, std::invalid_argument otherwise.
+  void reset(double output = 0.0);
 
   double gain() const { return gain_; }
   double sample_time() const { return sample_time_; }

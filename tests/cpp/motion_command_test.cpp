@@ -1,0 +1,145 @@
+// The motion profile (trapezoidal and triangular) against its formulas in every phase, and the
+// outer loop's acceleration with its clip; and the argument checks.
+
+#include "twowheel/control/motion_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "expect_invalid_argument.hpp"
+
+namespace twowheel {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+MotionProfile profile(double start, double speed, double acceleration, double distance) {
+  MotionProfile p;
+  p.start_time = start;
+  p.speed = speed;
+  p.acceleration = acceleration;
+  p.distance = distance;
+  return p;
+}
+
+void expect_sample(const MotionSample& s, double position, double velocity, double acceleration,
+                   double t) {
+  EXPECT_NEAR(s.position, position, 1e-12) << "t = " << t;
+  EXPECT_NEAR(s.velocity, velocity, 1e-12) << "t = " << t;
+  EXPECT_EQ(s.acceleration, acceleration) << "t = " << t;
+}
+
+// v = 0.1 m/s at a = 0.2 m/s²: ramps of v/a = 0.5 s and v²/(2a) = 0.025 m; 0.5 m in all, so
+// (0.5 − 2·0.025)/0.1 = 4.5 s of cruise; it stops 5.5 s after the start.
+TEST(MotionProfile, TrapezoidFollowsItsFormulasInEachPhase) {
+  const double start = 2.0, v = 0.1, a = 0.2, d = 0.5;
+  const MotionProfile p = profile(start, v, a, d);
+  const double ramp = v / a, ramp_distance = 0.5 * v * v / a, cruise = (d - 2.0 * ramp_distance) / v;
+  EXPECT_NEAR(cruise, 4.5, 1e-12);
+  for (const double t : {0.0, 1.0, 2.0}) expect_sample(p.evaluate(t), 0.0, 0.0, 0.0, t);
+  for (const double tau : {0.1, 0.25, 0.49}) {
+    expect_sample(p.evaluate(start + tau), 0.5 * a * tau * tau, a * tau, a, start + tau);
+  }
+  for (const double tau : {0.51, 2.0, 4.99}) {
+    expect_sample(p.evaluate(start + tau), ramp_distance + v * (tau - ramp), v, 0.0, start + tau);
+  }
+  const double stop = 2.0 * ramp + cruise;
+  for (const double tau : {5.01, 5.25, 5.49}) {
+    const double r = stop - tau;
+    expect_sample(p.evaluate(start + tau), d - 0.5 * a * r * r, a * r, -a, start + tau);
+  }
+  for (const double tau : {5.51, 10.0, 1e6}) expect_sample(p.evaluate(start + tau), d, 0.0, 0.0, start + tau);
+  expect_sample(p.evaluate(kInf), d, 0.0, 0.0, kInf);
+}
+
+// Continuous in position and velocity at every phase boundary.
+TEST(MotionProfile, PositionAndVelocityAreContinuousAtThePhaseBoundaries) {
+  const MotionProfile p = profile(1.0, 0.3, 0.5, 2.0);
+  const double ramp = 0.3 / 0.5, cruise = (2.0 - 0.3 * 0.3 / 0.5) / 0.3;
+  for (const double boundary : {1.0, 1.0 + ramp, 1.0 + ramp + cruise, 1.0 + 2 * ramp + cruise}) {
+    const MotionSample before = p.evaluate(boundary - 1e-9), after = p.evaluate(boundary + 1e-9);
+    EXPECT_NEAR(before.position, after.position, 1e-9) << "at " << boundary << " s";
+    EXPECT_NEAR(before.velocity, after.velocity, 2e-9) << "at " << boundary << " s";
+  }
+}
+
+// d < v²/a: the speed is never reached. Up for √(d/a), peaking at √(a d), down as long.
+TEST(MotionProfile, ShortDistanceGivesATriangleThatPeaksAtTheSquareRootOfADistance) {
+  const double a = 0.2, d = 0.02;  // v²/a = 0.05 > d for v = 0.1
+  const MotionProfile p = profile(0.0, 0.1, a, d);
+  const double half = std::sqrt(d / a), peak = std::sqrt(a * d);
+  EXPECT_LT(peak, 0.1);
+  expect_sample(p.evaluate(0.5 * half), 0.5 * a * 0.25 * half * half, 0.5 * a * half, a, 0.5 * half);
+  const MotionSample top = p.evaluate(half * (1.0 - 1e-12));
+  EXPECT_NEAR(top.velocity, peak, 1e-12);
+  EXPECT_NEAR(top.position, 0.5 * d, 1e-12);
+  const double tau = 1.5 * half, r = 2.0 * half - tau;
+  expect_sample(p.evaluate(tau), d - 0.5 * a * r * r, a * r, -a, tau);
+  expect_sample(p.evaluate(2.0 * half + 1e-9), d, 0.0, 0.0, 2.0 * half);
+}
+
+// A negative speed mirrors the profile; an infinite distance never stops; an infinite start
+// never moves; zero speed or distance stays at rest.
+TEST(MotionProfile, SignAndTheLimitingCases) {
+  const MotionProfile forward = profile(0.0, 0.1, 0.2, 0.5), backward = profile(0.0, -0.1, 0.2, 0.5);
+  for (const double t : {0.2, 1.0, 5.3, 9.0}) {
+    const MotionSample f = forward.evaluate(t), b = backward.evaluate(t);
+    EXPECT_EQ(b.position, -f.position);
+    EXPECT_EQ(b.velocity, -f.velocity);
+    EXPECT_EQ(b.acceleration, -f.acceleration);
+  }
+  const MotionProfile endless = profile(0.0, 0.1, 0.2, kInf);
+  expect_sample(endless.evaluate(1000.0), 0.025 + 0.1 * (1000.0 - 0.5), 0.1, 0.0, 1000.0);
+  const MotionProfile never = profile(kInf, 0.1, 0.2, kInf);
+  expect_sample(never.evaluate(1e9), 0.0, 0.0, 0.0, 1e9);
+  expect_sample(profile(0.0, 0.0, 0.2, 1.0).evaluate(3.0), 0.0, 0.0, 0.0, 3.0);
+  expect_sample(profile(0.0, 0.1, 0.2, 0.0).evaluate(3.0), 0.0, 0.0, 0.0, 3.0);
+}
+
+// The outer loop: a = a_ref + k_x (x_ref − x) + k_v (ẋ_ref − ẋ) while following, a = −k_hold ẋ
+// before, each clipped to ±max_acceleration.
+TEST(MotionGains, OuterLoopAccelerationAndItsClip) {
+  MotionGains gains;  // k_x 3, k_v 4, k_hold 0.1, 1 m/s²
+  const MotionSample reference{1.0, 0.1, 0.2};
+  EXPECT_DOUBLE_EQ(gains.tracking_acceleration(reference, 0.98, 0.05),
+                   0.2 + 3.0 * (1.0 - 0.98) + 4.0 * (0.1 - 0.05));
+  EXPECT_EQ(gains.tracking_acceleration(reference, 0.5, 0.0), 1.0);   // 0.2 + 1.5 + 0.4: clipped
+  EXPECT_EQ(gains.tracking_acceleration(reference, 1.5, 0.3), -1.0);  // 0.2 − 1.5 − 0.8: clipped
+  EXPECT_DOUBLE_EQ(gains.hold_acceleration(0.2), -0.1 * 0.2);
+  EXPECT_EQ(gains.hold_acceleration(-50.0), 1.0);  // 5 m/s²: clipped
+  gains.max_acceleration = 0.01;
+  EXPECT_EQ(gains.hold_acceleration(0.2), -0.01);
+  EXPECT_DOUBLE_EQ(gains.hold_acceleration(0.05), -0.005);  // within the clip
+}
+
+TEST(MotionProfile, RejectsBadArgumentsNamingThemAndTheirValues) {
+  const MotionProfile p = profile(0.0, 0.1, 0.2, 1.0);
+  EXPECT_INVALID_ARGUMENT(p.evaluate(kNan), "t must be a time in s, got nan");
+  EXPECT_INVALID_ARGUMENT(profile(0.0, 0.1, 0.0, 1.0).evaluate(1.0),
+                          "motion.acceleration must be a finite number > 0, got 0");
+  EXPECT_INVALID_ARGUMENT(profile(0.0, kNan, 0.2, 1.0).evaluate(1.0),
+                          "motion.speed must be finite, got nan");
+  EXPECT_INVALID_ARGUMENT(profile(0.0, 0.1, 0.2, -1.0).evaluate(1.0),
+                          "motion.distance must be >= 0 (inf: never stops), got -1");
+  EXPECT_INVALID_ARGUMENT(profile(-kInf, 0.1, 0.2, 1.0).validate(),
+                          "motion.start_time must be a time in s (inf: never moves), got -inf");
+
+  const MotionGains gains;
+  EXPECT_INVALID_ARGUMENT(gains.hold_acceleration(kNan), "velocity must be finite, got nan");
+  EXPECT_INVALID_ARGUMENT(gains.tracking_acceleration(MotionSample{kInf, 0, 0}, 0, 0),
+                          "reference.position must be finite, got inf");
+  EXPECT_INVALID_ARGUMENT(gains.tracking_acceleration(MotionSample{}, kNan, 0),
+                          "position must be finite, got nan");
+  MotionGains bad;
+  bad.max_acceleration = 0.0;
+  EXPECT_INVALID_ARGUMENT(bad.hold_acceleration(0.0),
+                          "motion_gains.max_acceleration must be a finite number > 0, got 0");
+  EXPECT_INVALID_ARGUMENT(bad.tracking_acceleration(MotionSample{}, 0.0, 0.0),
+                          "motion_gains.max_acceleration must be a finite number > 0, got 0");
+}
+
+}  // namespace
+}  // namespace twowheel
