@@ -1,21 +1,132 @@
-// The controller's parts, one sample at a time: balance, compliant wheel PD, arm COG task, and
-// the virtual double pendulum.
+// The controller's parts and their gains, one area each: balance, compliant wheel, arm COG
+// task, motion profile; and the virtual double pendulum they are designed on. The gains are
+// bound here, beside the controllers they configure; bind_simulation's PaperControllerConfig
+// holds them, so module.cpp calls bind_controller_parts before bind_simulation (bindings.hpp).
+// Argument checks live in the C++ classes: the bindings only convert.
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <string>
+
+#include "bindings.hpp"
 #include "conversions.hpp"
-#include "twowheel/control/paper_controller.hpp"
+#include "struct_binder.hpp"
 #include "twowheel/control/arm_cog_controller.hpp"
 #include "twowheel/control/balance_controller.hpp"
+#include "twowheel/control/motion_command.hpp"
+#include "twowheel/control/wheel_controller.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/model/virtual_pendulum.hpp"
-#include "twowheel/control/wheel_controller.hpp"
 
 namespace twowheel::bindings {
 
-void bind_controllers_parts(py::module_& m) {
+namespace {
+
+std::string repr_of(const py::object& value) { return py::repr(value).cast<std::string>(); }
+std::string repr_of(double value) { return repr_of(py::float_(value)); }
+std::string repr_of(const Vector3& v) {
+  return "[" + repr_of(v[0]) + ", " + repr_of(v[1]) + ", " + repr_of(v[2]) + "]";
+}
+template <class T>
+std::string repr_of(const T& bound) {
+  return repr_of(py::cast(bound));
+}
+
+// The parameters shared by the BalanceGains design functions, appended to their docstrings.
+#define TWOWHEEL_GEOMETRY_DOC \
+  "wheel_radius : float, optional\n    R, m.\nbody_length : float, optional\n    l0, m.\n" \
+  "gravity : float, optional\n    g, m/s².\n"
+
+void bind_balance(py::module_& m) {
+  StructBinder<BalanceGains> balance(m, "BalanceGains", R"doc(
+Gains of the balance law (15): ``θ̈w = Kpd (θ0 − θ0_cmd) + Kvd θ̇0 − …``.
+
+With the sign of gravity corrected, the closed loop is
+``s² + (R Kvd / l0) s + (R Kpd − g) / l0`` (corrected (16)-(17)), so balance needs ``R Kpd > g``.
+
+Parameters
+----------
+kpd : float
+    (rad/s²)/rad.
+kvd : float
+    (rad/s²)/(rad/s).
+)doc");
+  balance.field("kpd", &BalanceGains::kpd, "Kpd, (rad/s²)/rad.")
+      .field("kvd", &BalanceGains::kvd, "Kvd, (rad/s²)/(rad/s).")
+      .finish();
+  balance.cls()
+      .def_static("from_response", &BalanceGains::from_response, py::arg("natural_frequency"),
+                  py::arg("damping_ratio"), py::arg("wheel_radius") = 0.2,
+                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+Gains for a natural frequency and damping ratio through the corrected (17).
+
+Parameters
+----------
+natural_frequency : float
+    ωn, rad/s.
+damping_ratio : float
+    ζ.
+)doc" TWOWHEEL_GEOMETRY_DOC)
+      .def_static("paper_printed", &BalanceGains::paper_printed,
+                  "Table 7 as printed (Kpd = 10.5, Kvd = 27.2): they cannot balance the "
+                  "corrected model.")
+      .def_static("paper_response", &BalanceGains::paper_response, py::arg("wheel_radius") = 0.2,
+                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+The (ωn ≈ 9.76 rad/s, ζ ≈ 2.23) the paper's own (17) gives its printed gains, realized on the
+corrected model: Kpd = 108.6, Kvd = 27.2.
+
+Parameters
+----------
+)doc" TWOWHEEL_GEOMETRY_DOC)
+      .def_static("default_design", &BalanceGains::default_design, py::arg("wheel_radius") = 0.2,
+                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
+
+Parameters
+----------
+)doc" TWOWHEEL_GEOMETRY_DOC)
+      .def_static(
+          "for_robot",
+          [](const RobotModel& model, const ArrayLike& posture, double natural_frequency,
+             double damping_ratio) {
+            return BalanceGains::for_robot(model, to_vector5(posture, "posture"),
+                                           natural_frequency, damping_ratio);
+          },
+          py::arg("model"), py::arg("posture"), py::arg("natural_frequency"),
+          py::arg("damping_ratio"), R"doc(
+Gains for (ωn, ζ) on the actual robot's body equation, with the wheel motor's reaction torque
+that the paper's (13) leaves out (docs/errata.md): from the θ0 row of the full model, the arm
+joints held, ``(M11 − M10) θ̈0 = k θ0 − (M10/R) ẍ``.
+
+Parameters
+----------
+model : RobotModel
+posture : array_like, shape (5,)
+    rad; θ0 is taken as 0.
+natural_frequency : float
+    ωn, rad/s.
+damping_ratio : float
+    ζ.
+)doc")
+      .def("natural_frequency_squared", &BalanceGains::natural_frequency_squared,
+           py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125,
+           py::arg("gravity") = 9.81, R"doc(
+ωn² of the corrected closed loop, rad²/s² (negative: unstable).
+
+Parameters
+----------
+)doc" TWOWHEEL_GEOMETRY_DOC)
+      .def("damping_ratio", &BalanceGains::damping_ratio, py::arg("wheel_radius") = 0.2,
+           py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
+ζ of the corrected closed loop (NaN when unstable).
+
+Parameters
+----------
+)doc" TWOWHEEL_GEOMETRY_DOC);
+
+
   py::class_<BalanceController>(m, "BalanceController", R"doc(
 The balance law (15) and the command integration (18)-(19), one sample per update.
 
@@ -26,20 +137,9 @@ sample_time : float
     Ts, s.
 )doc")
       .def(py::init<const BalanceGains&, double>(), py::arg("gains"), py::arg("sample_time"))
-      .def(
-          "update",
-          [](BalanceController& self, double body_angle, double body_rate, double angle_command,
-             double rate_command, double interaction) {
-            require_finite(body_angle, "body_angle");
-            require_finite(body_rate, "body_rate");
-            require_finite(angle_command, "angle_command");
-            require_finite(rate_command, "rate_command");
-            require_finite(interaction, "interaction");
-            return self.update(body_angle, body_rate, angle_command, rate_command, interaction);
-          },
-          py::arg("body_angle"), py::arg("body_rate"),
-           py::arg("angle_command"), py::arg("rate_command"), py::arg("interaction") = 0.0,
-           R"doc(
+      .def("update", &BalanceController::update,
+           py::arg("body_angle"), py::arg("body_rate"), py::arg("angle_command"),
+           py::arg("rate_command"), py::arg("interaction") = 0.0, R"doc(
 One sample of (15).
 
 Parameters
@@ -60,15 +160,8 @@ Returns
 float
     θ̈w_cmd (absolute wheel angle), rad/s².
 )doc")
-      .def(
-          "reset",
-          [](BalanceController& self, double wheel_angle, double wheel_rate) {
-            require_finite(wheel_angle, "wheel_angle");
-            require_finite(wheel_rate, "wheel_rate");
-            self.reset(wheel_angle, wheel_rate);
-          },
-          py::arg("wheel_angle"), py::arg("wheel_rate"),
-           R"doc(
+      .def("reset", &BalanceController::reset,
+           py::arg("wheel_angle"), py::arg("wheel_rate"), R"doc(
 Start the integrated command at the wheel's measured angle and rate.
 
 Parameters
@@ -82,7 +175,58 @@ wheel_rate : float
                              "rad/s².")
       .def_property_readonly("rate_command", &BalanceController::rate_command, "rad/s.")
       .def_property_readonly("angle_command", &BalanceController::angle_command, "rad.")
-      .def_property_readonly("gains", &BalanceController::gains, "BalanceGains.");
+      .def_property_readonly("gains", &BalanceController::gains, "BalanceGains.")
+      .def_property_readonly("sample_time", &BalanceController::sample_time, "Ts, s.")
+      .def("__repr__", [](const BalanceController& self) {
+        return "BalanceController(gains=" + repr_of(self.gains()) +
+               ", sample_time=" + repr_of(self.sample_time()) + ")";
+      });
+}
+
+void bind_wheel(py::module_& m) {
+  StructBinder<WheelGains>(m, "WheelGains", R"doc(
+Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
+forward unless ``acceleration_feedforward`` is False (the printed (22)).
+)doc")
+      .field("kp", &WheelGains::kp, "Kp, s⁻².")
+      .field("kv", &WheelGains::kv, "Kv, s⁻¹.")
+      .field("acceleration_feedforward", &WheelGains::acceleration_feedforward,
+             "Add ẍ_cmd to (22).")
+      .finish();
+
+  StructBinder<ComplianceParams> compliance(m, "ComplianceParams", R"doc(
+The compliance filter (24), ``M ẍ_e + D ẋ_e + K x_e = A F_env``; ``enabled=False`` gives the
+experiment's conventional PD. Build it from (27) with :meth:`from_response`.
+)doc");
+  compliance.field("enabled", &ComplianceParams::enabled, "Whether the filter acts.")
+      .field("mass", &ComplianceParams::mass, "M_env.")
+      .field("damping", &ComplianceParams::damping, "D_env.")
+      .field("stiffness", &ComplianceParams::stiffness, "K_env.")
+      .field("force_gain", &ComplianceParams::force_gain, "A_env.")
+      .finish();
+  compliance.cls()
+      .def_static("from_response", &ComplianceParams::from_response,
+                  py::arg("natural_frequency"), py::arg("damping_ratio"), py::arg("compliance"),
+                  R"doc(
+From (27): ω_env² = K/M, 2 ζ_env ω_env = D/M, C_env = A/K, with M = 1.
+
+Parameters
+----------
+natural_frequency : float
+    ω_env, rad/s.
+damping_ratio : float
+    ζ_env.
+compliance : float
+    C_env, m/N.
+)doc")
+      .def_static("paper_simulation", &ComplianceParams::paper_simulation,
+                  "Table 5: ω_env = 10 rad/s, ζ_env = 1, C_env = 1e-4 m/N.")
+      .def_static("paper_experiment", &ComplianceParams::paper_experiment,
+                  "Table 7: ω_env = 5 rad/s, ζ_env = 1, C_env = 5e-5 m/N.")
+      .def_static("off", &ComplianceParams::off, "Switched off: the conventional PD.")
+      .def_property_readonly("natural_frequency", &ComplianceParams::natural_frequency, "rad/s.")
+      .def_property_readonly("damping_ratio", &ComplianceParams::damping_ratio, "ζ_env.")
+      .def_property_readonly("compliance", &ComplianceParams::compliance, "C_env, m/N.");
 
   py::class_<CompliantWheelController>(m, "CompliantWheelController", R"doc(
 The wheel's position PD (22) with the compliance filter (24), i.e. (25), one sample per update.
@@ -96,23 +240,10 @@ sample_time : float
 )doc")
       .def(py::init<const WheelGains&, const ComplianceParams&, double>(), py::arg("gains"),
            py::arg("compliance"), py::arg("sample_time"))
-      .def(
-          "update",
-          [](CompliantWheelController& self, double position_command, double velocity_command,
-             double acceleration_command, double position, double velocity,
-             double environment_force) {
-            require_finite(position_command, "position_command");
-            require_finite(velocity_command, "velocity_command");
-            require_finite(acceleration_command, "acceleration_command");
-            require_finite(position, "position");
-            require_finite(velocity, "velocity");
-            require_finite(environment_force, "environment_force");
-            return self.update(position_command, velocity_command, acceleration_command, position,
-                               velocity, environment_force);
-          },
-          py::arg("position_command"),
-           py::arg("velocity_command"), py::arg("acceleration_command"), py::arg("position"),
-           py::arg("velocity"), py::arg("environment_force"), R"doc(
+      .def("update", &CompliantWheelController::update,
+           py::arg("position_command"), py::arg("velocity_command"),
+           py::arg("acceleration_command"), py::arg("position"), py::arg("velocity"),
+           py::arg("environment_force"), R"doc(
 One sample of (25).
 
 Parameters
@@ -141,7 +272,30 @@ float
       .def_property_readonly("compliance_velocity",
                              &CompliantWheelController::compliance_velocity, "ẋ_e, m/s.")
       .def_property_readonly("compliance_acceleration",
-                             &CompliantWheelController::compliance_acceleration, "ẍ_e, m/s².");
+                             &CompliantWheelController::compliance_acceleration, "ẍ_e, m/s².")
+      .def_property_readonly("sample_time", &CompliantWheelController::sample_time, "Ts, s.")
+      .def("__repr__", [](const CompliantWheelController& self) {
+        return "CompliantWheelController(gains=" + repr_of(self.gains()) +
+               ", compliance=" + repr_of(self.compliance()) +
+               ", sample_time=" + repr_of(self.sample_time()) + ")";
+      });
+}
+
+void bind_arm_cog(py::module_& m) {
+  StructBinder<ArmCogGains>(m, "ArmCogGains", R"doc(
+The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative to the
+shoulder): K_hp = 900, K_hv = 60 (Table 7), the null-space terms, the projector and the
+workspace observer (g_w = 60 rad/s).
+)doc")
+      .field("khp", &ArmCogGains::khp, "K_hp, s⁻².")
+      .field("khv", &ArmCogGains::khv, "K_hv, s⁻¹.")
+      .field("null_damping", &ArmCogGains::null_damping, "k_v of (36), s⁻¹.")
+      .field("null_stiffness", &ArmCogGains::null_stiffness, "Posture stiffness, s⁻².")
+      .field("project_null_space", &ArmCogGains::project_null_space, "Apply (I − J⁺J).")
+      .field("use_workspace_observer", &ArmCogGains::use_workspace_observer,
+             "Compensate with the workspace observer.")
+      .field("workspace_gain", &ArmCogGains::workspace_gain, "g_w, rad/s.")
+      .finish();
 
   py::class_<ArmCogController>(m, "ArmCogController", R"doc(
 The arm's COG task (28)-(36) on the virtual second pendulum, with the workspace observer.
@@ -211,7 +365,14 @@ dq : array_like, shape (5,)
 )doc")
       .def_property_readonly("cog", &ArmCogController::cog, "Arm COG rel. shoulder, (2,) m.")
       .def_property_readonly("workspace_reference", &ArmCogController::workspace_reference,
-                             "ẍ' applied, (2,) m/s².");
+                             "ẍ' applied, (2,) m/s².")
+      .def_property_readonly("sample_time", &ArmCogController::sample_time, "Ts, s.")
+      .def("__repr__", [](const ArmCogController& self) {
+        return "ArmCogController(gains=" + repr_of(self.gains()) +
+               ", weights=" + repr_of(self.weights()) +
+               ", sample_time=" + repr_of(self.sample_time()) +
+               ", posture_command=" + repr_of(self.posture_command()) + ")";
+      });
 
   m.def(
       "weighted_pseudo_inverse",
@@ -233,14 +394,7 @@ dq : array_like, shape (5,)
         Eigen::Matrix<double, 2, 3> jm;
         for (int r = 0; r < 2; ++r)
           for (int c = 0; c < 3; ++c) jm(r, c) = j.at(r, c);
-        require_finite(jm, "jacobian");
-        const Eigen::Matrix<double, 3, 2> result =
-            weighted_pseudo_inverse(jm, to_vector(weights, "weights", 3));
-        if (!result.allFinite()) {
-          throw py::value_error("jacobian must have rank 2 (J W^-1 J^T invertible), got a "
-                                "singular one: J W^-1 J^T has no finite inverse");
-        }
-        return result;
+        return weighted_pseudo_inverse(jm, to_vector(weights, "weights", 3));
       },
       py::arg("jacobian"), py::arg("weights"), R"doc(
 ``J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹`` (the paper's (33), corrected).
@@ -254,8 +408,57 @@ weights : array_like, shape (3,)
 Returns
 -------
 numpy.ndarray, shape (3, 2)
+
+Raises
+------
+ValueError
+    If ``jacobian`` or ``weights`` is not finite, a weight is not > 0, or ``jacobian`` has
+    rank < 2.
+)doc");
+}
+
+void bind_motion(py::module_& m) {
+  StructBinder<MotionProfile> motion(m, "MotionProfile", R"doc(
+Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
+``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
+)doc");
+  motion.field("start_time", &MotionProfile::start_time, "s (inf: never moves).")
+      .field("speed", &MotionProfile::speed, "m/s.")
+      .field("acceleration", &MotionProfile::acceleration, "m/s².")
+      .field("distance", &MotionProfile::distance, "m (inf: never stops).")
+      .finish();
+  motion.cls().def(
+      "evaluate",
+      [](const MotionProfile& self, double t) {
+        const MotionSample s = self.evaluate(t);
+        return py::make_tuple(s.position, s.velocity, s.acceleration);
+      },
+      py::arg("t"), R"doc(
+The reference at time ``t``.
+
+Parameters
+----------
+t : float
+    s.
+
+Returns
+-------
+tuple of float
+    (travel m from the start, velocity m/s, acceleration m/s²).
 )doc");
 
+  StructBinder<MotionGains>(m, "MotionGains", R"doc(
+The outer loop from the trajectory error to the COG lean.
+)doc")
+      .field("position_gain", &MotionGains::position_gain, "k_x, s⁻².")
+      .field("velocity_gain", &MotionGains::velocity_gain, "k_v, s⁻¹.")
+      .field("hold_velocity_gain", &MotionGains::hold_velocity_gain,
+             "Drift damping while balancing in place, s⁻¹.")
+      .field("max_acceleration", &MotionGains::max_acceleration, "m/s².")
+      .finish();
+}
+
+void bind_virtual_pendulum(py::module_& m) {
   m.def(
       "virtual_pendulum",
       [](const RobotModel& model, const ArrayLike& q) {
@@ -316,6 +519,17 @@ Returns
 tuple
     ``(M_d (3, 3), h_d (3,), g_d (3,))``.
 )doc");
+}
+
+}  // namespace
+
+void bind_controller_parts(py::module_& m) {
+  // Each area's gains before its controller, whose constructor takes them.
+  bind_balance(m);
+  bind_wheel(m);
+  bind_arm_cog(m);
+  bind_motion(m);
+  bind_virtual_pendulum(m);
 }
 
 }  // namespace twowheel::bindings

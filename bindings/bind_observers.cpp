@@ -455,6 +455,16 @@ float
   cls.def_property_readonly("current_limit", &AccelerationController::current_limit, "A.");
   cls.def_property("compensate", &AccelerationController::compensate,
                    &AccelerationController::set_compensate, "Whether τ̂_dis is fed back.");
+  cls.def("__repr__", [](const AccelerationController& self) {
+    const auto number = [](double x) { return py::repr(py::float_(x)).cast<std::string>(); };
+    const DisturbanceObserver& dob = self.observer();
+    return "AccelerationController(gain=" + number(dob.gain()) +
+           ", nominal_inertia=" + number(dob.nominal_inertia()) +
+           ", nominal_torque_constant=" + number(dob.nominal_torque_constant()) +
+           ", sample_time=" + number(dob.sample_time()) +
+           ", current_limit=" + number(self.current_limit()) +
+           ", compensate=" + (self.compensate() ? "True" : "False") + ")";
+  });
   def_scalar_reset(cls, R"doc(
 Forget the history (current 0, estimate 0).
 

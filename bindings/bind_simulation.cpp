@@ -67,197 +67,6 @@ class PyEnvironment : public Environment, public py::trampoline_self_life_suppor
   }
 };
 
-// The parameters shared by the BalanceGains design functions, appended to their docstrings.
-#define TWOWHEEL_GEOMETRY_DOC \
-  "wheel_radius : float, optional\n    R, m.\nbody_length : float, optional\n    l0, m.\n" \
-  "gravity : float, optional\n    g, m/s².\n"
-
-void bind_gains(py::module_& m) {
-  StructBinder<BalanceGains> balance(m, "BalanceGains", R"doc(
-Gains of the balance law (15): ``θ̈w = Kpd (θ0 − θ0_cmd) + Kvd θ̇0 − …``.
-
-With the sign of gravity corrected, the closed loop is
-``s² + (R Kvd / l0) s + (R Kpd − g) / l0`` (corrected (16)-(17)), so balance needs ``R Kpd > g``.
-
-Parameters
-----------
-kpd : float
-    (rad/s²)/rad.
-kvd : float
-    (rad/s²)/(rad/s).
-)doc");
-  balance.field("kpd", &BalanceGains::kpd, "Kpd, (rad/s²)/rad.")
-      .field("kvd", &BalanceGains::kvd, "Kvd, (rad/s²)/(rad/s).")
-      .finish();
-  balance.cls()
-      .def_static("from_response", &BalanceGains::from_response, py::arg("natural_frequency"),
-                  py::arg("damping_ratio"), py::arg("wheel_radius") = 0.2,
-                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
-Gains for a natural frequency and damping ratio through the corrected (17).
-
-Parameters
-----------
-natural_frequency : float
-    ωn, rad/s.
-damping_ratio : float
-    ζ.
-)doc" TWOWHEEL_GEOMETRY_DOC)
-      .def_static("paper_printed", &BalanceGains::paper_printed,
-                  "Table 7 as printed (Kpd = 10.5, Kvd = 27.2): they cannot balance the "
-                  "corrected model.")
-      .def_static("paper_response", &BalanceGains::paper_response, py::arg("wheel_radius") = 0.2,
-                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
-The (ωn ≈ 9.76 rad/s, ζ ≈ 2.23) the paper's own (17) gives its printed gains, realized on the
-corrected model: Kpd = 108.6, Kvd = 27.2.
-
-Parameters
-----------
-)doc" TWOWHEEL_GEOMETRY_DOC)
-      .def_static("default_design", &BalanceGains::default_design, py::arg("wheel_radius") = 0.2,
-                  py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
-The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
-
-Parameters
-----------
-)doc" TWOWHEEL_GEOMETRY_DOC)
-      .def_static(
-          "for_robot",
-          [](const RobotModel& model, const ArrayLike& posture, double natural_frequency,
-             double damping_ratio) {
-            return BalanceGains::for_robot(model, to_vector5(posture, "posture"),
-                                           natural_frequency, damping_ratio);
-          },
-          py::arg("model"), py::arg("posture"), py::arg("natural_frequency"),
-          py::arg("damping_ratio"), R"doc(
-Gains for (ωn, ζ) on the actual robot's body equation, with the wheel motor's reaction torque
-that the paper's (13) leaves out (docs/errata.md): from the θ0 row of the full model, the arm
-joints held, ``(M11 − M10) θ̈0 = k θ0 − (M10/R) ẍ``.
-
-Parameters
-----------
-model : RobotModel
-posture : array_like, shape (5,)
-    rad; θ0 is taken as 0.
-natural_frequency : float
-    ωn, rad/s.
-damping_ratio : float
-    ζ.
-)doc")
-      .def("natural_frequency_squared", &BalanceGains::natural_frequency_squared,
-           py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125,
-           py::arg("gravity") = 9.81, R"doc(
-ωn² of the corrected closed loop, rad²/s² (negative: unstable).
-
-Parameters
-----------
-)doc" TWOWHEEL_GEOMETRY_DOC)
-      .def("damping_ratio", &BalanceGains::damping_ratio, py::arg("wheel_radius") = 0.2,
-           py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
-ζ of the corrected closed loop (NaN when unstable).
-
-Parameters
-----------
-)doc" TWOWHEEL_GEOMETRY_DOC);
-
-  StructBinder<WheelGains>(m, "WheelGains", R"doc(
-Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
-forward unless ``acceleration_feedforward`` is False (the printed (22)).
-)doc")
-      .field("kp", &WheelGains::kp, "Kp, s⁻².")
-      .field("kv", &WheelGains::kv, "Kv, s⁻¹.")
-      .field("acceleration_feedforward", &WheelGains::acceleration_feedforward,
-             "Add ẍ_cmd to (22).")
-      .finish();
-
-  StructBinder<ComplianceParams> compliance(m, "ComplianceParams", R"doc(
-The compliance filter (24), ``M ẍ_e + D ẋ_e + K x_e = A F_env``; ``enabled=False`` gives the
-experiment's conventional PD. Build it from (27) with :meth:`from_response`.
-)doc");
-  compliance.field("enabled", &ComplianceParams::enabled, "Whether the filter acts.")
-      .field("mass", &ComplianceParams::mass, "M_env.")
-      .field("damping", &ComplianceParams::damping, "D_env.")
-      .field("stiffness", &ComplianceParams::stiffness, "K_env.")
-      .field("force_gain", &ComplianceParams::force_gain, "A_env.")
-      .finish();
-  compliance.cls()
-      .def_static("from_response", &ComplianceParams::from_response,
-                  py::arg("natural_frequency"), py::arg("damping_ratio"), py::arg("compliance"),
-                  R"doc(
-From (27): ω_env² = K/M, 2 ζ_env ω_env = D/M, C_env = A/K, with M = 1.
-
-Parameters
-----------
-natural_frequency : float
-    ω_env, rad/s.
-damping_ratio : float
-    ζ_env.
-compliance : float
-    C_env, m/N.
-)doc")
-      .def_static("paper_simulation", &ComplianceParams::paper_simulation,
-                  "Table 5: ω_env = 10 rad/s, ζ_env = 1, C_env = 1e-4 m/N.")
-      .def_static("paper_experiment", &ComplianceParams::paper_experiment,
-                  "Table 7: ω_env = 5 rad/s, ζ_env = 1, C_env = 5e-5 m/N.")
-      .def_static("off", &ComplianceParams::off, "Switched off: the conventional PD.")
-      .def_property_readonly("natural_frequency", &ComplianceParams::natural_frequency, "rad/s.")
-      .def_property_readonly("damping_ratio", &ComplianceParams::damping_ratio, "ζ_env.")
-      .def_property_readonly("compliance", &ComplianceParams::compliance, "C_env, m/N.");
-
-  StructBinder<ArmCogGains>(m, "ArmCogGains", R"doc(
-The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative to the
-shoulder): K_hp = 900, K_hv = 60 (Table 7), the null-space terms, the projector and the
-workspace observer (g_w = 60 rad/s).
-)doc")
-      .field("khp", &ArmCogGains::khp, "K_hp, s⁻².")
-      .field("khv", &ArmCogGains::khv, "K_hv, s⁻¹.")
-      .field("null_damping", &ArmCogGains::null_damping, "k_v of (36), s⁻¹.")
-      .field("null_stiffness", &ArmCogGains::null_stiffness, "Posture stiffness, s⁻².")
-      .field("project_null_space", &ArmCogGains::project_null_space, "Apply (I − J⁺J).")
-      .field("use_workspace_observer", &ArmCogGains::use_workspace_observer,
-             "Compensate with the workspace observer.")
-      .field("workspace_gain", &ArmCogGains::workspace_gain, "g_w, rad/s.")
-      .finish();
-
-  StructBinder<MotionProfile> motion(m, "MotionProfile", R"doc(
-Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
-``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
-)doc");
-  motion.field("start_time", &MotionProfile::start_time, "s (inf: never moves).")
-      .field("speed", &MotionProfile::speed, "m/s.")
-      .field("acceleration", &MotionProfile::acceleration, "m/s².")
-      .field("distance", &MotionProfile::distance, "m (inf: never stops).")
-      .finish();
-  motion.cls().def(
-      "evaluate",
-      [](const MotionProfile& self, double t) {
-        const MotionSample s = self.evaluate(t);
-        return py::make_tuple(s.position, s.velocity, s.acceleration);
-      },
-      py::arg("t"), R"doc(
-The reference at time ``t``.
-
-Parameters
-----------
-t : float
-    s.
-
-Returns
--------
-tuple of float
-    (travel m from the start, velocity m/s, acceleration m/s²).
-)doc");
-
-  StructBinder<MotionGains>(m, "MotionGains", R"doc(
-The outer loop from the trajectory error to the COG lean.
-)doc")
-      .field("position_gain", &MotionGains::position_gain, "k_x, s⁻².")
-      .field("velocity_gain", &MotionGains::velocity_gain, "k_v, s⁻¹.")
-      .field("hold_velocity_gain", &MotionGains::hold_velocity_gain,
-             "Drift damping while balancing in place, s⁻¹.")
-      .field("max_acceleration", &MotionGains::max_acceleration, "m/s².")
-      .finish();
-}
-
 void bind_controllers(py::module_& m) {
   py::class_<Measurement>(m, "Measurement", R"doc(
 What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
@@ -355,7 +164,19 @@ config : PaperControllerConfig, optional
             const auto& n = self.nominal_inertias();
             return py::make_tuple(n[0], n[1], n[2], n[3]);
           },
-          "Mn per motor in use after reset, kg·m².");
+          "Mn per motor in use after reset, kg·m².")
+      .def("__repr__", [](const PaperController& self) {
+        // The key parameters only: the whole configuration's repr runs to kilobytes.
+        const PaperControllerConfig& c = self.config();
+        const auto number = [](double x) { return py::repr(py::float_(x)).cast<std::string>(); };
+        const auto flag = [](bool b) { return std::string(b ? "True" : "False"); };
+        return "PaperController(sample_time=" + number(c.sample_time) +
+               ", kpd=" + number(c.balance.kpd) + ", kvd=" + number(c.balance.kvd) +
+               ", kp=" + number(c.wheel.kp) + ", kv=" + number(c.wheel.kv) +
+               ", compliance=" + flag(c.compliance.enabled) +
+               ", arm_cog_control=" + flag(c.arm_cog_control) +
+               ", disturbance_compensation=" + flag(c.disturbance_compensation) + ")";
+      });
 }
 
 void bind_environments(py::module_& m) {
@@ -701,8 +522,9 @@ SimulationLog
 
 }  // namespace
 
+// The gains the configuration holds are bound beside their controllers (bind_controllers.cpp,
+// bind_controller_parts), which module.cpp calls first.
 void bind_simulation(py::module_& m) {
-  bind_gains(m);
   bind_controllers(m);
   bind_environments(m);
   bind_plant_and_run(m);

@@ -1,33 +1,25 @@
-// twowheel._core: the compiled module. Only calls the per-area binders.
+// twowheel._core: the compiled module. Only calls the per-area binders, in the order
+// bindings.hpp gives (each after those whose types it uses).
 
 #include <pybind11/pybind11.h>
 
+#include "bindings.hpp"
 #include "twowheel/core/errors.hpp"
-
-namespace twowheel::bindings {
-namespace py = pybind11;
-void bind_params(py::module_& m);
-void bind_model(py::module_& m);
-void bind_terrain(py::module_& m);
-void bind_integrators(py::module_& m);
-void bind_observers(py::module_& m);
-void bind_simulation(py::module_& m);
-void bind_controllers_parts(py::module_& m);
-}  // namespace twowheel::bindings
 
 PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
+  namespace b = twowheel::bindings;
   m.doc() = "Compiled core of twowheel; import from the twowheel package instead.";
   m.attr("__version__") = TWOWHEEL_VERSION;
   py::register_exception<twowheel::SimulationError>(m, "SimulationError", PyExc_RuntimeError)
       .attr("__doc__") =
       "A run produced a non-finite or otherwise unusable value; the message names the step, "
       "the time and the signal.";
-  twowheel::bindings::bind_params(m);
-  twowheel::bindings::bind_model(m);
-  twowheel::bindings::bind_terrain(m);
-  twowheel::bindings::bind_integrators(m);
-  twowheel::bindings::bind_observers(m);
-  twowheel::bindings::bind_simulation(m);
-  twowheel::bindings::bind_controllers_parts(m);
+  b::bind_params(m);
+  b::bind_model(m);
+  b::bind_terrain(m);
+  b::bind_integrators(m);
+  b::bind_observers(m);
+  b::bind_controller_parts(m);  // the gains, before the configuration that holds them
+  b::bind_simulation(m);
 }

@@ -1182,6 +1182,8 @@ class AccelerationController:
         ...
     def __init__(self, observer: DisturbanceObserver, current_limit: typing.SupportsFloat | typing.SupportsIndex = ..., compensate: bool = True) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
     def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
         """
         Forget the history (current 0, estimate 0).
@@ -1379,6 +1381,78 @@ class BalanceGains:
     @kvd.setter
     def kvd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class BalanceController:
+    """
+    The balance law (15) and the command integration (18)-(19), one sample per update.
+    
+    Parameters
+    ----------
+    gains : BalanceGains
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, gains: BalanceGains, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Start the integrated command at the wheel's measured angle and rate.
+        
+        Parameters
+        ----------
+        wheel_angle : float
+            rad (absolute).
+        wheel_rate : float
+            rad/s.
+        """
+    def update(self, body_angle: typing.SupportsFloat | typing.SupportsIndex, body_rate: typing.SupportsFloat | typing.SupportsIndex, angle_command: typing.SupportsFloat | typing.SupportsIndex, rate_command: typing.SupportsFloat | typing.SupportsIndex, interaction: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        """
+        One sample of (15).
+        
+        Parameters
+        ----------
+        body_angle : float
+            θ0, rad.
+        body_rate : float
+            θ̇0, rad/s.
+        angle_command : float
+            θ0_cmd, rad.
+        rate_command : float
+            θ̇0_cmd, rad/s.
+        interaction : float, optional
+            M1 l_d θ̈_d / ((m0 + M1) R), rad/s².
+        
+        Returns
+        -------
+        float
+            θ̈w_cmd (absolute wheel angle), rad/s².
+        """
+    @property
+    def acceleration_command(self) -> float:
+        """
+        rad/s².
+        """
+    @property
+    def angle_command(self) -> float:
+        """
+        rad.
+        """
+    @property
+    def gains(self) -> BalanceGains:
+        """
+        BalanceGains.
+        """
+    @property
+    def rate_command(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
 class WheelGains:
     """
     Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
@@ -1535,6 +1609,69 @@ class ComplianceParams:
     @stiffness.setter
     def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class CompliantWheelController:
+    """
+    The wheel's position PD (22) with the compliance filter (24), i.e. (25), one sample per update.
+    
+    Parameters
+    ----------
+    gains : WheelGains
+    compliance : ComplianceParams
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, gains: WheelGains, compliance: ComplianceParams, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self) -> None:
+        """
+        Zero the compliance filter.
+        """
+    def update(self, position_command: typing.SupportsFloat | typing.SupportsIndex, velocity_command: typing.SupportsFloat | typing.SupportsIndex, acceleration_command: typing.SupportsFloat | typing.SupportsIndex, position: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, environment_force: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        One sample of (25).
+        
+        Parameters
+        ----------
+        position_command : float
+            x_cmd, m.
+        velocity_command : float
+            ẋ_cmd, m/s.
+        acceleration_command : float
+            ẍ_cmd, m/s² (fed forward if the gains say so).
+        position : float
+            x, m.
+        velocity : float
+            ẋ, m/s.
+        environment_force : float
+            F_env, N (the force on the environment).
+        
+        Returns
+        -------
+        float
+            ẍ_ref, m/s².
+        """
+    @property
+    def compliance_acceleration(self) -> float:
+        """
+        ẍ_e, m/s².
+        """
+    @property
+    def compliance_position(self) -> float:
+        """
+        x_e, m.
+        """
+    @property
+    def compliance_velocity(self) -> float:
+        """
+        ẋ_e, m/s.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
 class ArmCogGains:
     """
     The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative to the
@@ -1616,6 +1753,73 @@ class ArmCogGains:
     @workspace_gain.setter
     def workspace_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class ArmCogController:
+    """
+    The arm's COG task (28)-(36) on the virtual second pendulum, with the workspace observer.
+    
+    Parameters
+    ----------
+    gains : ArmCogGains
+    weights : array_like, shape (3,)
+        The diagonal of W (the arm's nominal inertias), kg·m².
+    sample_time : float
+        Ts, s.
+    posture_command : array_like, shape (3,)
+        q_cmd of the null-space term, rad.
+    """
+    def __init__(self, gains: ArmCogGains, weights: numpy.typing.ArrayLike, sample_time: typing.SupportsFloat | typing.SupportsIndex, posture_command: numpy.typing.ArrayLike) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
+        """
+        Start from a measured state.
+        
+        Parameters
+        ----------
+        model : RobotModel
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        """
+    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        One sample.
+        
+        Parameters
+        ----------
+        model : RobotModel
+            The controller's model.
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        cog_command : array_like, shape (2,)
+            Arm COG relative to the shoulder, m.
+        cog_velocity_command : array_like, shape (2,)
+            m/s.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (3,)
+            Arm joint acceleration references, rad/s².
+        """
+    @property
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Arm COG rel. shoulder, (2,) m.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
+    @property
+    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        ẍ' applied, (2,) m/s².
+        """
 class MotionProfile:
     """
     Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
@@ -1979,6 +2183,8 @@ class PaperController(Controller):
     config : PaperControllerConfig, optional
     """
     def __init__(self, config: PaperControllerConfig | None = None) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     @property
     def config(self) -> PaperControllerConfig:
@@ -2590,187 +2796,6 @@ class SimulationLog:
         """
         (n,) m/s.
         """
-class BalanceController:
-    """
-    The balance law (15) and the command integration (18)-(19), one sample per update.
-    
-    Parameters
-    ----------
-    gains : BalanceGains
-    sample_time : float
-        Ts, s.
-    """
-    def __init__(self, gains: BalanceGains, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def reset(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Start the integrated command at the wheel's measured angle and rate.
-        
-        Parameters
-        ----------
-        wheel_angle : float
-            rad (absolute).
-        wheel_rate : float
-            rad/s.
-        """
-    def update(self, body_angle: typing.SupportsFloat | typing.SupportsIndex, body_rate: typing.SupportsFloat | typing.SupportsIndex, angle_command: typing.SupportsFloat | typing.SupportsIndex, rate_command: typing.SupportsFloat | typing.SupportsIndex, interaction: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        """
-        One sample of (15).
-        
-        Parameters
-        ----------
-        body_angle : float
-            θ0, rad.
-        body_rate : float
-            θ̇0, rad/s.
-        angle_command : float
-            θ0_cmd, rad.
-        rate_command : float
-            θ̇0_cmd, rad/s.
-        interaction : float, optional
-            M1 l_d θ̈_d / ((m0 + M1) R), rad/s².
-        
-        Returns
-        -------
-        float
-            θ̈w_cmd (absolute wheel angle), rad/s².
-        """
-    @property
-    def acceleration_command(self) -> float:
-        """
-        rad/s².
-        """
-    @property
-    def angle_command(self) -> float:
-        """
-        rad.
-        """
-    @property
-    def gains(self) -> BalanceGains:
-        """
-        BalanceGains.
-        """
-    @property
-    def rate_command(self) -> float:
-        """
-        rad/s.
-        """
-class CompliantWheelController:
-    """
-    The wheel's position PD (22) with the compliance filter (24), i.e. (25), one sample per update.
-    
-    Parameters
-    ----------
-    gains : WheelGains
-    compliance : ComplianceParams
-    sample_time : float
-        Ts, s.
-    """
-    def __init__(self, gains: WheelGains, compliance: ComplianceParams, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def reset(self) -> None:
-        """
-        Zero the compliance filter.
-        """
-    def update(self, position_command: typing.SupportsFloat | typing.SupportsIndex, velocity_command: typing.SupportsFloat | typing.SupportsIndex, acceleration_command: typing.SupportsFloat | typing.SupportsIndex, position: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, environment_force: typing.SupportsFloat | typing.SupportsIndex) -> float:
-        """
-        One sample of (25).
-        
-        Parameters
-        ----------
-        position_command : float
-            x_cmd, m.
-        velocity_command : float
-            ẋ_cmd, m/s.
-        acceleration_command : float
-            ẍ_cmd, m/s² (fed forward if the gains say so).
-        position : float
-            x, m.
-        velocity : float
-            ẋ, m/s.
-        environment_force : float
-            F_env, N (the force on the environment).
-        
-        Returns
-        -------
-        float
-            ẍ_ref, m/s².
-        """
-    @property
-    def compliance_acceleration(self) -> float:
-        """
-        ẍ_e, m/s².
-        """
-    @property
-    def compliance_position(self) -> float:
-        """
-        x_e, m.
-        """
-    @property
-    def compliance_velocity(self) -> float:
-        """
-        ẋ_e, m/s.
-        """
-class ArmCogController:
-    """
-    The arm's COG task (28)-(36) on the virtual second pendulum, with the workspace observer.
-    
-    Parameters
-    ----------
-    gains : ArmCogGains
-    weights : array_like, shape (3,)
-        The diagonal of W (the arm's nominal inertias), kg·m².
-    sample_time : float
-        Ts, s.
-    posture_command : array_like, shape (3,)
-        q_cmd of the null-space term, rad.
-    """
-    def __init__(self, gains: ArmCogGains, weights: numpy.typing.ArrayLike, sample_time: typing.SupportsFloat | typing.SupportsIndex, posture_command: numpy.typing.ArrayLike) -> None:
-        ...
-    def reset(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
-        """
-        Start from a measured state.
-        
-        Parameters
-        ----------
-        model : RobotModel
-        q : array_like, shape (5,)
-            rad.
-        dq : array_like, shape (5,)
-            rad/s.
-        """
-    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        One sample.
-        
-        Parameters
-        ----------
-        model : RobotModel
-            The controller's model.
-        q : array_like, shape (5,)
-            rad.
-        dq : array_like, shape (5,)
-            rad/s.
-        cog_command : array_like, shape (2,)
-            Arm COG relative to the shoulder, m.
-        cog_velocity_command : array_like, shape (2,)
-            m/s.
-        
-        Returns
-        -------
-        numpy.ndarray, shape (3,)
-            Arm joint acceleration references, rad/s².
-        """
-    @property
-    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        Arm COG rel. shoulder, (2,) m.
-        """
-    @property
-    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        ẍ' applied, (2,) m/s².
-        """
 def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
@@ -2910,5 +2935,11 @@ def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typ
     Returns
     -------
     numpy.ndarray, shape (3, 2)
+    
+    Raises
+    ------
+    ValueError
+        If ``jacobian`` or ``weights`` is not finite, a weight is not > 0, or ``jacobian`` has
+        rank < 2.
     """
 __version__: str = '0.1.0'

@@ -1,0 +1,31 @@
+#pragma once
+// The binders of twowheel._core, one per area; module.cpp calls them in the order listed.
+// The order matters: pybind11 writes a type's Python name into a signature (and the stub) only
+// if the type is registered when the function using it is bound, and a default argument of a
+// bound type needs its class. Each binder therefore comes after those whose types it uses.
+
+#include <pybind11/pybind11.h>
+
+namespace twowheel::bindings {
+
+namespace py = pybind11;
+
+/// RobotParams (bind_params.cpp).
+void bind_params(py::module_& m);
+/// RobotModel and its kinematics (bind_model.cpp); uses RobotParams.
+void bind_model(py::module_& m);
+/// Floor profile, centre path, floor contact (bind_terrain.cpp); reopens RobotModel
+/// (m.attr) to add its path overloads, so it must come after bind_model.
+void bind_terrain(py::module_& m);
+/// The integrators (bind_integrators.cpp).
+void bind_integrators(py::module_& m);
+/// Friction, actuators, DOB, RTOB, workspace observer, acceleration control (bind_observers.cpp).
+void bind_observers(py::module_& m);
+/// The gains and the controller's parts beside them: balance, compliant wheel, arm COG task,
+/// motion profile, virtual pendulum (bind_controllers.cpp); uses RobotParams and RobotModel.
+void bind_controller_parts(py::module_& m);
+/// PaperControllerConfig, Controller, PaperController, environments, plant, simulate
+/// (bind_simulation.cpp); the configuration holds the gains of bind_controller_parts.
+void bind_simulation(py::module_& m);
+
+}  // namespace twowheel::bindings
