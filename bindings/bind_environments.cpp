@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "bindings.hpp"
 #include "conversions.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/simulation/environment.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 #include <deque>
 
+#include "bindings.hpp"
 #include "conversions.hpp"
 #include "twowheel/model/integrators.hpp"
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "bindings.hpp"
 #include "conversions.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/model/robot_model.hpp"

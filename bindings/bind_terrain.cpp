@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bindings.hpp"
 #include "conversions.hpp"
 #include "twowheel/terrain/centre_path.hpp"
 #include "twowheel/core/errors.hpp"
