@@ -10,6 +10,7 @@ pybind11_add_module(_core
   bind_params.cpp
   bind_simulation.cpp
   bind_terrain.cpp
+  construction_guard.cpp
   conversions.cpp
 )
 target_link_libraries(_core PRIVATE twowheel::twowheel twowheel_warnings)

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "conversions.hpp"
+#include "struct_binder.hpp"
 #include "twowheel/control/acceleration_controller.hpp"
 #include "twowheel/model/actuator.hpp"
 #include "twowheel/observers/disturbance_observer.hpp"
@@ -22,14 +23,6 @@
 namespace twowheel::bindings {
 
 namespace {
-
-std::string repr(const JointFriction& f) {
-  return "JointFriction(coulomb_pos=" + py::repr(py::float_(f.coulomb_pos)).cast<std::string>() +
-         ", coulomb_neg=" + py::repr(py::float_(f.coulomb_neg)).cast<std::string>() +
-         ", viscous_pos=" + py::repr(py::float_(f.viscous_pos)).cast<std::string>() +
-         ", viscous_neg=" + py::repr(py::float_(f.viscous_neg)).cast<std::string>() +
-         ", velocity_band=" + py::repr(py::float_(f.velocity_band)).cast<std::string>() + ")";
-}
 
 // reset(velocity=None) of the one-motor components: forget the history, optionally taking the
 // given velocity (rad/s) as the previous sample.
@@ -50,14 +43,14 @@ void def_copy(py::class_<T>& cls) {
 }
 
 void bind_friction(py::module_& m) {
-  py::class_<JointFriction> cls(m, "JointFriction", R"doc(
+  StructBinder<JointFriction> binder(m, "JointFriction", R"doc(
 Coulomb + viscous joint friction with separate values per direction.
 
 The friction torque (a load, N·m, positive for positive velocity) is
 ``coulomb_pos·s(v) + viscous_pos·v`` for v > 0 and ``coulomb_neg·s(v) + viscous_neg·v``
 for v < 0, with the sign smoothed as ``s(v) = tanh(v / velocity_band)``: continuous through
 zero, so fixed-step integration keeps its order; below about ``velocity_band`` the Coulomb part
-fades (a regularized model, not a sticking one). Immutable.
+fades (a regularized model, not a sticking one). Immutable: ``replace()`` gives a changed copy.
 
 Parameters
 ----------
@@ -68,15 +61,15 @@ viscous_pos, viscous_neg : float
 velocity_band : float
     Width of the smoothed sign, rad/s, > 0.
 )doc");
-  cls.def(py::init([](double coulomb_pos, double coulomb_neg, double viscous_pos,
-                      double viscous_neg, double velocity_band) {
-            JointFriction f{coulomb_pos, coulomb_neg, viscous_pos, viscous_neg, velocity_band};
-            f.validate();
-            return f;
-          }),
-          py::kw_only(), py::arg("coulomb_pos") = 0.0, py::arg("coulomb_neg") = 0.0,
-          py::arg("viscous_pos") = 0.0, py::arg("viscous_neg") = 0.0,
-          py::arg("velocity_band") = 0.01);
+  binder.doc("coulomb_pos", "F⁺, N·m.")
+      .doc("coulomb_neg", "F⁻, N·m.")
+      .doc("viscous_pos", "D⁺, N·m·s/rad.")
+      .doc("viscous_neg", "D⁻, N·m·s/rad.")
+      .doc("velocity_band", "rad/s.")
+      .read_only()
+      .validated([](const JointFriction& f) { f.validate(); })
+      .finish();
+  auto& cls = binder.cls();
   cls.def_static("symmetric", &JointFriction::symmetric, py::arg("coulomb"), py::arg("viscous"),
                  py::arg("velocity_band") = 0.01, R"doc(
 The same Coulomb and viscous values in both directions.
@@ -90,11 +83,6 @@ viscous : float
 velocity_band : float, optional
     rad/s.
 )doc");
-  cls.def_readonly("coulomb_pos", &JointFriction::coulomb_pos, "F⁺, N·m.");
-  cls.def_readonly("coulomb_neg", &JointFriction::coulomb_neg, "F⁻, N·m.");
-  cls.def_readonly("viscous_pos", &JointFriction::viscous_pos, "D⁺, N·m·s/rad.");
-  cls.def_readonly("viscous_neg", &JointFriction::viscous_neg, "D⁻, N·m·s/rad.");
-  cls.def_readonly("velocity_band", &JointFriction::velocity_band, "rad/s.");
   cls.def(
       "torque",
       [](const JointFriction& self,
@@ -121,24 +109,12 @@ Returns
 float or numpy.ndarray
     N·m, the shape of ``velocity``.
 )doc");
-  cls.def(py::self == py::self);
-  cls.def("__repr__", &repr);
-  def_copy(cls);
-  cls.def(py::pickle(
-      [](const JointFriction& f) {
-        return py::make_tuple(f.coulomb_pos, f.coulomb_neg, f.viscous_pos, f.viscous_neg,
-                              f.velocity_band);
-      },
-      [](const py::tuple& t) {
-        JointFriction f{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                        t[3].cast<double>(), t[4].cast<double>()};
-        f.validate();
-        return f;
-      }));
 }
 
 void bind_actuator(py::module_& m) {
-  py::class_<ActuatorParams> cls(m, "ActuatorParams", R"doc(
+  ActuatorParams defaults;
+  defaults.current_limit = INFINITY;  // Python shows "no limit" as inf, not C++'s 1e300
+  StructBinder<ActuatorParams> binder(m, "ActuatorParams", R"doc(
 A motor of the plant: ideal current driver (eq. (38)), torque constant, current limit, friction.
 
 Parameters
@@ -149,18 +125,15 @@ current_limit : float
     A, > 0 (``inf``: no limit); the torque limit is ``torque_constant * current_limit``.
 friction : JointFriction, optional
     The joint's true friction (none by default).
-)doc");
-  cls.def(py::init([](double torque_constant, double current_limit,
-                      const std::optional<JointFriction>& friction) {
-            ActuatorParams a{torque_constant, current_limit, friction.value_or(JointFriction{})};
-            a.validate();
-            return a;
-          }),
-          py::kw_only(), py::arg("torque_constant") = 1.0,
-          py::arg("current_limit") = py::float_(INFINITY), py::arg("friction") = py::none());
-  cls.def_readonly("torque_constant", &ActuatorParams::torque_constant, "Kt, N·m/A.");
-  cls.def_readonly("current_limit", &ActuatorParams::current_limit, "A.");
-  cls.def_readonly("friction", &ActuatorParams::friction, "The true JointFriction.");
+
+Every field is validated when set (``ValueError`` names the field and the value).
+)doc", defaults);
+  binder.doc("torque_constant", "Kt, N·m/A.")
+      .doc("current_limit", "A.")
+      .doc("friction", "The true JointFriction (immutable; assign a new one).")
+      .validated([](const ActuatorParams& a) { a.validate(); })
+      .finish();
+  auto& cls = binder.cls();
   cls.def(
       "motor_torque",
       [](const ActuatorParams& self, double current_reference) {
@@ -175,27 +148,6 @@ Parameters
 current_reference : float
     A.
 )doc");
-  cls.def("__eq__", [](const ActuatorParams& a, const py::object& other) {
-    if (!py::isinstance<ActuatorParams>(other)) return false;
-    const auto& b = other.cast<const ActuatorParams&>();
-    return a.torque_constant == b.torque_constant && a.current_limit == b.current_limit &&
-           a.friction == b.friction;
-  });
-  cls.attr("__hash__") = py::none();
-  cls.def("__repr__", [](const ActuatorParams& a) {
-    return "ActuatorParams(torque_constant=" + std::string(py::repr(py::float_(a.torque_constant))) +
-           ", current_limit=" + std::string(py::repr(py::float_(a.current_limit))) +
-           ", friction=" + repr(a.friction) + ")";
-  });
-  cls.def(py::pickle(
-      [](const ActuatorParams& a) {
-        return py::make_tuple(a.torque_constant, a.current_limit, a.friction);
-      },
-      [](const py::tuple& t) {
-        ActuatorParams a{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<JointFriction>()};
-        a.validate();
-        return a;
-      }));
   cls.def(
       "joint_torque",
       [](const ActuatorParams& self, double current_reference, double velocity) {
@@ -213,7 +165,6 @@ current_reference : float
 velocity : float
     rad/s.
 )doc");
-  def_copy(cls);
 }
 
 void bind_disturbance_observer(py::module_& m) {

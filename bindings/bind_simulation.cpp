@@ -86,8 +86,8 @@ kpd : float
 kvd : float
     (rad/s²)/(rad/s).
 )doc");
-  balance.field("kpd", &BalanceGains::kpd, "Kpd, (rad/s²)/rad.")
-      .field("kvd", &BalanceGains::kvd, "Kvd, (rad/s²)/(rad/s).")
+  balance.doc("kpd", "Kpd, (rad/s²)/rad.")
+      .doc("kvd", "Kvd, (rad/s²)/(rad/s).")
       .finish();
   balance.cls()
       .def_static("from_response", &BalanceGains::from_response, py::arg("natural_frequency"),
@@ -163,9 +163,9 @@ Parameters
 Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
 forward unless ``acceleration_feedforward`` is False (the printed (22)).
 )doc")
-      .field("kp", &WheelGains::kp, "Kp, s⁻².")
-      .field("kv", &WheelGains::kv, "Kv, s⁻¹.")
-      .field("acceleration_feedforward", &WheelGains::acceleration_feedforward,
+      .doc("kp", "Kp, s⁻².")
+      .doc("kv", "Kv, s⁻¹.")
+      .doc("acceleration_feedforward",
              "Add ẍ_cmd to (22).")
       .finish();
 
@@ -173,11 +173,11 @@ forward unless ``acceleration_feedforward`` is False (the printed (22)).
 The compliance filter (24), ``M ẍ_e + D ẋ_e + K x_e = A F_env``; ``enabled=False`` gives the
 experiment's conventional PD. Build it from (27) with :meth:`from_response`.
 )doc");
-  compliance.field("enabled", &ComplianceParams::enabled, "Whether the filter acts.")
-      .field("mass", &ComplianceParams::mass, "M_env.")
-      .field("damping", &ComplianceParams::damping, "D_env.")
-      .field("stiffness", &ComplianceParams::stiffness, "K_env.")
-      .field("force_gain", &ComplianceParams::force_gain, "A_env.")
+  compliance.doc("enabled", "Whether the filter acts.")
+      .doc("mass", "M_env.")
+      .doc("damping", "D_env.")
+      .doc("stiffness", "K_env.")
+      .doc("force_gain", "A_env.")
       .finish();
   compliance.cls()
       .def_static("from_response", &ComplianceParams::from_response,
@@ -208,24 +208,24 @@ The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative 
 shoulder): K_hp = 900, K_hv = 60 (Table 7), the null-space terms, the projector and the
 workspace observer (g_w = 60 rad/s).
 )doc")
-      .field("khp", &ArmCogGains::khp, "K_hp, s⁻².")
-      .field("khv", &ArmCogGains::khv, "K_hv, s⁻¹.")
-      .field("null_damping", &ArmCogGains::null_damping, "k_v of (36), s⁻¹.")
-      .field("null_stiffness", &ArmCogGains::null_stiffness, "Posture stiffness, s⁻².")
-      .field("project_null_space", &ArmCogGains::project_null_space, "Apply (I − J⁺J).")
-      .field("use_workspace_observer", &ArmCogGains::use_workspace_observer,
+      .doc("khp", "K_hp, s⁻².")
+      .doc("khv", "K_hv, s⁻¹.")
+      .doc("null_damping", "k_v of (36), s⁻¹.")
+      .doc("null_stiffness", "Posture stiffness, s⁻².")
+      .doc("project_null_space", "Apply (I − J⁺J).")
+      .doc("use_workspace_observer",
              "Compensate with the workspace observer.")
-      .field("workspace_gain", &ArmCogGains::workspace_gain, "g_w, rad/s.")
+      .doc("workspace_gain", "g_w, rad/s.")
       .finish();
 
   StructBinder<MotionProfile> motion(m, "MotionProfile", R"doc(
 Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
 ``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
 )doc");
-  motion.field("start_time", &MotionProfile::start_time, "s (inf: never moves).")
-      .field("speed", &MotionProfile::speed, "m/s.")
-      .field("acceleration", &MotionProfile::acceleration, "m/s².")
-      .field("distance", &MotionProfile::distance, "m (inf: never stops).")
+  motion.doc("start_time", "s (inf: never moves).")
+      .doc("speed", "m/s.")
+      .doc("acceleration", "m/s².")
+      .doc("distance", "m (inf: never stops).")
       .finish();
   motion.cls().def(
       "evaluate",
@@ -250,11 +250,11 @@ tuple of float
   StructBinder<MotionGains>(m, "MotionGains", R"doc(
 The outer loop from the trajectory error to the COG lean.
 )doc")
-      .field("position_gain", &MotionGains::position_gain, "k_x, s⁻².")
-      .field("velocity_gain", &MotionGains::velocity_gain, "k_v, s⁻¹.")
-      .field("hold_velocity_gain", &MotionGains::hold_velocity_gain,
+      .doc("position_gain", "k_x, s⁻².")
+      .doc("velocity_gain", "k_v, s⁻¹.")
+      .doc("hold_velocity_gain",
              "Drift damping while balancing in place, s⁻¹.")
-      .field("max_acceleration", &MotionGains::max_acceleration, "m/s².")
+      .doc("max_acceleration", "m/s².")
       .finish();
 }
 
@@ -277,30 +277,30 @@ robot's sensors (with the scenario's noise), never the plant's true state.
 Everything the paper's controller is configured by; defaults are Tables 5-7 where the paper
 gives a value and the documented choices elsewhere (docs/controller.md).
 )doc");
-  config.field("sample_time", &PaperControllerConfig::sample_time, "Ts, s.")
-      .field("model", &PaperControllerConfig::model, "The controller's nominal RobotParams.")
-      .field("balance", &PaperControllerConfig::balance, "BalanceGains.")
-      .field("wheel", &PaperControllerConfig::wheel, "WheelGains.")
-      .field("compliance", &PaperControllerConfig::compliance, "ComplianceParams.")
-      .field("arm", &PaperControllerConfig::arm, "ArmCogGains.")
-      .field("motion", &PaperControllerConfig::motion, "MotionProfile.")
-      .field("motion_gains", &PaperControllerConfig::motion_gains, "MotionGains.")
-      .field("dob_gain", &PaperControllerConfig::dob_gain, "g_ob, rad/s.")
-      .field("rtob_gain", &PaperControllerConfig::rtob_gain, "g_reac, rad/s.")
-      .array("nominal_inertias", &PaperControllerConfig::nominal_inertias,
+  config.doc("sample_time", "Ts, s.")
+      .doc("model", "The controller's nominal RobotParams.")
+      .doc("balance", "BalanceGains.")
+      .doc("wheel", "WheelGains.")
+      .doc("compliance", "ComplianceParams.")
+      .doc("arm", "ArmCogGains.")
+      .doc("motion", "MotionProfile.")
+      .doc("motion_gains", "MotionGains.")
+      .doc("dob_gain", "g_ob, rad/s.")
+      .doc("rtob_gain", "g_reac, rad/s.")
+      .doc("nominal_inertias",
              "Mn per motor (wheel, arm 1-3), kg·m²; 0: automatic.")
-      .array("nominal_torque_constants", &PaperControllerConfig::nominal_torque_constants,
+      .doc("nominal_torque_constants",
              "Ktn per motor, N·m/A.")
-      .array("current_limits", &PaperControllerConfig::current_limits, "A per motor.")
-      .field("disturbance_compensation", &PaperControllerConfig::disturbance_compensation,
+      .doc("current_limits", "A per motor.")
+      .doc("disturbance_compensation",
              "Feed the DOB estimates back.")
-      .field("rtob_friction", &PaperControllerConfig::rtob_friction,
+      .doc("rtob_friction",
              "The identified wheel friction the RTOB removes.")
-      .field("rtob_interactive_torque", &PaperControllerConfig::rtob_interactive_torque,
+      .doc("rtob_interactive_torque",
              "Remove τ_int (from the model) in the RTOB.")
-      .field("pendulum_interaction", &PaperControllerConfig::pendulum_interaction,
+      .doc("pendulum_interaction",
              "The θ̈_d term of (15).")
-      .field("arm_cog_control", &PaperControllerConfig::arm_cog_control,
+      .doc("arm_cog_control",
              "The arm's COG task (False: hold the joints).")
       .finish();
   config.cls().def("validate", &PaperControllerConfig::validate,
@@ -347,8 +347,8 @@ config : PaperControllerConfig, optional
            }),
            py::arg("config") = py::none())
       .def_property_readonly(
-          "config", [](const PaperController& self) { return self.config(); },
-          "A copy of the configuration.")
+          "config", [](const PaperController& self) { return frozen_copy(self.config()); },
+          "A read-only copy of the configuration (writes raise AttributeError).")
       .def_property_readonly(
           "nominal_inertias",
           [](const PaperController& self) {
@@ -491,29 +491,10 @@ void bind_plant_and_run(py::module_& m) {
 The plant: the robot's rigid-body parameters and one ActuatorParams per motor (wheel, arm 1-3).
 ``PlantParams.paper()`` is the default of the paper scenario (docs/controller.md).
 )doc");
-  plant.field("robot", &PlantParams::robot, "RobotParams.")
-      .property(
-          "actuators",
-          [](const PlantParams& self) {
-            return py::make_tuple(self.actuators[0], self.actuators[1], self.actuators[2],
-                                  self.actuators[3]);
-          },
-          [](PlantParams& self, const py::sequence& value) {
-            if (value.size() != 4) {
-              throw py::value_error("actuators must have 4 elements, got " +
-                                    std::to_string(value.size()));
-            }
-            for (int j = 0; j < 4; ++j) {
-              const py::object item = value[j];
-              if (!py::isinstance<ActuatorParams>(item)) {
-                throw py::type_error("actuators[" + std::to_string(j) +
-                                     "] must be an ActuatorParams, got " +
-                                     std::string(py::str(py::type::of(item).attr("__name__"))));
-              }
-            }
-            for (int j = 0; j < 4; ++j) self.actuators[j] = value[j].cast<ActuatorParams>();
-          },
-          "Tuple of 4 ActuatorParams (wheel, arm 1-3); assign a whole sequence.")
+  plant.doc("robot", "RobotParams.")
+      .doc("actuators",
+           "Tuple of 4 ActuatorParams (wheel, arm 1-3), views of the plant's; assign a whole "
+           "sequence to replace them.")
       .finish();
   plant.cls()
       .def_static("paper", &PlantParams::paper, "The paper scenario's plant.");
@@ -522,9 +503,9 @@ The plant: the robot's rigid-body parameters and one ActuatorParams per motor (w
 Gaussian sensor noise per coordinate, from its own seeded generator (the same sequence on every
 machine).
 )doc")
-      .vector("angle_std", &SensorNoise::angle_std, "(5,) rad.")
-      .vector("rate_std", &SensorNoise::rate_std, "(5,) rad/s.")
-      .field("seed", &SensorNoise::seed, "Seed of the generator.")
+      .doc("angle_std", "(5,) rad.")
+      .doc("rate_std", "(5,) rad/s.")
+      .doc("seed", "Seed of the generator.")
       .finish();
 
   StructBinder<SensorFault> fault(m, "SensorFault", R"doc(
@@ -534,13 +515,14 @@ coordinate), ``mode="nan"`` feeds NaN to the controller. The paper's controller 
 measurement and the run ends with a SimulationError naming the step, the time, the signal and
 the fault.
 )doc");
-  fault.field("coordinate", &SensorFault::coordinate,
+  fault.doc("coordinate",
               "Index into q, 0..4 (1: the body's inclination sensor and gyro).")
-      .field("start_time", &SensorFault::start_time, "s.")
-      .field("end_time", &SensorFault::end_time, "s (inf: until the end of the run).")
-      .property(
-          "mode", [](const SensorFault& self) { return std::string(to_string(self.mode)); },
-          [](SensorFault& self, const py::object& value) {
+      .doc("start_time", "s.")
+      .doc("end_time", "s (inf: until the end of the run).")
+      .doc("mode", "'freeze' or 'nan'.")
+      .custom(
+          "mode", [](const SensorFault& self) { return py::object(py::str(to_string(self.mode))); },
+          [](SensorFault& self, py::handle value) {
             if (!py::isinstance<py::str>(value)) {
               throw py::type_error("mode must be a str, 'freeze' or 'nan', got " +
                                    std::string(py::str(py::type::handle_of(value).attr("__name__"))));
@@ -553,8 +535,7 @@ the fault.
             } else {
               throw py::value_error("mode must be 'freeze' or 'nan', got '" + mode + "'");
             }
-          },
-          "'freeze' or 'nan'.")
+          })
       .finish();
   fault.cls().def(
       "validate", [](const SensorFault& self) { self.validate(""); },
@@ -565,40 +546,16 @@ Duration, RK4 plant step (the sample time must be a whole multiple of it), fall 
 state, sensor noise and sensor faults of a run.
 )doc");
   options
-      .field("duration", &SimulationOptions::duration, "s.")
-      .field("plant_step", &SimulationOptions::plant_step,
+      .doc("duration", "s.")
+      .doc("plant_step",
              "The largest RK4 step, s: each sample interval Ts takes ceil(Ts / plant_step) equal "
              "steps (1e-3: one step per 1 ms sample).")
-      .field("fall_angle", &SimulationOptions::fall_angle, "|θ0| beyond this ends the run, rad.")
-      .vector("initial_q", &SimulationOptions::initial_q, "(5,) rad.")
-      .vector("initial_dq", &SimulationOptions::initial_dq, "(5,) rad/s.")
-      .field("noise", &SimulationOptions::noise, "SensorNoise.")
-      .property(
-          "sensor_faults",
-          [](const SimulationOptions& self) {
-            py::list faults;
-            for (const SensorFault& f : self.sensor_faults) faults.append(f);
-            return faults;
-          },
-          [](SimulationOptions& self, const py::object& value) {
-            if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value)) {
-              throw py::type_error("sensor_faults must be a sequence of SensorFault, got " +
-                                   std::string(py::str(py::type::handle_of(value).attr("__name__"))));
-            }
-            const auto items = value.cast<py::sequence>();
-            std::vector<SensorFault> faults;
-            for (std::size_t i = 0; i < items.size(); ++i) {
-              py::object item = items[i];
-              if (!py::isinstance<SensorFault>(item)) {
-                throw py::type_error("sensor_faults[" + std::to_string(i) +
-                                     "] must be a SensorFault, got " +
-                                     std::string(py::str(py::type::handle_of(item).attr("__name__"))));
-              }
-              faults.push_back(item.cast<SensorFault>());
-            }
-            self.sensor_faults = std::move(faults);
-          },
-          "List of SensorFault (a copy; assign a whole sequence).")
+      .doc("fall_angle", "|θ0| beyond this ends the run, rad.")
+      .doc("initial_q", "(5,) rad.")
+      .doc("initial_dq", "(5,) rad/s.")
+      .doc("noise", "SensorNoise.")
+      .doc("sensor_faults",
+           "Tuple of SensorFault, read-only copies; assign a whole sequence to change them.")
       .finish();
   options.cls().def("validate", &SimulationOptions::validate, py::arg("sample_time"), R"doc(
 Raise ValueError naming the first invalid option.

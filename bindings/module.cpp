@@ -2,6 +2,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "construction_guard.hpp"
 #include "twowheel/core/errors.hpp"
 
 namespace twowheel::bindings {
@@ -30,4 +31,5 @@ PYBIND11_MODULE(_core, m) {
   twowheel::bindings::bind_observers(m);
   twowheel::bindings::bind_simulation(m);
   twowheel::bindings::bind_controllers_parts(m);
+  twowheel::bindings::guard_uninitialized_instances(m);  // last: it covers every class
 }

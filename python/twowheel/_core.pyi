@@ -52,6 +52,7 @@ class RobotParams:
         the diagonal of M at (θw, θ1, θ2, θ3) ("armature" in Pinocchio and MuJoCo).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('wheel_mass', 'body_mass', 'link_masses', 'wheel_radius', 'body_length', 'link_lengths', 'gravity', 'wheel_inertia', 'body_inertia', 'link_inertias', 'rotor_inertias')
     @staticmethod
     def paper() -> RobotParams:
         """
@@ -61,87 +62,95 @@ class RobotParams:
         ...
     def __deepcopy__(self, memo: dict) -> RobotParams:
         ...
-    def __eq__(self, arg0: RobotParams) -> bool:
+    def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, wheel_mass: typing.SupportsFloat | typing.SupportsIndex = 8.5, body_mass: typing.SupportsFloat | typing.SupportsIndex = 13.0, link_masses: numpy.typing.ArrayLike = (1.06, 0.84, 0.5), wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, link_lengths: numpy.typing.ArrayLike = (0.2, 0.2, 0.18), gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81, wheel_inertia: typing.SupportsFloat | typing.SupportsIndex | None = None, body_inertia: typing.SupportsFloat | typing.SupportsIndex = 0.0, link_inertias: numpy.typing.ArrayLike = (0.0, 0.0, 0.0), rotor_inertias: numpy.typing.ArrayLike = (0.0, 0.0, 0.0, 0.0)) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of wheel_mass, body_mass, link_masses, wheel_radius, body_length, link_lengths, gravity, wheel_inertia, body_inertia, link_inertias, rotor_inertias.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
     def replace(self, **kwargs) -> RobotParams:
         """
-        A copy with the given fields changed, e.g. ``p.replace(body_mass=10.0)``.
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
         """
     def to_dict(self) -> dict:
         """
-        The fields as a dict; ``RobotParams(**d)`` rebuilds it.
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def body_inertia(self) -> float:
+    def body_inertia(self) -> typing.Any:
         """
         I0, kg·m².
         """
     @body_inertia.setter
-    def body_inertia(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def body_inertia(self, arg0: typing.Any) -> None:
         ...
     @property
-    def body_length(self) -> float:
+    def body_length(self) -> typing.Any:
         """
         l0, m.
         """
     @body_length.setter
-    def body_length(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def body_length(self, arg0: typing.Any) -> None:
         ...
     @property
-    def body_mass(self) -> float:
+    def body_mass(self) -> typing.Any:
         """
         m0, kg.
         """
     @body_mass.setter
-    def body_mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def body_mass(self, arg0: typing.Any) -> None:
         ...
     @property
-    def gravity(self) -> float:
+    def gravity(self) -> typing.Any:
         """
         g, m/s².
         """
     @gravity.setter
-    def gravity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def gravity(self, arg0: typing.Any) -> None:
         ...
     @property
-    def link_inertias(self) -> tuple:
+    def link_inertias(self) -> typing.Any:
         """
         (I1, I2, I3), kg·m².
         """
     @link_inertias.setter
-    def link_inertias(self, arg1: numpy.typing.ArrayLike) -> None:
+    def link_inertias(self, arg0: typing.Any) -> None:
         ...
     @property
-    def link_lengths(self) -> tuple:
+    def link_lengths(self) -> typing.Any:
         """
         (l1, l2, l3), m.
         """
     @link_lengths.setter
-    def link_lengths(self, arg1: numpy.typing.ArrayLike) -> None:
+    def link_lengths(self, arg0: typing.Any) -> None:
         ...
     @property
-    def link_masses(self) -> tuple:
+    def link_masses(self) -> typing.Any:
         """
         (m1, m2, m3), kg.
         """
     @link_masses.setter
-    def link_masses(self, arg1: numpy.typing.ArrayLike) -> None:
+    def link_masses(self, arg0: typing.Any) -> None:
         ...
     @property
-    def rotor_inertias(self) -> tuple:
+    def rotor_inertias(self) -> typing.Any:
         """
         Reflected rotor inertias of the wheel and arm motors (4,), kg·m².
         """
     @rotor_inertias.setter
-    def rotor_inertias(self, arg1: numpy.typing.ArrayLike) -> None:
+    def rotor_inertias(self, arg0: typing.Any) -> None:
         ...
     @property
     def total_mass(self) -> float:
@@ -149,28 +158,28 @@ class RobotParams:
         Sum of all masses, kg.
         """
     @property
-    def wheel_inertia(self) -> float:
+    def wheel_inertia(self) -> typing.Any:
         """
         I_w about the axle, kg·m².
         """
     @wheel_inertia.setter
-    def wheel_inertia(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_inertia(self, arg0: typing.Any) -> None:
         ...
     @property
-    def wheel_mass(self) -> float:
+    def wheel_mass(self) -> typing.Any:
         """
         m_w, kg.
         """
     @wheel_mass.setter
-    def wheel_mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_mass(self, arg0: typing.Any) -> None:
         ...
     @property
-    def wheel_radius(self) -> float:
+    def wheel_radius(self) -> typing.Any:
         """
         R, m.
         """
     @wheel_radius.setter
-    def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_radius(self, arg0: typing.Any) -> None:
         ...
 class RobotModel:
     """
@@ -196,6 +205,8 @@ class RobotModel:
     def __getstate__(self) -> tuple[RobotParams]:
         ...
     def __init__(self, params: RobotParams | None = None) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
@@ -553,6 +564,8 @@ class FloorProfile:
         """
         A profile from a list of feature dicts (see :attr:`features`).
         """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -662,6 +675,8 @@ class CentrePathPoint:
         """
     def __init__(self) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def __repr__(self) -> str:
         ...
     @property
@@ -702,6 +717,8 @@ class CentrePath:
         R, m (0 < R <= 2).
     """
     def __init__(self, profile: FloorProfile, wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def at(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
         """
@@ -745,6 +762,8 @@ class FloorReaction:
     The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
     parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
     """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     @property
     def axle_torque(self) -> float:
         """
@@ -773,7 +792,7 @@ class JointFriction:
     ``coulomb_pos·s(v) + viscous_pos·v`` for v > 0 and ``coulomb_neg·s(v) + viscous_neg·v``
     for v < 0, with the sign smoothed as ``s(v) = tanh(v / velocity_band)``: continuous through
     zero, so fixed-step integration keeps its order; below about ``velocity_band`` the Coulomb part
-    fades (a regularized model, not a sticking one). Immutable.
+    fades (a regularized model, not a sticking one). Immutable: ``replace()`` gives a changed copy.
     
     Parameters
     ----------
@@ -785,6 +804,7 @@ class JointFriction:
         Width of the smoothed sign, rad/s, > 0.
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('coulomb_pos', 'coulomb_neg', 'viscous_pos', 'viscous_neg', 'velocity_band')
     @staticmethod
     def symmetric(coulomb: typing.SupportsFloat | typing.SupportsIndex, viscous: typing.SupportsFloat | typing.SupportsIndex, velocity_band: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> JointFriction:
         """
@@ -803,16 +823,32 @@ class JointFriction:
         ...
     def __deepcopy__(self, memo: dict) -> JointFriction:
         ...
-    def __eq__(self, arg0: JointFriction) -> bool:
+    def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __getstate__(self) -> tuple[float, float, float, float, float]:
+    def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, coulomb_pos: typing.SupportsFloat | typing.SupportsIndex = 0.0, coulomb_neg: typing.SupportsFloat | typing.SupportsIndex = 0.0, viscous_pos: typing.SupportsFloat | typing.SupportsIndex = 0.0, viscous_neg: typing.SupportsFloat | typing.SupportsIndex = 0.0, velocity_band: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of coulomb_pos, coulomb_neg, viscous_pos, viscous_neg, velocity_band.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> JointFriction:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
     def torque(self, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
         """
         Friction torque at ``velocity``.
@@ -828,27 +864,27 @@ class JointFriction:
             N·m, the shape of ``velocity``.
         """
     @property
-    def coulomb_neg(self) -> float:
+    def coulomb_neg(self) -> typing.Any:
         """
         F⁻, N·m.
         """
     @property
-    def coulomb_pos(self) -> float:
+    def coulomb_pos(self) -> typing.Any:
         """
         F⁺, N·m.
         """
     @property
-    def velocity_band(self) -> float:
+    def velocity_band(self) -> typing.Any:
         """
         rad/s.
         """
     @property
-    def viscous_neg(self) -> float:
+    def viscous_neg(self) -> typing.Any:
         """
         D⁻, N·m·s/rad.
         """
     @property
-    def viscous_pos(self) -> float:
+    def viscous_pos(self) -> typing.Any:
         """
         D⁺, N·m·s/rad.
         """
@@ -864,22 +900,33 @@ class ActuatorParams:
         A, > 0 (``inf``: no limit); the torque limit is ``torque_constant * current_limit``.
     friction : JointFriction, optional
         The joint's true friction (none by default).
+    
+    Every field is validated when set (``ValueError`` names the field and the value).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('torque_constant', 'current_limit', 'friction')
     def __copy__(self) -> ActuatorParams:
         ...
     def __deepcopy__(self, memo: dict) -> ActuatorParams:
         ...
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __getstate__(self) -> tuple[float, float, JointFriction]:
+    def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, torque_constant: typing.SupportsFloat | typing.SupportsIndex = 1.0, current_limit: typing.SupportsFloat | typing.SupportsIndex = ..., friction: JointFriction | None = None) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of torque_constant, current_limit, friction.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
     def joint_torque(self, current_reference: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
         Torque on the joint, motor torque minus friction, N·m.
@@ -900,21 +947,38 @@ class ActuatorParams:
         current_reference : float
             A.
         """
+    def replace(self, **kwargs) -> ActuatorParams:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
     @property
-    def current_limit(self) -> float:
+    def current_limit(self) -> typing.Any:
         """
         A.
         """
+    @current_limit.setter
+    def current_limit(self, arg0: typing.Any) -> None:
+        ...
     @property
-    def friction(self) -> JointFriction:
+    def friction(self) -> typing.Any:
         """
-        The true JointFriction.
+        The true JointFriction (immutable; assign a new one).
         """
+    @friction.setter
+    def friction(self, arg0: typing.Any) -> None:
+        ...
     @property
-    def torque_constant(self) -> float:
+    def torque_constant(self) -> typing.Any:
         """
         Kt, N·m/A.
         """
+    @torque_constant.setter
+    def torque_constant(self, arg0: typing.Any) -> None:
+        ...
 class DisturbanceObserver:
     """
     Disturbance observer of one motor (paper eq. (46)-(47), Fig. 8).
@@ -941,6 +1005,8 @@ class DisturbanceObserver:
     def __deepcopy__(self, memo: dict) -> DisturbanceObserver:
         ...
     def __init__(self, gain: typing.SupportsFloat | typing.SupportsIndex, nominal_inertia: typing.SupportsFloat | typing.SupportsIndex, nominal_torque_constant: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
         """
@@ -1026,6 +1092,8 @@ class ReactionTorqueObserver:
     def __deepcopy__(self, memo: dict) -> ReactionTorqueObserver:
         ...
     def __init__(self, gain: typing.SupportsFloat | typing.SupportsIndex, nominal_inertia: typing.SupportsFloat | typing.SupportsIndex, nominal_torque_constant: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex, friction: JointFriction | None = None) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def environment_force(self, lever_arm: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -1119,6 +1187,8 @@ class WorkspaceObserver:
         ...
     def __init__(self, gain: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def reset(self, velocity: numpy.typing.ArrayLike | None = None) -> None:
         """
         Forget the history (estimate 0).
@@ -1181,6 +1251,8 @@ class AccelerationController:
     def __deepcopy__(self, memo: dict) -> AccelerationController:
         ...
     def __init__(self, observer: DisturbanceObserver, current_limit: typing.SupportsFloat | typing.SupportsIndex = ..., compensate: bool = True) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
         """
@@ -1250,6 +1322,7 @@ class BalanceGains:
         (rad/s²)/(rad/s).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('kpd', 'kvd')
     @staticmethod
     def default_design(wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
         """
@@ -1327,12 +1400,20 @@ class BalanceGains:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of kpd, kvd.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
     def damping_ratio(self, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> float:
         """
         ζ of the corrected closed loop (NaN when unstable).
@@ -1359,25 +1440,29 @@ class BalanceGains:
         gravity : float, optional
             g, m/s².
         """
+    def replace(self, **kwargs) -> BalanceGains:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def kpd(self) -> float:
+    def kpd(self) -> typing.Any:
         """
         Kpd, (rad/s²)/rad.
         """
     @kpd.setter
-    def kpd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kpd(self, arg0: typing.Any) -> None:
         ...
     @property
-    def kvd(self) -> float:
+    def kvd(self) -> typing.Any:
         """
         Kvd, (rad/s²)/(rad/s).
         """
     @kvd.setter
-    def kvd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kvd(self, arg0: typing.Any) -> None:
         ...
 class WheelGains:
     """
@@ -1385,6 +1470,7 @@ class WheelGains:
     forward unless ``acceleration_feedforward`` is False (the printed (22)).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('kp', 'kv', 'acceleration_feedforward')
     def __copy__(self) -> WheelGains:
         ...
     def __deepcopy__(self, memo: dict) -> WheelGains:
@@ -1393,39 +1479,51 @@ class WheelGains:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of kp, kv, acceleration_feedforward.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> WheelGains:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def acceleration_feedforward(self) -> bool:
+    def acceleration_feedforward(self) -> typing.Any:
         """
         Add ẍ_cmd to (22).
         """
     @acceleration_feedforward.setter
-    def acceleration_feedforward(self, arg0: bool) -> None:
+    def acceleration_feedforward(self, arg0: typing.Any) -> None:
         ...
     @property
-    def kp(self) -> float:
+    def kp(self) -> typing.Any:
         """
         Kp, s⁻².
         """
     @kp.setter
-    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kp(self, arg0: typing.Any) -> None:
         ...
     @property
-    def kv(self) -> float:
+    def kv(self) -> typing.Any:
         """
         Kv, s⁻¹.
         """
     @kv.setter
-    def kv(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kv(self, arg0: typing.Any) -> None:
         ...
 class ComplianceParams:
     """
@@ -1433,6 +1531,7 @@ class ComplianceParams:
     experiment's conventional PD. Build it from (27) with :meth:`from_response`.
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('enabled', 'mass', 'damping', 'stiffness', 'force_gain')
     @staticmethod
     def from_response(natural_frequency: typing.SupportsFloat | typing.SupportsIndex, damping_ratio: typing.SupportsFloat | typing.SupportsIndex, compliance: typing.SupportsFloat | typing.SupportsIndex) -> ComplianceParams:
         """
@@ -1470,15 +1569,27 @@ class ComplianceParams:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of enabled, mass, damping, stiffness, force_gain.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> ComplianceParams:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
     def compliance(self) -> float:
@@ -1486,12 +1597,12 @@ class ComplianceParams:
         C_env, m/N.
         """
     @property
-    def damping(self) -> float:
+    def damping(self) -> typing.Any:
         """
         D_env.
         """
     @damping.setter
-    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def damping(self, arg0: typing.Any) -> None:
         ...
     @property
     def damping_ratio(self) -> float:
@@ -1499,28 +1610,28 @@ class ComplianceParams:
         ζ_env.
         """
     @property
-    def enabled(self) -> bool:
+    def enabled(self) -> typing.Any:
         """
         Whether the filter acts.
         """
     @enabled.setter
-    def enabled(self, arg0: bool) -> None:
+    def enabled(self, arg0: typing.Any) -> None:
         ...
     @property
-    def force_gain(self) -> float:
+    def force_gain(self) -> typing.Any:
         """
         A_env.
         """
     @force_gain.setter
-    def force_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def force_gain(self, arg0: typing.Any) -> None:
         ...
     @property
-    def mass(self) -> float:
+    def mass(self) -> typing.Any:
         """
         M_env.
         """
     @mass.setter
-    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mass(self, arg0: typing.Any) -> None:
         ...
     @property
     def natural_frequency(self) -> float:
@@ -1528,12 +1639,12 @@ class ComplianceParams:
         rad/s.
         """
     @property
-    def stiffness(self) -> float:
+    def stiffness(self) -> typing.Any:
         """
         K_env.
         """
     @stiffness.setter
-    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def stiffness(self, arg0: typing.Any) -> None:
         ...
 class ArmCogGains:
     """
@@ -1542,6 +1653,7 @@ class ArmCogGains:
     workspace observer (g_w = 60 rad/s).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('khp', 'khv', 'null_damping', 'null_stiffness', 'project_null_space', 'use_workspace_observer', 'workspace_gain')
     def __copy__(self) -> ArmCogGains:
         ...
     def __deepcopy__(self, memo: dict) -> ArmCogGains:
@@ -1550,71 +1662,83 @@ class ArmCogGains:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of khp, khv, null_damping, null_stiffness, project_null_space, use_workspace_observer, workspace_gain.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> ArmCogGains:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def khp(self) -> float:
+    def khp(self) -> typing.Any:
         """
         K_hp, s⁻².
         """
     @khp.setter
-    def khp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def khp(self, arg0: typing.Any) -> None:
         ...
     @property
-    def khv(self) -> float:
+    def khv(self) -> typing.Any:
         """
         K_hv, s⁻¹.
         """
     @khv.setter
-    def khv(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def khv(self, arg0: typing.Any) -> None:
         ...
     @property
-    def null_damping(self) -> float:
+    def null_damping(self) -> typing.Any:
         """
         k_v of (36), s⁻¹.
         """
     @null_damping.setter
-    def null_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def null_damping(self, arg0: typing.Any) -> None:
         ...
     @property
-    def null_stiffness(self) -> float:
+    def null_stiffness(self) -> typing.Any:
         """
         Posture stiffness, s⁻².
         """
     @null_stiffness.setter
-    def null_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def null_stiffness(self, arg0: typing.Any) -> None:
         ...
     @property
-    def project_null_space(self) -> bool:
+    def project_null_space(self) -> typing.Any:
         """
         Apply (I − J⁺J).
         """
     @project_null_space.setter
-    def project_null_space(self, arg0: bool) -> None:
+    def project_null_space(self, arg0: typing.Any) -> None:
         ...
     @property
-    def use_workspace_observer(self) -> bool:
+    def use_workspace_observer(self) -> typing.Any:
         """
         Compensate with the workspace observer.
         """
     @use_workspace_observer.setter
-    def use_workspace_observer(self, arg0: bool) -> None:
+    def use_workspace_observer(self, arg0: typing.Any) -> None:
         ...
     @property
-    def workspace_gain(self) -> float:
+    def workspace_gain(self) -> typing.Any:
         """
         g_w, rad/s.
         """
     @workspace_gain.setter
-    def workspace_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def workspace_gain(self, arg0: typing.Any) -> None:
         ...
 class MotionProfile:
     """
@@ -1622,6 +1746,7 @@ class MotionProfile:
     ``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('start_time', 'speed', 'acceleration', 'distance')
     def __copy__(self) -> MotionProfile:
         ...
     def __deepcopy__(self, memo: dict) -> MotionProfile:
@@ -1630,12 +1755,20 @@ class MotionProfile:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of start_time, speed, acceleration, distance.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
     def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float]:
         """
         The reference at time ``t``.
@@ -1650,47 +1783,52 @@ class MotionProfile:
         tuple of float
             (travel m from the start, velocity m/s, acceleration m/s²).
         """
+    def replace(self, **kwargs) -> MotionProfile:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def acceleration(self) -> float:
+    def acceleration(self) -> typing.Any:
         """
         m/s².
         """
     @acceleration.setter
-    def acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def acceleration(self, arg0: typing.Any) -> None:
         ...
     @property
-    def distance(self) -> float:
+    def distance(self) -> typing.Any:
         """
         m (inf: never stops).
         """
     @distance.setter
-    def distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def distance(self, arg0: typing.Any) -> None:
         ...
     @property
-    def speed(self) -> float:
+    def speed(self) -> typing.Any:
         """
         m/s.
         """
     @speed.setter
-    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def speed(self, arg0: typing.Any) -> None:
         ...
     @property
-    def start_time(self) -> float:
+    def start_time(self) -> typing.Any:
         """
         s (inf: never moves).
         """
     @start_time.setter
-    def start_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_time(self, arg0: typing.Any) -> None:
         ...
 class MotionGains:
     """
     The outer loop from the trajectory error to the COG lean.
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('position_gain', 'velocity_gain', 'hold_velocity_gain', 'max_acceleration')
     def __copy__(self) -> MotionGains:
         ...
     def __deepcopy__(self, memo: dict) -> MotionGains:
@@ -1699,47 +1837,59 @@ class MotionGains:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of position_gain, velocity_gain, hold_velocity_gain, max_acceleration.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> MotionGains:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def hold_velocity_gain(self) -> float:
+    def hold_velocity_gain(self) -> typing.Any:
         """
         Drift damping while balancing in place, s⁻¹.
         """
     @hold_velocity_gain.setter
-    def hold_velocity_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hold_velocity_gain(self, arg0: typing.Any) -> None:
         ...
     @property
-    def max_acceleration(self) -> float:
+    def max_acceleration(self) -> typing.Any:
         """
         m/s².
         """
     @max_acceleration.setter
-    def max_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_acceleration(self, arg0: typing.Any) -> None:
         ...
     @property
-    def position_gain(self) -> float:
+    def position_gain(self) -> typing.Any:
         """
         k_x, s⁻².
         """
     @position_gain.setter
-    def position_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def position_gain(self, arg0: typing.Any) -> None:
         ...
     @property
-    def velocity_gain(self) -> float:
+    def velocity_gain(self) -> typing.Any:
         """
         k_v, s⁻¹.
         """
     @velocity_gain.setter
-    def velocity_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def velocity_gain(self, arg0: typing.Any) -> None:
         ...
 class Measurement:
     """
@@ -1747,6 +1897,8 @@ class Measurement:
     robot's sensors (with the scenario's noise), never the plant's true state.
     """
     def __init__(self, time: typing.SupportsFloat | typing.SupportsIndex, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     @property
     def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
@@ -1769,6 +1921,7 @@ class PaperControllerConfig:
     gives a value and the documented choices elsewhere (docs/controller.md).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('sample_time', 'model', 'balance', 'wheel', 'compliance', 'arm', 'motion', 'motion_gains', 'dob_gain', 'rtob_gain', 'nominal_inertias', 'nominal_torque_constants', 'current_limits', 'disturbance_compensation', 'rtob_friction', 'rtob_interactive_torque', 'pendulum_interaction', 'arm_cog_control')
     def __copy__(self) -> PaperControllerConfig:
         ...
     def __deepcopy__(self, memo: dict) -> PaperControllerConfig:
@@ -1777,163 +1930,175 @@ class PaperControllerConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of sample_time, model, balance, wheel, compliance, arm, motion, motion_gains, dob_gain, rtob_gain, nominal_inertias, nominal_torque_constants, current_limits, disturbance_compensation, rtob_friction, rtob_interactive_torque, pendulum_interaction, arm_cog_control.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> PaperControllerConfig:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     def validate(self) -> None:
         """
         Raise ValueError naming the first invalid field.
         """
     @property
-    def arm(self) -> ArmCogGains:
+    def arm(self) -> typing.Any:
         """
         ArmCogGains.
         """
     @arm.setter
-    def arm(self, arg0: ArmCogGains) -> None:
+    def arm(self, arg0: typing.Any) -> None:
         ...
     @property
-    def arm_cog_control(self) -> bool:
+    def arm_cog_control(self) -> typing.Any:
         """
         The arm's COG task (False: hold the joints).
         """
     @arm_cog_control.setter
-    def arm_cog_control(self, arg0: bool) -> None:
+    def arm_cog_control(self, arg0: typing.Any) -> None:
         ...
     @property
-    def balance(self) -> BalanceGains:
+    def balance(self) -> typing.Any:
         """
         BalanceGains.
         """
     @balance.setter
-    def balance(self, arg0: BalanceGains) -> None:
+    def balance(self, arg0: typing.Any) -> None:
         ...
     @property
-    def compliance(self) -> ComplianceParams:
+    def compliance(self) -> typing.Any:
         """
         ComplianceParams.
         """
     @compliance.setter
-    def compliance(self, arg0: ComplianceParams) -> None:
+    def compliance(self, arg0: typing.Any) -> None:
         ...
     @property
-    def current_limits(self) -> tuple:
+    def current_limits(self) -> typing.Any:
         """
         A per motor.
         """
     @current_limits.setter
-    def current_limits(self, arg1: numpy.typing.ArrayLike) -> None:
+    def current_limits(self, arg0: typing.Any) -> None:
         ...
     @property
-    def disturbance_compensation(self) -> bool:
+    def disturbance_compensation(self) -> typing.Any:
         """
         Feed the DOB estimates back.
         """
     @disturbance_compensation.setter
-    def disturbance_compensation(self, arg0: bool) -> None:
+    def disturbance_compensation(self, arg0: typing.Any) -> None:
         ...
     @property
-    def dob_gain(self) -> float:
+    def dob_gain(self) -> typing.Any:
         """
         g_ob, rad/s.
         """
     @dob_gain.setter
-    def dob_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dob_gain(self, arg0: typing.Any) -> None:
         ...
     @property
-    def model(self) -> RobotParams:
+    def model(self) -> typing.Any:
         """
         The controller's nominal RobotParams.
         """
     @model.setter
-    def model(self, arg0: RobotParams) -> None:
+    def model(self, arg0: typing.Any) -> None:
         ...
     @property
-    def motion(self) -> MotionProfile:
+    def motion(self) -> typing.Any:
         """
         MotionProfile.
         """
     @motion.setter
-    def motion(self, arg0: MotionProfile) -> None:
+    def motion(self, arg0: typing.Any) -> None:
         ...
     @property
-    def motion_gains(self) -> MotionGains:
+    def motion_gains(self) -> typing.Any:
         """
         MotionGains.
         """
     @motion_gains.setter
-    def motion_gains(self, arg0: MotionGains) -> None:
+    def motion_gains(self, arg0: typing.Any) -> None:
         ...
     @property
-    def nominal_inertias(self) -> tuple:
+    def nominal_inertias(self) -> typing.Any:
         """
         Mn per motor (wheel, arm 1-3), kg·m²; 0: automatic.
         """
     @nominal_inertias.setter
-    def nominal_inertias(self, arg1: numpy.typing.ArrayLike) -> None:
+    def nominal_inertias(self, arg0: typing.Any) -> None:
         ...
     @property
-    def nominal_torque_constants(self) -> tuple:
+    def nominal_torque_constants(self) -> typing.Any:
         """
         Ktn per motor, N·m/A.
         """
     @nominal_torque_constants.setter
-    def nominal_torque_constants(self, arg1: numpy.typing.ArrayLike) -> None:
+    def nominal_torque_constants(self, arg0: typing.Any) -> None:
         ...
     @property
-    def pendulum_interaction(self) -> bool:
+    def pendulum_interaction(self) -> typing.Any:
         """
         The θ̈_d term of (15).
         """
     @pendulum_interaction.setter
-    def pendulum_interaction(self, arg0: bool) -> None:
+    def pendulum_interaction(self, arg0: typing.Any) -> None:
         ...
     @property
-    def rtob_friction(self) -> JointFriction:
+    def rtob_friction(self) -> typing.Any:
         """
         The identified wheel friction the RTOB removes.
         """
     @rtob_friction.setter
-    def rtob_friction(self, arg0: JointFriction) -> None:
+    def rtob_friction(self, arg0: typing.Any) -> None:
         ...
     @property
-    def rtob_gain(self) -> float:
+    def rtob_gain(self) -> typing.Any:
         """
         g_reac, rad/s.
         """
     @rtob_gain.setter
-    def rtob_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rtob_gain(self, arg0: typing.Any) -> None:
         ...
     @property
-    def rtob_interactive_torque(self) -> bool:
+    def rtob_interactive_torque(self) -> typing.Any:
         """
         Remove τ_int (from the model) in the RTOB.
         """
     @rtob_interactive_torque.setter
-    def rtob_interactive_torque(self, arg0: bool) -> None:
+    def rtob_interactive_torque(self, arg0: typing.Any) -> None:
         ...
     @property
-    def sample_time(self) -> float:
+    def sample_time(self) -> typing.Any:
         """
         Ts, s.
         """
     @sample_time.setter
-    def sample_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sample_time(self, arg0: typing.Any) -> None:
         ...
     @property
-    def wheel(self) -> WheelGains:
+    def wheel(self) -> typing.Any:
         """
         WheelGains.
         """
     @wheel.setter
-    def wheel(self, arg0: WheelGains) -> None:
+    def wheel(self, arg0: typing.Any) -> None:
         ...
 class Controller:
     """
@@ -1942,6 +2107,8 @@ class Controller:
     motor currents (A: wheel, arm 1-3). Each call into Python costs a GIL round trip per sample.
     """
     def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def reset(self, measurement: Measurement) -> None:
         """
@@ -1980,10 +2147,12 @@ class PaperController(Controller):
     """
     def __init__(self, config: PaperControllerConfig | None = None) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     @property
-    def config(self) -> PaperControllerConfig:
+    def config(self) -> typing.Any:
         """
-        A copy of the configuration.
+        A read-only copy of the configuration (writes raise AttributeError).
         """
     @property
     def nominal_inertias(self) -> tuple[float, float, float, float]:
@@ -2000,6 +2169,8 @@ class Environment:
     would leak into that interval (a first-order error in the plant step).
     """
     def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def reset(self) -> None:
         """
@@ -2044,6 +2215,8 @@ class FreeFloor(Environment):
         ...
     def __init__(self) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
 class ConstantWheelForce(Environment):
@@ -2065,6 +2238,8 @@ class ConstantWheelForce(Environment):
     def __getstate__(self) -> tuple[float, float, float]:
         ...
     def __init__(self, force: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
@@ -2117,6 +2292,8 @@ class SpringDamperContact(Environment):
         ...
     def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
@@ -2155,6 +2332,7 @@ class PlantParams:
     ``PlantParams.paper()`` is the default of the paper scenario (docs/controller.md).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('robot', 'actuators')
     @staticmethod
     def paper() -> PlantParams:
         """
@@ -2168,31 +2346,43 @@ class PlantParams:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of robot, actuators.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> PlantParams:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def actuators(self) -> tuple[ActuatorParams, ActuatorParams, ActuatorParams, ActuatorParams]:
+    def actuators(self) -> typing.Any:
         """
-        Tuple of 4 ActuatorParams (wheel, arm 1-3); assign a whole sequence.
+        Tuple of 4 ActuatorParams (wheel, arm 1-3), views of the plant's; assign a whole sequence to replace them.
         """
     @actuators.setter
-    def actuators(self, arg1: collections.abc.Sequence) -> None:
+    def actuators(self, arg0: typing.Any) -> None:
         ...
     @property
-    def robot(self) -> RobotParams:
+    def robot(self) -> typing.Any:
         """
         RobotParams.
         """
     @robot.setter
-    def robot(self, arg0: RobotParams) -> None:
+    def robot(self, arg0: typing.Any) -> None:
         ...
 class SensorNoise:
     """
@@ -2200,6 +2390,7 @@ class SensorNoise:
     machine).
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('angle_std', 'rate_std', 'seed')
     def __copy__(self) -> SensorNoise:
         ...
     def __deepcopy__(self, memo: dict) -> SensorNoise:
@@ -2208,39 +2399,51 @@ class SensorNoise:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of angle_std, rate_std, seed.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> SensorNoise:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     @property
-    def angle_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def angle_std(self) -> typing.Any:
         """
         (5,) rad.
         """
     @angle_std.setter
-    def angle_std(self, arg1: numpy.typing.ArrayLike) -> None:
+    def angle_std(self, arg0: typing.Any) -> None:
         ...
     @property
-    def rate_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def rate_std(self) -> typing.Any:
         """
         (5,) rad/s.
         """
     @rate_std.setter
-    def rate_std(self, arg1: numpy.typing.ArrayLike) -> None:
+    def rate_std(self, arg0: typing.Any) -> None:
         ...
     @property
-    def seed(self) -> int:
+    def seed(self) -> typing.Any:
         """
         Seed of the generator.
         """
     @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed(self, arg0: typing.Any) -> None:
         ...
 class SensorFault:
     """
@@ -2251,6 +2454,7 @@ class SensorFault:
     the fault.
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('coordinate', 'start_time', 'end_time', 'mode')
     def __copy__(self) -> SensorFault:
         ...
     def __deepcopy__(self, memo: dict) -> SensorFault:
@@ -2259,51 +2463,63 @@ class SensorFault:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of coordinate, start_time, end_time, mode.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> SensorFault:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     def validate(self) -> None:
         """
         Raise ValueError naming the first invalid field.
         """
     @property
-    def coordinate(self) -> int:
+    def coordinate(self) -> typing.Any:
         """
         Index into q, 0..4 (1: the body's inclination sensor and gyro).
         """
     @coordinate.setter
-    def coordinate(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def coordinate(self, arg0: typing.Any) -> None:
         ...
     @property
-    def end_time(self) -> float:
+    def end_time(self) -> typing.Any:
         """
         s (inf: until the end of the run).
         """
     @end_time.setter
-    def end_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def end_time(self, arg0: typing.Any) -> None:
         ...
     @property
-    def mode(self) -> str:
+    def mode(self) -> typing.Any:
         """
         'freeze' or 'nan'.
         """
     @mode.setter
-    def mode(self, arg1: typing.Any) -> None:
+    def mode(self, arg0: typing.Any) -> None:
         ...
     @property
-    def start_time(self) -> float:
+    def start_time(self) -> typing.Any:
         """
         s.
         """
     @start_time.setter
-    def start_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_time(self, arg0: typing.Any) -> None:
         ...
 class SimulationOptions:
     """
@@ -2311,6 +2527,7 @@ class SimulationOptions:
     state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults')
     def __copy__(self) -> SimulationOptions:
         ...
     def __deepcopy__(self, memo: dict) -> SimulationOptions:
@@ -2319,15 +2536,27 @@ class SimulationOptions:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> SimulationOptions:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
     def to_dict(self) -> dict:
         """
-        The fields as a dict (nested structs as objects).
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
     def validate(self, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
@@ -2339,60 +2568,60 @@ class SimulationOptions:
             The controller's sample time, s (at most 1e6 plant steps).
         """
     @property
-    def duration(self) -> float:
+    def duration(self) -> typing.Any:
         """
         s.
         """
     @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def duration(self, arg0: typing.Any) -> None:
         ...
     @property
-    def fall_angle(self) -> float:
+    def fall_angle(self) -> typing.Any:
         """
         |θ0| beyond this ends the run, rad.
         """
     @fall_angle.setter
-    def fall_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def fall_angle(self, arg0: typing.Any) -> None:
         ...
     @property
-    def initial_dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def initial_dq(self) -> typing.Any:
         """
         (5,) rad/s.
         """
     @initial_dq.setter
-    def initial_dq(self, arg1: numpy.typing.ArrayLike) -> None:
+    def initial_dq(self, arg0: typing.Any) -> None:
         ...
     @property
-    def initial_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def initial_q(self) -> typing.Any:
         """
         (5,) rad.
         """
     @initial_q.setter
-    def initial_q(self, arg1: numpy.typing.ArrayLike) -> None:
+    def initial_q(self, arg0: typing.Any) -> None:
         ...
     @property
-    def noise(self) -> SensorNoise:
+    def noise(self) -> typing.Any:
         """
         SensorNoise.
         """
     @noise.setter
-    def noise(self, arg0: SensorNoise) -> None:
+    def noise(self, arg0: typing.Any) -> None:
         ...
     @property
-    def plant_step(self) -> float:
+    def plant_step(self) -> typing.Any:
         """
         The largest RK4 step, s: each sample interval Ts takes ceil(Ts / plant_step) equal steps (1e-3: one step per 1 ms sample).
         """
     @plant_step.setter
-    def plant_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def plant_step(self, arg0: typing.Any) -> None:
         ...
     @property
-    def sensor_faults(self) -> list:
+    def sensor_faults(self) -> typing.Any:
         """
-        List of SensorFault (a copy; assign a whole sequence).
+        Tuple of SensorFault, read-only copies; assign a whole sequence to change them.
         """
     @sensor_faults.setter
-    def sensor_faults(self, arg1: typing.Any) -> None:
+    def sensor_faults(self, arg0: typing.Any) -> None:
         ...
 class SimulationLog:
     """
@@ -2400,6 +2629,8 @@ class SimulationLog:
     the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
     SimulationResult.
     """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     @property
     def arm_cog(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -2602,6 +2833,8 @@ class BalanceController:
     """
     def __init__(self, gains: BalanceGains, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def reset(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         Start the integrated command at the wheel's measured angle and rate.
@@ -2668,6 +2901,8 @@ class CompliantWheelController:
     """
     def __init__(self, gains: WheelGains, compliance: ComplianceParams, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
     def reset(self) -> None:
         """
         Zero the compliance filter.
@@ -2726,6 +2961,8 @@ class ArmCogController:
         q_cmd of the null-space term, rad.
     """
     def __init__(self, gains: ArmCogGains, weights: numpy.typing.ArrayLike, sample_time: typing.SupportsFloat | typing.SupportsIndex, posture_command: numpy.typing.ArrayLike) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     def reset(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
         """

@@ -32,12 +32,9 @@ def short_paper(duration=0.5):
 
 
 # --- overrides -------------------------------------------------------------------------------
-def test_set_path_reaches_fields_that_the_bindings_return_by_copy():
+def test_set_path_reaches_vector_elements_actuators_and_nested_structs():
     scenario = tw.paper_scenario()
-    # initial_q is returned as a new array and actuators as a tuple of copies: writing into
-    # them in place would be lost, so set_path stores every level back.
-    scenario.options.initial_q[1] = 0.3
-    assert scenario.options.initial_q[1] == 0.05
+    # initial_q is a view of the options and actuators a tuple of views: set in place.
     set_path(scenario, "options.initial_q[1]", 0.3)
     set_path(scenario, "plant.actuators[0].torque_constant", 2.5)
     set_path(scenario, "controller.compliance.stiffness", 50.0)

@@ -21,6 +21,20 @@ struct ArmCogGains {
   bool use_workspace_observer = true;
   double workspace_gain = 60.0;  ///< g_w, rad/s (Table 7)
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &ArmCogGains::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("khp", &ArmCogGains::khp);
+    visit("khv", &ArmCogGains::khv);
+    visit("null_damping", &ArmCogGains::null_damping);
+    visit("null_stiffness", &ArmCogGains::null_stiffness);
+    visit("project_null_space", &ArmCogGains::project_null_space);
+    visit("use_workspace_observer", &ArmCogGains::use_workspace_observer);
+    visit("workspace_gain", &ArmCogGains::workspace_gain);
+  }
 };
 
 /// Weighted right pseudo-inverse J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹ (the paper's (33) is misprinted).

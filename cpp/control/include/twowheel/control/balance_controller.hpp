@@ -48,6 +48,15 @@ struct BalanceGains {
   double damping_ratio(double wheel_radius, double body_length, double gravity) const;
 
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &BalanceGains::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("kpd", &BalanceGains::kpd);
+    visit("kvd", &BalanceGains::kvd);
+  }
 };
 
 /// One sample of (15) and the command integration (18)–(19).

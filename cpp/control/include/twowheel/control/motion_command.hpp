@@ -24,6 +24,17 @@ struct MotionProfile {
   /// The reference at time t (s), the travel relative to the start position.
   MotionSample evaluate(double t) const;
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &MotionProfile::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("start_time", &MotionProfile::start_time);
+    visit("speed", &MotionProfile::speed);
+    visit("acceleration", &MotionProfile::acceleration);
+    visit("distance", &MotionProfile::distance);
+  }
 };
 
 /// Outer loop: the acceleration wanted from the tracking error,
@@ -42,6 +53,17 @@ struct MotionGains {
   double hold_velocity_gain = 0.1;
   double max_acceleration = 1.0;  ///< m/s²
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &MotionGains::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("position_gain", &MotionGains::position_gain);
+    visit("velocity_gain", &MotionGains::velocity_gain);
+    visit("hold_velocity_gain", &MotionGains::hold_velocity_gain);
+    visit("max_acceleration", &MotionGains::max_acceleration);
+  }
 };
 
 }  // namespace twowheel

@@ -44,6 +44,31 @@ struct PaperControllerConfig {
   bool arm_cog_control = true;           ///< false: the arm holds its joints (PD, Khp/Khv)
 
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &PaperControllerConfig::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("sample_time", &PaperControllerConfig::sample_time);
+    visit("model", &PaperControllerConfig::model);
+    visit("balance", &PaperControllerConfig::balance);
+    visit("wheel", &PaperControllerConfig::wheel);
+    visit("compliance", &PaperControllerConfig::compliance);
+    visit("arm", &PaperControllerConfig::arm);
+    visit("motion", &PaperControllerConfig::motion);
+    visit("motion_gains", &PaperControllerConfig::motion_gains);
+    visit("dob_gain", &PaperControllerConfig::dob_gain);
+    visit("rtob_gain", &PaperControllerConfig::rtob_gain);
+    visit("nominal_inertias", &PaperControllerConfig::nominal_inertias);
+    visit("nominal_torque_constants", &PaperControllerConfig::nominal_torque_constants);
+    visit("current_limits", &PaperControllerConfig::current_limits);
+    visit("disturbance_compensation", &PaperControllerConfig::disturbance_compensation);
+    visit("rtob_friction", &PaperControllerConfig::rtob_friction);
+    visit("rtob_interactive_torque", &PaperControllerConfig::rtob_interactive_torque);
+    visit("pendulum_interaction", &PaperControllerConfig::pendulum_interaction);
+    visit("arm_cog_control", &PaperControllerConfig::arm_cog_control);
+  }
 };
 
 /// The paper's controller: balance (15) through the wheel, the compliant wheel PD (25) with the

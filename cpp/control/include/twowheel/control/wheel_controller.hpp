@@ -16,6 +16,16 @@ struct WheelGains {
   /// the PD's 30 rad/s lag, which leaves the balance loop lightly damped (docs/controller.md).
   bool acceleration_feedforward = true;
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &WheelGains::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("kp", &WheelGains::kp);
+    visit("kv", &WheelGains::kv);
+    visit("acceleration_feedforward", &WheelGains::acceleration_feedforward);
+  }
 };
 
 /// The compliance filter (24), M ẍ_e + D ẋ_e + K x_e = A F_env, which turns the estimated
@@ -42,6 +52,18 @@ struct ComplianceParams {
   double damping_ratio() const;
   double compliance() const;
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &ComplianceParams::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("enabled", &ComplianceParams::enabled);
+    visit("mass", &ComplianceParams::mass);
+    visit("damping", &ComplianceParams::damping);
+    visit("stiffness", &ComplianceParams::stiffness);
+    visit("force_gain", &ComplianceParams::force_gain);
+  }
 };
 
 /// One sample of (25):

@@ -29,6 +29,16 @@ struct ActuatorParams {
 
   /// Throws std::invalid_argument naming `name`.field.
   void validate(const char* name = "actuator") const;
+
+  /// Every field once, in declaration order, as `visit("name", &ActuatorParams::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("torque_constant", &ActuatorParams::torque_constant);
+    visit("current_limit", &ActuatorParams::current_limit);
+    visit("friction", &ActuatorParams::friction);
+  }
 };
 
 }  // namespace twowheel

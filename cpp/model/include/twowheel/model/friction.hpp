@@ -48,6 +48,18 @@ struct JointFriction {
   void validate(const char* name = "friction") const;
 
   bool operator==(const JointFriction& other) const;
+
+  /// Every field once, in declaration order, as `visit("name", &JointFriction::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("coulomb_pos", &JointFriction::coulomb_pos);
+    visit("coulomb_neg", &JointFriction::coulomb_neg);
+    visit("viscous_pos", &JointFriction::viscous_pos);
+    visit("viscous_neg", &JointFriction::viscous_neg);
+    visit("velocity_band", &JointFriction::velocity_band);
+  }
 };
 
 }  // namespace twowheel

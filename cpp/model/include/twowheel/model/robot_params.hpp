@@ -42,6 +42,24 @@ struct RobotParams {
 
   bool operator==(const RobotParams& other) const;
   bool operator!=(const RobotParams& other) const { return !(*this == other); }
+
+  /// Every field once, in declaration order, as `visit("name", &RobotParams::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("wheel_mass", &RobotParams::wheel_mass);
+    visit("body_mass", &RobotParams::body_mass);
+    visit("link_masses", &RobotParams::link_masses);
+    visit("wheel_radius", &RobotParams::wheel_radius);
+    visit("body_length", &RobotParams::body_length);
+    visit("link_lengths", &RobotParams::link_lengths);
+    visit("gravity", &RobotParams::gravity);
+    visit("wheel_inertia", &RobotParams::wheel_inertia);
+    visit("body_inertia", &RobotParams::body_inertia);
+    visit("link_inertias", &RobotParams::link_inertias);
+    visit("rotor_inertias", &RobotParams::rotor_inertias);
+  }
 };
 
 }  // namespace twowheel

@@ -28,6 +28,15 @@ struct PlantParams {
   /// 20 A; wheel friction 0.96 N·m + 13.6 N·m·s/rad (eq. (54)); arm friction 0.1 + 0.1.
   static PlantParams paper();
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &PlantParams::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("robot", &PlantParams::robot);
+    visit("actuators", &PlantParams::actuators);
+  }
 };
 
 /// Gaussian sensor noise, per coordinate, with its own seeded generator.
@@ -36,6 +45,16 @@ struct SensorNoise {
   Vector5 rate_std = Vector5::Zero();   ///< rad/s
   std::uint64_t seed = 0;
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &SensorNoise::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("angle_std", &SensorNoise::angle_std);
+    visit("rate_std", &SensorNoise::rate_std);
+    visit("seed", &SensorNoise::seed);
+  }
 };
 
 /// A sensor fault on one coordinate (its angle and its rate) during [start_time, end_time):
@@ -51,6 +70,17 @@ struct SensorFault {
   bool active(double t) const { return t >= start_time && t < end_time; }
   /// Throws std::invalid_argument naming `name`.field, the expected form and the value.
   void validate(const std::string& name) const;
+
+  /// Every field once, in declaration order, as `visit("name", &SensorFault::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("coordinate", &SensorFault::coordinate);
+    visit("start_time", &SensorFault::start_time);
+    visit("end_time", &SensorFault::end_time);
+    visit("mode", &SensorFault::mode);
+  }
 };
 
 /// "freeze" or "nan".
@@ -75,6 +105,20 @@ struct SimulationOptions {
   /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
   static constexpr double kMaxStepsPerSample = 1e6;
   void validate(double sample_time) const;
+
+  /// Every field once, in declaration order, as `visit("name", &SimulationOptions::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("duration", &SimulationOptions::duration);
+    visit("plant_step", &SimulationOptions::plant_step);
+    visit("fall_angle", &SimulationOptions::fall_angle);
+    visit("initial_q", &SimulationOptions::initial_q);
+    visit("initial_dq", &SimulationOptions::initial_dq);
+    visit("noise", &SimulationOptions::noise);
+    visit("sensor_faults", &SimulationOptions::sensor_faults);
+  }
 };
 
 /// Logs sampled at the controller's instants t_k = k·Ts, k = 0..n−1 (row k). The state is the
