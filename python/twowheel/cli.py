@@ -87,9 +87,7 @@ def _animate(args: argparse.Namespace) -> int:
         scenario = crossing_scenario("compliant")
         stem = "carpet_crossing"
     if args.duration is not None:
-        options = scenario.options
-        options.duration = args.duration
-        scenario.options = options
+        scenario.options.duration = args.duration
     result = simulate(scenario, progress=True)
     path = Path(args.out) if args.out else Path(f"{stem}.gif")
     animate(result, scenario, path, fps=args.fps, speed=args.speed, progress=True)

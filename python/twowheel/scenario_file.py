@@ -67,6 +67,11 @@ class ScenarioFileError(ValueError):
     """A scenario file that cannot be read; the message names the file, line and key."""
 
 
+#: The top-level keys of a scenario file, one loader function each.
+SECTIONS = ("name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise",
+            "sensor_fault")
+
+
 class _Reader:
     def __init__(self, path: Path, text: str):
         self.path = path
@@ -101,28 +106,54 @@ class _Reader:
             raise self.error(dotted, f"must be a table, got {type(value).__name__}")
         return value
 
-    def assign(self, target: Any, values: dict, prefix: str, skip: tuple[str, ...] = ()) -> None:
-        """Set each key on ``target`` (a bound struct), naming the key on any failure."""
+    def assign(self, target: Any, values: dict, prefix: str, error=None, exclude: dict | None = None) -> None:
+        """Set each key of ``values`` on ``target``, a bound struct, by its field list
+        (``_fields``). A nested struct takes a table and is filled in place: its getter returns
+        a view of ``target``'s member. ``error(key, message)`` builds the exception (by default
+        one naming ``prefix.key`` and its line); ``exclude`` maps fields this table may not set
+        to where they belong instead."""
+        error = error or (lambda key, message: self.error(f"{prefix}.{key}", message))
         for key, value in values.items():
-            dotted = f"{prefix}.{key}" if prefix else key
-            if key in skip:
+            if key not in type(target)._fields:
+                raise error(key, "unknown key")
+            if exclude and key in exclude:
+                raise error(key, f"unknown key here ({exclude[key]})")
+            current = getattr(target, key)
+            if hasattr(type(current), "_fields"):
+                if not isinstance(value, dict):
+                    raise error(key, f"must be a table, got {type(value).__name__}")
+                self.assign(current, value, f"{prefix}.{key}",
+                            error=lambda sub, message, key=key: error(f"{key}.{sub}", message))
                 continue
-            if key.startswith("_") or not isinstance(getattr(type(target), key, None), property):
-                raise self.error(dotted, "unknown key")  # methods (e.g. damping_ratio()) too
             if isinstance(value, dict):
-                raise self.error(dotted, "must be a value, not a table")
-            if isinstance(value, bool) and not isinstance(getattr(target, key), bool):
-                # TOML's true/false would otherwise pass as 1.0/0.0 into a number field.
-                raise self.error(dotted, f"must be a number, got the boolean {str(value).lower()}")
+                raise error(key, "must be a value, not a table")
             try:
                 setattr(target, key, value)
             except AttributeError:
-                raise self.error(dotted, "is read-only here (derived from other fields)") from None
-            except (TypeError, ValueError) as error:
-                raise self.error(dotted, str(error)) from None
+                raise error(key, "is read-only") from None
+            except (TypeError, ValueError) as failure:
+                raise error(key, str(failure).splitlines()[0]) from None
+
+    def validated(self, prefix: str, target: Any, check, keys: dict | None = None) -> None:
+        """Run ``check(target)`` (a C++ validate()); a ValueError is reported under the key of the
+        field that causes it, which the field list finds (``_invalid_field``), mapped through
+        ``keys`` where the file spells the field's place differently."""
+        try:
+            check(target)
+        except ValueError as failure:
+            field = target._invalid_field(check)
+            if field is None:
+                raise self.error(prefix, str(failure)) from None
+            head, _, rest = field.partition(".")
+            if keys and head in keys:
+                dotted = keys[head] + (f".{rest}" if rest else "")
+            else:
+                dotted = f"{prefix}.{field}"
+            raise self.error(dotted, str(failure)) from None
 
 
 def _friction(reader: _Reader, value: Any, dotted: str) -> _core.JointFriction:
+    """A JointFriction from its fields, or from ``coulomb``/``viscous`` for both directions."""
     values = dict(reader.table(value, dotted))
     if "coulomb" in values or "viscous" in values:
         for key in ("coulomb", "viscous"):
@@ -133,9 +164,8 @@ def _friction(reader: _Reader, value: Any, dotted: str) -> _core.JointFriction:
         values.setdefault("viscous", 0.0)
         values["coulomb_pos"] = values["coulomb_neg"] = values.pop("coulomb")
         values["viscous_pos"] = values["viscous_neg"] = values.pop("viscous")
-    known = ("coulomb_pos", "coulomb_neg", "viscous_pos", "viscous_neg", "velocity_band")
     for key in values:
-        if key not in known:
+        if key not in _core.JointFriction._fields:
             raise reader.error(f"{dotted}.{key}", "unknown key")
     try:
         return _core.JointFriction(**values)
@@ -174,6 +204,23 @@ def load_scenario(path: str | Path) -> Scenario:
         naming the file, the line and the key.
     """
     path = Path(path)
+    reader, data = _read(path)
+    scenario = paper_scenario()
+    scenario.name = _load_name(reader, data, path.stem)
+    _load_robot(reader, data, scenario.plant.robot)
+    _load_actuators(reader, data, scenario.plant)
+    _load_controller(reader, data, scenario.controller, scenario.plant.robot)
+    if "environment" in data:
+        scenario.environment = _environment(reader, reader.table(data["environment"], "environment"), scenario.plant.robot)
+    if "floor" in data:
+        scenario.floor = _floor(reader, data["floor"])
+    _load_simulation(reader, data, scenario.options)
+    _check_together(reader, scenario)
+    return scenario
+
+
+def _read(path: Path) -> tuple[_Reader, dict]:
+    """The file's text parsed as TOML, with only the known sections."""
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
@@ -186,136 +233,114 @@ def load_scenario(path: str | Path) -> Scenario:
     except tomllib.TOMLDecodeError as error:
         raise ScenarioFileError(f"{path}: not valid TOML: {error}") from None
     reader = _Reader(path, text)
-    scenario = paper_scenario()
-    scenario.name = path.stem
-    known = {"name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise", "sensor_fault"}
     for key in data:
-        if key not in known:
-            raise reader.error(key, f"unknown key (expected one of {sorted(known)})")
+        if key not in SECTIONS:
+            raise reader.error(key, f"unknown key (expected one of {sorted(SECTIONS)})")
+    return reader, data
 
-    if "name" in data:
-        if not isinstance(data["name"], str):
-            raise reader.error("name", "must be a string")
-        scenario.name = data["name"]
 
-    plant = scenario.plant
-    robot = plant.robot
+def _load_name(reader: _Reader, data: dict, default: str) -> str:
+    if "name" not in data:
+        return default
+    if not isinstance(data["name"], str):
+        raise reader.error("name", "must be a string")
+    return data["name"]
+
+
+def _load_robot(reader: _Reader, data: dict, robot: _core.RobotParams) -> None:
+    """[robot]: the plant's RobotParams, in place."""
     if "robot" in data:
         reader.assign(robot, reader.table(data["robot"], "robot"), "robot")
-    plant.robot = robot
-    if "actuators" in data:
-        actuators = list(plant.actuators)
-        for motor, values in reader.table(data["actuators"], "actuators").items():
-            dotted = f"actuators.{motor}"
-            if motor not in MOTORS:
-                raise reader.error(dotted, f"unknown motor (expected one of {list(MOTORS)})")
-            values = dict(reader.table(values, dotted))
-            current = actuators[MOTORS.index(motor)]
-            friction = (
-                _friction(reader, values.pop("friction"), f"{dotted}.friction") if "friction" in values else current.friction
-            )
-            args = {"torque_constant": current.torque_constant, "current_limit": current.current_limit}
-            for key, value in values.items():
-                if key not in args:
-                    raise reader.error(f"{dotted}.{key}", "unknown key")
-                if isinstance(value, bool) or not isinstance(value, (int, float)):
-                    raise reader.error(f"{dotted}.{key}", f"must be a number, got {type(value).__name__} {value!r}")
-                args[key] = value
-            try:
-                actuators[MOTORS.index(motor)] = _core.ActuatorParams(friction=friction, **args)
-            except (TypeError, ValueError) as error:
-                field = re.match(r"actuator\.(\w+)", str(error))
-                raise reader.error(f"{dotted}.{field.group(1)}" if field else dotted, str(error)) from None
-        plant.actuators = actuators
 
-    config = scenario.controller
-    config.model = plant.robot
-    if "controller" in data:
-        values = dict(reader.table(data["controller"], "controller"))
-        nested = {}
-        for key in ("model", "balance", "wheel", "compliance", "arm", "motion", "motion_gains", "rtob_friction"):
-            if key in values:
-                nested[key] = reader.table(values.pop(key), f"controller.{key}")
-        reader.assign(config, values, "controller")
-        if "model" in nested:
-            model = config.model
-            reader.assign(model, nested["model"], "controller.model")
-            config.model = model
-        if "balance" in nested:
-            gains, rest = _preset(
-                reader,
-                nested["balance"],
-                "controller.balance",
-                {
-                    "default": _core.BalanceGains.default_design,
-                    "paper_printed": _core.BalanceGains.paper_printed,
-                    "paper_response": _core.BalanceGains.paper_response,
-                },
-                {("natural_frequency", "damping_ratio"): lambda w, z: _core.BalanceGains.from_response(
-                    w, z, config.model.wheel_radius, config.model.body_length, config.model.gravity)},
-            )
-            gains = gains or config.balance
-            reader.assign(gains, rest, "controller.balance")
+
+def _load_actuators(reader: _Reader, data: dict, plant: _core.PlantParams) -> None:
+    """[actuators.wheel|arm1|arm2|arm3]: each an ActuatorParams, in place; ``friction`` a table."""
+    if "actuators" not in data:
+        return
+    for motor, values in reader.table(data["actuators"], "actuators").items():
+        dotted = f"actuators.{motor}"
+        if motor not in MOTORS:
+            raise reader.error(dotted, f"unknown motor (expected one of {list(MOTORS)})")
+        values = dict(reader.table(values, dotted))
+        actuator = plant.actuators[MOTORS.index(motor)]
+        if "friction" in values:
+            actuator.friction = _friction(reader, values.pop("friction"), f"{dotted}.friction")
+        reader.assign(actuator, values, dotted)
+
+
+def _load_controller(reader: _Reader, data: dict, config: _core.PaperControllerConfig, robot) -> None:
+    """[controller] and its tables, in place; the nominal model starts as the plant's robot."""
+    config.model = robot
+    if "controller" not in data:
+        return
+    values = dict(reader.table(data["controller"], "controller"))
+    special = {key: reader.table(values.pop(key), f"controller.{key}")
+               for key in ("balance", "compliance", "rtob_friction") if key in values}
+    reader.assign(config, values, "controller")  # the model before the balance, which reads it
+    if "balance" in special:
+        model = config.model
+        gains, rest = _preset(
+            reader,
+            special["balance"],
+            "controller.balance",
+            {
+                "default": _core.BalanceGains.default_design,
+                "paper_printed": _core.BalanceGains.paper_printed,
+                "paper_response": _core.BalanceGains.paper_response,
+            },
+            {("natural_frequency", "damping_ratio"): lambda w, z: _core.BalanceGains.from_response(
+                w, z, model.wheel_radius, model.body_length, model.gravity)},
+        )
+        if gains is not None:
             config.balance = gains
-        if "compliance" in nested:
-            compliance, rest = _preset(
-                reader,
-                nested["compliance"],
-                "controller.compliance",
-                {
-                    "paper_simulation": _core.ComplianceParams.paper_simulation,
-                    "paper_experiment": _core.ComplianceParams.paper_experiment,
-                    "off": _core.ComplianceParams.off,
-                },
-                {("natural_frequency", "damping_ratio", "compliance"): _core.ComplianceParams.from_response},
-            )
-            compliance = compliance or config.compliance
-            reader.assign(compliance, rest, "controller.compliance")
+        reader.assign(config.balance, rest, "controller.balance")
+    if "compliance" in special:
+        compliance, rest = _preset(
+            reader,
+            special["compliance"],
+            "controller.compliance",
+            {
+                "paper_simulation": _core.ComplianceParams.paper_simulation,
+                "paper_experiment": _core.ComplianceParams.paper_experiment,
+                "off": _core.ComplianceParams.off,
+            },
+            {("natural_frequency", "damping_ratio", "compliance"): _core.ComplianceParams.from_response},
+        )
+        if compliance is not None:
             config.compliance = compliance
-        for key in ("wheel", "arm", "motion", "motion_gains"):
-            if key in nested:
-                target = getattr(config, key)
-                reader.assign(target, nested[key], f"controller.{key}")
-                setattr(config, key, target)
-        if "rtob_friction" in nested:
-            config.rtob_friction = _friction(reader, nested["rtob_friction"], "controller.rtob_friction")
+        reader.assign(config.compliance, rest, "controller.compliance")
+    if "rtob_friction" in special:
+        config.rtob_friction = _friction(reader, special["rtob_friction"], "controller.rtob_friction")
 
-    if "environment" in data:
-        scenario.environment = _environment(reader, reader.table(data["environment"], "environment"), robot)
 
-    if "floor" in data:
-        scenario.floor = _floor(reader, data["floor"])
-
-    options = scenario.options
+def _load_simulation(reader: _Reader, data: dict, options: _core.SimulationOptions) -> None:
+    """[simulation], [noise] and [[sensor_fault]]: the SimulationOptions, in place."""
     if "simulation" in data:
-        reader.assign(options, reader.table(data["simulation"], "simulation"), "simulation")
+        reader.assign(options, reader.table(data["simulation"], "simulation"), "simulation",
+                      exclude={"noise": "the [noise] table", "sensor_faults": "the [[sensor_fault]] tables"})
     if "noise" in data:
-        noise = options.noise
-        reader.assign(noise, reader.table(data["noise"], "noise"), "noise")
-        options.noise = noise
+        reader.assign(options.noise, reader.table(data["noise"], "noise"), "noise")
     if "sensor_fault" in data:
         options.sensor_faults = _sensor_faults(reader, data["sensor_fault"])
 
-    _validated(reader, "controller", config.validate)
-    _validated(reader, "simulation", lambda: options.validate(config.sample_time))
-    # The wheel on the floor: what simulate() would otherwise reject only when it starts.
+
+def _check_together(reader: _Reader, scenario: Scenario) -> None:
+    """What only the whole scenario can check, reported under the key that causes it."""
+    config, options = scenario.controller, scenario.options
+    reader.validated("controller", config, lambda c: c.validate())
+    reader.validated("simulation", options, lambda o: o.validate(config.sample_time),
+                     keys={"noise": "noise", "sensor_faults": "sensor_fault"})
+    # The wheel on the floor, which simulate() would otherwise reject only when it starts: the
+    # radius is to blame if the paper's wheel fits on this floor, else the floor.
     try:
         _core.CentrePath(scenario.floor, scenario.plant.robot.wheel_radius)
     except ValueError as error:
-        key = "robot.wheel_radius" if str(error).startswith("wheel_radius") else "floor"
+        try:
+            _core.CentrePath(scenario.floor, _core.RobotParams().wheel_radius)
+            key = "robot.wheel_radius"
+        except ValueError:
+            key = "floor"
         raise reader.error(key, str(error)) from None
-    return scenario
-
-
-def _validated(reader: _Reader, prefix: str, check) -> None:
-    """Run a C++ validate(); its message starts with the field's name, which gives the key."""
-    try:
-        check()
-    except ValueError as error:
-        field = re.match(r"[A-Za-z_][\w.]*", str(error))
-        name = field.group(0) if field else None
-        dotted = f"{prefix}.{name}" if name else prefix
-        raise reader.error(dotted, str(error)) from None
 
 
 def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
@@ -377,7 +402,7 @@ def _sensor_faults(reader: _Reader, value: Any) -> list:
     for index, table in enumerate(value):
         dotted = f"sensor_fault[{index}]"
 
-        def error(key: str | None, message: str) -> ScenarioFileError:
+        def error(key: str | None, message: str, index=index, dotted=dotted) -> ScenarioFileError:
             line = _line_in_array_table(reader, "sensor_fault", index, key)
             where = f"{reader.path}, line {line}" if line else str(reader.path)
             return ScenarioFileError(f"{where}: {dotted}{'.' + key if key else ''}: {message}")
@@ -385,18 +410,12 @@ def _sensor_faults(reader: _Reader, value: Any) -> list:
         if not isinstance(table, dict):
             raise error(None, f"must be a table, got {type(table).__name__}")
         fault = _core.SensorFault()
-        for key, item in table.items():
-            if key.startswith("_") or not hasattr(type(fault), key) or key in ("validate", "to_dict"):
-                raise error(key, "unknown key (expected coordinate, start_time, end_time, mode)")
-            try:
-                setattr(fault, key, item)
-            except (TypeError, ValueError) as failure:
-                raise error(key, str(failure).splitlines()[0] + f" (got {item!r})") from None
+        reader.assign(fault, table, dotted, error=lambda key, message, error=error: error(
+            key, message + (" (expected " + ", ".join(_core.SensorFault._fields) + ")" if message == "unknown key" else "")))
         try:
             fault.validate()
         except ValueError as failure:
-            field = re.match(r"[A-Za-z_]\w*", str(failure))
-            raise error(field.group(0) if field else None, str(failure)) from None
+            raise error(fault._invalid_field(lambda f: f.validate()), str(failure)) from None
         faults.append(fault)
     return faults
 

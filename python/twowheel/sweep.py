@@ -102,54 +102,30 @@ def _get(obj: Any, token: str | int, path: str) -> Any:
     return getattr(obj, token)
 
 
-def _put(obj: Any, token: str | int, value: Any, path: str) -> Any:
-    """Set ``token`` of ``obj`` to ``value`` and return the container to store back upwards:
-    ``obj`` itself for attributes; a modified copy for arrays, tuples (which the bindings
-    return by value) and read-only structs."""
-    if isinstance(token, int):
-        if isinstance(obj, np.ndarray):
-            container = np.array(obj, copy=True)
-        else:
-            container = list(obj)
-        container[token] = value
-        return container
-    if token.startswith("_") or not hasattr(obj, token):
-        raise AttributeError(f"{type(obj).__name__} has no field {token!r} (in {path!r})")
-    field = getattr(type(obj), token, None)
-    if isinstance(field, property) and field.fset is None:
-        # A read-only struct (e.g. ActuatorParams): build a new one through its keyword
-        # constructor from every property, with this one changed.
-        names = [n for n in dir(type(obj)) if not n.startswith("_")
-                 and isinstance(getattr(type(obj), n), property)]
-        values = {n: getattr(obj, n) for n in names}
-        values[token] = value
-        try:
-            return type(obj)(**values)
-        except TypeError as exc:
-            raise AttributeError(f"{type(obj).__name__}.{token} is read-only (in {path!r})") from exc
-    setattr(obj, token, value)
-    return obj
-
-
 def set_path(scenario: Scenario, path: str, value: Any) -> None:
     """Set the field at the dotted ``path`` of ``scenario`` in place.
 
-    A property of a bound struct may return a copy (vectors such as ``options.initial_q``,
-    tuples such as ``plant.actuators``), so every level is read, modified and stored back
-    along the path. Raises AttributeError for a field that does not exist and ValueError
-    (from the bindings) for a value they reject.
+    Every getter on the way returns a live view (a nested struct, a numpy array such as
+    ``options.initial_q``, the elements of ``plant.actuators``), so the last one is set
+    directly. Raises AttributeError for a field that does not exist or is read-only (a tuple
+    such as ``plant.robot.link_masses`` is set as a whole: ``"plant.robot.link_masses"``; a
+    JointFriction is replaced whole), and ValueError (from the bindings) for a value they
+    reject.
     """
     tokens = _parse_path(path)
-
-    def assign(obj: Any, depth: int) -> Any:
-        token = tokens[depth]
-        if depth == len(tokens) - 1:
-            return _put(obj, token, value, path)
-        child = assign(_get(obj, token, path), depth + 1)
-        return _put(obj, token, child, path)
-
     try:
-        assign(scenario, 0)
+        target = scenario
+        for token in tokens[:-1]:
+            target = _get(target, token, path)
+        last = tokens[-1]
+        if isinstance(last, int):
+            if isinstance(target, tuple):
+                raise AttributeError(f"{path}: a tuple's element cannot be set; set the whole field")
+            target[last] = value
+        elif last.startswith("_") or not hasattr(target, last):
+            raise AttributeError(f"{type(target).__name__} has no field {last!r} (in {path!r})")
+        else:
+            setattr(target, last, value)
     except IndexError as error:
         raise IndexError(f"{path}: index out of range ({error}), setting it to {value!r}") from None
     except TypeError as error:
