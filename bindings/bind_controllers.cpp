@@ -53,8 +53,8 @@ kpd : float
 kvd : float
     (rad/s²)/(rad/s).
 )doc");
-  balance.field("kpd", &BalanceGains::kpd, "Kpd, (rad/s²)/rad.")
-      .field("kvd", &BalanceGains::kvd, "Kvd, (rad/s²)/(rad/s).")
+  balance.doc("kpd", "Kpd, (rad/s²)/rad.")
+      .doc("kvd", "Kvd, (rad/s²)/(rad/s).")
       .finish();
   balance.cls()
       .def_static("from_response", &BalanceGains::from_response, py::arg("natural_frequency"),
@@ -188,21 +188,20 @@ void bind_wheel(py::module_& m) {
 Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
 forward unless ``acceleration_feedforward`` is False (the printed (22)).
 )doc")
-      .field("kp", &WheelGains::kp, "Kp, s⁻².")
-      .field("kv", &WheelGains::kv, "Kv, s⁻¹.")
-      .field("acceleration_feedforward", &WheelGains::acceleration_feedforward,
-             "Add ẍ_cmd to (22).")
+      .doc("kp", "Kp, s⁻².")
+      .doc("kv", "Kv, s⁻¹.")
+      .doc("acceleration_feedforward", "Add ẍ_cmd to (22).")
       .finish();
 
   StructBinder<ComplianceParams> compliance(m, "ComplianceParams", R"doc(
 The compliance filter (24), ``M ẍ_e + D ẋ_e + K x_e = A F_env``; ``enabled=False`` gives the
 experiment's conventional PD. Build it from (27) with :meth:`from_response`.
 )doc");
-  compliance.field("enabled", &ComplianceParams::enabled, "Whether the filter acts.")
-      .field("mass", &ComplianceParams::mass, "M_env.")
-      .field("damping", &ComplianceParams::damping, "D_env.")
-      .field("stiffness", &ComplianceParams::stiffness, "K_env.")
-      .field("force_gain", &ComplianceParams::force_gain, "A_env.")
+  compliance.doc("enabled", "Whether the filter acts.")
+      .doc("mass", "M_env.")
+      .doc("damping", "D_env.")
+      .doc("stiffness", "K_env.")
+      .doc("force_gain", "A_env.")
       .finish();
   compliance.cls()
       .def_static("from_response", &ComplianceParams::from_response,
@@ -287,14 +286,13 @@ The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative 
 shoulder): K_hp = 900, K_hv = 60 (Table 7), the null-space terms, the projector and the
 workspace observer (g_w = 60 rad/s).
 )doc")
-      .field("khp", &ArmCogGains::khp, "K_hp, s⁻².")
-      .field("khv", &ArmCogGains::khv, "K_hv, s⁻¹.")
-      .field("null_damping", &ArmCogGains::null_damping, "k_v of (36), s⁻¹.")
-      .field("null_stiffness", &ArmCogGains::null_stiffness, "Posture stiffness, s⁻².")
-      .field("project_null_space", &ArmCogGains::project_null_space, "Apply (I − J⁺J).")
-      .field("use_workspace_observer", &ArmCogGains::use_workspace_observer,
-             "Compensate with the workspace observer.")
-      .field("workspace_gain", &ArmCogGains::workspace_gain, "g_w, rad/s.")
+      .doc("khp", "K_hp, s⁻².")
+      .doc("khv", "K_hv, s⁻¹.")
+      .doc("null_damping", "k_v of (36), s⁻¹.")
+      .doc("null_stiffness", "Posture stiffness, s⁻².")
+      .doc("project_null_space", "Apply (I − J⁺J).")
+      .doc("use_workspace_observer", "Compensate with the workspace observer.")
+      .doc("workspace_gain", "g_w, rad/s.")
       .finish();
 
   py::class_<ArmCogController>(m, "ArmCogController", R"doc(
@@ -422,10 +420,10 @@ void bind_motion(py::module_& m) {
 Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
 ``start_time``, then ``speed`` reached at ``acceleration``, stopping after ``distance``.
 )doc");
-  motion.field("start_time", &MotionProfile::start_time, "s (inf: never moves).")
-      .field("speed", &MotionProfile::speed, "m/s.")
-      .field("acceleration", &MotionProfile::acceleration, "m/s².")
-      .field("distance", &MotionProfile::distance, "m (inf: never stops).")
+  motion.doc("start_time", "s (inf: never moves).")
+      .doc("speed", "m/s.")
+      .doc("acceleration", "m/s².")
+      .doc("distance", "m (inf: never stops).")
       .finish();
   motion.cls().def(
       "evaluate",
@@ -450,11 +448,10 @@ tuple of float
   StructBinder<MotionGains>(m, "MotionGains", R"doc(
 The outer loop from the trajectory error to the COG lean.
 )doc")
-      .field("position_gain", &MotionGains::position_gain, "k_x, s⁻².")
-      .field("velocity_gain", &MotionGains::velocity_gain, "k_v, s⁻¹.")
-      .field("hold_velocity_gain", &MotionGains::hold_velocity_gain,
-             "Drift damping while balancing in place, s⁻¹.")
-      .field("max_acceleration", &MotionGains::max_acceleration, "m/s².")
+      .doc("position_gain", "k_x, s⁻².")
+      .doc("velocity_gain", "k_v, s⁻¹.")
+      .doc("hold_velocity_gain", "Drift damping while balancing in place, s⁻¹.")
+      .doc("max_acceleration", "m/s².")
       .finish();
 }
 

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
+#include "construction_guard.hpp"
 #include "twowheel/core/errors.hpp"
 
 PYBIND11_MODULE(_core, m) {
@@ -23,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   b::bind_controller_parts(m);  // the gains, before the configuration that holds them
   b::bind_environments(m);
   b::bind_simulation(m);
+  b::guard_uninitialized_instances(m);  // last: it covers every class
 }

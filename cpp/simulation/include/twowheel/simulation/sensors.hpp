@@ -20,6 +20,16 @@ struct SensorNoise {
   Vector5 rate_std = Vector5::Zero();   ///< rad/s
   std::uint64_t seed = 0;
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &SensorNoise::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("angle_std", &SensorNoise::angle_std);
+    visit("rate_std", &SensorNoise::rate_std);
+    visit("seed", &SensorNoise::seed);
+  }
 };
 
 /// A sensor fault on one coordinate (its angle and its rate) during [start_time, end_time):
@@ -35,6 +45,17 @@ struct SensorFault {
   bool active(double t) const { return t >= start_time && t < end_time; }
   /// Throws std::invalid_argument naming `name`.field, the expected form and the value.
   void validate(const std::string& name) const;
+
+  /// Every field once, in declaration order, as `visit("name", &SensorFault::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("coordinate", &SensorFault::coordinate);
+    visit("start_time", &SensorFault::start_time);
+    visit("end_time", &SensorFault::end_time);
+    visit("mode", &SensorFault::mode);
+  }
 };
 
 /// "freeze" or "nan".

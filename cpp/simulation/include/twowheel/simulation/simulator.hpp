@@ -29,6 +29,15 @@ struct PlantParams {
   /// 20 A; wheel friction 0.96 N·m + 13.6 N·m·s/rad (eq. (54)); arm friction 0.1 + 0.1.
   static PlantParams paper();
   void validate() const;
+
+  /// Every field once, in declaration order, as `visit("name", &PlantParams::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("robot", &PlantParams::robot);
+    visit("actuators", &PlantParams::actuators);
+  }
 };
 
 struct SimulationOptions {
@@ -50,6 +59,20 @@ struct SimulationOptions {
   /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
   static constexpr double kMaxStepsPerSample = 1e6;
   void validate(double sample_time) const;
+
+  /// Every field once, in declaration order, as `visit("name", &SimulationOptions::name)`:
+  /// the one field list the bindings and the scenario files are built from
+  /// (docs/architecture.md, "One field list").
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("duration", &SimulationOptions::duration);
+    visit("plant_step", &SimulationOptions::plant_step);
+    visit("fall_angle", &SimulationOptions::fall_angle);
+    visit("initial_q", &SimulationOptions::initial_q);
+    visit("initial_dq", &SimulationOptions::initial_dq);
+    visit("noise", &SimulationOptions::noise);
+    visit("sensor_faults", &SimulationOptions::sensor_faults);
+  }
 };
 
 /// Runs `controller` against the plant in `environment`, the wheel rolling on `floor`.
