@@ -208,7 +208,9 @@ in the plant step).
       .def("wheel_force", &Environment::wheel_force, py::arg("time"), py::arg("q"), py::arg("dq"),
            py::arg("contact"), kWheelForceDoc);
 
-  py::classh<FreeFloor, Environment>(m, "FreeFloor", "A flat floor with nothing on it.")
+  py::classh<FreeFloor, Environment>(m, "FreeFloor",
+                                     "No environment force: the wheel meets only the floor (the "
+                                     "scenario's FloorProfile, flat by default).")
       .def(py::init<>())
       .def("__repr__", [](const FreeFloor&) { return std::string("FreeFloor()"); })
       .def(py::pickle([](const FreeFloor&) { return py::tuple(); },

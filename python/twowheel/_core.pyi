@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -181,10 +181,87 @@ class RobotParams:
     @wheel_radius.setter
     def wheel_radius(self, arg0: typing.Any) -> None:
         ...
+class CentrePathPoint:
+    """
+    The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
+    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
+    a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
+    :meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
+    """
+    @staticmethod
+    def flat(radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
+        """
+        The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
+        
+        Parameters
+        ----------
+        radius : float
+            R, m.
+        wheel_angle : float
+            φ = θw + θ0, rad.
+        """
+    def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/rad².
+        """
+    @curvature.setter
+    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) (x, z), m.
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/rad.
+        """
+    @tangent.setter
+    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class FloorReaction:
+    """
+    The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
+    parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
+    """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    @property
+    def axle_torque(self) -> float:
+        """
+        N·m.
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) N.
+        """
+    @property
+    def normal(self) -> float:
+        """
+        N.
+        """
+    @property
+    def tangential(self) -> float:
+        """
+        N.
+        """
 class RobotModel:
     """
-    Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot on a flat
-    floor, rolling without slip (paper eq. (1)-(4)).
+    Closed-form Lagrangian dynamics ``tau = M(q) ddq + H(q, dq) + G(q)`` of the robot rolling without
+    slip (paper eq. (1)-(4)): on the flat floor by default, on a floor profile through the overloads
+    that take the axle's ``CentrePathPoint`` (``CentrePath.at``).
     
     Coordinates ``q = (θw, θ0, θ1, θ2, θ3)``, rad: θw the wheel angle relative to the body (the
     motor's encoder), θ0 the passive body angle from the vertical, θ1..θ3 the arm joints each
@@ -654,55 +731,6 @@ class FloorProfile:
         """
         No features.
         """
-class CentrePathPoint:
-    """
-    The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
-    (m/rad, length R while rolling) and ``curvature`` d²c/dφ² (m/rad²). A new point is all zeros:
-    a zero tangent holds the axle still (the wheel spins in place, as on a test stand); use
-    :meth:`flat` or :meth:`CentrePath.at` for a rolling wheel.
-    """
-    @staticmethod
-    def flat(radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex) -> CentrePathPoint:
-        """
-        The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
-        
-        Parameters
-        ----------
-        radius : float
-            R, m.
-        wheel_angle : float
-            φ = θw + θ0, rad.
-        """
-    def __init__(self) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def __repr__(self) -> str:
-        ...
-    @property
-    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) m/rad².
-        """
-    @curvature.setter
-    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) (x, z), m.
-        """
-    @position.setter
-    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) m/rad.
-        """
-    @tangent.setter
-    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
 class CentrePath:
     """
     The path of the centre of a wheel of radius R rolling on a floor profile: the floor offset by R,
@@ -756,33 +784,6 @@ class CentrePath:
     def radius(self) -> float:
         """
         R, m.
-        """
-class FloorReaction:
-    """
-    The floor's reaction on the wheel: ``force`` (x, z) in N, its ``normal`` and ``tangential``
-    parts (N, along the path's normal and tangent) and its ``axle_torque`` (N·m, positive as φ).
-    """
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    @property
-    def axle_torque(self) -> float:
-        """
-        N·m.
-        """
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) N.
-        """
-    @property
-    def normal(self) -> float:
-        """
-        N.
-        """
-    @property
-    def tangential(self) -> float:
-        """
-        N.
         """
 class JointFriction:
     """
@@ -1254,6 +1255,8 @@ class AccelerationController:
         ...
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
+    def __repr__(self) -> str:
+        ...
     def reset(self, velocity: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
         """
         Forget the history (current 0, estimate 0).
@@ -1464,6 +1467,80 @@ class BalanceGains:
     @kvd.setter
     def kvd(self, arg0: typing.Any) -> None:
         ...
+class BalanceController:
+    """
+    The balance law (15) and the command integration (18)-(19), one sample per update.
+    
+    Parameters
+    ----------
+    gains : BalanceGains
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, gains: BalanceGains, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Start the integrated command at the wheel's measured angle and rate.
+        
+        Parameters
+        ----------
+        wheel_angle : float
+            rad (absolute).
+        wheel_rate : float
+            rad/s.
+        """
+    def update(self, body_angle: typing.SupportsFloat | typing.SupportsIndex, body_rate: typing.SupportsFloat | typing.SupportsIndex, angle_command: typing.SupportsFloat | typing.SupportsIndex, rate_command: typing.SupportsFloat | typing.SupportsIndex, interaction: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        """
+        One sample of (15).
+        
+        Parameters
+        ----------
+        body_angle : float
+            θ0, rad.
+        body_rate : float
+            θ̇0, rad/s.
+        angle_command : float
+            θ0_cmd, rad.
+        rate_command : float
+            θ̇0_cmd, rad/s.
+        interaction : float, optional
+            M1 l_d θ̈_d / ((m0 + M1) R), rad/s².
+        
+        Returns
+        -------
+        float
+            θ̈w_cmd (absolute wheel angle), rad/s².
+        """
+    @property
+    def acceleration_command(self) -> float:
+        """
+        rad/s².
+        """
+    @property
+    def angle_command(self) -> float:
+        """
+        rad.
+        """
+    @property
+    def gains(self) -> BalanceGains:
+        """
+        BalanceGains.
+        """
+    @property
+    def rate_command(self) -> float:
+        """
+        rad/s.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
 class WheelGains:
     """
     Wheel position PD (22): Kp = 900 s⁻², Kv = 60 s⁻¹ (Table 7); with the acceleration command fed
@@ -1646,6 +1723,71 @@ class ComplianceParams:
     @stiffness.setter
     def stiffness(self, arg0: typing.Any) -> None:
         ...
+class CompliantWheelController:
+    """
+    The wheel's position PD (22) with the compliance filter (24), i.e. (25), one sample per update.
+    
+    Parameters
+    ----------
+    gains : WheelGains
+    compliance : ComplianceParams
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, gains: WheelGains, compliance: ComplianceParams, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self) -> None:
+        """
+        Zero the compliance filter.
+        """
+    def update(self, position_command: typing.SupportsFloat | typing.SupportsIndex, velocity_command: typing.SupportsFloat | typing.SupportsIndex, acceleration_command: typing.SupportsFloat | typing.SupportsIndex, position: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, environment_force: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        One sample of (25).
+        
+        Parameters
+        ----------
+        position_command : float
+            x_cmd, m.
+        velocity_command : float
+            ẋ_cmd, m/s.
+        acceleration_command : float
+            ẍ_cmd, m/s² (fed forward if the gains say so).
+        position : float
+            x, m.
+        velocity : float
+            ẋ, m/s.
+        environment_force : float
+            F_env, N (the force on the environment).
+        
+        Returns
+        -------
+        float
+            ẍ_ref, m/s².
+        """
+    @property
+    def compliance_acceleration(self) -> float:
+        """
+        ẍ_e, m/s².
+        """
+    @property
+    def compliance_position(self) -> float:
+        """
+        x_e, m.
+        """
+    @property
+    def compliance_velocity(self) -> float:
+        """
+        ẋ_e, m/s.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
 class ArmCogGains:
     """
     The arm's COG task (28)-(36) over the virtual second pendulum (arm COG relative to the
@@ -1740,6 +1882,75 @@ class ArmCogGains:
     @workspace_gain.setter
     def workspace_gain(self, arg0: typing.Any) -> None:
         ...
+class ArmCogController:
+    """
+    The arm's COG task (28)-(36) on the virtual second pendulum, with the workspace observer.
+    
+    Parameters
+    ----------
+    gains : ArmCogGains
+    weights : array_like, shape (3,)
+        The diagonal of W (the arm's nominal inertias), kg·m².
+    sample_time : float
+        Ts, s.
+    posture_command : array_like, shape (3,)
+        q_cmd of the null-space term, rad.
+    """
+    def __init__(self, gains: ArmCogGains, weights: numpy.typing.ArrayLike, sample_time: typing.SupportsFloat | typing.SupportsIndex, posture_command: numpy.typing.ArrayLike) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
+        """
+        Start from a measured state.
+        
+        Parameters
+        ----------
+        model : RobotModel
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        """
+    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        One sample.
+        
+        Parameters
+        ----------
+        model : RobotModel
+            The controller's model.
+        q : array_like, shape (5,)
+            rad.
+        dq : array_like, shape (5,)
+            rad/s.
+        cog_command : array_like, shape (2,)
+            Arm COG relative to the shoulder, m.
+        cog_velocity_command : array_like, shape (2,)
+            m/s.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (3,)
+            Arm joint acceleration references, rad/s².
+        """
+    @property
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Arm COG rel. shoulder, (2,) m.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
+    @property
+    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        ẍ' applied, (2,) m/s².
+        """
 class MotionProfile:
     """
     Trapezoidal straight-line motion of the wheel's travel: at rest (balancing) until
@@ -1891,6 +2102,245 @@ class MotionGains:
     @velocity_gain.setter
     def velocity_gain(self, arg0: typing.Any) -> None:
         ...
+class ContactState:
+    """
+    Where the wheel is, as the simulator's floor contact has it: what an environment acts on.
+    Read from the contact (right on a floor profile), with the plant's wheel radius.
+    """
+    @staticmethod
+    def level(wheel_radius: typing.SupportsFloat | typing.SupportsIndex, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_angle_rate: typing.SupportsFloat | typing.SupportsIndex) -> ContactState:
+        """
+        The level floor at wheel angle φ = θw + θ0.
+        
+        Parameters
+        ----------
+        wheel_radius : float
+            R, m.
+        wheel_angle : float
+            φ, rad.
+        wheel_angle_rate : float
+            φ̇, rad/s.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m, the wheel centre's (x, z).
+        """
+    @property
+    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m/s (zero while wedged).
+        """
+    @property
+    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
+        """
+    @property
+    def wedged(self) -> bool:
+        """
+        Whether the wheel sits in a kink.
+        """
+    @property
+    def wheel_radius(self) -> float:
+        """
+        R, m (the plant's).
+        """
+class Environment:
+    """
+    What the world does to the wheel, as parameters: :func:`twowheel.simulate` runs a copy of the
+    environment, so one instance serves any number of runs (also at once) and is never written.
+    Subclass it and define ``wheel_force(time, q, dq, contact)`` (N, +X, called at every
+    integrator stage, so it must depend only on its arguments and on state set in ``sample``);
+    optionally ``sample(time, q, dq, contact)`` (once per controller sample) and ``reset()``.
+    ``contact`` is a :class:`ContactState` (an override of the older ``(time, q, dq)`` form is
+    called without it). A Python subclass is copied for each run (``copy.deepcopy`` of its
+    attributes, or its own ``__deepcopy__``). Switch a force on or off in ``sample``, not by
+    ``time`` in ``wheel_force``: the last stage of the interval before a switch at a sample instant
+    lands on it, or just past it, and the force would leak into that interval (a first-order error
+    in the plant step).
+    """
+    def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def reset(self) -> None:
+        """
+        Called before a run.
+        """
+    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> None:
+        """
+        Called at each controller sample with the true state.
+        
+        Parameters
+        ----------
+        time : float
+            s.
+        q : numpy.ndarray, shape (5,)
+            rad.
+        dq : numpy.ndarray, shape (5,)
+            rad/s.
+        contact : ContactState
+            The wheel as the floor contact has it (axle position and velocity, floor point, R).
+        """
+    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> float:
+        """
+        Horizontal force on the wheel centre.
+        
+        Parameters
+        ----------
+        time : float
+            s.
+        q : numpy.ndarray, shape (5,)
+            rad.
+        dq : numpy.ndarray, shape (5,)
+            rad/s.
+        contact : ContactState
+            The wheel as the floor contact has it at this integrator stage.
+        
+        Returns
+        -------
+        float
+            N, +X.
+        """
+class FreeFloor(Environment):
+    """
+    No environment force: the wheel meets only the floor (the scenario's FloorProfile, flat by default).
+    """
+    def __getstate__(self) -> tuple:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+class ConstantWheelForce(Environment):
+    """
+    A known horizontal force on the wheel over the sample intervals that start in
+    ``[start_time, end_time)``: switched in ``sample``, so ``wheel_force`` ignores its ``time`` and
+    gives what the last ``sample`` switched on (no force before the first; a window holding no
+    sample instant never acts).
+    
+    Parameters
+    ----------
+    force : float
+        N, +X.
+    start_time : float
+        s.
+    end_time : float, optional
+        s (inf by default).
+    """
+    def __getstate__(self) -> tuple[float, float, float]:
+        ...
+    def __init__(self, force: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def force(self) -> float:
+        """
+        N.
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+class SpringDamperContact(Environment):
+    """
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+    front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
+    ``F = −(K_e p + D_e ṗ)``, clipped to push only.
+    
+    Parameters
+    ----------
+    stiffness : float
+        K_e, N/m (Table 5: 6000).
+    damping : float
+        D_e, N·s/m (Table 5: 600).
+    start_time, end_time : float
+        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
+        (switched in ``sample``; ``wheel_force`` ignores its ``time``). Keyword-only unless the
+        deprecated ``radius`` is given.
+    surface : float, optional
+        Surface position, m; by default where the wheel's front is at the first sample at or after
+        ``start_time``.
+    radius : float, optional
+        Deprecated and ignored (DeprecationWarning): the contact uses the plant's wheel radius.
+        The older positional form ``(stiffness, damping, radius, start_time, end_time[, surface])``
+        still works.
+    """
+    @staticmethod
+    def paper_injection(radius: typing.Any = None) -> SpringDamperContact:
+        """
+        The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface where
+        the wheel's front is at 4.5 s.
+        
+        Parameters
+        ----------
+        radius : float, optional
+            Deprecated and ignored (DeprecationWarning): the plant's wheel radius is used.
+        """
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    @typing.overload
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    @typing.overload
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def damping(self) -> float:
+        """
+        N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def placed_surface(self) -> float:
+        """
+        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position as configured, m (NaN: placed at start_time).
+        """
 class Measurement:
     """
     What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
@@ -2122,6 +2572,26 @@ class Controller:
         """
         Ts, s.
         """
+    def signal_names(self) -> list[str]:
+        """
+        The names of the signals the controller logs (none unless overridden), read once per run
+        before ``reset``: they label the result's outputs after the plant's, so each must be a
+        non-empty str, unique, and none of the result's own labels.
+        
+        Returns
+        -------
+        list of str
+        """
+    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The values of the signals after the last ``update``, one per name of ``signal_names()`` (NaN
+        for a value not written). A Python subclass that declares signal names overrides this; the
+        simulator calls it once per sample after ``update``, a second GIL round trip.
+        
+        Returns
+        -------
+        numpy.ndarray, shape (len(signal_names()),)
+        """
     def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         One sample.
@@ -2149,6 +2619,8 @@ class PaperController(Controller):
         ...
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
+    def __repr__(self) -> str:
+        ...
     @property
     def config(self) -> typing.Any:
         """
@@ -2158,173 +2630,6 @@ class PaperController(Controller):
     def nominal_inertias(self) -> tuple[float, float, float, float]:
         """
         Mn per motor in use after reset, kg·m².
-        """
-class Environment:
-    """
-    What the world does to the wheel. Subclass it and define ``wheel_force(time, q, dq)`` (N, +X,
-    called at every integrator stage, so it must depend only on its arguments and on state set in
-    ``sample``); optionally ``sample(time, q, dq)`` (once per controller sample) and ``reset()``.
-    Switch a force on or off in ``sample``, not by ``time`` in ``wheel_force``: the last stage of
-    the interval before a switch at a sample instant lands on it, or just past it, and the force
-    would leak into that interval (a first-order error in the plant step).
-    """
-    def __init__(self) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def reset(self) -> None:
-        """
-        Called before a run.
-        """
-    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
-        """
-        Called at each controller sample with the true state.
-        
-        Parameters
-        ----------
-        time : float
-            s.
-        q : numpy.ndarray, shape (5,)
-            rad.
-        dq : numpy.ndarray, shape (5,)
-            rad/s.
-        """
-    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> float:
-        """
-        Horizontal force on the wheel centre.
-        
-        Parameters
-        ----------
-        time : float
-            s.
-        q : numpy.ndarray, shape (5,)
-            rad.
-        dq : numpy.ndarray, shape (5,)
-            rad/s.
-        
-        Returns
-        -------
-        float
-            N, +X.
-        """
-class FreeFloor(Environment):
-    """
-    A flat floor with nothing on it.
-    """
-    def __getstate__(self) -> tuple:
-        ...
-    def __init__(self) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-class ConstantWheelForce(Environment):
-    """
-    A known horizontal force on the wheel over the sample intervals that start in
-    ``[start_time, end_time)``: switched in ``sample``, so ``wheel_force`` ignores its ``time`` and
-    gives what the last ``sample`` switched on (no force before the first; a window holding no
-    sample instant never acts).
-    
-    Parameters
-    ----------
-    force : float
-        N, +X.
-    start_time : float
-        s.
-    end_time : float, optional
-        s (inf by default).
-    """
-    def __getstate__(self) -> tuple[float, float, float]:
-        ...
-    def __init__(self, force: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def force(self) -> float:
-        """
-        N.
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-class SpringDamperContact(Environment):
-    """
-    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
-    front passes the surface by p > 0, ``F = −(K_e p + D_e ṗ)``, clipped to push only.
-    
-    Parameters
-    ----------
-    stiffness : float
-        K_e, N/m (Table 5: 6000).
-    damping : float
-        D_e, N·s/m (Table 5: 600).
-    radius : float
-        Wheel radius R, m.
-    start_time, end_time : float
-        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s
-        (switched in ``sample``; ``wheel_force`` ignores its ``time``).
-    surface : float, optional
-        Surface position, m; by default where the wheel's front is at the first sample at or after
-        ``start_time``.
-    """
-    @staticmethod
-    def paper_injection(radius: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> SpringDamperContact:
-        """
-        The paper's force injection: Table 5's obstacle, contact from 4.5 s to 5.0 s.
-        
-        Parameters
-        ----------
-        radius : float, optional
-            Wheel radius, m.
-        """
-    def __getstate__(self) -> tuple[float, float, float, float, float, float]:
-        ...
-    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-    @property
-    def damping(self) -> float:
-        """
-        N·s/m.
-        """
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def radius(self) -> float:
-        """
-        m.
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def stiffness(self) -> float:
-        """
-        N/m.
-        """
-    @property
-    def surface(self) -> float:
-        """
-        Surface position in use, m (NaN until placed).
         """
 class PlantParams:
     """
@@ -2523,8 +2828,8 @@ class SensorFault:
         ...
 class SimulationOptions:
     """
-    Duration, RK4 plant step (the sample time must be a whole multiple of it), fall limit, initial
-    state, sensor noise and sensor faults of a run.
+    Duration, largest RK4 plant step (each sample interval takes ceil(Ts / plant_step) equal steps),
+    fall limit, initial state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults')
@@ -2625,57 +2930,14 @@ class SimulationOptions:
         ...
 class SimulationLog:
     """
-    The raw log of a run, sampled at the controller's instants; every array property is a view of
-    the log's memory (no copy; it keeps the log alive). :func:`twowheel.simulate` wraps it in a
-    SimulationResult.
+    The raw log of a run, sampled at the controller's instants, in python-control's orientation:
+    one row per channel. Every array property is a view of the log's memory (no copy; it keeps the
+    log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
     """
+    input_labels: typing.ClassVar[list] = ['current_wheel', 'current_arm_1', 'current_arm_2', 'current_arm_3']
+    state_labels: typing.ClassVar[list] = ['theta_w', 'theta_0', 'theta_1', 'theta_2', 'theta_3', 'dtheta_w', 'dtheta_0', 'dtheta_1', 'dtheta_2', 'dtheta_3']
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
-    @property
-    def arm_cog(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m, true arm COG relative to the shoulder.
-        """
-    @property
-    def body_angle_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) rad.
-        """
-    @property
-    def cog(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m, true COG relative to the axle.
-        """
-    @property
-    def cog_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m (arm COG rel. shoulder).
-        """
-    @property
-    def compliance_position(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
-        """
-    @property
-    def currents(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,4) A.
-        """
-    @property
-    def disturbance_estimates(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,4) N·m.
-        """
-    @property
-    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,5) rad/s, true.
-        """
-    @property
-    def environment_force_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N, F_env (force on the environment).
-        """
     @property
     def fall_time(self) -> float:
         """
@@ -2685,26 +2947,6 @@ class SimulationLog:
     def fell(self) -> bool:
         """
         Whether |θ0| passed the fall angle.
-        """
-    @property
-    def floor_axle_torque(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N·m, the floor's torque on the wheel about the axle.
-        """
-    @property
-    def floor_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) N, the floor's reaction on the wheel, (x, z).
-        """
-    @property
-    def floor_normal_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N.
-        """
-    @property
-    def floor_tangential_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N.
         """
     @property
     def impact_count(self) -> int:
@@ -2717,6 +2959,11 @@ class SimulationLog:
         J, kinetic energy removed by the impacts.
         """
     @property
+    def inputs(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4, n) the current references, A, labelled by input_labels.
+        """
+    @property
     def left_floor(self) -> bool:
         """
         Whether the floor's normal force went negative (the run ends there).
@@ -2727,29 +2974,14 @@ class SimulationLog:
         s, NaN if it did not.
         """
     @property
-    def measured_dq(self) -> numpy.typing.NDArray[numpy.float64]:
+    def output_labels(self) -> list[str]:
         """
-        (n,5) rad/s, as the controller saw it.
-        """
-    @property
-    def measured_q(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,5) rad, as the controller saw it.
+        list of str, one per row of outputs.
         """
     @property
-    def motor_torques(self) -> numpy.typing.NDArray[numpy.float64]:
+    def outputs(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (n,4) N·m.
-        """
-    @property
-    def pendulum_angle(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) rad.
-        """
-    @property
-    def pendulum_length(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
+        (m, n) the plant's outputs then the controller's signals, labelled by output_labels.
         """
     @property
     def plant_step(self) -> float:
@@ -2757,260 +2989,32 @@ class SimulationLog:
         s, the RK4 step taken.
         """
     @property
-    def q(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,5) rad, true.
-        """
-    @property
-    def reaction_torque_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N·m.
-        """
-    @property
-    def reference_position(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
-        """
-    @property
-    def reference_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m/s.
-        """
-    @property
     def sample_time(self) -> float:
         """
         s.
+        """
+    @property
+    def signal_names(self) -> list[str]:
+        """
+        list of str, the controller's signals (the last rows of outputs).
+        """
+    @property
+    def states(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (10, n) the true q (rad) then dq (rad/s), labelled by state_labels.
         """
     @property
     def time(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (n,) s.
         """
-    @property
-    def wedged(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) 1 where the wheel sits in a kink (against a step), else 0.
-        """
-    @property
-    def wheel_acceleration_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) rad/s².
-        """
-    @property
-    def wheel_acceleration_reference(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m/s².
-        """
-    @property
-    def wheel_centre(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,2) m, the axle's (x, z).
-        """
-    @property
-    def wheel_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) N, the true force on the wheel.
-        """
-    @property
-    def wheel_position_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m.
-        """
-    @property
-    def wheel_velocity_command(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (n,) m/s.
-        """
-class BalanceController:
-    """
-    The balance law (15) and the command integration (18)-(19), one sample per update.
-    
-    Parameters
-    ----------
-    gains : BalanceGains
-    sample_time : float
-        Ts, s.
-    """
-    def __init__(self, gains: BalanceGains, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def reset(self, wheel_angle: typing.SupportsFloat | typing.SupportsIndex, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Start the integrated command at the wheel's measured angle and rate.
-        
-        Parameters
-        ----------
-        wheel_angle : float
-            rad (absolute).
-        wheel_rate : float
-            rad/s.
-        """
-    def update(self, body_angle: typing.SupportsFloat | typing.SupportsIndex, body_rate: typing.SupportsFloat | typing.SupportsIndex, angle_command: typing.SupportsFloat | typing.SupportsIndex, rate_command: typing.SupportsFloat | typing.SupportsIndex, interaction: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        """
-        One sample of (15).
-        
-        Parameters
-        ----------
-        body_angle : float
-            θ0, rad.
-        body_rate : float
-            θ̇0, rad/s.
-        angle_command : float
-            θ0_cmd, rad.
-        rate_command : float
-            θ̇0_cmd, rad/s.
-        interaction : float, optional
-            M1 l_d θ̈_d / ((m0 + M1) R), rad/s².
-        
-        Returns
-        -------
-        float
-            θ̈w_cmd (absolute wheel angle), rad/s².
-        """
-    @property
-    def acceleration_command(self) -> float:
-        """
-        rad/s².
-        """
-    @property
-    def angle_command(self) -> float:
-        """
-        rad.
-        """
-    @property
-    def gains(self) -> BalanceGains:
-        """
-        BalanceGains.
-        """
-    @property
-    def rate_command(self) -> float:
-        """
-        rad/s.
-        """
-class CompliantWheelController:
-    """
-    The wheel's position PD (22) with the compliance filter (24), i.e. (25), one sample per update.
-    
-    Parameters
-    ----------
-    gains : WheelGains
-    compliance : ComplianceParams
-    sample_time : float
-        Ts, s.
-    """
-    def __init__(self, gains: WheelGains, compliance: ComplianceParams, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def reset(self) -> None:
-        """
-        Zero the compliance filter.
-        """
-    def update(self, position_command: typing.SupportsFloat | typing.SupportsIndex, velocity_command: typing.SupportsFloat | typing.SupportsIndex, acceleration_command: typing.SupportsFloat | typing.SupportsIndex, position: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, environment_force: typing.SupportsFloat | typing.SupportsIndex) -> float:
-        """
-        One sample of (25).
-        
-        Parameters
-        ----------
-        position_command : float
-            x_cmd, m.
-        velocity_command : float
-            ẋ_cmd, m/s.
-        acceleration_command : float
-            ẍ_cmd, m/s² (fed forward if the gains say so).
-        position : float
-            x, m.
-        velocity : float
-            ẋ, m/s.
-        environment_force : float
-            F_env, N (the force on the environment).
-        
-        Returns
-        -------
-        float
-            ẍ_ref, m/s².
-        """
-    @property
-    def compliance_acceleration(self) -> float:
-        """
-        ẍ_e, m/s².
-        """
-    @property
-    def compliance_position(self) -> float:
-        """
-        x_e, m.
-        """
-    @property
-    def compliance_velocity(self) -> float:
-        """
-        ẋ_e, m/s.
-        """
-class ArmCogController:
-    """
-    The arm's COG task (28)-(36) on the virtual second pendulum, with the workspace observer.
-    
-    Parameters
-    ----------
-    gains : ArmCogGains
-    weights : array_like, shape (3,)
-        The diagonal of W (the arm's nominal inertias), kg·m².
-    sample_time : float
-        Ts, s.
-    posture_command : array_like, shape (3,)
-        q_cmd of the null-space term, rad.
-    """
-    def __init__(self, gains: ArmCogGains, weights: numpy.typing.ArrayLike, sample_time: typing.SupportsFloat | typing.SupportsIndex, posture_command: numpy.typing.ArrayLike) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def reset(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> None:
-        """
-        Start from a measured state.
-        
-        Parameters
-        ----------
-        model : RobotModel
-        q : array_like, shape (5,)
-            rad.
-        dq : array_like, shape (5,)
-            rad/s.
-        """
-    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        One sample.
-        
-        Parameters
-        ----------
-        model : RobotModel
-            The controller's model.
-        q : array_like, shape (5,)
-            rad.
-        dq : array_like, shape (5,)
-            rad/s.
-        cog_command : array_like, shape (2,)
-            Arm COG relative to the shoulder, m.
-        cog_velocity_command : array_like, shape (2,)
-            m/s.
-        
-        Returns
-        -------
-        numpy.ndarray, shape (3,)
-            Arm joint acceleration references, rad/s².
-        """
-    @property
-    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        Arm COG rel. shoulder, (2,) m.
-        """
-    @property
-    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        ẍ' applied, (2,) m/s².
-        """
 def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
+    
+    The run copies the plant, the options, the floor, the environment and a PaperController before
+    it releases the GIL; a Python controller or environment is called in place (``twowheel.simulate``
+    gives each run a copy of it).
     
     Parameters
     ----------
@@ -3147,5 +3151,11 @@ def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typ
     Returns
     -------
     numpy.ndarray, shape (3, 2)
+    
+    Raises
+    ------
+    ValueError
+        If ``jacobian`` or ``weights`` is not finite, a weight is not > 0, or ``jacobian`` has
+        rank < 2.
     """
 __version__: str = '0.1.0'

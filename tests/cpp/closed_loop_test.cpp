@@ -362,3 +362,46 @@ TEST(Simulator, ALevelStretchOfAProfileGivesTheFlatFloorsRun) {
 
 }  // namespace
 }  // namespace twowheel
+
+namespace twowheel {
+namespace {
+
+// A run's log and its steps are checked before they are taken: 1e5 s at 1 ms would log 57 GB,
+// and a 1 ns plant step would take 1e10 RK4 steps (about three hours), each refused naming the
+// option to change and what it would have cost.
+TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
+  const PlantParams plant = PlantParams::paper();
+  PaperControllerConfig config;
+  config.model = plant.robot;
+  SimulationOptions options;
+  options.duration = 1e5;
+  PaperController controller(config);
+  try {
+    simulate(plant, controller, FreeFloor(), options);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 57 values"),
+              std::string::npos) << message;
+    EXPECT_NE(message.find("45.6 GB, more than the 4 GB a run may log"), std::string::npos) << message;
+  }
+  options.duration = 10.0;
+  options.plant_step = 1e-9;
+  try {
+    simulate(plant, controller, FreeFloor(), options);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("plant_step = 1e-09 s over duration = 10 s takes 1.0001e+10 RK4 steps"),
+              std::string::npos) << message;
+  }
+  // Just inside both bounds the check lets the run through (it ends at the first sample: the
+  // robot starts past a tiny fall angle).
+  options.plant_step = 1e-3;
+  options.duration = 3000.0;
+  options.fall_angle = 1e-3;
+  EXPECT_TRUE(simulate(plant, controller, FreeFloor(), options).fell);
+}
+
+}  // namespace
+}  // namespace twowheel

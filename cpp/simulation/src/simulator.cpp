@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "twowheel/core/errors.hpp"
 #include "twowheel/terrain/floor_contact.hpp"
@@ -55,6 +56,30 @@ void SimulationOptions::validate(double sample_time) const {
 }
 
 namespace {
+
+// Resources a run will take, checked before it takes them: the log's bytes (samples × channels
+// doubles) and the RK4 steps (samples × steps per sample), each against a stated bound, the
+// message naming the option to change and what the run would have needed.
+void check_run_size(const SimulationOptions& options, double sample_time, long samples,
+                    long substeps, long channels) {
+  const double bytes = static_cast<double>(samples) * static_cast<double>(channels) * 8.0;
+  if (bytes > SimulationOptions::kMaxLogBytes) {
+    throw std::invalid_argument(
+        "duration = " + format_value(options.duration) + " s at sample_time = " +
+        format_value(sample_time) + " s logs " + std::to_string(samples) + " samples of " +
+        std::to_string(channels) + " values, " + format_value(std::round(bytes / 1e8) / 10.0) +
+        " GB, more than the " + format_value(SimulationOptions::kMaxLogBytes / 1e9) +
+        " GB a run may log: shorten duration or split the run");
+  }
+  const double steps = static_cast<double>(samples) * static_cast<double>(substeps);
+  if (steps > SimulationOptions::kMaxPlantSteps) {
+    throw std::invalid_argument(
+        "plant_step = " + format_value(options.plant_step) + " s over duration = " +
+        format_value(options.duration) + " s takes " + format_value(steps) +
+        " RK4 steps, more than the " + format_value(SimulationOptions::kMaxPlantSteps) +
+        " a run may take (about 20 min at 1 µs a step): raise plant_step or shorten duration");
+  }
+}
 
 // The wheel as the floor contact has it at (q, q̇): the centre path's point (the kink's while
 // wedged), its velocity from the path's tangent, and the touching point R below along the normal.
@@ -147,7 +172,10 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
   const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
 
-  SimulationLog log(samples, controller.signal_names());
+  std::vector<std::string> signal_names = controller.signal_names();
+  check_run_size(options, ts, samples, substeps,
+                 SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
+  SimulationLog log(samples, std::move(signal_names));
   log.sample_time = ts;
   log.plant_step = h;
 
