@@ -48,16 +48,23 @@ py::array_t<double> log_view(const py::object& owner, const SimulationLog::Table
 class PyController : public Controller, public py::trampoline_self_life_support {
  public:
   double sample_time() const override {
-    PYBIND11_OVERRIDE_PURE(double, Controller, sample_time, );
+    py::gil_scoped_acquire gil;
+    py::object value = required("sample_time", "sample_time()")();
+    if (py::isinstance<py::bool_>(value) ||
+        !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value))) {
+      throw py::type_error("sample_time() must return a number (s), got " +
+                           std::string(py::str(py::type::handle_of(value).attr("__name__"))) + " " +
+                           std::string(py::repr(value)));
+    }
+    return value.cast<double>();
   }
   void reset(const Measurement& measurement) override {
-    PYBIND11_OVERRIDE_PURE(void, Controller, reset, measurement);
+    py::gil_scoped_acquire gil;
+    required("reset", "reset(measurement)")(measurement);
   }
   Vector4 update(const Measurement& measurement) override {
     py::gil_scoped_acquire gil;
-    py::function override = py::get_override(static_cast<const Controller*>(this), "update");
-    if (!override) throw py::type_error("Controller subclasses must define update(measurement)");
-    py::object currents = override(measurement);
+    py::object currents = required("update", "update(measurement)")(measurement);
     return to_vector(currents, "the currents returned by update", 4);
   }
   // Named signals: signal_names() once per run, signals() once per sample after update().
@@ -84,6 +91,20 @@ class PyController : public Controller, public py::trampoline_self_life_support 
     }
     return result;
   }
+
+ private:
+  // The subclass's method, or a TypeError naming it: a missing method is the subclass's
+  // mistake, not a call of a pure virtual function. Called with the GIL held.
+  py::function required(const char* name, const char* signature) const {
+    py::function override = py::get_override(static_cast<const Controller*>(this), name);
+    if (!override) {
+      throw py::type_error(std::string("Controller subclasses must define ") + signature +
+                           " (sample_time(), reset(measurement) and update(measurement))");
+    }
+    return override;
+  }
+
+ public:
   void write_signals(SignalValues values) const override {
     py::gil_scoped_acquire gil;
     py::function override = py::get_override(static_cast<const Controller*>(this), "signals");

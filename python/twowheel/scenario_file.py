@@ -53,6 +53,7 @@ from pathlib import Path
 from typing import Any
 
 from . import _core
+from ._files import unreadable_reason
 from .simulation import Scenario, paper_scenario
 
 if sys.version_info >= (3, 11):
@@ -66,6 +67,10 @@ MOTORS = ("wheel", "arm1", "arm2", "arm3")
 class ScenarioFileError(ValueError):
     """A scenario file that cannot be read; the message names the file, line and key."""
 
+
+# The largest scenario file read, bytes: a scenario is a page of TOML; a floor of 1e5 features
+# written out is about 10 MB.
+MAX_FILE_BYTES = 64 << 20
 
 #: The top-level keys of a scenario file, one loader function each.
 SECTIONS = ("name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise",
@@ -221,6 +226,9 @@ def load_scenario(path: str | Path) -> Scenario:
 
 def _read(path: Path) -> tuple[_Reader, dict]:
     """The file's text parsed as TOML, with only the known sections."""
+    reason = unreadable_reason(path, MAX_FILE_BYTES)
+    if reason is not None:
+        raise ScenarioFileError(f"{path}: {reason}")
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
@@ -232,6 +240,9 @@ def _read(path: Path) -> tuple[_Reader, dict]:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise ScenarioFileError(f"{path}: not valid TOML: {error}") from None
+    except RecursionError:
+        # tomllib parses nested arrays and tables recursively: thousands deep exhaust the stack.
+        raise ScenarioFileError(f"{path}: not a scenario file: arrays or tables nested too deeply") from None
     reader = _Reader(path, text)
     for key in data:
         if key not in SECTIONS:

@@ -109,6 +109,6 @@ def test_errors_name_the_file_line_and_key(tmp_path, text, message):
 
 
 def test_a_missing_file_is_named(tmp_path):
-    with pytest.raises(tw.ScenarioFileError, match=r"nowhere.toml: cannot read the scenario file"):
+    with pytest.raises(tw.ScenarioFileError, match=r"nowhere.toml: no such file"):
         tw.load_scenario(tmp_path / "nowhere.toml")
     assert issubclass(tw.ScenarioFileError, ValueError)

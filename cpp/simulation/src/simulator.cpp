@@ -140,9 +140,14 @@ Vector4 controller_step(Controller& controller, const Measurement& m, bool first
 // The plant over controller interval k, [t, t + ts] (s), in `substeps` RK4 steps, the first
 // from `start` (what sample k computed at t). A non-finite state is a SimulationError naming
 // the entry, the step and the interval.
+// Rates no robot of this kind reaches (an axle at 1 km/s, a link at 1e4 rad/s, ~95,000 rpm):
+// a state beyond them is a diverged integration, not physics.
+constexpr double kMaxAxleSpeed = 1e3;  // m/s
+constexpr double kMaxLinkRate = 1e4;   // rad/s
+
 void advance_interval(FloorContact& contact, FloorContact::State& x, double t, double ts,
                       long substeps, const FloorContact::Forces& forces,
-                      const FloorContact::StepStart& start, long k) {
+                      const FloorContact::StepStart& start, long k, double wheel_radius) {
   const double h = ts / static_cast<double>(substeps);
   for (long i = 0; i < substeps; ++i) {
     contact.step(t + static_cast<double>(i) * h, x, h, forces, i == 0 ? &start : nullptr);
@@ -153,6 +158,24 @@ void advance_interval(FloorContact& contact, FloorContact::State& x, double t, d
                             format_value(x[i]) + " during step " + std::to_string(k) +
                             " (t = " + format_value(t) + " s to " + format_value(t + ts) +
                             " s)");
+    }
+  }
+  // Finite but beyond what any robot of these parameters does: the integration diverged (a
+  // plant step too large for the parameters), which must not be reported as a fall.
+  const double axle_speed = std::abs(wheel_radius * (x[5 + kWheel] + x[5 + kBody]));
+  const auto diverged = [&](const std::string& signal, double value, double bound,
+                            const char* unit) {
+    throw SimulationError("plant state " + signal + " = " + format_value(value) + " " + unit +
+                          " during step " + std::to_string(k) + " (t = " + format_value(t) +
+                          " s to " + format_value(t + ts) + " s) is beyond " +
+                          format_value(bound) + " " + unit +
+                          ": the integration diverged (plant_step = " + format_value(h) +
+                          " s too large for these parameters?)");
+  };
+  if (axle_speed > kMaxAxleSpeed) diverged("axle speed", axle_speed, kMaxAxleSpeed, "m/s");
+  for (int i = kBody; i < 5; ++i) {
+    if (std::abs(x[5 + i]) > kMaxLinkRate) {
+      diverged(state_entry_name(5 + i), x[5 + i], kMaxLinkRate, "rad/s");
     }
   }
 }
@@ -199,6 +222,11 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
     force = environment.wheel_force(t, q, dq, contact_state(contact, wheel_radius, q, dq));
+    if (!std::isfinite(force)) {
+      // The environment failed, at the first sample as at any other: a failure of the run.
+      throw SimulationError("environment returned wheel_force = " + format_value(force) +
+                            " at t = " + format_value(t) + " s");
+    }
   };
 
   // The last sample's kinematics computed by sin and cos: later samples within a series step
@@ -254,7 +282,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     }
     if (k + 1 == samples) break;
     if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
-    advance_interval(contact, x, t, ts, substeps, forces, start, k);
+    advance_interval(contact, x, t, ts, substeps, forces, start, k, wheel_radius);
   }
   if (progress) progress(logged, samples);
   log.impact_count = contact.impact_count();
