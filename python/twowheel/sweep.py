@@ -241,7 +241,8 @@ def run_one(scenario: Scenario, keep_result: bool = False):
     """Simulate one scenario: (summary dict, the SimulationResult or None).
 
     A module-level function, so that process pools and Dask workers can unpickle it. A
-    SimulationError or ValueError of the run is caught and reported in the ``error`` entry.
+    SimulationError, ValueError or MemoryError of the run is caught and reported in the
+    ``error`` entry: one run that fails never costs the other rows.
     """
     from ._core import SimulationError
 
@@ -256,7 +257,7 @@ def run_one(scenario: Scenario, keep_result: bool = False):
         pass
     try:
         result = simulate(scenario)
-    except (SimulationError, ValueError) as exc:
+    except (SimulationError, ValueError, MemoryError) as exc:
         summary = _failed_summary()
         summary["error"] = f"{type(exc).__name__}: {exc}"
         summary["wall_time"] = time.perf_counter() - start

@@ -94,6 +94,15 @@ def test_a_failing_run_is_reported_not_raised():
     assert math.isnan(table["duration"][1])
 
 
+def test_a_run_too_large_to_log_is_a_row_with_its_error_and_the_others_are_kept():
+    huge = short_paper()
+    huge.options.duration = 1e5  # would log 45.6 GB: refused before anything is allocated
+    table = tw.run_sweep([short_paper(), huge, short_paper()], progress=False, workers=1)
+    assert list(table["outcome"]) == ["completed", "error", "completed"]
+    assert table["error"][1].startswith("ValueError: duration = 1e+05 s") and "GB" in table["error"][1]
+    assert table["duration"][0] == table["duration"][2] > 0
+
+
 def test_sweep_rejects_a_single_scenario_and_workers_with_an_executor():
     with pytest.raises(TypeError):
         tw.run_sweep(short_paper(), progress=False)
