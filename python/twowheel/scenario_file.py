@@ -398,12 +398,48 @@ def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
             floor = _core.FloorProfile(list(floor.features) + [dict(feature)])
         except (TypeError, ValueError) as error:
             message = error.args[0] if error.args else str(error)
-            named = re.search(r"key '(\w+)'|missing '(\w+)'|^(\w+) (?:height|length|start)", message)
-            key = next((g for g in named.groups() if g), None) if named else None
+            key = _offending_floor_key(floor, feature)
             line = _line_in_array_table(reader, "floor", index, key)
             where = f"{reader.path}, line {line}" if line else str(reader.path)
             raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
     return floor
+
+
+def _good_feature(kind: str, start: float) -> dict | None:
+    """A feature of `kind` that fits at `start` (m), as the profile itself writes it (its keys
+    come from the C++ side), or None for an unknown kind."""
+    build = {
+        "step": lambda f: f.add_step(start, 0.01),
+        "ramp": lambda f: f.add_ramp(start, 1.0, 0.05),
+        "bump": lambda f: f.add_bump(start, 0.6, 0.02),
+        "roughness": lambda f: f.add_roughness(start, 1.0, 0.003, 0.05, 1),
+    }.get(kind)
+    return None if build is None else dict(build(_core.FloorProfile()).features[0])
+
+
+def _offending_floor_key(floor: _core.FloorProfile, feature: dict) -> str | None:
+    """The key of `feature` that the profile rejected, found without reading the message: a
+    missing or unknown key, else the one key whose value, replaced by a good one, makes the
+    feature fit after `floor`. None where no single key is to blame."""
+    start = floor.end + 1.0 if math.isfinite(floor.end) else 0.0
+    good = _good_feature(feature.get("kind"), start) if isinstance(feature.get("kind"), str) else None
+    if good is None:
+        return "kind"
+    missing = [key for key in good if key not in feature]
+    if missing:
+        return missing[0]
+    unknown = [key for key in feature if key not in good]
+    if unknown:
+        return unknown[0]
+    for key in good:
+        if key == "kind":
+            continue
+        try:
+            _core.FloorProfile(list(floor.features) + [{**feature, key: good[key]}])
+        except (TypeError, ValueError):
+            continue
+        return key
+    return None
 
 
 def _sensor_faults(reader: _Reader, value: Any) -> list:

@@ -3,6 +3,7 @@ the line and the key."""
 
 from pathlib import Path
 
+import re
 import numpy as np
 import pytest
 
@@ -112,3 +113,26 @@ def test_a_missing_file_is_named(tmp_path):
     with pytest.raises(tw.ScenarioFileError, match=r"nowhere.toml: no such file"):
         tw.load_scenario(tmp_path / "nowhere.toml")
     assert issubclass(tw.ScenarioFileError, ValueError)
+
+
+@pytest.mark.parametrize(
+    ("feature", "key", "line"),
+    [
+        ('kind = "step"\nstart = nan\nheight = 0.02', "floor[0].start", 3),
+        ('kind = "step"\nstart = 1.0', "floor[0].height", 1),
+        ('kind = "step"\nstart = 1.0\nheight = "a"', "floor[0].height", 4),
+        ('kind = "ramp"\nstart = 1.0\nlength = -1.0\nrise = 0.1', "floor[0].length", 4),
+        ('kind = "bump"\nstart = 1.0\nwidth = 0.6\nheight = 0.5', "floor[0].height", 5),
+        ('kind = "step"\nstart = 1.0\nheight = 0.1\nextra = 1', "floor[0].extra", 5),
+        ('kind = "hill"\nstart = 1.0', "floor[0].kind", 2),
+        ('kind = "step"\nstart = 0.5\nheight = 0.01\n\n[[floor]]\nkind = "step"\nstart = 0.4\nheight = 0.01',
+         "floor[1].start", 8),
+    ],
+)
+def test_a_bad_floor_feature_is_named_by_its_key_and_line(tmp_path, feature, key, line):
+    # The key is found by trying the feature with each value replaced by a good one, not by
+    # reading the C++ message.
+    path = tmp_path / "floor.toml"
+    path.write_text(f"[[floor]]\n{feature}\n")
+    with pytest.raises(tw.ScenarioFileError, match=rf"floor.toml, line {line}: {re.escape(key)}: "):
+        tw.load_scenario(path)
