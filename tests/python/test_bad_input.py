@@ -213,7 +213,7 @@ CASES = [
     # Environments
     pytest.param(lambda: tw.ConstantWheelForce(nan, 0.0), ValueError, ["force", "got nan"], id="ConstantWheelForce.force=nan"),
     pytest.param(lambda: tw.ConstantWheelForce(1.0, 2.0, 1.0), ValueError, ["end_time", "start_time = 2, end_time = 1"], id="ConstantWheelForce.end<start"),
-    pytest.param(lambda: tw.SpringDamperContact(-1.0, 600.0, 0.2, 4.5, 5.0), ValueError, ["stiffness", "got -1"], id="SpringDamperContact.stiffness<0"),
+    pytest.param(lambda: tw.SpringDamperContact(-1.0, 600.0, start_time=4.5, end_time=5.0), ValueError, ["stiffness", "got -1"], id="SpringDamperContact.stiffness<0"),
     pytest.param(lambda: tw.SpringDamperContact(6000.0, 600.0, 0.0, 4.5, 5.0), ValueError, ["radius", "got 0"], id="SpringDamperContact.radius=0"),
     pytest.param(lambda: tw.SpringDamperContact(-1.0, 600.0, start_time=4.5, end_time=5.0), ValueError, ["stiffness", "got -1"], id="SpringDamperContact.stiffness=-1"),
     pytest.param(lambda: tw.SpringDamperContact.paper_injection(nan), ValueError, ["radius", "got nan"], id="paper_injection.radius=nan"),

@@ -119,7 +119,7 @@ def test_the_python_contact_on_the_contact_state_equals_the_cpp_one():
                          ids=["PaperController", "python"])
 def test_a_sweep_of_one_shared_controller_instance_gives_identical_rows(controller):
     scenario = short_paper(2.0).replace(controller=controller())
-    table = tw.sweep([scenario] * 6, workers=2, progress=False)
+    table = tw.run_sweep([scenario] * 6, workers=2, progress=False)
     columns = [c for c in table.columns if c not in ("wall_time", "name")]
     assert table["error"].isna().all(), table["error"].tolist()
     for i in range(1, 6):
@@ -190,7 +190,7 @@ def test_a_copyable_python_environment_with_its_own_deepcopy_is_copied_by_it():
 def test_the_contact_acts_with_the_plants_wheel_radius_across_a_grid():
     from twowheel.sweep import grid  # the module's grid (tw.sweep is the function)
 
-    runs = tw.sweep(grid(short_paper(), {"plant.robot.wheel_radius": [0.2, 0.25]}), progress=False,
+    runs = tw.run_sweep(grid(short_paper(), {"plant.robot.wheel_radius": [0.2, 0.25]}), progress=False,
                     keep_results=True)
     for radius, result in zip((0.2, 0.25), runs["result"]):
         window = (result.time >= 4.5) & (result.time < 5.0)
