@@ -83,9 +83,12 @@ TARGETS = {
     "real_time_1000x": "10 s paper scenario at >= 1000x real time on one core",
     "vs_solve_ivp_50x": "10 s paper scenario >= 50x faster than NumPy + solve_ivp",
     "sweep_two_threads_1_7x": "run_sweep on 2 threads >= 1.7x faster than on 1 worker (needs 2 cores)",
+    "interrupt_within_0_2s": "Ctrl-C stops simulate and run_sweep within 0.2 s in every mode (worst, s)",
 }
 DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0,
-                      "sweep_two_threads_1_7x": 1.7}
+                      "sweep_two_threads_1_7x": 1.7, "interrupt_within_0_2s": 0.2}
+#: Targets whose value must be at most the threshold (the others: at least).
+AT_MOST = {"interrupt_within_0_2s"}
 
 #: The sweep rows: runs of this many simulated seconds. A 5 s run is ~5 ms of C++ with the GIL
 #: released at the default 1 ms plant step, and the Python around each run, which holds the GIL,
@@ -270,6 +273,17 @@ def measure(quick: bool, kernels_benchmark):
                      "real_time_factor": None, "note": ""})
         rows.append({"name": "twowheel: run_sweep, 2 threads", "seconds": two, "per": per,
                      "real_time_factor": None, "note": f"speed-up {one / two:.2f}"})
+    # Ctrl-C: the delay from SIGINT to KeyboardInterrupt, each mode in a subprocess whose run
+    # would take minutes (tests/python/interrupt_child.py; the test suite checks only that the
+    # interrupt comes long before the run's end).
+    sys.path.insert(0, str(ROOT / "tests" / "python"))
+    import interrupt_child
+
+    for mode in ("cpp", "sweep") if quick else interrupt_child.MODES:
+        delay, answer = interrupt_child.measure(mode)
+        rows.append({"name": f"twowheel: Ctrl-C to KeyboardInterrupt, {mode}", "seconds": delay,
+                     "per": "interrupt", "real_time_factor": None,
+                     "note": "" if answer.startswith("interrupted") else f"answer {answer!r}"})
     return rows
 
 
@@ -294,14 +308,20 @@ def evaluate_targets(rows, thresholds, margin):
         "real_time_1000x": package["real_time_factor"],
         "vs_solve_ivp_50x": ivp_row["ratio"],
         "sweep_two_threads_1_7x": None if one is None or two is None else one["seconds"] / two["seconds"],
+        "interrupt_within_0_2s": max((r["seconds"] if not r["note"] else math.inf)
+                                     for r in rows if r["per"] == "interrupt"),
     }
     # Targets that cannot apply on this machine: not measured, and not a miss.
     not_applicable = {"sweep_two_threads_1_7x": "needs 2 cores"} if values["sweep_two_threads_1_7x"] is None else {}
     results = {}
     for name, threshold in thresholds.items():
         value = values[name]
-        met = value is not None and value >= threshold
-        within_noise = value is not None and value >= threshold / (1.0 + margin)
+        if name in AT_MOST:
+            met = value is not None and value <= threshold
+            within_noise = value is not None and value <= threshold * (1.0 + margin)
+        else:
+            met = value is not None and value >= threshold
+            within_noise = value is not None and value >= threshold / (1.0 + margin)
         results[name] = {"description": TARGETS[name], "value": value, "threshold": threshold,
                          "met": met, "passed_with_margin": within_noise or name in not_applicable,
                          "not_applicable": not_applicable.get(name)}
@@ -338,7 +358,7 @@ def print_table(rows, targets, machine, quick):
         value = "n/a" if t["value"] is None else f"{t['value']:.3g}"
         status = ("met" if t["met"] else f"not applicable ({t['not_applicable']})" if t["not_applicable"]
                   else "within noise margin" if t["passed_with_margin"] else "MISSED")
-        print(f"target {name}: {value} vs >= {t['threshold']:g} -> {status}  ({t['description']})")
+        print(f"target {name}: {value} vs {'<=' if name in AT_MOST else '>='} {t['threshold']:g} -> {status}  ({t['description']})")
 
 
 def main(argv=None):

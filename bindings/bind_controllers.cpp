@@ -175,7 +175,10 @@ wheel_rate : float
                              "rad/s².")
       .def_property_readonly("rate_command", &BalanceController::rate_command, "rad/s.")
       .def_property_readonly("angle_command", &BalanceController::angle_command, "rad.")
-      .def_property_readonly("gains", &BalanceController::gains, "BalanceGains.")
+      .def_property_readonly(
+          "gains", [](const BalanceController& self) { return frozen_copy(self.gains()); },
+          "BalanceGains, read-only (the controller was designed on them: build a new one to "
+          "change them).")
       .def_property_readonly("sample_time", &BalanceController::sample_time, "Ts, s.")
       .def("__repr__", [](const BalanceController& self) {
         return "BalanceController(gains=" + repr_of(self.gains()) +

@@ -18,6 +18,7 @@
 #include "struct_binder.hpp"
 #include "twowheel/control/paper_controller.hpp"
 #include "twowheel/model/robot_model.hpp"
+#include "twowheel/simulation/cancel_token.hpp"
 #include "twowheel/simulation/simulator.hpp"
 
 namespace twowheel::bindings {
@@ -116,6 +117,24 @@ class PyController : public Controller, public py::trampoline_self_life_support 
   }
 };
 
+py::object copy_of_paper_controller(const py::object& self) {
+  const py::handle exact = py::type::of<PaperController>();
+  if (!py::type::handle_of(self).is(exact)) {
+    throw py::type_error(detail::type_name(self) +
+                         " subclasses PaperController: define its own __copy__ and "
+                         "__deepcopy__ (the C++ part alone would lose the subclass)");
+  }
+  return py::cast(PaperController(self.cast<const PaperController&>()));
+}
+
+// A measurement is what was sensed: its arrays are copies that refuse writes, rather than
+// copies whose writes would silently reach nothing.
+py::array_t<double> read_only_copy(const Vector5& values) {
+  py::array_t<double> array(5, values.data());
+  array.attr("setflags")(py::arg("write") = false);
+  return array;
+}
+
 void bind_controllers(py::module_& m) {
   py::class_<Measurement>(m, "Measurement", R"doc(
 What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
@@ -127,9 +146,11 @@ robot's sensors (with the scenario's noise), never the plant's true state.
            py::arg("time"), py::arg("q"), py::arg("dq"))
       .def_readonly("time", &Measurement::time, "s.")
       .def_property_readonly(
-          "q", [](const Measurement& self) { return Vector5(self.q); }, "(5,) rad.")
+          "q", [](const Measurement& self) { return read_only_copy(self.q); },
+          "(5,) rad, a read-only array.")
       .def_property_readonly(
-          "dq", [](const Measurement& self) { return Vector5(self.dq); }, "(5,) rad/s.");
+          "dq", [](const Measurement& self) { return read_only_copy(self.dq); },
+          "(5,) rad/s, a read-only array.");
 
   StructBinder<PaperControllerConfig> config(m, "PaperControllerConfig", R"doc(
 Everything the paper's controller is configured by; defaults are Tables 5-7 where the paper
@@ -234,6 +255,13 @@ config : PaperControllerConfig, optional
       .def_property_readonly(
           "config", [](const PaperController& self) { return frozen_copy(self.config()); },
           "A read-only copy of the configuration (writes raise AttributeError).")
+      // A copy carries the whole run state (observers, filters, the motion reference), so a
+      // Python controller may hold one and still be copied for each run. A Python subclass has
+      // state of its own, which only it knows how to copy.
+      .def("__copy__", [](const py::object& self) { return copy_of_paper_controller(self); })
+      .def("__deepcopy__", [](const py::object& self, const py::dict&) {
+        return copy_of_paper_controller(self);
+      }, py::arg("memo"))
       .def_property_readonly(
           "nominal_inertias",
           [](const PaperController& self) {
@@ -381,13 +409,32 @@ log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
   log.def_readonly("sample_time", &SimulationLog::sample_time, "s.");
   log.def_readonly("plant_step", &SimulationLog::plant_step, "s, the RK4 step taken.");
 
+  py::class_<CancelToken>(m, "CancelToken", R"doc(
+Stops the runs it is given, from any thread: ``token.cancel()`` ends each within about a
+millisecond of plant steps, raising :class:`RunCancelled` in the thread that runs it.
+
+Give it to ``twowheel.simulate(scenario, cancel=token)``; ``twowheel.run_sweep`` makes its own to
+stop its running runs on Ctrl-C. Copies share the flag. It cannot be pickled: a run in another
+process cannot see it.
+)doc")
+      .def(py::init<>())
+      .def("cancel", &CancelToken::cancel, "Ask every run holding this token to stop.")
+      .def_property_readonly("cancelled", &CancelToken::cancelled, "bool, whether cancel() was called.")
+      .def("__repr__", [](const CancelToken& self) {
+        return std::string("CancelToken(cancelled=") + (self.cancelled() ? "True" : "False") + ")";
+      })
+      .def("__getstate__", [](const CancelToken&) -> py::object {
+        throw py::type_error("a CancelToken stops runs in its own process only and cannot be pickled");
+      });
+
   m.def(
       "_simulate",
       // The plant, the options and the floor arrive as copies (by value), the environment is
       // cloned and a PaperController copied here, under the GIL: the run reads only what it
       // owns, so another thread may change or run the same objects meanwhile.
       [](const PlantParams plant_params, Controller& controller, const Environment& environment,
-         const SimulationOptions run_options, const FloorProfile floor, const py::object& progress) {
+         const SimulationOptions run_options, const FloorProfile floor, const py::object& progress,
+         std::optional<CancelToken> cancel) {
         ProgressCallback report;
         if (!progress.is_none()) {
           // Called without the GIL (the run releases it); take it for the Python call.
@@ -402,11 +449,30 @@ log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
           own_controller.emplace(*paper);
         }
         Controller& run_controller = own_controller ? *own_controller : controller;
+        // Python runs its signal handlers only in the main thread, and only when asked while the
+        // GIL is held: a run there takes the GIL at each interrupt check to ask (about a
+        // microsecond per kInterruptInterval plant steps), so Ctrl-C stops it within about a
+        // millisecond of plant steps as a KeyboardInterrupt. Elsewhere only the token is read.
+        const py::module_ threading = py::module_::import("threading");
+        const bool main_thread =
+            threading.attr("get_ident")().equal(threading.attr("main_thread")().attr("ident"));
+        InterruptCheck interrupt;
+        if (main_thread || cancel) {
+          interrupt = [main_thread, cancel] {
+            if (cancel) cancel->throw_if_cancelled();
+            if (main_thread) {
+              py::gil_scoped_acquire gil;
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+            }
+          };
+        }
         py::gil_scoped_release release;
-        return simulate(plant_params, run_controller, *run_environment, run_options, floor, report);
+        return simulate(plant_params, run_controller, *run_environment, run_options, floor, report,
+                        interrupt);
       },
       py::arg("plant"), py::arg("controller"), py::arg("environment"), py::arg("options"),
-      py::arg("floor") = FloorProfile(), py::arg("progress") = py::none(), R"doc(
+      py::arg("floor") = FloorProfile(), py::arg("progress") = py::none(),
+      py::arg("cancel") = py::none(), R"doc(
 Run a controller against the plant (the GIL is released; Python overrides take it back).
 
 The run copies the plant, the options, the floor, the environment and a PaperController before
@@ -423,6 +489,9 @@ floor : FloorProfile, optional
     The floor the wheel rolls on (flat by default).
 progress : callable, optional
     Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
+cancel : CancelToken, optional
+    Setting it stops the run with RunCancelled. In the main thread, SIGINT (Ctrl-C) stops it
+    too, with KeyboardInterrupt, whether or not a token is given.
 
 Returns
 -------

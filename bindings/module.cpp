@@ -16,6 +16,9 @@ PYBIND11_MODULE(_core, m) {
       .attr("__doc__") =
       "A run produced a non-finite or otherwise unusable value; the message names the step, "
       "the time and the signal.";
+  py::register_exception<twowheel::RunCancelled>(m, "RunCancelled", PyExc_RuntimeError)
+      .attr("__doc__") =
+      "A run stopped before its end because its CancelToken was set; nothing of it is returned.";
   b::bind_params(m);
   b::bind_model(m);
   b::bind_terrain(m);

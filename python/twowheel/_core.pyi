@@ -6,10 +6,14 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
+    """
+class RunCancelled(RuntimeError):
+    """
+    A run stopped before its end because its CancelToken was set; nothing of it is returned.
     """
 class RobotParams:
     """
@@ -1527,9 +1531,9 @@ class BalanceController:
         rad.
         """
     @property
-    def gains(self) -> BalanceGains:
+    def gains(self) -> typing.Any:
         """
-        BalanceGains.
+        BalanceGains, read-only (the controller was designed on them: build a new one to change them).
         """
     @property
     def rate_command(self) -> float:
@@ -2351,14 +2355,14 @@ class Measurement:
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (5,) rad/s.
+        (5,) rad/s, a read-only array.
         """
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (5,) rad.
+        (5,) rad, a read-only array.
         """
     @property
     def time(self) -> float:
@@ -2615,6 +2619,10 @@ class PaperController(Controller):
     ----------
     config : PaperControllerConfig, optional
     """
+    def __copy__(self) -> typing.Any:
+        ...
+    def __deepcopy__(self, memo: dict) -> typing.Any:
+        ...
     def __init__(self, config: PaperControllerConfig | None = None) -> None:
         ...
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
@@ -3008,7 +3016,33 @@ class SimulationLog:
         """
         (n,) s.
         """
-def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
+class CancelToken:
+    """
+    Stops the runs it is given, from any thread: ``token.cancel()`` ends each within about a
+    millisecond of plant steps, raising :class:`RunCancelled` in the thread that runs it.
+    
+    Give it to ``twowheel.simulate(scenario, cancel=token)``; ``twowheel.run_sweep`` makes its own to
+    stop its running runs on Ctrl-C. Copies share the flag. It cannot be pickled: a run in another
+    process cannot see it.
+    """
+    def __getstate__(self) -> typing.Any:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def cancel(self) -> None:
+        """
+        Ask every run holding this token to stop.
+        """
+    @property
+    def cancelled(self) -> bool:
+        """
+        bool, whether cancel() was called.
+        """
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None, cancel: CancelToken | None = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
     
@@ -3026,6 +3060,9 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
         The floor the wheel rolls on (flat by default).
     progress : callable, optional
         Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
+    cancel : CancelToken, optional
+        Setting it stops the run with RunCancelled. In the main thread, SIGINT (Ctrl-C) stops it
+        too, with KeyboardInterrupt, whether or not a token is given.
     
     Returns
     -------

@@ -6,7 +6,8 @@ read or written (any OSError: a missing input, an output folder that is a file o
 a figure path that is a folder) names the path. Output folders and figure paths are checked
 before the run, so a long run is not wasted on a path that cannot be written. A figure's format
 is the suffix of its own file name (``--plot run.v2/fit`` writes PNG, the default, to ``fit``
-in the folder ``run.v2``).
+in the folder ``run.v2``). Ctrl-C ends a command within milliseconds with
+``twowheel <command>: interrupted`` and exit status 130.
 """
 
 from __future__ import annotations
@@ -277,6 +278,11 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as error:
         print(f"twowheel {args.command}: error: {_os_error_message(error)}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        # Ctrl-C stops a run within milliseconds (simulate checks for it every 256 plant steps);
+        # files are written whole or not at all, so there is nothing to clean up.
+        print(f"twowheel {args.command}: interrupted", file=sys.stderr)
+        return 130  # 128 + SIGINT, the shell's convention
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ from typing import Any
 
 from . import _core
 from ._core import (
+    CancelToken,
     Controller,
     Environment,
     FloorProfile,
@@ -100,7 +101,11 @@ def _copy_for_run(value: Any, field: str) -> Any:
         return value
     base = Controller if isinstance(value, Controller) else Environment
     native = next(c for c in cls.__mro__ if c.__module__ == _core.__name__)
-    if native is not base and not hasattr(cls, "__deepcopy__"):
+    # A __deepcopy__ of the Python classes themselves, not the built-in's (which copies only
+    # the C++ part and refuses subclasses).
+    python_classes = cls.__mro__[:cls.__mro__.index(native)]
+    own_deepcopy = any("__deepcopy__" in c.__dict__ for c in python_classes)
+    if native is not base and not own_deepcopy:
         # A subclass of a built-in (PaperController, SpringDamperContact, ...): its C++ part
         # cannot be copied from Python, and sharing it would race.
         raise TypeError(
@@ -108,7 +113,7 @@ def _copy_for_run(value: Any, field: str) -> Any:
             f"cannot be copied for the run; define __deepcopy__, or subclass {base.__name__}"
         )
     try:
-        if hasattr(cls, "__deepcopy__"):
+        if own_deepcopy:
             return copy.deepcopy(value)
         copied = cls.__new__(cls)
         base.__init__(copied)
@@ -134,7 +139,8 @@ def _controller_for(scenario: Scenario) -> Controller:
     )
 
 
-def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False) -> SimulationResult:
+def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False,
+             cancel: CancelToken | None = None) -> SimulationResult:
     """Run a scenario (the paper's by default) and return its result.
 
     Parameters
@@ -145,6 +151,9 @@ def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False) 
         True: a tqdm progress bar in simulated seconds, shown only once the run has taken
         more than a second. A callable is called as ``progress(samples_done, samples_total)``
         every 1000 samples and at the end.
+    cancel : CancelToken, optional, keyword-only
+        ``cancel.cancel()``, from any thread, stops the run within about a millisecond of
+        plant steps with :class:`RunCancelled`.
 
     Raises
     ------
@@ -153,6 +162,11 @@ def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False) 
     SimulationError
         A non-finite current or state during the run (the message names the step and time).
         A fall is not an error: ``result.fell`` reports it.
+    RunCancelled
+        ``cancel`` was set during the run.
+    KeyboardInterrupt
+        SIGINT (Ctrl-C) during a run in the main thread: the run checks for it every 256 plant
+        steps, so it stops within milliseconds whatever the controller and the progress option.
     """
     scenario = paper_scenario() if scenario is None else scenario
     if not isinstance(scenario, Scenario):
@@ -184,9 +198,11 @@ def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False) 
         callback = progress
     else:
         raise TypeError(f"progress must be a bool or a callable, got {type(progress).__name__}")
+    if cancel is not None and not isinstance(cancel, CancelToken):
+        raise TypeError(f"cancel must be a CancelToken, got {type(cancel).__name__}")
     try:
         log = _core._simulate(scenario.plant, controller, environment, scenario.options,
-                              scenario.floor, callback)
+                              scenario.floor, callback, cancel)
     finally:
         if bar is not None:
             bar.close()

@@ -31,7 +31,6 @@ import copy
 import itertools
 import math
 import os
-import pickle
 import re
 import sys
 import time
@@ -42,6 +41,7 @@ from typing import Any
 
 import numpy as np
 
+from ._core import CancelToken
 from .simulation import Scenario, SimulationResult, simulate
 
 __all__ = ["ScenarioSet", "grid", "random_overrides", "run_sweep", "set_path", "summarize"]
@@ -237,26 +237,21 @@ def _failed_summary() -> dict[str, Any]:
             "peak_abs_wheel_force": math.nan, "rtob_force_error_rms": math.nan}
 
 
-def run_one(scenario: Scenario, keep_result: bool = False):
+def run_one(scenario: Scenario, keep_result: bool = False, cancel: CancelToken | None = None):
     """Simulate one scenario: (summary dict, the SimulationResult or None).
 
     A module-level function, so that process pools and Dask workers can unpickle it. A
     SimulationError, ValueError or MemoryError of the run is caught and reported in the
-    ``error`` entry: one run that fails never costs the other rows.
+    ``error`` entry: one run that fails never costs the other rows. ``cancel`` (a
+    :class:`CancelToken`, for runs in this process) stops the run with RunCancelled.
     """
     from ._core import SimulationError
 
     start = time.perf_counter()
-    # A run changes its environment (the switch state, a surface placed at the start) and a
-    # controller instance: each run takes its own copy, so scenarios that share one object give
-    # the same results on any number of threads. An object that cannot be copied (a Python
-    # subclass without pickle support) is used as given; it must not be shared.
+    # No copy here: simulate() gives the run its own copy of everything it reads, so scenarios
+    # sharing one object give the same rows on any number of threads.
     try:
-        scenario = copy.deepcopy(scenario)
-    except (TypeError, pickle.PicklingError):
-        pass
-    try:
-        result = simulate(scenario)
+        result = simulate(scenario, cancel=cancel)
     except (SimulationError, ValueError, MemoryError) as exc:
         summary = _failed_summary()
         summary["error"] = f"{type(exc).__name__}: {exc}"
@@ -297,6 +292,13 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
         One row per scenario in input order: ``name``, the override columns, then
         ``SUMMARY_COLUMNS`` (and ``result``). Everything except ``wall_time`` is the same
         for any executor and number of workers.
+
+    Raises
+    ------
+    KeyboardInterrupt
+        On Ctrl-C, within milliseconds: the runs not yet started are cancelled, and the
+        running ones stop too when they run in this process (the default pool, any
+        ``ThreadPoolExecutor``). A process pool's running runs end in their workers.
     """
     import pandas as pd
     from tqdm.auto import tqdm
@@ -316,16 +318,31 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
     owned = executor is None
     if owned:
         executor = concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+    # Runs in this process's threads see the token; one in another process could not.
+    in_process = isinstance(executor, concurrent.futures.ThreadPoolExecutor)
+    cancel = CancelToken() if in_process else None
     outcomes: list[Any] = [None] * len(scenarios)
+    futures: dict[concurrent.futures.Future, int] = {}
     try:
-        futures = {executor.submit(run_one, s, keep_results): i for i, s in enumerate(scenarios)}
+        for i, s in enumerate(scenarios):
+            futures[executor.submit(run_one, s, keep_results, cancel)] = i
         with tqdm(total=len(scenarios), disable=not progress, desc="sweep", unit="run") as bar:
             for future in concurrent.futures.as_completed(futures):
                 outcomes[futures[future]] = future.result()
                 bar.update(1)
+    except BaseException:
+        # Ctrl-C, or a run's unexpected error: nothing more of this sweep is wanted. The
+        # queued runs are cancelled first, so that no worker freed by the token starts one;
+        # then the running ones in this process stop at their next interrupt check (every 256
+        # plant steps).
+        for future in futures:
+            future.cancel()
+        if cancel is not None:
+            cancel.cancel()
+        raise
     finally:
         if owned:
-            executor.shutdown(wait=True)
+            executor.shutdown(wait=True, cancel_futures=True)
 
     rows = []
     for i, (scenario, (summary, _)) in enumerate(zip(scenarios, outcomes)):

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/cancel_token.hpp"
 #include "twowheel/simulation/simulator.hpp"
 
 namespace twowheel {
@@ -401,6 +402,50 @@ TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
   options.duration = 3000.0;
   options.fall_angle = 1e-3;
   EXPECT_TRUE(simulate(plant, controller, FreeFloor(), options).fell);
+}
+
+// The interrupt check runs once per kInterruptInterval plant steps of the run, whatever the
+// number of substeps per sample, and an exception it throws ends the run there.
+TEST(Simulator, AsksWhetherToStopOncePerFixedNumberOfPlantStepsAndStopsWhenTold) {
+  struct Stop {};
+  for (const auto& [plant_step, steps_per_sample] : {std::pair{5e-4, 2L}, std::pair{1e-3 / 3, 3L},
+                                                     std::pair{1e-5, 100L}}) {
+    ClosedLoopRun run;
+    run.options.duration = 1.0;
+    run.options.plant_step = plant_step;
+    PaperController controller(run.config);
+    long calls = 0;
+    const SimulationLog log = simulate(run.plant, controller, FreeFloor(), run.options, FloorProfile(),
+                                       nullptr, [&calls] { ++calls; });
+    const long steps = (log.time.size() - 1) * steps_per_sample;  // no step after the last sample
+    EXPECT_EQ(calls, steps / kInterruptInterval) << "plant_step " << plant_step;
+
+    PaperController again(run.config);
+    long asked = 0;
+    EXPECT_THROW(simulate(run.plant, again, FreeFloor(), run.options, FloorProfile(), nullptr,
+                          [&asked] {
+                            if (++asked == 3) throw Stop{};
+                          }),
+                 Stop);
+    EXPECT_EQ(asked, 3);
+  }
+}
+
+// A CancelToken's copies share its flag: the run holding a copy stops when the original is set.
+TEST(Simulator, ACancelTokenSetElsewhereStopsTheRunHoldingACopyWithRunCancelled) {
+  ClosedLoopRun run;
+  run.options.duration = 1.0;
+  CancelToken token;
+  const CancelToken held = token;
+  PaperController controller(run.config);
+  EXPECT_NO_THROW(simulate(run.plant, controller, FreeFloor(), run.options, FloorProfile(), nullptr,
+                           [held] { held.throw_if_cancelled(); }));
+  token.cancel();
+  EXPECT_TRUE(held.cancelled());
+  PaperController again(run.config);
+  EXPECT_THROW(simulate(run.plant, again, FreeFloor(), run.options, FloorProfile(), nullptr,
+                        [held] { held.throw_if_cancelled(); }),
+               RunCancelled);
 }
 
 }  // namespace

@@ -120,13 +120,20 @@ def test_compare_quick_runs_and_writes_a_well_formed_report(quick_report):
     assert paper["real_time_factor"] == pytest.approx(10.0 / paper["seconds"], rel=1e-12)
     # Every target is reported, each with a value, its threshold and a verdict.
     assert set(report["targets"]) == {"fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x",
-                                      "sweep_two_threads_1_7x"}
+                                      "sweep_two_threads_1_7x", "interrupt_within_0_2s"}
     for name, target in report["targets"].items():
         assert isinstance(target["met"], bool) and isinstance(target["passed_with_margin"], bool), name
         assert target["threshold"] > 0 and target["description"]
         assert target["value"] is None or math.isfinite(target["value"]), (name, target)
         if target["value"] is not None:
-            assert target["met"] == (target["value"] >= target["threshold"])
+            at_most = name == "interrupt_within_0_2s"  # a delay: smaller is better
+            assert target["met"] == ((target["value"] <= target["threshold"]) if at_most
+                                     else (target["value"] >= target["threshold"]))
+    # Ctrl-C, measured in subprocesses: each answered (a note would say what came instead).
+    interrupts = [row for row in report["rows"] if row["per"] == "interrupt"]
+    assert [row["name"].rsplit(", ", 1)[1] for row in interrupts] == ["cpp", "sweep"]
+    assert all(row["note"] == "" for row in interrupts), interrupts
+    assert report["targets"]["interrupt_within_0_2s"]["value"] == max(row["seconds"] for row in interrupts)
     assert report["targets"]["real_time_1000x"]["value"] == paper["real_time_factor"]
     for name in report["targets"]:
         assert f"target {name}:" in completed.stdout

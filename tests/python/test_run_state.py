@@ -267,3 +267,58 @@ def test_an_environment_without_wheel_force_is_a_type_error_naming_it():
 
     with pytest.raises(TypeError, match=r"Forgetful must define wheel_force\(time, q, dq, contact\)"):
         tw.simulate(short_paper(0.1).replace(environment=Forgetful()))
+
+
+class HoldsPaperController(tw.Controller):
+    """A Python controller that delegates to a PaperController it holds (its run state)."""
+
+    def __init__(self):
+        super().__init__()
+        self.inner = tw.PaperController(tw.paper_scenario().controller)
+
+    def sample_time(self):
+        return self.inner.sample_time()
+
+    def reset(self, measurement):
+        self.inner.reset(measurement)
+
+    def update(self, measurement):
+        return self.inner.update(measurement)
+
+
+def test_a_python_controller_holding_a_paper_controller_is_copied_per_run_with_it():
+    scenario = short_paper()
+    native = tw.simulate(scenario)
+    scenario.controller = HoldsPaperController()
+    # The held PaperController is deep-copied for each run (it used to refuse: "cannot pickle"),
+    # so one instance serves concurrent runs, each the native controller's run bitwise.
+    for result in run_in_threads(lambda: tw.simulate(scenario), 3):
+        for field in ("q", "dq", "measured_q", "currents", "wheel_force"):  # signals are not forwarded
+            np.testing.assert_array_equal(getattr(result, field), getattr(native, field), err_msg=field)
+
+
+def test_a_paper_controller_copy_is_a_separate_controller_and_a_subclass_must_copy_itself():
+    original = tw.PaperController()
+    measurement = tw.Measurement(0.0, [0.0, 0.05, 0.8, -1.4, 0.6], np.zeros(5))
+    original.reset(measurement)
+    twin = copy.deepcopy(original)
+    assert type(twin) is tw.PaperController and twin is not original
+    step = tw.Measurement(1e-3, [0.0, 0.05, 0.8, -1.4, 0.6], np.zeros(5))
+    np.testing.assert_array_equal(twin.update(step), original.update(step))  # same state, copied
+
+    class Tuned(tw.PaperController):
+        pass
+
+    with pytest.raises(TypeError, match="Tuned subclasses PaperController: define its own __copy__"):
+        copy.copy(Tuned())
+
+
+def test_what_a_controller_was_given_refuses_writes_instead_of_dropping_them():
+    measurement = tw.Measurement(0.0, np.zeros(5), np.zeros(5))
+    for name in ("q", "dq"):
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(measurement, name)[0] = 1.0
+    balance = tw.BalanceController(tw.BalanceGains(), 1e-3)
+    with pytest.raises(AttributeError, match="read-only copy"):
+        balance.gains.kpd = 1.0
+    assert balance.gains == tw.BalanceGains()

@@ -145,12 +145,20 @@ Vector4 controller_step(Controller& controller, const Measurement& m, bool first
 constexpr double kMaxAxleSpeed = 1e3;  // m/s
 constexpr double kMaxLinkRate = 1e4;   // rad/s
 
+// Calls `interrupt` once per kInterruptInterval plant steps of the whole run: `steps_unchecked`
+// carries the count across intervals, so a run of one substep per sample and a run of a
+// million are both checked as often in plant steps.
 void advance_interval(FloorContact& contact, FloorContact::State& x, double t, double ts,
                       long substeps, const FloorContact::Forces& forces,
-                      const FloorContact::StepStart& start, long k, double wheel_radius) {
+                      const FloorContact::StepStart& start, long k, double wheel_radius,
+                      const InterruptCheck& interrupt, long& steps_unchecked) {
   const double h = ts / static_cast<double>(substeps);
   for (long i = 0; i < substeps; ++i) {
     contact.step(t + static_cast<double>(i) * h, x, h, forces, i == 0 ? &start : nullptr);
+    if (interrupt && ++steps_unchecked >= kInterruptInterval) {
+      steps_unchecked = 0;
+      interrupt();
+    }
   }
   for (int i = 0; i < 10; ++i) {
     if (!std::isfinite(x[i])) {
@@ -185,7 +193,7 @@ void advance_interval(FloorContact& contact, FloorContact::State& x, double t, d
 SimulationLog simulate(const PlantParams& plant, Controller& controller,
                        const Environment& environment_parameters,
                        const SimulationOptions& options, const FloorProfile& floor,
-                       const ProgressCallback& progress) {
+                       const ProgressCallback& progress, const InterruptCheck& interrupt) {
   plant.validate();
   const double ts = controller.sample_time();
   options.validate(ts);
@@ -233,6 +241,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   // of it take theirs by angle addition (as accurate, RobotModel::kinematics).
   LinkKinematics anchor = contact.kinematics(x.head<5>());
   long logged = 0;
+  long steps_unchecked = 0;
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
@@ -282,7 +291,8 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     }
     if (k + 1 == samples) break;
     if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
-    advance_interval(contact, x, t, ts, substeps, forces, start, k, wheel_radius);
+    advance_interval(contact, x, t, ts, substeps, forces, start, k, wheel_radius, interrupt,
+                     steps_unchecked);
   }
   if (progress) progress(logged, samples);
   log.impact_count = contact.impact_count();

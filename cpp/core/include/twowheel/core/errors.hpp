@@ -4,7 +4,9 @@
 /// - a bad argument throws std::invalid_argument (Python: ValueError) whose message names the
 ///   argument, the expected form and the value received;
 /// - a numerical failure during a run throws twowheel::SimulationError
-///   (Python: twowheel.SimulationError) naming the step, the time and the signal.
+///   (Python: twowheel.SimulationError) naming the step, the time and the signal;
+/// - a run asked to stop throws twowheel::RunCancelled (Python: twowheel.RunCancelled; SIGINT
+///   in Python's main thread raises KeyboardInterrupt instead).
 
 #include <stdexcept>
 #include <string>
@@ -15,6 +17,13 @@ namespace twowheel {
 
 /// A run produced a non-finite or otherwise unusable value.
 class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A run stopped before its end because it was asked to (simulate()'s interrupt check, e.g. a
+/// CancelToken set from another thread). Not a failure of the run: nothing of it is returned.
+class RunCancelled : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

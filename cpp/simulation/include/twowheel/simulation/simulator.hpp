@@ -94,10 +94,17 @@ struct SimulationOptions {
 /// ends at the first sample with |θ0| > fall_angle or a negative normal force.
 /// `progress`, if set, is called with (samples done, samples in all) every kProgressInterval
 /// samples and once at the end; it may throw to stop the run.
+/// `interrupt`, if set, is called every kInterruptInterval plant steps, however the steps fall
+/// into samples, so that a run can be stopped within a bounded time (about a millisecond of
+/// plant steps with a C++ environment); it throws to stop the run (the bindings raise Python's
+/// KeyboardInterrupt there on SIGINT or when the run's cancel token is set).
 using ProgressCallback = std::function<void(long done, long total)>;
+using InterruptCheck = std::function<void()>;
 inline constexpr long kProgressInterval = 1000;
+inline constexpr long kInterruptInterval = 256;
 SimulationLog simulate(const PlantParams& plant, Controller& controller, const Environment& environment,
                        const SimulationOptions& options, const FloorProfile& floor = FloorProfile(),
-                       const ProgressCallback& progress = nullptr);
+                       const ProgressCallback& progress = nullptr,
+                       const InterruptCheck& interrupt = nullptr);
 
 }  // namespace twowheel
