@@ -50,6 +50,7 @@ from ._core import (
     weighted_pseudo_inverse,
 )
 from . import friction
+from .export import to_mjcf, to_urdf
 from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, simulate
 from . import sweep  # the module (callable as before, with a DeprecationWarning)
@@ -105,6 +106,8 @@ __all__ = [
     "run_sweep",
     "simulate",
     "sweep",
+    "to_mjcf",
+    "to_urdf",
     "virtual_pendulum",
     "weighted_pseudo_inverse",
 ]

@@ -172,6 +172,25 @@ def _reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def _export(args: argparse.Namespace) -> int:
+    from ._files import atomic_path
+    from .export import to_mjcf, to_urdf
+
+    plant, floor = None, None
+    if args.scenario is not None:
+        from .scenario_file import load_scenario
+
+        scenario = load_scenario(args.scenario)
+        plant, floor = scenario.plant, scenario.floor
+    # Built before the file is opened: a floor that cannot be exported writes nothing.
+    text = to_mjcf(plant, floor) if args.format == "mjcf" else to_urdf(plant)
+    out = _output_file(args.out)
+    with atomic_path(out) as tmp:
+        Path(tmp).write_text(text, encoding="utf-8")
+    print(f"wrote {out} ({args.format})")
+    return 0
+
+
 def _fit_friction(args: argparse.Namespace) -> int:
     import json
 
@@ -255,6 +274,12 @@ def build_parser() -> argparse.ArgumentParser:
     anim.add_argument("--speed", type=float, default=1.0, help="simulated seconds per second shown (default: %(default)s)")
     anim.add_argument("--duration", type=float, help="simulate this long instead, s")
     anim.set_defaults(handler=_animate)
+    exp = commands.add_parser("export", help="the robot as MJCF (MuJoCo, with its floor) or URDF (docs/export.md)")
+    exp.add_argument("--format", choices=("mjcf", "urdf"), required=True, help="MJCF or URDF")
+    exp.add_argument("--out", required=True, help="the file to write")
+    exp.add_argument("--scenario", help="take the plant's robot (and, for MJCF, the floor) from this "
+                     "TOML scenario (default: the paper's robot on a level floor)")
+    exp.set_defaults(handler=_export)
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")
     fit.add_argument("--json", action="store_true", help="print the fit as JSON")
