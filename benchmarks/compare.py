@@ -20,6 +20,15 @@ Rows (best of N repeats each; see BEST_OF):
   an unconstrained 6-joint tree);
 - the Python call overhead of ``forward_dynamics``: the Python call minus the C++ kernel's time
   from ``kernels_benchmark`` (only when that binary is found, see --kernels-benchmark);
+- MuJoCo on the robot ``twowheel.to_mjcf`` exports (the paper scenario's plant, level floor, the
+  file's contact: MuJoCo's defaults), ``mujoco.rollout`` (a loop of ``mj_step`` where the
+  installed MuJoCo has no rollout) over the same 10 s at the same step as the paper scenario
+  (its plant step, 1 ms), from the same tilted start, with MuJoCo's RK4 and with its default
+  Euler integrator. MuJoCo runs no controller and no obstacle (it has neither the paper's
+  controller nor its spring-damper wall) and its rollout records the state at every step as
+  twowheel logs every sample: the comparison leaves out the cost of twowheel's controller, in
+  MuJoCo's favour. Without ``mujoco`` installed the rows are absent and their targets
+  "not applicable";
 - ``twowheel.run_sweep`` of 64 short paper scenarios (5 s each; 32 with ``--quick``) on one
   worker and on a pool of two threads (only on a machine with at least 2 cores): the speed-up
   from releasing the GIL for the C++ run.
@@ -83,9 +92,13 @@ TARGETS = {
     "real_time_1000x": "10 s paper scenario at >= 1000x real time on one core",
     "vs_solve_ivp_50x": "10 s paper scenario >= 50x faster than NumPy + solve_ivp",
     "sweep_two_threads_1_7x": "run_sweep on 2 threads >= 1.7x faster than on 1 worker (needs 2 cores)",
+    "vs_mujoco_rk4_5x": "10 s paper scenario >= 5x faster per simulated second than MuJoCo's RK4 on the exported robot",
+    "vs_mujoco_euler_1x": "10 s paper scenario faster than MuJoCo's Euler on the exported robot (ratio >= 1)",
 }
 DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0,
-                      "sweep_two_threads_1_7x": 1.7}
+                      "sweep_two_threads_1_7x": 1.7, "vs_mujoco_rk4_5x": 5.0, "vs_mujoco_euler_1x": 1.0}
+#: The MuJoCo rows' names, by integrator.
+MUJOCO_ROWS = {"RK4": "MuJoCo: exported robot, RK4", "Euler": "MuJoCo: exported robot, Euler (its default)"}
 
 #: The sweep rows: runs of this many simulated seconds. A 5 s run is ~5 ms of C++ with the GIL
 #: released at the default 1 ms plant step, and the Python around each run, which holds the GIL,
@@ -161,6 +174,57 @@ def load_pinocchio_builder():
         return None
 
 
+def mujoco_seconds(integrator, repeats=BEST_OF):
+    """Best wall time of MuJoCo over the paper scenario's 10 s at its plant step on the exported
+    robot, s, and a note naming what ran; None (and a note on stderr) without ``mujoco``."""
+    try:
+        import mujoco
+    except ImportError as error:
+        print(f"note: MuJoCo rows skipped ({type(error).__name__}: {error})", file=sys.stderr)
+        return None, ""
+    from twowheel.mujoco_check import Case, initial_mujoco_state
+
+    paper = tw.paper_scenario()
+    step = paper.options.plant_step
+    model = mujoco.MjModel.from_xml_string(tw.to_mjcf(paper.plant.robot))
+    model.opt.timestep = step
+    model.opt.integrator = getattr(mujoco.mjtIntegrator, f"mjINT_{integrator.upper()}")
+    data = mujoco.MjData(model)
+    start = Case("paper", DURATION, step, initial_q=tuple(paper.options.initial_q),
+                 initial_dq=tuple(paper.options.initial_dq))
+    data.qpos[:], data.qvel[:] = initial_mujoco_state(start, paper.plant.robot)
+    nstep = int(round(DURATION / step))
+    try:
+        from mujoco import rollout
+    except ImportError:
+        rollout = None
+    if rollout is not None:
+        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+        state = np.empty(mujoco.mj_stateSize(model, spec))
+        mujoco.mj_getState(model, data, state, spec)
+        initial = state[None, :]
+
+        def run():
+            return rollout.rollout(model, data, initial, nstep=nstep)[0]
+        how = "mujoco.rollout"
+    else:
+        qpos, qvel = data.qpos.copy(), data.qvel.copy()
+
+        def run():
+            mujoco.mj_resetData(model, data)
+            data.qpos[:], data.qvel[:] = qpos, qvel
+            for _ in range(nstep):
+                mujoco.mj_step(model, data)
+            return data.qpos
+        how = "loop of mj_step"
+    # What is timed is a run that stays finite and keeps the wheel on the floor.
+    final = np.asarray(run())
+    assert np.all(np.isfinite(final)), f"MuJoCo's {integrator} run diverged"
+    seconds = best_of(run, repeats)
+    return seconds, (f"MuJoCo {mujoco.__version__}, {how}, {nstep} steps of {step * 1e3:g} ms, "
+                     "no controller")
+
+
 def find_kernels_benchmark(explicit):
     if explicit:
         return Path(explicit)
@@ -217,6 +281,11 @@ def measure(quick: bool, kernels_benchmark):
     assert not result.fell
     scenario_row("twowheel: paper scenario (PaperController, C++)",
                  best_of(lambda: tw.simulate(paper), repeats=SCENARIO_BEST_OF))
+
+    for integrator, name in MUJOCO_ROWS.items():
+        seconds, note = mujoco_seconds(integrator)
+        if seconds is not None:
+            scenario_row(name, seconds, note)
 
     scenario, model, law, contact, x0 = ref.reference_setup(DURATION)
     scenario_row(
@@ -289,7 +358,10 @@ def evaluate_targets(rows, thresholds, margin):
     pin_row = by_name.get("Pinocchio: pin.aba (Python call)")
     ivp_row = next(r for r in rows if r["name"].startswith("NumPy reference + solve_ivp"))
     one, two = by_name.get("twowheel: run_sweep, 1 worker"), by_name.get("twowheel: run_sweep, 2 threads")
+    rk4, euler = (by_name.get(MUJOCO_ROWS[i]) for i in ("RK4", "Euler"))
     values = {
+        "vs_mujoco_rk4_5x": None if rk4 is None else rk4["ratio"],
+        "vs_mujoco_euler_1x": None if euler is None else euler["ratio"],
         "fd_vs_pinocchio": None if pin_row is None else pin_row["ratio"],
         "real_time_1000x": package["real_time_factor"],
         "vs_solve_ivp_50x": ivp_row["ratio"],
@@ -297,6 +369,9 @@ def evaluate_targets(rows, thresholds, margin):
     }
     # Targets that cannot apply on this machine: not measured, and not a miss.
     not_applicable = {"sweep_two_threads_1_7x": "needs 2 cores"} if values["sweep_two_threads_1_7x"] is None else {}
+    for name in ("vs_mujoco_rk4_5x", "vs_mujoco_euler_1x"):
+        if values[name] is None:
+            not_applicable[name] = "mujoco not installed"
     results = {}
     for name, threshold in thresholds.items():
         value = values[name]

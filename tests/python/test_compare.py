@@ -22,6 +22,7 @@ from conftest import import_or_skip
 
 import_or_skip("scipy")
 import_or_skip("pinocchio")  # compare.py's forward-dynamics target is against pin.aba
+import_or_skip("mujoco")  # and its MuJoCo rows run the exported robot
 
 BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
 sys.path.insert(0, str(BENCHMARKS))
@@ -120,7 +121,9 @@ def test_compare_quick_runs_and_writes_a_well_formed_report(quick_report):
     assert paper["real_time_factor"] == pytest.approx(10.0 / paper["seconds"], rel=1e-12)
     # Every target is reported, each with a value, its threshold and a verdict.
     assert set(report["targets"]) == {"fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x",
-                                      "sweep_two_threads_1_7x"}
+                                      "sweep_two_threads_1_7x", "vs_mujoco_rk4_5x", "vs_mujoco_euler_1x"}
+    # MuJoCo on the exported robot, beside the paper scenario: the same 10 s, the same step.
+    assert {"MuJoCo: exported robot, RK4", "MuJoCo: exported robot, Euler (its default)"} <= set(names)
     for name, target in report["targets"].items():
         assert isinstance(target["met"], bool) and isinstance(target["passed_with_margin"], bool), name
         assert target["threshold"] > 0 and target["description"]
