@@ -278,7 +278,7 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--format", choices=("mjcf", "urdf"), required=True, help="MJCF or URDF")
     exp.add_argument("--out", required=True, help="the file to write")
     exp.add_argument("--scenario", help="take the plant's robot (and, for MJCF, the floor) from this "
-                     "TOML scenario (default: the paper's robot on a level floor)")
+                     "TOML scenario (default: Table 6, RobotParams(), on a level floor)")
     exp.set_defaults(handler=_export)
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")

@@ -321,8 +321,10 @@ def main(argv: list[str] | None = None) -> int:
               f"max |Δx| = {comparison.max_axle_x_difference:.3g} m, max |Δz| = {comparison.max_axle_z_difference:.3g} m; "
               + ", ".join(f"{k} {v:.4g}" for k, v in comparison.final.items()))
     if args.json:
-        with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump(rows, handle, indent=2)
+        from ._files import atomic_path
+
+        with atomic_path(args.json) as tmp:
+            tmp.write_text(json.dumps(rows, indent=2), encoding="utf-8")
     return 0
 
 
