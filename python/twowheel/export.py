@@ -23,7 +23,8 @@ the body), so the file alone is a robot on a fixed axle. A loader adds the base:
 ``pin.buildModelFromXML(text, pin.JointModelComposite([pin.JointModelPX(),
 pin.JointModelPZ()]))`` gives the MJCF's free-plane model, a free-flyer root the spatial one.
 URDF has no armature either: the rotor inertias are written in a comment; set
-``model.armature`` in Pinocchio (order theta0, wheel, theta1..3 after the root) to use them.
+``model.armature`` in Pinocchio at the joints' ``idx_v`` (found by name: Pinocchio orders the
+joints depth first, theta0, theta1..3, wheel) to use them.
 
 What cannot be exported: a floor's bumps (concave and convex arcs have no exact MJCF
 primitive; :func:`to_mjcf` raises ``ValueError`` naming the feature), the joints' friction and
@@ -43,8 +44,6 @@ from ._core import FloorProfile, PlantParams, RobotParams
 
 #: MuJoCo's order of the free-plane model's coordinates (qpos and qvel alike).
 MJCF_JOINTS = ("x", "z", "theta0", "wheel", "theta1", "theta2", "theta3")
-#: The order of Pinocchio's coordinates after a 2-coordinate (x, z) root joint added to the URDF.
-URDF_JOINTS = ("theta0", "wheel", "theta1", "theta2", "theta3")
 
 #: Half the floor's extent along Y, m: the wheel's sphere touches it at y = 0 only.
 FLOOR_HALF_WIDTH = 0.5
