@@ -346,9 +346,11 @@ def simulate_solve_ivp(model: NumpyPlant, law: StateFeedbackController, contact:
 
 def reference_setup(duration=10.0):
     """The plant, controller, contact and initial state of the reference scenario: the paper's
-    plant, posture and obstacle (tw.paper_scenario()) with :class:`StateFeedbackController`.
+    plant, posture and obstacle with :class:`StateFeedbackController`: the obstacle as a wall on
+    the wheel's actual position (tw.paper_scenario("wall")), the law NumpyContact mirrors; the
+    state feedback publishes no position reference for the paper's (53).
     Returns (scenario for twowheel.simulate, NumpyPlant, law, NumpyContact, x0 (10,))."""
-    scenario = tw.paper_scenario()
+    scenario = tw.paper_scenario("wall")
     scenario.options.duration = duration
     posture = scenario.options.initial_q[2:]
     law = design_state_feedback(scenario.plant, posture, sample_time=1e-3)

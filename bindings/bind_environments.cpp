@@ -173,13 +173,21 @@ wheel_angle_rate : float
           "(2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).")
       .def_readonly("wheel_radius", &ContactState::wheel_radius, "R, m (the plant's).")
       .def_readonly("wedged", &ContactState::wedged, "Whether the wheel sits in a kink.")
+      .def_readonly("reference_position", &ContactState::reference_position,
+                    "x^ref of (53), m: the controller's signal 'wheel_reference_position' at its "
+                    "last sample (NaN when it publishes none).")
+      .def_readonly("reference_velocity", &ContactState::reference_velocity,
+                    "ẋ^ref, m/s: the controller's signal 'wheel_reference_velocity' (NaN when it "
+                    "publishes none).")
       .def("__repr__", [](const ContactState& c) {
         return "ContactState(axle_position=(" + float_text(c.axle_position.x()) + ", " +
                float_text(c.axle_position.y()) + "), axle_velocity=(" +
                float_text(c.axle_velocity.x()) + ", " + float_text(c.axle_velocity.y()) +
                "), floor_point=(" + float_text(c.floor_point.x()) + ", " +
                float_text(c.floor_point.y()) + "), wheel_radius=" + float_text(c.wheel_radius) +
-               ", wedged=" + (c.wedged ? "True" : "False") + ")";
+               ", wedged=" + (c.wedged ? "True" : "False") + ", reference_position=" +
+               float_text(c.reference_position) + ", reference_velocity=" +
+               float_text(c.reference_velocity) + ")";
       });
 }
 
@@ -251,7 +259,9 @@ end_time : float, optional
           }));
 
   py::classh<SpringDamperContact, Environment>(m, "SpringDamperContact", R"doc(
-Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
+the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
+printed, and the paper scenario's); the wheel rebounds off it. While the wheel's
 front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
 ``F = −(K_e p + D_e ṗ)``, clipped to push only.
 
@@ -338,6 +348,93 @@ radius : float, optional
             return SpringDamperContact(t[0].cast<double>(), t[1].cast<double>(),
                                        t[2 + shift].cast<double>(), t[3 + shift].cast<double>(),
                                        t[4 + shift].cast<double>());
+          }));
+
+  py::classh<ReferenceSpringDamperContact, Environment>(m, "ReferenceSpringDamperContact", R"doc(
+The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
+controller's position reference x^ref (``contact.reference_position``: the controller's signal
+``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
+``p = x^ref + R − surface`` and ``ṗ = ẋ^ref``, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
+``p > 0``, clipped to push only (N, +X): SpringDamperContact's law, only Δx's origin differs. The
+reference that keeps moving into the object keeps the force on through the window; the
+compliance, moving the reference back, yields to it. The force is decided in ``sample`` from the
+reference published at that sample and held over the interval. The paper scenario's environment
+(:func:`twowheel.paper_scenario`).
+
+Parameters
+----------
+stiffness : float
+    K_e, N/m (Table 5: 6000).
+damping : float
+    D_e, N·s/m (Table 5: 600).
+start_time, end_time : float
+    The contact exists over the sample intervals that start in ``[start_time, end_time)``, s.
+surface : float, optional
+    Surface position, m; by default where the reference's front (x^ref + R) is at the first
+    sample at or after ``start_time``.
+
+Raises
+------
+ValueError
+    From the run, at the first sample in the window whose reference is not finite: the
+    controller publishes no ``wheel_reference_position`` / ``wheel_reference_velocity``.
+)doc")
+      .def(py::init<double, double, double, double, double>(), py::arg("stiffness"),
+           py::arg("damping"), py::kw_only(), py::arg("start_time"), py::arg("end_time"),
+           py::arg("surface") = py::float_(NAN))
+      .def_static("paper_injection", &ReferenceSpringDamperContact::paper_injection, R"doc(
+The paper's force injection (§6A): Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface
+where the reference's front is at 4.5 s.
+)doc")
+      .def("force", &ReferenceSpringDamperContact::force, py::arg("reference_position"),
+           py::arg("reference_velocity"), py::arg("wheel_radius"), py::arg("surface"), R"doc(
+F of (52)-(53): the closed form ``sample`` evaluates.
+
+Parameters
+----------
+reference_position : float
+    x^ref, m.
+reference_velocity : float
+    ẋ^ref, m/s.
+wheel_radius : float
+    R, m.
+surface : float
+    x_s, m.
+
+Returns
+-------
+float
+    N, +X (≤ 0: it pushes, never pulls).
+)doc")
+      .def_property_readonly("stiffness", &ReferenceSpringDamperContact::stiffness, "N/m.")
+      .def_property_readonly("damping", &ReferenceSpringDamperContact::damping, "N·s/m.")
+      .def_property_readonly("start_time", &ReferenceSpringDamperContact::start_time, "s.")
+      .def_property_readonly("end_time", &ReferenceSpringDamperContact::end_time, "s.")
+      .def_property_readonly("surface", &ReferenceSpringDamperContact::surface,
+                             "Surface position as configured, m (NaN: placed at start_time).")
+      .def_property_readonly("placed_surface", &ReferenceSpringDamperContact::placed_surface,
+                             "The surface this instance's own sample() calls placed, m (NaN "
+                             "until placed; a simulation places it in its copy, never here).")
+      .def("__repr__",
+           [](const ReferenceSpringDamperContact& e) {
+             return "ReferenceSpringDamperContact(stiffness=" + float_text(e.stiffness()) +
+                    ", damping=" + float_text(e.damping()) + ", start_time=" +
+                    float_text(e.start_time()) + ", end_time=" + float_text(e.end_time()) +
+                    ", surface=" + float_text(e.surface()) + ")";
+           })
+      .def(py::pickle(
+          [](const ReferenceSpringDamperContact& e) {
+            return py::make_tuple(e.stiffness(), e.damping(), e.start_time(), e.end_time(),
+                                  e.surface());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5) {
+              throw py::value_error("ReferenceSpringDamperContact state must have 5 items, got " +
+                                    std::to_string(t.size()));
+            }
+            return ReferenceSpringDamperContact(t[0].cast<double>(), t[1].cast<double>(),
+                                                t[2].cast<double>(), t[3].cast<double>(),
+                                                t[4].cast<double>());
           }));
 }
 

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -2141,6 +2141,16 @@ class ContactState:
         (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
         """
     @property
+    def reference_position(self) -> float:
+        """
+        x^ref of (53), m: the controller's signal 'wheel_reference_position' at its last sample (NaN when it publishes none).
+        """
+    @property
+    def reference_velocity(self) -> float:
+        """
+        ẋ^ref, m/s: the controller's signal 'wheel_reference_velocity' (NaN when it publishes none).
+        """
+    @property
     def wedged(self) -> bool:
         """
         Whether the wheel sits in a kink.
@@ -2264,7 +2274,9 @@ class ConstantWheelForce(Environment):
         """
 class SpringDamperContact(Environment):
     """
-    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
+    the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
+    printed, and the paper scenario's); the wheel rebounds off it. While the wheel's
     front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
     ``F = −(K_e p + D_e ṗ)``, clipped to push only.
     
@@ -2311,6 +2323,102 @@ class SpringDamperContact(Environment):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    @property
+    def damping(self) -> float:
+        """
+        N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def placed_surface(self) -> float:
+        """
+        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position as configured, m (NaN: placed at start_time).
+        """
+class ReferenceSpringDamperContact(Environment):
+    """
+    The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
+    controller's position reference x^ref (``contact.reference_position``: the controller's signal
+    ``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
+    ``p = x^ref + R − surface`` and ``ṗ = ẋ^ref``, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
+    ``p > 0``, clipped to push only (N, +X): SpringDamperContact's law, only Δx's origin differs. The
+    reference that keeps moving into the object keeps the force on through the window; the
+    compliance, moving the reference back, yields to it. The force is decided in ``sample`` from the
+    reference published at that sample and held over the interval. The paper scenario's environment
+    (:func:`twowheel.paper_scenario`).
+    
+    Parameters
+    ----------
+    stiffness : float
+        K_e, N/m (Table 5: 6000).
+    damping : float
+        D_e, N·s/m (Table 5: 600).
+    start_time, end_time : float
+        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s.
+    surface : float, optional
+        Surface position, m; by default where the reference's front (x^ref + R) is at the first
+        sample at or after ``start_time``.
+    
+    Raises
+    ------
+    ValueError
+        From the run, at the first sample in the window whose reference is not finite: the
+        controller publishes no ``wheel_reference_position`` / ``wheel_reference_velocity``.
+    """
+    @staticmethod
+    def paper_injection() -> ReferenceSpringDamperContact:
+        """
+        The paper's force injection (§6A): Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface
+        where the reference's front is at 4.5 s.
+        """
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def force(self, reference_position: typing.SupportsFloat | typing.SupportsIndex, reference_velocity: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        F of (52)-(53): the closed form ``sample`` evaluates.
+        
+        Parameters
+        ----------
+        reference_position : float
+            x^ref, m.
+        reference_velocity : float
+            ẋ^ref, m/s.
+        wheel_radius : float
+            R, m.
+        surface : float
+            x_s, m.
+        
+        Returns
+        -------
+        float
+            N, +X (≤ 0: it pushes, never pulls).
+        """
     @property
     def damping(self) -> float:
         """

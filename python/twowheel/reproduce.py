@@ -61,9 +61,10 @@ class PaperRun:
         return out
 
 
-def run_paper_simulation(progress: bool = False) -> PaperRun:
-    """The paper's simulation: Table 5 environment, Table 7 gains, contact 4.5-5.0 s, 10 s."""
-    scenario = paper_scenario()
+def run_paper_simulation(progress: bool = False, contact: str = "reference") -> PaperRun:
+    """The paper's simulation: Table 5 environment, Table 7 gains, contact 4.5-5.0 s, 10 s.
+    ``contact``: the obstacle model, as :func:`twowheel.paper_scenario` takes it."""
+    scenario = paper_scenario(contact)
     return PaperRun(scenario, simulate(scenario, progress=progress))
 
 
@@ -76,6 +77,9 @@ def paper_summary(run: PaperRun) -> dict[str, Any]:
     window = (t >= CONTACT_START) & (t < CONTACT_END + 0.5)
     peak = float(np.max(np.abs(true[window])))
     rms = float(np.sqrt(np.mean((r.reaction_torque_estimate[window] - lagged[window]) ** 2)))
+    rms_raw = float(np.sqrt(np.mean((r.reaction_torque_estimate[window] - true[window]) ** 2)))
+    contact = (t >= CONTACT_START) & (t < CONTACT_END)
+    pushing = np.flatnonzero(np.abs(r.wheel_force) > 0.0)
     theta0 = r.body_angle
     before = float(theta0[np.searchsorted(t, CONTACT_START) - 1])
     # Recovered: from this time on θ0 stays within 1 mrad of its value before the contact.
@@ -98,6 +102,14 @@ def paper_summary(run: PaperRun) -> dict[str, Any]:
         "rtob_cutoff_rad_s": run.rtob_gain,
         "rtob_tracking_rms_Nm": rms,
         "rtob_tracking_rms_fraction_of_peak": rms / peak,
+        # Against the true torque itself, without the observer's lag.
+        "rtob_raw_rms_Nm": rms_raw,
+        "rtob_raw_rms_fraction_of_peak": rms_raw / peak,
+        "contact_model": type(run.scenario.environment).__name__,
+        "contact_force_above_1N_fraction_of_window": float(np.mean(np.abs(r.wheel_force[contact]) > 1.0)),
+        "contact_force_first_s": float(t[pushing[0]]) if pushing.size else None,
+        "contact_force_last_s": float(t[pushing[-1]]) if pushing.size else None,
+        "contact_force_outside_window_N": float(np.max(np.abs(r.wheel_force[~contact]), initial=0.0)),
         "peak_passive_angle_rad": float(np.max(np.abs(theta0))),
         "peak_passive_angle_during_contact_rad": float(np.max(np.abs(theta0[window]))),
         "fall_angle_rad": float(run.scenario.options.fall_angle),
@@ -141,8 +153,11 @@ def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None):
 
 
 def fig12_environment_torque(run: PaperRun):
-    """Fig. 12: the contact model's torque on the wheel joint against the RTOB estimate."""
-    return _paper_figure(run, [(run.true_reaction_torque, "-", "contact model, −R·F"),
+    """Fig. 12: the contact model's torque on the wheel joint, −R·F (N·m), itself and through
+    the RTOB's own lag g/(s + g) (what the RMS figure of the summary compares with), against the
+    RTOB estimate."""
+    return _paper_figure(run, [(run.true_reaction_torque, "-", "contact model, −R·F (true)"),
+                               (run.lagged_true_reaction_torque(), ":", "true through the RTOB's lag g/(s+g)"),
                                (run.result.reaction_torque_estimate, "--", "RTOB estimate τ̂_reac")],
                          "environment torque (N·m)", "Fig. 12: environment torque and its RTOB estimate",
                          xlim=(4.0, 6.5))

@@ -21,9 +21,9 @@ file only lists what differs from the paper's scenario::
     [controller.motion]           # MotionProfile
     speed = 0.1
 
-    [environment]                 # type = "free" | "paper_injection" | "spring_damper"
-    type = "spring_damper"        #        | "constant_force", with that type's parameters
-    stiffness = 6000.0
+    [environment]                 # type = "free" | "paper_injection" | "reference_spring_damper"
+    type = "spring_damper"        #   | "paper_injection_wall" | "spring_damper" | "constant_force",
+    stiffness = 6000.0            #   with that type's parameters
 
     [[floor]]                     # FloorProfile features, left to right: kind = "step"
     kind = "step"                 #   (start, height), "ramp" (start, length, rise), "bump"
@@ -361,7 +361,17 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
         raise reader.error("environment.type", f"must be a string, got {type(kind).__name__} {kind!r}")
     builders = {
         "free": ((), lambda: _core.FreeFloor()),
-        "paper_injection": ((), lambda: _core.SpringDamperContact.paper_injection()),
+        # The paper's obstacle, (53) as printed: Δx from the controller's position reference.
+        "paper_injection": ((), lambda: _core.ReferenceSpringDamperContact.paper_injection()),
+        "reference_spring_damper": (
+            ("stiffness", "damping", "start_time", "end_time", "surface"),
+            lambda stiffness=6000.0, damping=600.0, start_time=4.5, end_time=5.0, surface=math.nan: (
+                _core.ReferenceSpringDamperContact(stiffness, damping, start_time=start_time,
+                                                   end_time=end_time, surface=surface)
+            ),
+        ),
+        # The same law on the wheel's actual position: a wall the wheel rebounds off.
+        "paper_injection_wall": ((), lambda: _core.SpringDamperContact.paper_injection()),
         "spring_damper": (
             ("stiffness", "damping", "start_time", "end_time", "surface"),
             lambda stiffness=6000.0, damping=600.0, start_time=4.5, end_time=5.0, surface=math.nan: _core.SpringDamperContact(

@@ -22,6 +22,7 @@ from ._core import (
     PaperController,
     PaperControllerConfig,
     PlantParams,
+    ReferenceSpringDamperContact,
     SimulationOptions,
     SpringDamperContact,
 )
@@ -69,25 +70,41 @@ class Scenario:
         return new
 
 
-def paper_scenario() -> Scenario:
+#: The paper scenario's obstacle models (:func:`paper_scenario`'s ``contact``).
+PAPER_CONTACTS = ("reference", "wall")
+
+
+def paper_scenario(contact: str = "reference") -> Scenario:
     """The paper's simulation (§6A): Tables 5-7 and the force injection.
 
     The robot starts at rest with the body tilted 0.05 rad, balances, drives forward at
     0.1 m/s from 2 s, and meets the spring-damper obstacle of Table 5 (K_e = 6000 N/m,
     D_e = 600 N·s/m) from 4.5 s to 5.0 s; 10 s in all. The controller's nominal model is the
     plant's, the compliance uses Table 5 (ω_env = 10 rad/s, ζ_env = 1, C_env = 1e-4 m/N).
+
+    Parameters
+    ----------
+    contact : {"reference", "wall"}
+        ``"reference"`` (default): (52)-(53) as printed, Δx measured from the controller's
+        position reference x^ref (:class:`ReferenceSpringDamperContact`). ``"wall"``: the same
+        law on the wheel's actual position, a physical wall the wheel rebounds off
+        (:class:`SpringDamperContact`), this scenario's environment before issue 14.
     """
+    if contact not in PAPER_CONTACTS:
+        raise ValueError(f"contact must be one of {PAPER_CONTACTS}, got {contact!r}")
     plant = PlantParams.paper()
     config = PaperControllerConfig()
     config.model = plant.robot
     options = SimulationOptions()
     options.duration = 10.0
+    environment = (ReferenceSpringDamperContact.paper_injection() if contact == "reference"
+                   else SpringDamperContact.paper_injection())
     return Scenario(
         plant=plant,
         controller=config,
-        environment=SpringDamperContact.paper_injection(),
+        environment=environment,
         options=options,
-        name="paper",
+        name="paper" if contact == "reference" else "paper (wall)",
     )
 
 

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -125,6 +127,93 @@ TEST(Simulator, LeavesTheCallersEnvironmentUnwrittenAndRunsFromAFreshCopyEachTim
   const SimulationLog second = run(contact);
   EXPECT_EQ(first.q, second.q);
   EXPECT_EQ(first.wheel_force, second.wheel_force);
+}
+
+TEST(ReferenceSpringDamperContact, ForceIsEq52WithDeltaXFromTheReferenceNotTheWheel) {
+  ReferenceSpringDamperContact contact(6000.0, 600.0, 4.5, 5.0, 1.0);
+  const Vector5 q = Vector5::Zero(), dq = Vector5::Zero();
+  ContactState c = ContactState::level(0.25, 0.0, 0.0);  // the wheel at x = 0, at rest: ignored
+  for (const double p : {0.0005, 0.002, 0.03}) {         // the reference's front p past x_s = 1 m
+    c.reference_position = 1.0 - 0.25 + p;
+    c.reference_velocity = 0.1;
+    contact.sample(4.7, q, dq, c);
+    // (53): Δx = x_env − x^ref = −p, Δẋ = −ẋ^ref; (52) on it, push-only, damping ramped.
+    EXPECT_NEAR(contact.wheel_force(4.7, q, dq, c), contact_law(p, 0.1), 1e-9) << p;
+    EXPECT_NEAR(contact.force(c.reference_position, 0.1, 0.25, 1.0), contact_law(p, 0.1), 1e-9);
+    // Held over the interval: a stage's own contact state does not change it.
+    EXPECT_EQ(contact.wheel_force(4.7005, q, dq, ContactState::level(0.25, 9.0, 1.0)),
+              contact.wheel_force(4.7, q, dq, c));
+  }
+  c.reference_position = 0.7;  // the reference 5 cm short of the surface: no force
+  contact.sample(4.8, q, dq, c);
+  EXPECT_EQ(contact.wheel_force(4.8, q, dq, c), 0.0);
+  c.reference_position = 0.8;  // 5 cm in, but outside the window
+  contact.sample(5.0, q, dq, c);
+  EXPECT_EQ(contact.wheel_force(5.0, q, dq, c), 0.0);
+  c.reference_position = 0.76, c.reference_velocity = -0.5;  // leaving fast: never pulls
+  contact.sample(4.9, q, dq, c);
+  EXPECT_EQ(contact.wheel_force(4.9, q, dq, c), 0.0);
+}
+
+TEST(ReferenceSpringDamperContact, PlacesTheSurfaceAtTheReferencesFrontAtStart) {
+  const ReferenceSpringDamperContact parameters = ReferenceSpringDamperContact::paper_injection();
+  std::unique_ptr<Environment> run = parameters.clone();
+  run->reset();
+  ContactState c = ContactState::level(0.25, 1.48, 0.0);  // the wheel at x = 0.37 m
+  c.reference_position = 0.41, c.reference_velocity = 0.1;
+  run->sample(4.5, Vector5::Zero(), Vector5::Zero(), c);
+  EXPECT_EQ(static_cast<ReferenceSpringDamperContact&>(*run).placed_surface(), 0.41 + 0.25);
+  EXPECT_EQ(run->wheel_force(4.5, Vector5::Zero(), Vector5::Zero(), c), 0.0);
+  EXPECT_TRUE(std::isnan(parameters.placed_surface()));
+  EXPECT_THROW(ReferenceSpringDamperContact(-1.0, 600.0, 4.5, 5.0), std::invalid_argument);
+  EXPECT_THROW(ReferenceSpringDamperContact(6000.0, 600.0, 5.0, 4.5), std::invalid_argument);
+}
+
+// A controller that balances nothing and publishes no reference.
+class Silent : public Controller {
+ public:
+  double sample_time() const override { return 1e-3; }
+  void reset(const Measurement&) override {}
+  Vector4 update(const Measurement&) override { return Vector4::Zero(); }
+};
+
+TEST(Simulator, AReferenceContactWithAControllerThatPublishesNoReferenceIsAClearError) {
+  SimulationOptions options;
+  options.duration = 0.2;
+  options.initial_q[kBody] = 0.0;  // upright, so it stands long enough to reach the window
+  Silent controller;
+  const ReferenceSpringDamperContact contact(6000.0, 600.0, 0.1, 0.2);
+  try {
+    simulate(PlantParams::paper(), controller, contact, options);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("t = 0.1 s"), std::string::npos) << message;
+    EXPECT_NE(message.find("'wheel_reference_position'"), std::string::npos) << message;
+    EXPECT_NE(message.find("SpringDamperContact"), std::string::npos) << message;
+  }
+}
+
+TEST(Simulator, HandsTheEnvironmentThePaperControllersPublishedReference) {
+  PaperRun run;
+  run.options.duration = 3.0;
+  const Recorder recorder;
+  const SimulationLog log = run(recorder);
+  const auto index = [&](const char* name) {
+    const auto& names = log.signal_names();
+    return static_cast<Eigen::Index>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const Eigen::Index position = index(kReferencePositionSignal);
+  const Eigen::Index velocity = index(kReferenceVelocitySignal);
+  ASSERT_LT(position, log.controller_signals.cols());
+  ASSERT_LT(velocity, log.controller_signals.cols());
+  for (Eigen::Index k = 0; k < log.samples(); ++k) {
+    const ContactState& c = (*recorder.records)[static_cast<std::size_t>(k)].contact;
+    EXPECT_EQ(c.reference_position, log.controller_signals(k, position)) << k;
+    EXPECT_EQ(c.reference_velocity, log.controller_signals(k, velocity)) << k;
+  }
+  // (53)'s x^ref integrates the wheel's acceleration reference: it starts where the wheel is.
+  EXPECT_EQ(log.controller_signals(0, position), log.wheel_position[0]);
 }
 
 // One environment instance and one plant, options and floor read by four runs at once (each

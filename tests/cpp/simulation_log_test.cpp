@@ -168,9 +168,9 @@ TEST(PaperController, DeclaresItsSignalsAndWritesOneValueForEach) {
   config.model = PlantParams::paper().robot;
   PaperController controller(config);
   const std::vector<std::string> names = controller.signal_names();
-  ASSERT_EQ(names.size(), 14u);
+  ASSERT_EQ(names.size(), 16u);
   EXPECT_EQ(names.front(), "reference_position");
-  EXPECT_EQ(names.back(), "pendulum_angle");
+  EXPECT_EQ(names.back(), "wheel_reference_velocity");  // (53)'s x^ref and ẋ^ref last
   // The four that were logged and read by nothing, and the COG (written, never read), are gone.
   for (const char* removed : {"reference_velocity", "wheel_acceleration_command",
                               "wheel_velocity_command", "wheel_acceleration_reference", "cog"}) {

@@ -217,6 +217,11 @@ CASES = [
     pytest.param(lambda: tw.SpringDamperContact(6000.0, 600.0, 0.0, 4.5, 5.0), ValueError, ["radius", "got 0"], id="SpringDamperContact.radius=0"),
     pytest.param(lambda: tw.SpringDamperContact(-1.0, 600.0, start_time=4.5, end_time=5.0), ValueError, ["stiffness", "got -1"], id="SpringDamperContact.stiffness=-1"),
     pytest.param(lambda: tw.SpringDamperContact.paper_injection(nan), ValueError, ["radius", "got nan"], id="paper_injection.radius=nan"),
+    pytest.param(lambda: tw.ReferenceSpringDamperContact(-1.0, 600.0, start_time=4.5, end_time=5.0), ValueError, ["stiffness", "got -1"], id="ReferenceSpringDamperContact.stiffness<0"),
+    pytest.param(lambda: tw.ReferenceSpringDamperContact(6000.0, nan, start_time=4.5, end_time=5.0), ValueError, ["damping", "got nan"], id="ReferenceSpringDamperContact.damping=nan"),
+    pytest.param(lambda: tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=5.0, end_time=4.5), ValueError, ["end_time", "start_time = 5, end_time = 4.5"], id="ReferenceSpringDamperContact.end<start"),
+    pytest.param(lambda: tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0, surface=inf), ValueError, ["surface", "got inf"], id="ReferenceSpringDamperContact.surface=inf"),
+    pytest.param(lambda: tw.paper_scenario("floor"), ValueError, ["contact must be one of", "'floor'"], id="paper_scenario.contact"),
     # Terrain: FloorProfile and CentrePath
     pytest.param(lambda: tw.FloorProfile().add_step(nan, 0.02), ValueError, ["step start", "got nan"], id="FloorProfile.add_step-nan"),
     pytest.param(lambda: tw.FloorProfile().add_step(1.0, 1e300), ValueError, ["height", "1e+300"], id="FloorProfile.add_step-huge"),

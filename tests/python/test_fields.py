@@ -262,7 +262,7 @@ def _expected(name: str) -> tw.Scenario:
         s.name = "paper force injection"
         s.controller.compliance = tw.ComplianceParams.paper_simulation()
         s.controller.motion.start_time = 2.0
-        s.environment = tw.SpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0)
+        s.environment = tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0)
         s.options.duration = 10.0
         s.options.initial_q = [0.0, 0.05, 0.8, -1.4, 0.6]
     else:

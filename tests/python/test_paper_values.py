@@ -116,3 +116,144 @@ def test_the_acceleration_feedforward_damps_the_balancing_oscillation():
     settled = with_it.time > 1.0
     assert np.abs(with_it.body_angle[settled]).max() < 1e-3
     assert np.abs(without.body_angle[without.time > 1.0]).max() > 3e-3
+
+
+# --- (53) as printed: Δx from the controller's position reference ------------------------------
+
+
+def _law_52(penetration: float, rate: float) -> float:
+    """(52) for penetration −Δx (m) and its rate (m/s), Table 5, push-only, damping ramped
+    over 1 mm: written here independently of the C++."""
+    if penetration <= 0.0:
+        return 0.0
+    return min(0.0, -(6000.0 * penetration + 600.0 * min(1.0, penetration / 1e-3) * rate))
+
+
+@pytest.mark.parametrize("penetration, rate", [(0.0005, 0.1), (0.002, 0.1), (0.03, 0.16), (0.003, -0.05),
+                                               (0.01, -1.0), (-0.001, 0.1)])
+def test_reference_contact_is_52_with_delta_x_from_the_reference(penetration, rate):
+    contact = tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0, surface=1.0)
+    # x^ref + R − x_s = −Δx of (53), the reference's front past the surface.
+    reference = 1.0 - 0.2 + penetration
+    assert contact.force(reference, rate, 0.2, 1.0) == pytest.approx(_law_52(penetration, rate), abs=1e-9)
+
+
+@pytest.fixture(scope="module")
+def paper_reference_run():
+    scenario = tw.paper_scenario()
+    return scenario, tw.simulate(scenario)
+
+
+def test_the_paper_scenarios_force_is_53_at_every_sample_of_its_run(paper_reference_run):
+    # The run's force, sample by sample, against (53)'s closed form on the controller's logged
+    # reference: x_s is where the reference's front was at 4.5 s, the force held over the
+    # interval from the reference the controller published at its start.
+    scenario, r = paper_reference_run
+    assert isinstance(scenario.environment, tw.ReferenceSpringDamperContact)
+    R = scenario.plant.robot.wheel_radius
+    t, x_ref, v_ref = r.time, r.wheel_reference_position, r.wheel_reference_velocity
+    start = np.searchsorted(t, 4.5 - 1e-9)
+    surface = x_ref[start] + R
+    window = (t >= 4.5) & (t < 5.0)
+    expected = np.array([_law_52(x_ref[k] + R - surface, v_ref[k]) if window[k] else 0.0 for k in range(t.size)])
+    np.testing.assert_allclose(r.wheel_force, expected, rtol=0, atol=1e-9)
+    assert r.wheel_force[window].min() < -10.0  # it did push
+    # The reference is not the wheel: (53)'s Δx differs from the actual position's.
+    assert np.max(np.abs(x_ref[window] - r.wheel_centre[window, 0])) > 0.01
+
+
+def test_the_paper_scenarios_contact_force_is_zero_outside_4_5_to_5_s(paper_reference_run):
+    _, r = paper_reference_run
+    window = (r.time >= 4.5) & (r.time < 5.0)
+    assert np.all(r.wheel_force[~window] == 0.0)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 14's 'Done when': in this model the literal (53) pushes only from 4.501 to 4.608 s "
+    "(21.6 % of the window above 1 N): the wheel is pushed back and the acceleration reference, "
+    "integrated, follows it out of the obstacle (docs/reproduce.md)"))
+def test_the_paper_scenarios_contact_force_exceeds_1_N_for_80_percent_of_the_window(paper_reference_run):
+    _, r = paper_reference_run
+    window = (r.time >= 4.5) & (r.time < 5.0)
+    assert np.mean(np.abs(r.wheel_force[window]) > 1.0) >= 0.8
+
+
+def test_the_wall_variant_is_the_scenario_before_issue_14():
+    wall = tw.paper_scenario("wall")
+    assert isinstance(wall.environment, tw.SpringDamperContact)
+    by_hand = tw.paper_scenario().replace(environment=tw.SpringDamperContact.paper_injection())
+    a, b = tw.simulate(wall), tw.simulate(by_hand)
+    np.testing.assert_array_equal(a.wheel_force, b.wheel_force)
+    np.testing.assert_array_equal(a.states, b.states)
+    pushing = a.time[a.wheel_force != 0.0]
+    # The wheel rebounds off the wall: the force ends long before the window does.
+    assert pushing[0] >= 4.5 and pushing[-1] < 4.7
+    with pytest.raises(ValueError, match="contact must be one of"):
+        tw.paper_scenario("floor")
+
+
+class _NoReference(tw.Controller):
+    def sample_time(self):
+        return 1e-3
+
+    def reset(self, measurement):
+        pass
+
+    def update(self, measurement):
+        return [0.0, 0.0, 0.0, 0.0]
+
+
+def test_a_reference_contact_with_a_controller_that_publishes_no_reference_is_a_clear_error():
+    scenario = tw.paper_scenario().replace(
+        controller=_NoReference(),
+        environment=tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=0.05, end_time=0.1))
+    with pytest.raises(ValueError, match=r"position reference, but at t = 0.05 s it is \(nan m, nan m/s\).*"
+                                         r"'wheel_reference_position' \(m\) and 'wheel_reference_velocity'"):
+        tw.simulate(scenario)
+
+
+class _PublishesAReference(_NoReference):
+    """Holds still and publishes a reference that drives 0.2 m/s into the obstacle."""
+
+    def signal_names(self):
+        return ("wheel_reference_position", "wheel_reference_velocity")
+
+    def reset(self, measurement):
+        self.time = measurement.time
+
+    def signals(self):
+        return [0.2 * self.time, 0.2]
+
+    def update(self, measurement):
+        self.time = measurement.time
+        return [0.0, 0.0, 0.0, 0.0]
+
+
+_SEEN: list = []  # what _Recorder's run copies saw (a run copies the environment object)
+
+
+class _Recorder(tw.Environment):
+    def sample(self, time, q, dq, contact):
+        _SEEN.append((contact.reference_position, contact.reference_velocity))
+
+    def wheel_force(self, time, q, dq, contact):
+        return 0.0
+
+
+def _held_still_publishing_a_reference(environment) -> tw.Scenario:
+    scenario = tw.paper_scenario().replace(environment=environment)
+    scenario.controller = _PublishesAReference()
+    scenario.options.duration = 0.05
+    scenario.options.initial_q = [0.0, 0.0, 0.8, -1.4, 0.6]
+    return scenario
+
+
+def test_python_controllers_publish_a_reference_and_python_environments_receive_it():
+    contact = tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=0.01, end_time=1.0)
+    r = tw.simulate(_held_still_publishing_a_reference(contact))
+    t = r.time
+    expected = [_law_52(0.2 * (tk - 0.01), 0.2) if tk >= 0.01 else 0.0 for tk in t]
+    np.testing.assert_allclose(r.wheel_force, expected, rtol=0, atol=1e-9)
+    _SEEN.clear()
+    tw.simulate(_held_still_publishing_a_reference(_Recorder()))
+    np.testing.assert_array_equal(np.array(_SEEN), np.column_stack([0.2 * t, np.full(t.size, 0.2)]))

@@ -10,6 +10,7 @@ import shutil
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from twowheel import reproduce as rp
@@ -48,11 +49,30 @@ def test_rtob_tracks_the_contact_torque_after_its_lag(reproduced):
     assert paper["rtob_tracking_rms_fraction_of_peak"] < 0.05
 
 
-def test_passive_angle_stays_below_the_fall_limit_and_recovers(reproduced):
+def test_passive_angle_stays_below_the_fall_limit(reproduced):
+    # Whether and when θ0 recovers: test_simulation.py (a longer run than the paper's 10 s).
     paper = reproduced[1]["paper_simulation"]
     assert paper["outcome"] == "completed"
     assert paper["peak_passive_angle_rad"] < paper["fall_angle_rad"]
-    assert paper["recovery_time_s"] is not None and paper["recovery_time_s"] < 5.0
+
+
+def test_the_summary_names_the_contact_model_and_both_rtob_errors(reproduced):
+    paper = reproduced[1]["paper_simulation"]
+    assert paper["contact_model"] == "ReferenceSpringDamperContact"
+    assert paper["contact_force_outside_window_N"] == 0.0
+    assert 4.5 <= paper["contact_force_first_s"] <= paper["contact_force_last_s"] < 5.0
+    # Against the raw truth the observer's own lag dominates the error.
+    assert paper["rtob_raw_rms_fraction_of_peak"] > 5 * paper["rtob_tracking_rms_fraction_of_peak"]
+
+
+def test_fig12_shows_the_true_torque_and_the_lagged_one_beside_the_estimate():
+    run = rp.run_paper_simulation()
+    lines = rp.fig12_environment_torque(run).axes[0].get_lines()
+    assert len(lines) == 3
+    for line, expected in zip(lines, (run.true_reaction_torque, run.lagged_true_reaction_torque(),
+                                      run.result.reaction_torque_estimate)):
+        np.testing.assert_array_equal(line.get_ydata(), expected)
+    assert "lag" in lines[1].get_label() and "true" in lines[0].get_label()
 
 
 def test_cog_stays_within_its_command_band(reproduced):

@@ -16,8 +16,9 @@ import twowheel as tw
 
 
 def short_paper(duration: float = 5.2) -> tw.Scenario:
-    """The paper scenario through the contact (4.5 s to 5.0 s), with sensor noise."""
-    scenario = tw.paper_scenario()
+    """The paper scenario through the contact (4.5 s to 5.0 s), with sensor noise; the obstacle
+    the wall on the wheel's actual position, which PythonContact mirrors."""
+    scenario = tw.paper_scenario("wall")
     scenario.options.duration = duration
     scenario.options.noise.angle_std = [1e-4] * 5
     scenario.options.noise.seed = 11
@@ -210,7 +211,9 @@ def test_the_contact_acts_with_the_plants_wheel_radius_across_a_grid():
 def test_the_environments_repr_evaluates_to_an_equal_environment():
     for environment in (tw.FreeFloor(), tw.ConstantWheelForce(-10.0, 3.0),
                         tw.SpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0, surface=0.57),
-                        tw.SpringDamperContact.paper_injection()):
+                        tw.SpringDamperContact.paper_injection(),
+                        tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0, surface=0.57),
+                        tw.ReferenceSpringDamperContact.paper_injection()):
         text = repr(environment)
         again = eval(text, {"nan": math.nan, "inf": math.inf, **vars(tw)})
         assert repr(again) == text and type(again) is type(environment)
@@ -219,7 +222,7 @@ def test_the_environments_repr_evaluates_to_an_equal_environment():
         "SpringDamperContact(stiffness=6000.0, damping=600.0, start_time=4.5, end_time=5.0, surface=nan)")
     assert repr(tw.ContactState.level(0.2, 1.0, 0.5)) == (
         "ContactState(axle_position=(0.2, 0.2), axle_velocity=(0.1, 0.0), floor_point=(0.2, 0.0), "
-        "wheel_radius=0.2, wedged=False)")
+        "wheel_radius=0.2, wedged=False, reference_position=nan, reference_velocity=nan)")
 
 
 def pickle_round_trip(environment) -> str:

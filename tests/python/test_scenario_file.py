@@ -33,6 +33,32 @@ def test_an_empty_file_is_the_paper_scenario(tmp_path):
     assert scenario.options == paper.options and scenario.name == "empty"
 
 
+@pytest.mark.parametrize("table, kind, state", [
+    ("", tw.ReferenceSpringDamperContact, (6000.0, 600.0, 4.5, 5.0)),  # no [environment]: the paper's
+    ('[environment]\ntype = "paper_injection"\n', tw.ReferenceSpringDamperContact, (6000.0, 600.0, 4.5, 5.0)),
+    ('[environment]\ntype = "reference_spring_damper"\nstiffness = 3000.0\nstart_time = 1.0\nsurface = 0.5\n',
+     tw.ReferenceSpringDamperContact, (3000.0, 600.0, 1.0, 5.0, 0.5)),
+    ('[environment]\ntype = "paper_injection_wall"\n', tw.SpringDamperContact, (6000.0, 600.0, 4.5, 5.0)),
+    ('[environment]\ntype = "spring_damper"\ndamping = 300.0\n', tw.SpringDamperContact, (6000.0, 300.0, 4.5, 5.0)),
+])
+def test_the_environment_types_of_the_papers_obstacle(tmp_path, table, kind, state):
+    path = tmp_path / "contact.toml"
+    path.write_text(table)
+    environment = tw.load_scenario(path).environment
+    assert type(environment) is kind
+    assert environment.__getstate__()[:len(state)] == state
+
+
+def test_a_reference_contacts_bad_value_names_the_field(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text('[environment]\ntype = "reference_spring_damper"\nstiffness = -1.0\n')
+    with pytest.raises(tw.ScenarioFileError, match=r"environment.*stiffness.*-1"):
+        tw.load_scenario(path)
+    path.write_text('[environment]\ntype = "reference_spring_damper"\nradius = 0.2\n')
+    with pytest.raises(tw.ScenarioFileError, match=r"line 3: environment.radius: unknown key"):
+        tw.load_scenario(path)
+
+
 def test_values_reach_the_objects(tmp_path):
     path = tmp_path / "custom.toml"
     path.write_text(

@@ -27,6 +27,27 @@ def test_paper_scenario_runs_and_the_robot_stays_up(paper_result):
     assert np.all(r.wheel_force[~contact] == 0.0)
 
 
+def _recovery_after_contact(result, tolerance=1e-3):
+    """s after the contact's end from which θ0 stays within `tolerance` (rad) of its value just
+    before the contact (None: not by the end of the run)."""
+    t, theta0 = result.time, result.body_angle
+    before = theta0[np.searchsorted(t, 4.5) - 1]
+    away = np.flatnonzero((t >= 4.5) & (np.abs(theta0 - before) > tolerance))
+    return None if away[-1] + 1 >= t.size else max(0.0, t[away[-1] + 1] - 5.0)
+
+
+def test_the_robot_recovers_from_both_contact_models():
+    # docs/reproduce.md: the wall returns θ0 within 1 mrad 4.66 s after the contact; the paper's
+    # (53) pushes the wheel back 17 cm and the motion loop needs 8.3 s to catch up.
+    wall = tw.paper_scenario("wall")
+    assert _recovery_after_contact(tw.simulate(wall)) < 5.0
+    reference = tw.paper_scenario()
+    reference.options.duration = 16.0
+    result = tw.simulate(reference)
+    assert result.outcome == "completed"
+    assert _recovery_after_contact(result) < 10.0
+
+
 def first_order_lag(signal, gain, dt):
     """The true signal through the observers' g/(s+g), discretized like them."""
     a = np.exp(-gain * dt)

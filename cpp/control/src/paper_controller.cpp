@@ -51,7 +51,8 @@ constexpr const char* kSignalNames[] = {
     "reaction_torque_estimate",   "environment_force_estimate", "compliance_position",
     "disturbance_estimate_wheel", "disturbance_estimate_arm_1", "disturbance_estimate_arm_2",
     "disturbance_estimate_arm_3", "cog_command_x",              "cog_command_z",
-    "pendulum_length",            "pendulum_angle"};
+    "pendulum_length",            "pendulum_angle",             "wheel_reference_position",
+    "wheel_reference_velocity"};
 constexpr Eigen::Index kSignalCount = sizeof(kSignalNames) / sizeof(kSignalNames[0]);
 }  // namespace
 
@@ -70,7 +71,8 @@ void PaperController::write_signals(SignalValues values) const {
       s.reaction_torque_estimate, s.environment_force_estimate, s.compliance_position;
   values.segment<4>(6) = s.disturbance_estimates;
   values.segment<2>(10) = s.cog_command;
-  values.tail<2>() << s.pendulum_length, s.pendulum_angle;
+  values.segment<2>(12) << s.pendulum_length, s.pendulum_angle;
+  values.tail<2>() << s.wheel_reference_position, s.wheel_reference_velocity;
 }
 
 void PaperController::reset(const Measurement& m) {
@@ -115,6 +117,8 @@ void PaperController::reset(const Measurement& m) {
   arm_->reset(model_, m.q, m.dq);
 
   start_position_ = p.wheel_radius * (m.q[kWheel] + m.q[kBody]);
+  // (53)'s x^ref starts where the wheel is, at its rate.
+  wheel_reference_ = Vector2(start_position_, p.wheel_radius * (m.dq[kWheel] + m.dq[kBody]));
   motion_started_ = false;
   const Vector2 nominal_cog = model_.cog(nominal_q);
   cog_height_ = nominal_cog.y();
@@ -222,6 +226,12 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& accelerati
   // The loop is closed on the travel R(θw + θ0); the motor turns θw relative to the body.
   const double motor_reference = x_ddot_ref / r - acceleration[kBody];
   currents_[0] = motors_[0]->update(motor_reference, m.dq[kWheel]);
+
+  // (53): x^ref = ∫ẋ^ref dt, ẋ^ref = ∫ẍ^ref, the wheel's acceleration reference held over the
+  // interval (zero-order hold, so the integration is exact). Published at t_k, then advanced.
+  signals_.wheel_reference_position = wheel_reference_[0];
+  signals_.wheel_reference_velocity = wheel_reference_[1];
+  wheel_reference_ += Vector2(ts * wheel_reference_[1] + 0.5 * ts * ts * x_ddot_ref, ts * x_ddot_ref);
 
   signals_.wheel_position_command = x_cmd;
   signals_.reaction_torque_estimate = rtob_->estimate();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "twowheel/core/errors.hpp"
 
@@ -16,6 +17,16 @@ void require_window(double start_time, double end_time) {
                                 format_value(start_time) + ", end_time = " +
                                 format_value(end_time));
   }
+}
+
+// (52) as corrected (SpringDamperContact's docs): F (N) for penetration p (m) at rate ṗ (m/s).
+double spring_damper_force(double stiffness, double damping, double penetration, double rate) {
+  if (penetration <= 0.0) return 0.0;
+  // The damper engages over the first kDampingDepth of penetration: (52) as printed jumps by
+  // −D·ṗ at first touch, a discontinuity in the state that no fixed-step integrator converges
+  // through (RK4 dropped to first order); the ramp keeps the force continuous.
+  const double ramped = damping * std::min(1.0, penetration / SpringDamperContact::kDampingDepth);
+  return std::min(0.0, -(stiffness * penetration + ramped * rate));
 }
 
 }  // namespace
@@ -83,13 +94,64 @@ double SpringDamperContact::wheel_force(double, const Vector5&, const Vector5&,
                                         const ContactState& contact) const {
   if (!active_ || std::isnan(placed_)) return 0.0;
   const double penetration = contact.axle_position.x() + contact.wheel_radius - placed_;
-  if (penetration <= 0.0) return 0.0;
-  const double rate = contact.axle_velocity.x();
-  // The damper engages over the first kDampingDepth of penetration: (52) as printed jumps by
-  // −D·ṗ at first touch, a discontinuity in the state that no fixed-step integrator converges
-  // through (RK4 dropped to first order); the ramp keeps the force continuous.
-  const double damping = damping_ * std::min(1.0, penetration / kDampingDepth);
-  return std::min(0.0, -(stiffness_ * penetration + damping * rate));
+  return spring_damper_force(stiffness_, damping_, penetration, contact.axle_velocity.x());
+}
+
+ReferenceSpringDamperContact::ReferenceSpringDamperContact(double stiffness, double damping,
+                                                           double start_time, double end_time,
+                                                           double surface)
+    : stiffness_(stiffness),
+      damping_(damping),
+      start_time_(start_time),
+      end_time_(end_time),
+      surface_(surface),
+      placed_(surface) {
+  require_non_negative(stiffness, "stiffness");
+  require_non_negative(damping, "damping");
+  require_window(start_time, end_time);
+  if (std::isinf(surface)) {
+    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
+                                format_value(surface));
+  }
+}
+
+ReferenceSpringDamperContact ReferenceSpringDamperContact::paper_injection() {
+  return ReferenceSpringDamperContact(6000.0, 600.0, 4.5, 5.0);
+}
+
+std::unique_ptr<Environment> ReferenceSpringDamperContact::clone() const {
+  return std::make_unique<ReferenceSpringDamperContact>(*this);
+}
+
+void ReferenceSpringDamperContact::reset() {
+  placed_ = surface_;
+  held_force_ = 0.0;
+}
+
+double ReferenceSpringDamperContact::force(double reference_position, double reference_velocity,
+                                           double wheel_radius, double surface) const {
+  // (53): Δx = x_env − x^ref, so the penetration −Δx is the reference's front past the surface.
+  return spring_damper_force(stiffness_, damping_, reference_position + wheel_radius - surface,
+                             reference_velocity);
+}
+
+void ReferenceSpringDamperContact::sample(double time, const Vector5&, const Vector5&,
+                                          const ContactState& contact) {
+  held_force_ = 0.0;
+  if (!(time >= start_time_ && time < end_time_)) return;
+  if (!std::isfinite(contact.reference_position) || !std::isfinite(contact.reference_velocity)) {
+    throw std::invalid_argument(
+        std::string("ReferenceSpringDamperContact measures (53)'s Δx from the controller's "
+                    "position reference, but at t = ") +
+        format_value(time) + " s it is (" + format_value(contact.reference_position) + " m, " +
+        format_value(contact.reference_velocity) + " m/s): the controller must publish signals "
+        "named '" + kReferencePositionSignal + "' (m) and '" + kReferenceVelocitySignal +
+        "' (m/s), as PaperController does; for a wall on the wheel's actual position use "
+        "SpringDamperContact");
+  }
+  if (std::isnan(placed_)) placed_ = contact.reference_position + contact.wheel_radius;
+  held_force_ = force(contact.reference_position, contact.reference_velocity,
+                      contact.wheel_radius, placed_);
 }
 
 }  // namespace twowheel

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -196,6 +197,14 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
 
   std::vector<std::string> signal_names = controller.signal_names();
+  // The controller's published position reference (53), by its signals' names (-1: none).
+  const auto signal_index = [&](const char* name) {
+    const auto found = std::find(signal_names.begin(), signal_names.end(), name);
+    return found == signal_names.end() ? Eigen::Index{-1} : Eigen::Index(found - signal_names.begin());
+  };
+  const Eigen::Index reference_signals[2] = {signal_index(kReferencePositionSignal),
+                                             signal_index(kReferenceVelocitySignal)};
+  Vector2 reference = Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
   check_run_size(options, ts, samples, substeps,
                  SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
   SimulationLog log(samples, std::move(signal_names));
@@ -221,7 +230,10 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     for (int j = 0; j < 4; ++j) {
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
-    force = environment.wheel_force(t, q, dq, contact_state(contact, wheel_radius, q, dq));
+    ContactState stage = contact_state(contact, wheel_radius, q, dq);
+    stage.reference_position = reference[0];
+    stage.reference_velocity = reference[1];
+    force = environment.wheel_force(t, q, dq, stage);
     if (!std::isfinite(force)) {
       // The environment failed, at the first sample as at any other: a failure of the run.
       throw SimulationError("environment returned wheel_force = " + format_value(force) +
@@ -236,9 +248,17 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
-    environment.sample(t, q, dq, contact_state(contact, wheel_radius, q, dq));
     const Measurement m = sensors.measure(t, q, dq);
     currents = controller_step(controller, m, k == 0, k, sensors);
+    log.write_signals(k, controller);
+    // The environment samples after the controller, with the reference it just published.
+    for (int i = 0; i < 2; ++i) {
+      if (reference_signals[i] >= 0) reference[i] = log.controller_signals(k, reference_signals[i]);
+    }
+    ContactState now = contact_state(contact, wheel_radius, q, dq);
+    now.reference_position = reference[0];
+    now.reference_velocity = reference[1];
+    environment.sample(t, q, dq, now);
     // Log sample k. The forces and q̈ at t_k give the floor's reaction and are also the
     // first RK4 stage of the step from t_k; one set of sines and cosines serves them and the
     // COGs.
@@ -267,7 +287,6 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     sample.cog = model.cog(kinematics);
     sample.arm_cog = model.arm_cog(kinematics);
     log.write(k, sample);
-    log.write_signals(k, controller);
     logged = k + 1;
 
     if (std::abs(q[kBody]) > options.fall_angle) {

@@ -95,6 +95,11 @@ class PaperController : public Controller {
   ///   cog_command_x, cog_command_z  the arm COG's command rel. the shoulder, m
   ///   pendulum_length             l_d of the virtual double pendulum, m
   ///   pendulum_angle              θ_d (absolute), rad
+  ///   wheel_reference_position    x^ref of (53), m: the wheel's acceleration reference ẍ_ref of
+  ///                               (25) integrated twice (zero-order hold), from the travel
+  ///                               R(θw + θ0) at reset; the position reference an environment
+  ///                               like ReferenceSpringDamperContact acts on
+  ///   wheel_reference_velocity    ẋ^ref = ∫ẍ_ref, m/s
   std::vector<std::string> signal_names() const override;
   void write_signals(SignalValues values) const override;
 
@@ -137,6 +142,7 @@ class PaperController : public Controller {
   Vector2 arm_cog_command_ = Vector2::Zero();  // the second pendulum upright, at its length
   Vector3 posture_ = Vector3::Zero();
   double pendulum_angle_ = 0.0, pendulum_rate_ = 0.0;
+  Vector2 wheel_reference_ = Vector2::Zero();  // (x^ref, ẋ^ref) of (53) at the next sample, m, m/s
   bool started_ = false;
   bool motion_started_ = false;
   // The values signal_names() lists, from the last update (NaN before the first).
@@ -148,6 +154,7 @@ class PaperController : public Controller {
     Vector4 disturbance_estimates = Vector4::Constant(kNaN);
     Vector2 cog_command = Vector2::Constant(kNaN);
     double pendulum_length = kNaN, pendulum_angle = kNaN;
+    double wheel_reference_position = kNaN, wheel_reference_velocity = kNaN;
   };
   LoggedSignals signals_;
 };

@@ -1,8 +1,9 @@
 #pragma once
 /// \file environment.hpp
 /// What the world does to the wheel: the interface the simulator calls, the contact state it
-/// hands over, and the paper's spring–damper contact (eq. (52)–(53), corrected to act on the
-/// wheel's actual position).
+/// hands over, and the paper's spring–damper contact (52) in its two readings of (53): Δx from
+/// the controller's position reference (the paper's, ReferenceSpringDamperContact) and from the
+/// wheel's actual position (a physical wall, SpringDamperContact).
 
 #include <limits>
 #include <memory>
@@ -22,11 +23,24 @@ struct ContactState {
   Vector2 floor_point = Vector2::Zero();
   double wheel_radius = 0.0;  ///< R, m (the plant's)
   bool wedged = false;        ///< the wheel sits in a kink of the floor, its centre fixed
+  /// The controller's published position reference x^ref of (53), m (the axle's travel it
+  /// wants), and its rate ẋ^ref, m/s: the values of the controller's signals named
+  /// kReferencePositionSignal and kReferenceVelocitySignal at its last sample, held until the
+  /// next (NaN when the controller publishes none, as before its first sample).
+  double reference_position = std::numeric_limits<double>::quiet_NaN();
+  double reference_velocity = std::numeric_limits<double>::quiet_NaN();
 
   /// The level floor at wheel angle φ = θw + θ0 (rad) and its rate φ̇ (rad/s):
   /// axle (R φ, R), velocity (R φ̇, 0), floor point (R φ, 0). For tests and direct calls.
   static ContactState level(double wheel_radius, double wheel_angle, double wheel_angle_rate);
 };
+
+/// The controller signals the simulator hands an environment as ContactState::reference_position
+/// (m) and ::reference_velocity (m/s): a controller publishes its position reference by logging
+/// signals of these names (PaperController does; a Python controller lists them in
+/// signal_names() and returns them from signals()).
+inline constexpr const char* kReferencePositionSignal = "wheel_reference_position";
+inline constexpr const char* kReferenceVelocitySignal = "wheel_reference_velocity";
 
 /// The environment's action on the robot, as parameters: an instance describes the law and
 /// never changes during a run. simulate() runs its own clone() (made at the start, reset before
@@ -34,8 +48,9 @@ struct ContactState {
 /// can serve any number of runs, also at once.
 ///
 /// The run's copy is called at each controller sample with sample() (where stateful
-/// environments may update), and at every integrator stage with wheel_force(), which must
-/// depend only on its arguments and the state set in sample().
+/// environments may update), after the controller's update at that sample (so the contact
+/// state carries the reference it just published), and at every integrator stage with
+/// wheel_force(), which must depend only on its arguments and the state set in sample().
 ///
 /// A force switched on or off at an instant is switched in sample(), not by the stage times
 /// in wheel_force: a switch at a sample instant T then holds over whole intervals, and the run
@@ -101,14 +116,17 @@ class ConstantWheelForce : public Environment {
   bool active_ = false;
 };
 
-/// Spring–damper contact (52): while the wheel's front x + R is past the surface at x_s,
+/// Spring–damper contact (52) on the wheel's actual position, a physical wall (the named
+/// variant of the paper's; ReferenceSpringDamperContact is (53) as printed): while the wheel's
+/// front x + R is past the surface at x_s,
 /// penetration p = x + R − x_s > 0, the surface pushes back with
 ///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ), clipped to F ≤ 0 (a contact pushes, never pulls);
 /// the damping ramps in over the first millimetre so that F is continuous at first touch.
 /// x, ẋ and R are the contact state's axle position, velocity and wheel radius.
 /// The paper's (53) measures Δx from the controller's reference x^ref; a physical surface acts
-/// on the wheel's actual position (errata 9), as here. K_e is a stiffness (N/m) and D_e a
-/// damping (N·s/m), though the paper calls them damping and viscosity.
+/// on the wheel's actual position (errata 9), as here: the wheel rebounds, and in the paper
+/// scenario the force lasts 4.501–4.624 s. K_e is a stiffness (N/m) and D_e a damping (N·s/m),
+/// though the paper calls them damping and viscosity.
 ///
 /// The surface is either fixed (`surface` finite) or, as in the paper's simulation, placed
 /// where the wheel's front is at the first sample at or after `start_time`; the contact exists
@@ -151,6 +169,63 @@ class SpringDamperContact : public Environment {
   double stiffness_, damping_, start_time_, end_time_, surface_;
   double placed_;
   bool active_ = false;
+};
+
+/// The paper's obstacle as (52)–(53) print it: Δx = x_env − x^ref is measured from the
+/// controller's position reference x^ref (ContactState::reference_position, the controller's
+/// signal kReferencePositionSignal), not from the wheel. With p = x^ref + R − x_s (m) the
+/// reference's penetration of the surface at x_s and ṗ = ẋ^ref (m/s),
+///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ) while p > 0, clipped to F ≤ 0, else 0 (N, +X),
+/// the law of SpringDamperContact (push-only, the damping ramped over the first millimetre):
+/// only Δx's origin differs. So the reference that keeps moving into the object keeps the force
+/// on, and what yields to it is the compliance (24)–(25), which moves the reference back: the
+/// paper's "force injected into the wheel controller" for the whole 4.5–5.0 s.
+///
+/// The force is decided in sample() from the reference the controller published at that sample
+/// and held over the interval (wheel_force ignores its arguments): the reference itself is held.
+/// The surface is fixed (`surface` finite) or placed where the reference's front is,
+/// x^ref + R, at the first sample at or after `start_time`; the contact exists over the sample
+/// intervals whose start lies in [start_time, end_time). A sample inside the window whose
+/// reference is not finite (a controller that publishes none) throws std::invalid_argument
+/// naming the signals and the time.
+class ReferenceSpringDamperContact : public Environment {
+ public:
+  /// \param stiffness K_e, N/m (Table 5: 6000) \param damping D_e, N·s/m (Table 5: 600)
+  /// \param start_time, end_time s \param surface x_s, m, or SpringDamperContact::kPlaceAtStart
+  ReferenceSpringDamperContact(double stiffness, double damping, double start_time,
+                               double end_time,
+                               double surface = SpringDamperContact::kPlaceAtStart);
+
+  /// The paper's force injection (§6A): contact from 4.5 s to 5.0 s, Table 5's K_e and D_e, the
+  /// surface where the reference's front is at 4.5 s.
+  static ReferenceSpringDamperContact paper_injection();
+
+  /// F (N, +X) of (52)–(53) for the reference x^ref (m) and ẋ^ref (m/s), the wheel radius R (m)
+  /// and the surface x_s (m): the closed form sample() evaluates.
+  double force(double reference_position, double reference_velocity, double wheel_radius,
+               double surface) const;
+
+  std::unique_ptr<Environment> clone() const override;
+  void reset() override;
+  void sample(double time, const Vector5& q, const Vector5& dq,
+              const ContactState& contact) override;
+  double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
+    return held_force_;
+  }
+
+  double stiffness() const { return stiffness_; }
+  double damping() const { return damping_; }
+  double start_time() const { return start_time_; }
+  double end_time() const { return end_time_; }
+  /// The surface position as configured, m (NaN: placed at start_time).
+  double surface() const { return surface_; }
+  /// The surface this instance's own sample() calls placed, m (NaN until placed).
+  double placed_surface() const { return placed_; }
+
+ private:
+  double stiffness_, damping_, start_time_, end_time_, surface_;
+  double placed_;
+  double held_force_ = 0.0;
 };
 
 }  // namespace twowheel

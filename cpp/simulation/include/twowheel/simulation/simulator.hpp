@@ -59,7 +59,7 @@ struct SimulationOptions {
   /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
   static constexpr double kMaxStepsPerSample = 1e6;
   /// The most a run may log, bytes (4 GB: an hour at 1 kHz with the paper controller's
-  /// 14 signals takes 1.6 GB). simulate() checks it before it allocates, naming `duration`.
+  /// 16 signals takes 1.7 GB). simulate() checks it before it allocates, naming `duration`.
   static constexpr double kMaxLogBytes = 4e9;
   /// The most RK4 steps a run may take (1e9: about 20 min at the 1 µs a step measured for the
   /// paper scenario). simulate() checks it before it starts, naming `plant_step`.
