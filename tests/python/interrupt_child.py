@@ -49,6 +49,12 @@ class Delegating(tw.Controller):
     def update(self, measurement):
         return self.inner.update(measurement)
 
+    def signal_names(self):  # the paper scenario's obstacle, (53), reads the wheel's reference
+        return self.inner.signal_names()
+
+    def signals(self):
+        return self.inner.signals()
+
 
 class CountingPool(concurrent.futures.ThreadPoolExecutor):
     """A user's thread pool that counts the runs that started."""
