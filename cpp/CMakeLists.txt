@@ -22,7 +22,9 @@ function(twowheel_add_layer layer)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${layer}/include>)
   list(TRANSFORM arg_DEPENDS PREPEND twowheel_)
-  target_link_libraries(${target} PUBLIC ${arg_DEPENDS} PRIVATE twowheel_warnings)
+  # The warning flags are the build's own, not a consumer's (BUILD_INTERFACE keeps them out of
+  # the installed package).
+  target_link_libraries(${target} PUBLIC ${arg_DEPENDS} PRIVATE $<BUILD_INTERFACE:twowheel_warnings>)
   target_compile_features(${target} PUBLIC cxx_std_17)
   # Static: the library ends up inside one shared object, the Python module, where hidden
   # symbols let its internal calls go direct instead of through the PLT (semantic
