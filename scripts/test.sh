@@ -27,7 +27,8 @@ else
 fi
 "$python" -m pip install -q --upgrade pip
 # Build tools first so the C++ suite can use the same Eigen (cmeel-eigen) as the wheel.
-"$python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=3.0" "cmeel-eigen>=3.4" cmake ninja
+"$python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=3.0" "cmeel-eigen>=3.4" "hatch-fancy-pypi-readme>=24" \
+  cmake ninja
 cmake_bin="$("$python" -c 'import cmake, os; print(os.path.join(cmake.CMAKE_BIN_DIR, "cmake"))')"
 ctest_bin="$(dirname "$cmake_bin")/ctest"
 
@@ -46,9 +47,13 @@ build/cpp-tests/benchmarks/kernels_benchmark --benchmark_min_time=0.01
 
 if [ -f pyproject.toml ]; then
   echo "== Python tests (pytest) =="
-  "$python" -m pip install -q ".[test]"
+  # The full suite's extra (Pinocchio, Dask, the notebooks), the docs' and the linters'.
+  "$python" -m pip install -q ".[test-full,docs,lint]"
   # The venv's bin first, so the tests find the installed `twowheel` console script.
   PATH="$(dirname "$python"):$PATH" TWOWHEEL_STRICT=1 "$python" -m pytest tests/python -q
+
+  echo "== Static checks: ruff, mypy, clang-format (scripts/lint.sh) =="
+  bash scripts/lint.sh "$python"
 
   # The package supports numpy 1.x as well as 2.x: run the suite once more against numpy 1.26
   # (without the test-only dependencies, which may need numpy 2).

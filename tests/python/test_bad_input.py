@@ -291,7 +291,7 @@ def test_bad_input_raises_the_documented_error_naming_argument_and_value(call, e
     with pytest.raises(Exception) as info:
         call()
     assert isinstance(info.value, error), f"{type(info.value).__name__}: {info.value}"
-    assert not (type(info.value) is RuntimeError), "a bare RuntimeError is never the answer"
+    assert type(info.value) is not RuntimeError, "a bare RuntimeError is never the answer"
     message = str(info.value)
     for fragment in fragments:
         assert fragment in message, f"{fragment!r} not in {message!r}"

@@ -106,7 +106,7 @@ def test_an_exception_while_writing_leaves_the_old_file_and_no_temporary(tmp_pat
     with pytest.raises(ZeroDivisionError):
         with atomic_path(target) as tmp:
             tmp.write_text("half a fi")
-            1 / 0
+            1 / 0  # noqa: B018 (the error under test)
     assert target.read_text() == "old\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["summary.json"]
 

@@ -188,7 +188,7 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
         Too few distinct velocities in a fitted direction, only one sign when both are asked,
         no samples, non-finite values, or unknown options.
     """
-    from .data import FrictionData, FrictionDataError
+    from .data import FrictionDataError
 
     if data is not None:
         if velocity is not None or torque is not None:
@@ -265,7 +265,11 @@ def _fit_stribeck(v, t, sign, start, loss):
     """τ = sign·(F_c + (F_s − F_c) e^{−(v/v_s)²}) + D v by nonlinear least squares, through the
     same Huber fit as the linear model. Returns ((F_c, D), their standard errors, residual (n,),
     (F_s, v_s))."""
-    from scipy.optimize import least_squares
+    try:
+        from scipy.optimize import least_squares
+    except ImportError as error:
+        raise ImportError("the Stribeck fit needs scipy, which is not installed: "
+                          "pip install 'twowheel[stribeck]' (or pip install scipy)") from error
 
     def model(p):
         fc, d, fs, vs = p
