@@ -67,6 +67,8 @@ endif()
 
 if(TWOWHEEL_BUILD_PYTHON)
   add_subdirectory(bindings)
+  # The example scenarios ship inside the package (twowheel.scenarios, `twowheel simulate --list`).
+  install(DIRECTORY scenarios/ DESTINATION twowheel/scenarios FILES_MATCHING PATTERN "*.toml")
 endif()
 
 if(BUILD_TESTING)

@@ -207,28 +207,28 @@ class CentrePathPoint:
     def __repr__(self) -> str:
         ...
     @property
-    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/rad².
         """
     @curvature.setter
-    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
     @property
-    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) (x, z), m.
         """
     @position.setter
-    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
     @property
-    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/rad.
         """
     @tangent.setter
-    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
 class FloorReaction:
     """
@@ -243,7 +243,7 @@ class FloorReaction:
         N·m.
         """
     @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) N.
         """
@@ -289,7 +289,7 @@ class RobotModel:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         COG of the three arm masses relative to the shoulder, in world axes: the virtual second
         pendulum (its length is l_d, its angle from the vertical θ_d).
@@ -304,7 +304,7 @@ class RobotModel:
         numpy.ndarray, shape (2,)
             (x, z), m.
         """
-    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2, 5)"]:
         """
         Jacobian of :meth:`arm_cog` with respect to q.
         
@@ -318,7 +318,7 @@ class RobotModel:
         numpy.ndarray, shape (2, 5)
             m/rad.
         """
-    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Centre of gravity relative to the wheel axle (paper eq. (5)-(6), corrected).
         
@@ -338,7 +338,7 @@ class RobotModel:
         numpy.ndarray, shape (2,)
             (x, z), m.
         """
-    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2, 5)"]:
         """
         Jacobian of :meth:`cog` (include_wheel=False) with respect to q.
         
@@ -353,7 +353,7 @@ class RobotModel:
             m/rad.
         """
     @typing.overload
-    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Coriolis and centrifugal generalized forces H(q, dq).
         
@@ -370,11 +370,11 @@ class RobotModel:
             N·m. Quadratic in ``dq``.
         """
     @typing.overload
-    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         H(q, dq) on `path`, (5,) N·m.
         """
-    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]]:
+    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]]:
         """
         M, H and G evaluated together.
         
@@ -408,7 +408,7 @@ class RobotModel:
             The centre path at φ = q[0] + q[1].
         """
     @typing.overload
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Accelerations ``ddq = M⁻¹ (tau + J_wᵀ F - H - G)``.
         
@@ -431,12 +431,12 @@ class RobotModel:
             rad/s².
         """
     @typing.overload
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         ddq on `path`, (5,) rad/s².
         """
     @typing.overload
-    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Gravity generalized forces G(q), the gradient of the potential energy.
         
@@ -452,11 +452,11 @@ class RobotModel:
             ``G[1] = -g Σm x_cog``: gravity tips the upright body further.
         """
     @typing.overload
-    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         G(q) on `path`, (5,) N·m; G[0] = g m c'_z.
         """
-    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         The momentum map N (5, 5) of a plastic impact: the velocity after solves
         ``M(q, after) dq⁺ = N dq⁻``.
@@ -495,7 +495,7 @@ class RobotModel:
         float
             N·m.
         """
-    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Generalized forces ``tau = M ddq + H + G`` that produce ``ddq`` with no external force.
         
@@ -531,7 +531,7 @@ class RobotModel:
         J.
         """
     @typing.overload
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         Inertia matrix M(q).
         
@@ -546,12 +546,12 @@ class RobotModel:
             Symmetric positive definite, kg·m² (the wheel column mixes in kg·m via R).
         """
     @typing.overload
-    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         M(q) with the axle on `path`, (5, 5).
         """
     @typing.overload
-    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 2)"]:
         """
         World positions of the wheel centre and the four point masses.
         
@@ -567,7 +567,7 @@ class RobotModel:
             z = 0 and the axle starts at x = 0 when ``θw + θ0 = 0``.
         """
     @typing.overload
-    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 2)"]:
         """
         (5, 2) m, the axle at path.position.
         """
@@ -586,7 +586,7 @@ class RobotModel:
         """
         J, the axle at path.position.
         """
-    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
         
@@ -757,7 +757,7 @@ class CentrePath:
         wheel_angle : float
             φ = θw + θ0, rad.
         """
-    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m, 2)"]:
         """
         Axle positions along the path, for drawing: an (n, 2) array of (x, z), m.
         
@@ -1199,7 +1199,7 @@ class WorkspaceObserver:
         velocity : array_like, shape (2,), optional
             m/s, taken as the previous sample.
         """
-    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Advance one sample.
         
@@ -1216,7 +1216,7 @@ class WorkspaceObserver:
             ẍ_err, m/s².
         """
     @property
-    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         ẍ_err (2,), m/s².
         """
@@ -1914,7 +1914,7 @@ class ArmCogController:
         dq : array_like, shape (5,)
             rad/s.
         """
-    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"]:
         """
         One sample.
         
@@ -1937,7 +1937,7 @@ class ArmCogController:
             Arm joint acceleration references, rad/s².
         """
     @property
-    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Arm COG rel. shoulder, (2,) m.
         """
@@ -1947,7 +1947,7 @@ class ArmCogController:
         Ts, s.
         """
     @property
-    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         ẍ' applied, (2,) m/s².
         """
@@ -2126,17 +2126,17 @@ class ContactState:
     def __repr__(self) -> str:
         ...
     @property
-    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, the wheel centre's (x, z).
         """
     @property
-    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/s (zero while wedged).
         """
     @property
-    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
         """
@@ -2172,7 +2172,7 @@ class Environment:
         """
         Called before a run.
         """
-    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> None:
+    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], contact: ContactState) -> None:
         """
         Called at each controller sample with the true state.
         
@@ -2187,7 +2187,7 @@ class Environment:
         contact : ContactState
             The wheel as the floor contact has it (axle position and velocity, floor point, R).
         """
-    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> float:
+    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], contact: ContactState) -> float:
         """
         Horizontal force on the wheel centre.
         
@@ -2351,12 +2351,12 @@ class Measurement:
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         (5,) rad/s.
         """
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         (5,) rad.
         """
@@ -2582,7 +2582,7 @@ class Controller:
         -------
         list of str
         """
-    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
         """
         The values of the signals after the last ``update``, one per name of ``signal_names()`` (NaN
         for a value not written). A Python subclass that declares signal names overrides this; the
@@ -2592,7 +2592,7 @@ class Controller:
         -------
         numpy.ndarray, shape (len(signal_names()),)
         """
-    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(4,)"]:
         """
         One sample.
         
@@ -3031,7 +3031,7 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
     -------
     SimulationLog
     """
-def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
     """
     One explicit Euler step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
     
@@ -3083,7 +3083,7 @@ def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typin
     SimulationError
         The state became NaN or infinite (the message names the step and time).
     """
-def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3, 3)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"]]:
     """
     The reduced model (10) with Table 3, (11), (12) corrected.
     
@@ -3104,7 +3104,7 @@ def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd:
     tuple
         ``(M_d (3, 3), h_d (3,), g_d (3,))``.
     """
-def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
     """
     One classical RK4 step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
     
@@ -3138,7 +3138,7 @@ def virtual_pendulum(model: RobotModel, q: numpy.typing.ArrayLike) -> dict:
         ``arm_mass`` M1 (kg), ``length`` l_d (m), ``angle`` θ_d absolute (rad),
         ``relative_angle`` θ_d − θ0 (rad), ``arm_cog`` relative to the axle ((2,), m).
     """
-def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 2]"]:
+def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3, 2)"]:
     """
     ``J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹`` (the paper's (33), corrected).
     

@@ -124,10 +124,19 @@ def _run_and_report(scenario, out: Path, stem: str) -> None:
 
 
 def _simulate(args: argparse.Namespace) -> int:
+    from . import scenarios
     from .scenario_file import load_scenario
 
-    scenario = load_scenario(args.scenario)
-    _run_and_report(scenario, _output_folder(args.out), Path(args.scenario).stem)
+    if args.list:
+        for name in scenarios.names():
+            print(f"{name}\t{scenarios.path(name)}")
+        return 0
+    if args.scenario is None:
+        raise ValueError("give a scenario file or a shipped scenario's name (twowheel simulate --list)")
+    # A path that exists is a file; otherwise a shipped scenario's name (carpet_steps).
+    file = args.scenario if Path(args.scenario).exists() else scenarios.path(args.scenario)
+    scenario = load_scenario(file)
+    _run_and_report(scenario, _output_folder(args.out), Path(file).stem)
     return 0
 
 
@@ -239,8 +248,9 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--tilt", type=float, default=0.05, help="initial body angle, rad (default: %(default)s)")
     demo.add_argument("--duration", type=float, default=3.0, help="longest run, s (default: %(default)s)")
     demo.set_defaults(handler=_demo)
-    sim = commands.add_parser("simulate", help="run a TOML scenario (see scenarios/)")
-    sim.add_argument("scenario", help="a TOML scenario file")
+    sim = commands.add_parser("simulate", help="run a TOML scenario (--list: the shipped examples)")
+    sim.add_argument("scenario", nargs="?", help="a TOML scenario file, or a shipped scenario's name")
+    sim.add_argument("--list", action="store_true", help="list the shipped scenarios and their files")
     sim.add_argument("--out", default="twowheel-out", help="folder for the figure and summary (default: %(default)s)")
     sim.set_defaults(handler=_simulate)
     rep = commands.add_parser("reproduce", help="the paper's figures, the carpet experiment and the step-height sweep")
@@ -271,7 +281,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.handler(args)
-    except ValueError as error:
+    except (ValueError, ImportError) as error:  # ImportError: an optional extra is missing
         print(f"twowheel {args.command}: error: {error}", file=sys.stderr)
         return 2
     except OSError as error:
