@@ -3,6 +3,17 @@
 The dynamics, observers, controllers and the closed-loop simulator run in a C++17 core
 (``twowheel._core``); this package re-exports it with a Pythonic API. Conventions
 (coordinates, signs, units) are in ``docs/conventions.md``.
+
+Examples
+--------
+>>> import numpy as np
+>>> import twowheel as tw
+>>> model = tw.RobotModel()  # the paper's Table 6 robot
+>>> model.forward_dynamics(np.zeros(5), np.zeros(5), np.zeros(5)).shape  # q̈, rad/s²
+(5,)
+>>> result = tw.simulate(tw.paper_scenario())
+>>> result.outcome, result.states.shape[0]
+('completed', 10)
 """
 
 from ._core import (

@@ -135,6 +135,13 @@ def frame_indices(result: SimulationResult, *, fps: float = 25, speed: float = 1
     sample when the spacing does not land on it (so the last frame shows how the run ended).
     With ``max_frames`` and more frames than that, ``max_frames`` frames are spread evenly over
     the whole run instead (the GIF then plays faster than ``speed``).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        The run to animate (its ``time``, s).
+    fps : float, optional
+        Frames per second of the GIF (> 0).
     """
     fps = _positive_finite("fps", fps, MAX_FPS)
     speed = _positive_finite("speed", speed)

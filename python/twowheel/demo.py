@@ -103,7 +103,13 @@ def free_fall(
 
 
 def plot_free_fall(result: FreeFallResult, path: str | Path) -> Path:
-    """Write a two-panel figure of the fall (body angle; energies) to ``path``."""
+    """Write a two-panel figure of the fall (body angle; energies) to ``path``.
+
+    Parameters
+    ----------
+    result : FreeFallResult
+        The run of :func:`free_fall` to plot.
+    """
     import matplotlib
 
     matplotlib.use("Agg")

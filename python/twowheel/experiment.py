@@ -22,7 +22,13 @@ compliance-controlled wheel with the experiment's compliance (Table 5, experimen
 
 
 def carpet_floor(height: float = 0.01, carpets: Sequence[tuple[float, float]] = ((0.5, 0.4), (1.3, 0.4))) -> FloorProfile:
-    """Carpets as steps up and down: each ``(start, length)`` in m, all ``height`` m thick."""
+    """Carpets as steps up and down: each ``(start, length)`` in m, all ``height`` m thick.
+
+    Parameters
+    ----------
+    carpets : sequence of (float, float), optional
+        Each carpet's ``(start, length)`` along the floor, m.
+    """
     floor = FloorProfile()
     for start, length in carpets:
         floor.add_step(start, height).add_step(start + length, -height)
@@ -38,7 +44,14 @@ def crossing_scenario(
 ) -> Scenario:
     """The paper's robot and gains balancing, then driving at ``speed`` (m/s) from
     ``start_time`` (s) across ``floor`` (two 1 cm carpets by default). ``duration`` (s) defaults
-    to the time the reference needs to pass the last feature by 0.5 m."""
+    to the time the reference needs to pass the last feature by 0.5 m.
+
+    Parameters
+    ----------
+    controller : {"compliant", "pd"}, optional
+        The wheel controller: the paper's compliant wheel PD (25) or the conventional PD
+        (``"pd"``, the compliance off).
+    """
     if controller not in CONTROLLERS:
         raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
     if not speed > 0:
@@ -101,7 +114,13 @@ class CrossingOutcome:
 
 def crossing_outcome(result: SimulationResult, floor: FloorProfile) -> CrossingOutcome:
     """Judge a run over ``floor``: passed if it ended upright, on the floor, past the last
-    feature."""
+    feature.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run of a crossing scenario over ``floor``.
+    """
     final_x = float(result.wheel_centre[-1, 0])
     end = floor.end if not floor.is_flat else -np.inf
     return CrossingOutcome(
@@ -115,7 +134,17 @@ def crossing_outcome(result: SimulationResult, floor: FloorProfile) -> CrossingO
 
 
 def run_crossing(controller: str = "compliant", floor: FloorProfile | None = None, **kwargs) -> tuple[SimulationResult, CrossingOutcome]:
-    """:func:`crossing_scenario`, simulated and judged."""
+    """:func:`crossing_scenario`, simulated and judged.
+
+    Parameters
+    ----------
+    controller : {"compliant", "pd"}, optional
+        The wheel controller, as in :func:`crossing_scenario`.
+    floor : FloorProfile, optional
+        The floor to cross (two 1 cm carpets by default).
+    **kwargs
+        The other options of :func:`crossing_scenario` (``speed``, ``start_time``, ``duration``).
+    """
     scenario = crossing_scenario(controller, floor, **kwargs)
     result = simulate(scenario)
     return result, crossing_outcome(result, scenario.floor)

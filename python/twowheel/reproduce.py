@@ -34,7 +34,15 @@ SWEEP_HEIGHTS = tuple(np.round(np.arange(0.002, 0.0161, 0.002), 4))  # m
 
 @dataclass
 class PaperRun:
-    """The paper's simulation and what the figures need from it."""
+    """The paper's simulation and what the figures need from it.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The paper's scenario (Tables 5-7) as simulated.
+    result : SimulationResult
+        Its run.
+    """
 
     scenario: Scenario
     result: SimulationResult
@@ -62,13 +70,25 @@ class PaperRun:
 
 
 def run_paper_simulation(progress: bool = False) -> PaperRun:
-    """The paper's simulation: Table 5 environment, Table 7 gains, contact 4.5-5.0 s, 10 s."""
+    """The paper's simulation: Table 5 environment, Table 7 gains, contact 4.5-5.0 s, 10 s.
+
+    Parameters
+    ----------
+    progress : bool, optional
+        Show a progress bar of the run.
+    """
     scenario = paper_scenario()
     return PaperRun(scenario, simulate(scenario, progress=progress))
 
 
 def paper_summary(run: PaperRun) -> dict[str, Any]:
-    """The key numbers of the paper's simulation (SI units; names say which)."""
+    """The key numbers of the paper's simulation (SI units; names say which).
+
+    Parameters
+    ----------
+    run : PaperRun
+        The result of :func:`run_paper_simulation`.
+    """
     r = run.result
     t = r.time
     true = run.true_reaction_torque
@@ -141,7 +161,13 @@ def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None):
 
 
 def fig12_environment_torque(run: PaperRun):
-    """Fig. 12: the contact model's torque on the wheel joint against the RTOB estimate."""
+    """Fig. 12: the contact model's torque on the wheel joint against the RTOB estimate.
+
+    Parameters
+    ----------
+    run : PaperRun
+        The result of :func:`run_paper_simulation`.
+    """
     return _paper_figure(run, [(run.true_reaction_torque, "-", "contact model, −R·F"),
                                (run.result.reaction_torque_estimate, "--", "RTOB estimate τ̂_reac")],
                          "environment torque (N·m)", "Fig. 12: environment torque and its RTOB estimate",
@@ -149,13 +175,25 @@ def fig12_environment_torque(run: PaperRun):
 
 
 def fig13_wheel_torque(run: PaperRun):
-    """Fig. 13: the wheel motor's torque."""
+    """Fig. 13: the wheel motor's torque.
+
+    Parameters
+    ----------
+    run : PaperRun
+        The result of :func:`run_paper_simulation`.
+    """
     return _paper_figure(run, [(run.result.wheel_torque, "-", "wheel motor torque")],
                          "wheel motor torque (N·m)", "Fig. 13: wheel motor torque")
 
 
 def fig14_passive_angle(run: PaperRun):
-    """Fig. 14: the passive body joint's angle θ0 and its command."""
+    """Fig. 14: the passive body joint's angle θ0 and its command.
+
+    Parameters
+    ----------
+    run : PaperRun
+        The result of :func:`run_paper_simulation`.
+    """
     return _paper_figure(run, [(run.result.body_angle, "-", "θ0"),
                                (run.result.body_angle_command, "--", "θ0 command")],
                          "passive joint angle θ0 (rad)", "Fig. 14: passive joint angle")
@@ -170,12 +208,24 @@ def _cog_figure(run: PaperRun, axis: int, title: str):
 
 def fig15_cog_x(run: PaperRun):
     """Fig. 15: x of the virtual second pendulum's COG (the arm's COG relative to the
-    shoulder), the command dashed."""
+    shoulder), the command dashed.
+
+    Parameters
+    ----------
+    run : PaperRun
+        The result of :func:`run_paper_simulation`.
+    """
     return _cog_figure(run, 0, "Fig. 15: COG x")
 
 
 def fig16_cog_z(run: PaperRun):
-    """Fig. 16: z of the virtual second pendulum's COG, the command dashed."""
+    """Fig. 16: z of the virtual second pendulum's COG, the command dashed.
+
+    Parameters
+    ----------
+    run : PaperRun
+        The result of :func:`run_paper_simulation`.
+    """
     return _cog_figure(run, 1, "Fig. 16: COG z")
 
 
@@ -193,7 +243,19 @@ PAPER_FIGURES: dict[str, Callable[[PaperRun], Any]] = {
 
 @dataclass
 class ExperimentRun:
-    """One controller's run over the carpets."""
+    """One controller's run over the carpets.
+
+    Parameters
+    ----------
+    controller : str
+        The wheel controller, ``"pd"`` (conventional PD) or ``"compliant"``.
+    scenario : Scenario
+        The crossing scenario as simulated.
+    result : SimulationResult
+        Its run.
+    outcome : CrossingOutcome
+        How the crossing went (:func:`twowheel.experiment.crossing_outcome`).
+    """
 
     controller: str
     scenario: Scenario
@@ -202,7 +264,13 @@ class ExperimentRun:
 
 
 def run_experiment(height: float = CARPET_HEIGHT, progress: bool = False) -> dict[str, ExperimentRun]:
-    """Both controllers (conventional PD, compliant wheel) over two carpets of ``height`` m."""
+    """Both controllers (conventional PD, compliant wheel) over two carpets of ``height`` m.
+
+    Parameters
+    ----------
+    progress : bool, optional
+        Show a progress bar of each run.
+    """
     runs = {}
     for controller in CONTROLLERS:
         scenario = crossing_scenario(controller, carpet_floor(height))
@@ -246,7 +314,13 @@ def _experiment_figure(runs: dict[str, ExperimentRun], signal: Callable[[Experim
 
 def fig18_incline_angle(runs):
     """Fig. 18 analogue: the body's incline θ0 (rad) for both controllers; shading: axle over a
-    carpet."""
+    carpet.
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_experiment`, by controller.
+    """
     return _experiment_figure(runs, lambda r: r.result.body_angle, "incline angle θ0 (rad)",
                               "Fig. 18 (simulated): incline angle over the carpets")
 
@@ -256,7 +330,13 @@ def fig19_reaction_torque(runs):
     resists the wheel), and (dashed) the floor's torque on the wheel about the axle with its sign
     turned the same way. They are not the same quantity: the RTOB sees everything the flat-floor
     model leaves out of the wheel joint (on a 3° ramp 2.454 N·m, against 2.515 N·m of floor
-    torque), but they rise and fall together at every edge."""
+    torque), but they rise and fall together at every edge.
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_experiment`, by controller.
+    """
     return _experiment_figure(runs, lambda r: r.result.reaction_torque_estimate, "reaction torque (N·m)",
                               "Fig. 19 (simulated): RTOB estimate (solid), −floor torque on the wheel (dashed)",
                               reference=lambda r: -r.result.floor_axle_torque)
@@ -264,21 +344,39 @@ def fig19_reaction_torque(runs):
 
 def fig20_position(runs):
     """Fig. 20 analogue: the axle's x (m), the motion reference dashed (from its start; it is
-    the travel along the floor, which on the carpets exceeds x by the steps' heights)."""
+    the travel along the floor, which on the carpets exceeds x by the steps' heights).
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_experiment`, by controller.
+    """
     return _experiment_figure(runs, lambda r: r.result.wheel_centre[:, 0], "wheel position x (m)",
                               "Fig. 20 (simulated): position, reference dashed",
                               reference=lambda r: r.result.reference_position)
 
 
 def fig21_cog_x(runs):
-    """Fig. 21 analogue: x of the arm's COG relative to the shoulder (m), command dashed."""
+    """Fig. 21 analogue: x of the arm's COG relative to the shoulder (m), command dashed.
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_experiment`, by controller.
+    """
     return _experiment_figure(runs, lambda r: r.result.arm_cog[:, 0], "COG x relative to the shoulder (m)",
                               "Fig. 21 (simulated): COG x, command dashed",
                               reference=lambda r: r.result.arm_cog_command[:, 0])
 
 
 def fig22_cog_z(runs):
-    """Fig. 22 analogue: z of the arm's COG relative to the shoulder (m), command dashed."""
+    """Fig. 22 analogue: z of the arm's COG relative to the shoulder (m), command dashed.
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_experiment`, by controller.
+    """
     return _experiment_figure(runs, lambda r: r.result.arm_cog[:, 1], "COG z relative to the shoulder (m)",
                               "Fig. 22 (simulated): COG z, command dashed",
                               reference=lambda r: r.result.arm_cog_command[:, 1])
@@ -294,6 +392,13 @@ EXPERIMENT_FIGURES: dict[str, Callable[[dict], Any]] = {
 
 
 def experiment_summary(runs: dict[str, ExperimentRun]) -> dict[str, Any]:
+    """The key numbers of the experiment, per controller (SI units; names say which).
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_experiment`, by controller.
+    """
     out = {}
     for controller, run in runs.items():
         o = run.outcome
@@ -313,7 +418,17 @@ def experiment_summary(runs: dict[str, ExperimentRun]) -> dict[str, Any]:
 def step_height_sweep(heights: Sequence[float] = SWEEP_HEIGHTS, executor=None, progress: bool = False):
     """Both controllers over the carpets at each height (m), run in parallel by
     :func:`twowheel.run_sweep`. Returns a DataFrame: controller, height_m, passed, outcome,
-    final_x_m, max_incline_angle_rad."""
+    final_x_m, max_incline_angle_rad.
+
+    Parameters
+    ----------
+    heights : sequence of float, optional
+        The carpet heights to try, m.
+    executor : concurrent.futures.Executor, optional
+        Where the runs go (threads over all cores by default), as for :func:`twowheel.run_sweep`.
+    progress : bool, optional
+        Show a progress bar over the runs.
+    """
     import pandas as pd
 
     from .sweep import run_sweep
@@ -339,14 +454,26 @@ def step_height_sweep(heights: Sequence[float] = SWEEP_HEIGHTS, executor=None, p
 
 
 def first_failing_height(table, controller: str) -> float | None:
-    """The lowest swept height (m) at which ``controller`` did not get over (None: passed all)."""
+    """The lowest swept height (m) at which ``controller`` did not get over (None: passed all).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The result of :func:`step_height_sweep`.
+    """
     rows = table[(table.controller == controller) & ~table.passed]
     return None if rows.empty else float(rows.height_m.min())
 
 
 def fig_step_height_sweep(table):
     """Final position (m) against carpet height (mm) for both controllers; filled markers
-    passed, open ones did not."""
+    passed, open ones did not.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The result of :func:`step_height_sweep`.
+    """
     fig, ax = _new_axes((6.4, 4.0))
     for controller in CONTROLLERS:
         rows = table[table.controller == controller]

@@ -77,6 +77,11 @@ class ResultPlot:
 class SimulationResult:
     """Signals of one run, sampled at t_k = k·Ts, in python-control's shape.
 
+    Parameters
+    ----------
+    input_labels : sequence of str
+        One label per row of ``inputs``.
+
     Attributes
     ----------
     time : ndarray (n,)

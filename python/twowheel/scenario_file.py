@@ -202,6 +202,11 @@ def _preset(reader: _Reader, values: dict, dotted: str, factories: dict, build_f
 def load_scenario(path: str | Path) -> Scenario:
     """Read a TOML scenario; unspecified values are the paper's (:func:`paper_scenario`).
 
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The TOML file (UTF-8); keys it leaves out keep the paper's defaults.
+
     Raises
     ------
     ScenarioFileError

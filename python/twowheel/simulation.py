@@ -60,7 +60,13 @@ class Scenario:
     floor: FloorProfile = dataclasses.field(default_factory=FloorProfile)
 
     def replace(self, **changes: Any) -> Scenario:
-        """A deep copy with top-level fields replaced."""
+        """A deep copy with top-level fields replaced.
+
+        Parameters
+        ----------
+        **changes
+            Fields of the scenario to replace, by name (``name``, ``plant``, ``controller``, ...).
+        """
         new = copy.deepcopy(self)
         for key, value in changes.items():
             if not hasattr(new, key) or key.startswith("_"):

@@ -123,6 +123,19 @@ def set_path(scenario: Scenario, path: str, value: Any) -> None:
     such as ``plant.robot.link_masses`` is set as a whole: ``"plant.robot.link_masses"``; a
     JointFriction is replaced whole), and ValueError (from the bindings) for a value they
     reject.
+
+    Parameters
+    ----------
+    value : object
+        The value to set at ``path``.
+
+    Examples
+    --------
+    >>> import twowheel as tw
+    >>> scenario = tw.paper_scenario()
+    >>> tw.sweep.set_path(scenario, "options.initial_q[1]", 0.1)
+    >>> float(scenario.options.initial_q[1])
+    0.1
     """
     tokens = _parse_path(path)
     try:
@@ -175,6 +188,22 @@ def grid(base: Scenario, overrides: Mapping[str, Iterable[Any]] | None = None,
     ``grid(base, {"options.duration": [1, 2], "controller.compliance.stiffness": [50, 100]})``
     gives four scenarios named ``"<base.name>[0]"`` … ``"[3]"``. Paths may also be keyword
     arguments when they have no dots (``grid(base, name=[...])``).
+
+    Parameters
+    ----------
+    base : Scenario
+        The scenario each combination starts from (copied, never changed).
+    overrides : mapping of str to iterable, optional
+        Each dotted path (``"options.duration"``) and the values it takes.
+    **more : iterable
+        More paths without dots, as keyword arguments.
+
+    Examples
+    --------
+    >>> import twowheel as tw
+    >>> runs = tw.sweep.grid(tw.paper_scenario(), {"options.duration": [1.0, 2.0]})
+    >>> [scenario.name for scenario in runs]
+    ['paper[0]', 'paper[1]']
     """
     axes = {path: list(values) for path, values in _override_mapping(overrides, more).items()}
     paths = list(axes)
@@ -190,6 +219,17 @@ def random_overrides(base: Scenario, n: int, seed: int,
 
     The draws come from ``numpy.random.default_rng(seed)``, path by path in the order given,
     ``n`` values each, so the same call gives the same scenarios everywhere.
+
+    Parameters
+    ----------
+    base : Scenario
+        The scenario each draw starts from (copied, never changed).
+    seed : int
+        Seed of the random generator.
+    ranges : mapping of str to (float, float), optional
+        Each dotted path and the (low, high) it is drawn from.
+    **more : (float, float)
+        More paths without dots, as keyword arguments.
     """
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise TypeError(f"n must be an int >= 0, got {type(n).__name__} {n!r}")
@@ -214,7 +254,13 @@ def random_overrides(base: Scenario, n: int, seed: int,
 
 
 def summarize(result: SimulationResult) -> dict[str, Any]:
-    """The summary numbers of one run (the table's columns, without name and wall time)."""
+    """The summary numbers of one run (the table's columns, without name and wall time).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run.
+    """
     error = result.wheel_force_estimate - result.wheel_force
     error = error[np.isfinite(error)]
     return {
@@ -243,6 +289,13 @@ def run_one(scenario: Scenario, keep_result: bool = False):
     A module-level function, so that process pools and Dask workers can unpickle it. A
     SimulationError, ValueError or MemoryError of the run is caught and reported in the
     ``error`` entry: one run that fails never costs the other rows.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario to simulate.
+    keep_result : bool, optional
+        Return the SimulationResult too (else None).
     """
     from ._core import SimulationError
 
@@ -345,6 +398,15 @@ def sweep(scenarios, *args, **options):
     """Deprecated: :func:`run_sweep` under its old name (the same arguments, keyword-only options).
 
     Warns with a DeprecationWarning, then runs :func:`run_sweep`.
+
+    Parameters
+    ----------
+    scenarios : iterable of Scenario
+        As for :func:`run_sweep`.
+    *args
+        Passed on to :func:`run_sweep`, whose options are keyword-only (so any is refused).
+    **options
+        The options of :func:`run_sweep`.
     """
     warnings.warn("twowheel.sweep.sweep() is deprecated; call twowheel.run_sweep()",
                   DeprecationWarning, stacklevel=2)

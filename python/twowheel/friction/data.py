@@ -23,7 +23,13 @@ class FrictionDataError(ValueError):
 @dataclasses.dataclass(frozen=True)
 class FrictionData:
     """Friction samples: ``velocity`` (rad/s) and ``torque`` (N·m), one entry per sample or per
-    averaged constant-velocity test, and where they came from."""
+    averaged constant-velocity test, and where they came from.
+
+    Parameters
+    ----------
+    source : str, optional
+        Where the samples came from (a file name, ``"data"``), for messages.
+    """
 
     velocity: np.ndarray
     torque: np.ndarray
@@ -46,6 +52,8 @@ def steady_segments(time, velocity, torque, *, window: float = 0.2, tolerance: f
     ----------
     time, velocity, torque : array_like, shape (n,)
         s (increasing), rad/s, N·m.
+    source : str, optional
+        What the log is called in error messages (a file name).
     """
     t = np.asarray(time, dtype=float)
     v = np.asarray(velocity, dtype=float)
@@ -131,6 +139,14 @@ def load_friction_data(path: str | Path, **segment_options) -> FrictionData:
     (N·m), in any order, other columns ignored. With a ``time`` column (s) the file is a raw log
     and its constant-velocity segments are found by :func:`steady_segments` (options passed
     through). NPZ: arrays with the same names.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The CSV or NPZ file.
+    **segment_options
+        Options of :func:`steady_segments` for a raw log (``window``, ``tolerance``,
+        ``min_speed``, ``min_duration``).
 
     Raises
     ------

@@ -21,6 +21,13 @@ class FrictionFit:
     (coulomb values are magnitudes). With a Stribeck term the Coulomb part is
     ``F_c + (F_s − F_c)·exp(−(v/v_s)²)`` in each direction.
 
+    Parameters
+    ----------
+    viscous_pos, viscous_neg : float
+        Viscous coefficient per direction, N·m·s/rad.
+    coulomb_pos, coulomb_neg : float
+        Coulomb torque per direction, N·m (the negative direction's as a magnitude).
+
     Attributes
     ----------
     coulomb_pos, viscous_pos, coulomb_neg, viscous_neg : float
@@ -60,7 +67,14 @@ class FrictionFit:
 
     def to_joint_friction(self, velocity_band: float = 0.01) -> JointFriction:
         """The fit as the simulator's JointFriction (Stribeck term dropped), e.g. for
-        ``PaperControllerConfig.rtob_friction``. A direction not fitted takes the other's values."""
+        ``PaperControllerConfig.rtob_friction``. A direction not fitted takes the other's values.
+
+        Parameters
+        ----------
+        velocity_band : float, optional
+            Half-width of the velocity band around zero over which the Coulomb term is smoothed,
+            rad/s (> 0).
+        """
         values = [self.coulomb_pos, self.coulomb_neg, self.viscous_pos, self.viscous_neg]
         cp, cn, vp, vn = values
         if math.isnan(cp):
