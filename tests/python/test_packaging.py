@@ -7,6 +7,11 @@ import sys
 import tarfile
 from pathlib import Path
 
+try:
+    import tomllib
+except ImportError:  # Python 3.10
+    import tomli as tomllib
+
 import pytest
 
 import twowheel as tw
@@ -61,8 +66,6 @@ def test_the_stribeck_fit_without_scipy_names_the_extra(monkeypatch):
 
 
 def test_every_import_of_the_package_is_a_declared_dependency():
-    import tomllib
-
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     declared = {re.split(r"[<>=!;\[ ]", d, maxsplit=1)[0].lower() for d in project["dependencies"]}
     optional = {re.split(r"[<>=!;\[ ]", d, maxsplit=1)[0].lower()
@@ -115,8 +118,6 @@ def test_the_index_readme_has_only_absolute_links(sdist):
 
 
 def test_the_license_is_the_declared_one():
-    import tomllib
-
     declared = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["license"]
     assert declared == {"text": "BSD-3-Clause"}
     text = (ROOT / "LICENSE").read_text()
