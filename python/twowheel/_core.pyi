@@ -6,14 +6,10 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
-    """
-class RunCancelled(RuntimeError):
-    """
-    A run stopped before its end because its CancelToken was set; nothing of it is returned.
     """
 class RobotParams:
     """
@@ -211,28 +207,28 @@ class CentrePathPoint:
     def __repr__(self) -> str:
         ...
     @property
-    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/rad².
         """
     @curvature.setter
-    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
     @property
-    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) (x, z), m.
         """
     @position.setter
-    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
     @property
-    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/rad.
         """
     @tangent.setter
-    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
 class FloorReaction:
     """
@@ -247,7 +243,7 @@ class FloorReaction:
         N·m.
         """
     @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) N.
         """
@@ -293,7 +289,7 @@ class RobotModel:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         COG of the three arm masses relative to the shoulder, in world axes: the virtual second
         pendulum (its length is l_d, its angle from the vertical θ_d).
@@ -308,7 +304,7 @@ class RobotModel:
         numpy.ndarray, shape (2,)
             (x, z), m.
         """
-    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2, 5)"]:
         """
         Jacobian of :meth:`arm_cog` with respect to q.
         
@@ -322,7 +318,7 @@ class RobotModel:
         numpy.ndarray, shape (2, 5)
             m/rad.
         """
-    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Centre of gravity relative to the wheel axle (paper eq. (5)-(6), corrected).
         
@@ -342,7 +338,7 @@ class RobotModel:
         numpy.ndarray, shape (2,)
             (x, z), m.
         """
-    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2, 5)"]:
         """
         Jacobian of :meth:`cog` (include_wheel=False) with respect to q.
         
@@ -357,7 +353,7 @@ class RobotModel:
             m/rad.
         """
     @typing.overload
-    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Coriolis and centrifugal generalized forces H(q, dq).
         
@@ -374,11 +370,11 @@ class RobotModel:
             N·m. Quadratic in ``dq``.
         """
     @typing.overload
-    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         H(q, dq) on `path`, (5,) N·m.
         """
-    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]]:
+    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]]:
         """
         M, H and G evaluated together.
         
@@ -412,7 +408,7 @@ class RobotModel:
             The centre path at φ = q[0] + q[1].
         """
     @typing.overload
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Accelerations ``ddq = M⁻¹ (tau + J_wᵀ F - H - G)``.
         
@@ -435,12 +431,12 @@ class RobotModel:
             rad/s².
         """
     @typing.overload
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         ddq on `path`, (5,) rad/s².
         """
     @typing.overload
-    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Gravity generalized forces G(q), the gradient of the potential energy.
         
@@ -456,11 +452,11 @@ class RobotModel:
             ``G[1] = -g Σm x_cog``: gravity tips the upright body further.
         """
     @typing.overload
-    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         G(q) on `path`, (5,) N·m; G[0] = g m c'_z.
         """
-    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         The momentum map N (5, 5) of a plastic impact: the velocity after solves
         ``M(q, after) dq⁺ = N dq⁻``.
@@ -499,7 +495,7 @@ class RobotModel:
         float
             N·m.
         """
-    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Generalized forces ``tau = M ddq + H + G`` that produce ``ddq`` with no external force.
         
@@ -535,7 +531,7 @@ class RobotModel:
         J.
         """
     @typing.overload
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         Inertia matrix M(q).
         
@@ -550,12 +546,12 @@ class RobotModel:
             Symmetric positive definite, kg·m² (the wheel column mixes in kg·m via R).
         """
     @typing.overload
-    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         M(q) with the axle on `path`, (5, 5).
         """
     @typing.overload
-    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 2)"]:
         """
         World positions of the wheel centre and the four point masses.
         
@@ -571,7 +567,7 @@ class RobotModel:
             z = 0 and the axle starts at x = 0 when ``θw + θ0 = 0``.
         """
     @typing.overload
-    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 2)"]:
         """
         (5, 2) m, the axle at path.position.
         """
@@ -590,7 +586,7 @@ class RobotModel:
         """
         J, the axle at path.position.
         """
-    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
         
@@ -761,7 +757,7 @@ class CentrePath:
         wheel_angle : float
             φ = θw + θ0, rad.
         """
-    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m, 2)"]:
         """
         Axle positions along the path, for drawing: an (n, 2) array of (x, z), m.
         
@@ -1203,7 +1199,7 @@ class WorkspaceObserver:
         velocity : array_like, shape (2,), optional
             m/s, taken as the previous sample.
         """
-    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Advance one sample.
         
@@ -1220,7 +1216,7 @@ class WorkspaceObserver:
             ẍ_err, m/s².
         """
     @property
-    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         ẍ_err (2,), m/s².
         """
@@ -1531,9 +1527,9 @@ class BalanceController:
         rad.
         """
     @property
-    def gains(self) -> typing.Any:
+    def gains(self) -> BalanceGains:
         """
-        BalanceGains, read-only (the controller was designed on them: build a new one to change them).
+        BalanceGains.
         """
     @property
     def rate_command(self) -> float:
@@ -1918,7 +1914,7 @@ class ArmCogController:
         dq : array_like, shape (5,)
             rad/s.
         """
-    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"]:
         """
         One sample.
         
@@ -1941,7 +1937,7 @@ class ArmCogController:
             Arm joint acceleration references, rad/s².
         """
     @property
-    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Arm COG rel. shoulder, (2,) m.
         """
@@ -1951,7 +1947,7 @@ class ArmCogController:
         Ts, s.
         """
     @property
-    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         ẍ' applied, (2,) m/s².
         """
@@ -2130,29 +2126,19 @@ class ContactState:
     def __repr__(self) -> str:
         ...
     @property
-    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, the wheel centre's (x, z).
         """
     @property
-    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/s (zero while wedged).
         """
     @property
-    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
-        """
-    @property
-    def reference_position(self) -> float:
-        """
-        x^ref of (53), m: the controller's signal 'wheel_reference_position' at its last sample (NaN when it publishes none).
-        """
-    @property
-    def reference_velocity(self) -> float:
-        """
-        ẋ^ref, m/s: the controller's signal 'wheel_reference_velocity' (NaN when it publishes none).
         """
     @property
     def wedged(self) -> bool:
@@ -2186,7 +2172,7 @@ class Environment:
         """
         Called before a run.
         """
-    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> None:
+    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], contact: ContactState) -> None:
         """
         Called at each controller sample with the true state.
         
@@ -2201,7 +2187,7 @@ class Environment:
         contact : ContactState
             The wheel as the floor contact has it (axle position and velocity, floor point, R).
         """
-    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> float:
+    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], contact: ContactState) -> float:
         """
         Horizontal force on the wheel centre.
         
@@ -2278,9 +2264,7 @@ class ConstantWheelForce(Environment):
         """
 class SpringDamperContact(Environment):
     """
-    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
-    the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
-    printed, and the paper scenario's); the wheel rebounds off it. While the wheel's
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
     front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
     ``F = −(K_e p + D_e ṗ)``, clipped to push only.
     
@@ -2357,102 +2341,6 @@ class SpringDamperContact(Environment):
         """
         Surface position as configured, m (NaN: placed at start_time).
         """
-class ReferenceSpringDamperContact(Environment):
-    """
-    The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
-    controller's position reference x^ref (``contact.reference_position``: the controller's signal
-    ``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
-    ``p = x^ref + R − surface`` and ``ṗ = ẋ^ref``, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
-    ``p > 0``, clipped to push only (N, +X): SpringDamperContact's law, only Δx's origin differs. The
-    reference that keeps moving into the object keeps the force on through the window; the
-    compliance, moving the reference back, yields to it. The force is decided in ``sample`` from the
-    reference published at that sample and held over the interval. The paper scenario's environment
-    (:func:`twowheel.paper_scenario`).
-    
-    Parameters
-    ----------
-    stiffness : float
-        K_e, N/m (Table 5: 6000).
-    damping : float
-        D_e, N·s/m (Table 5: 600).
-    start_time, end_time : float
-        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s.
-    surface : float, optional
-        Surface position, m; by default where the reference's front (x^ref + R) is at the first
-        sample at or after ``start_time``.
-    
-    Raises
-    ------
-    ValueError
-        From the run, at the first sample in the window whose reference is not finite: the
-        controller publishes no ``wheel_reference_position`` / ``wheel_reference_velocity``.
-    """
-    @staticmethod
-    def paper_injection() -> ReferenceSpringDamperContact:
-        """
-        The paper's force injection (§6A): Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface
-        where the reference's front is at 4.5 s.
-        """
-    def __getstate__(self) -> tuple[float, float, float, float, float]:
-        ...
-    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-    def force(self, reference_position: typing.SupportsFloat | typing.SupportsIndex, reference_velocity: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex) -> float:
-        """
-        F of (52)-(53): the closed form ``sample`` evaluates.
-        
-        Parameters
-        ----------
-        reference_position : float
-            x^ref, m.
-        reference_velocity : float
-            ẋ^ref, m/s.
-        wheel_radius : float
-            R, m.
-        surface : float
-            x_s, m.
-        
-        Returns
-        -------
-        float
-            N, +X (≤ 0: it pushes, never pulls).
-        """
-    @property
-    def damping(self) -> float:
-        """
-        N·s/m.
-        """
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def placed_surface(self) -> float:
-        """
-        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def stiffness(self) -> float:
-        """
-        N/m.
-        """
-    @property
-    def surface(self) -> float:
-        """
-        Surface position as configured, m (NaN: placed at start_time).
-        """
 class Measurement:
     """
     What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
@@ -2463,14 +2351,14 @@ class Measurement:
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     @property
-    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
+    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
-        (5,) rad/s, a read-only array.
+        (5,) rad/s.
         """
     @property
-    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
-        (5,) rad, a read-only array.
+        (5,) rad.
         """
     @property
     def time(self) -> float:
@@ -2694,7 +2582,7 @@ class Controller:
         -------
         list of str
         """
-    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
         """
         The values of the signals after the last ``update``, one per name of ``signal_names()`` (NaN
         for a value not written). A Python subclass that declares signal names overrides this; the
@@ -2704,7 +2592,7 @@ class Controller:
         -------
         numpy.ndarray, shape (len(signal_names()),)
         """
-    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(4,)"]:
         """
         One sample.
         
@@ -2727,10 +2615,6 @@ class PaperController(Controller):
     ----------
     config : PaperControllerConfig, optional
     """
-    def __copy__(self) -> typing.Any:
-        ...
-    def __deepcopy__(self, memo: dict) -> typing.Any:
-        ...
     def __init__(self, config: PaperControllerConfig | None = None) -> None:
         ...
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
@@ -3124,33 +3008,7 @@ class SimulationLog:
         """
         (n,) s.
         """
-class CancelToken:
-    """
-    Stops the runs it is given, from any thread: ``token.cancel()`` ends each within about a
-    millisecond of plant steps, raising :class:`RunCancelled` in the thread that runs it.
-    
-    Give it to ``twowheel.simulate(scenario, cancel=token)``; ``twowheel.run_sweep`` makes its own to
-    stop its running runs on Ctrl-C. Copies share the flag. It cannot be pickled: a run in another
-    process cannot see it.
-    """
-    def __getstate__(self) -> typing.Any:
-        ...
-    def __init__(self) -> None:
-        ...
-    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def cancel(self) -> None:
-        """
-        Ask every run holding this token to stop.
-        """
-    @property
-    def cancelled(self) -> bool:
-        """
-        bool, whether cancel() was called.
-        """
-def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None, cancel: CancelToken | None = None) -> SimulationLog:
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
     
@@ -3168,15 +3026,12 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
         The floor the wheel rolls on (flat by default).
     progress : callable, optional
         Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
-    cancel : CancelToken, optional
-        Setting it stops the run with RunCancelled. In the main thread, SIGINT (Ctrl-C) stops it
-        too, with KeyboardInterrupt, whether or not a token is given.
     
     Returns
     -------
     SimulationLog
     """
-def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
     """
     One explicit Euler step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
     
@@ -3228,7 +3083,7 @@ def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typin
     SimulationError
         The state became NaN or infinite (the message names the step and time).
     """
-def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3, 3)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"]]:
     """
     The reduced model (10) with Table 3, (11), (12) corrected.
     
@@ -3249,7 +3104,7 @@ def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd:
     tuple
         ``(M_d (3, 3), h_d (3,), g_d (3,))``.
     """
-def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
     """
     One classical RK4 step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
     
@@ -3283,7 +3138,7 @@ def virtual_pendulum(model: RobotModel, q: numpy.typing.ArrayLike) -> dict:
         ``arm_mass`` M1 (kg), ``length`` l_d (m), ``angle`` θ_d absolute (rad),
         ``relative_angle`` θ_d − θ0 (rad), ``arm_cog`` relative to the axle ((2,), m).
     """
-def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 2]"]:
+def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3, 2)"]:
     """
     ``J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹`` (the paper's (33), corrected).
     

@@ -21,6 +21,13 @@ class FrictionFit:
     (coulomb values are magnitudes). With a Stribeck term the Coulomb part is
     ``F_c + (F_s − F_c)·exp(−(v/v_s)²)`` in each direction.
 
+    Parameters
+    ----------
+    viscous_pos, viscous_neg : float
+        Viscous coefficient per direction, N·m·s/rad.
+    coulomb_pos, coulomb_neg : float
+        Coulomb torque per direction, N·m (the negative direction's as a magnitude).
+
     Attributes
     ----------
     coulomb_pos, viscous_pos, coulomb_neg, viscous_neg : float
@@ -60,7 +67,14 @@ class FrictionFit:
 
     def to_joint_friction(self, velocity_band: float = 0.01) -> JointFriction:
         """The fit as the simulator's JointFriction (Stribeck term dropped), e.g. for
-        ``PaperControllerConfig.rtob_friction``. A direction not fitted takes the other's values."""
+        ``PaperControllerConfig.rtob_friction``. A direction not fitted takes the other's values.
+
+        Parameters
+        ----------
+        velocity_band : float, optional
+            Half-width of the velocity band around zero over which the Coulomb term is smoothed,
+            rad/s (> 0).
+        """
         values = [self.coulomb_pos, self.coulomb_neg, self.viscous_pos, self.viscous_neg]
         cp, cn, vp, vn = values
         if math.isnan(cp):
@@ -188,7 +202,7 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
         Too few distinct velocities in a fitted direction, only one sign when both are asked,
         no samples, non-finite values, or unknown options.
     """
-    from .data import FrictionData, FrictionDataError
+    from .data import FrictionDataError
 
     if data is not None:
         if velocity is not None or torque is not None:
@@ -265,7 +279,11 @@ def _fit_stribeck(v, t, sign, start, loss):
     """τ = sign·(F_c + (F_s − F_c) e^{−(v/v_s)²}) + D v by nonlinear least squares, through the
     same Huber fit as the linear model. Returns ((F_c, D), their standard errors, residual (n,),
     (F_s, v_s))."""
-    from scipy.optimize import least_squares
+    try:
+        from scipy.optimize import least_squares
+    except ImportError as error:
+        raise ImportError("the Stribeck fit needs scipy, which is not installed: "
+                          "pip install 'twowheel[stribeck]' (or pip install scipy)") from error
 
     def model(p):
         fc, d, fs, vs = p
