@@ -55,6 +55,7 @@ from pathlib import Path
 import numpy as np
 
 import twowheel as tw
+from twowheel import experiment
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -83,9 +84,15 @@ TARGETS = {
     "real_time_1000x": "10 s paper scenario at >= 1000x real time on one core",
     "vs_solve_ivp_50x": "10 s paper scenario >= 50x faster than NumPy + solve_ivp",
     "sweep_two_threads_1_7x": "run_sweep on 2 threads >= 1.7x faster than on 1 worker (needs 2 cores)",
+    "compliant_paper_1000x": "10 s paper scenario with the compliant contact at >= 1000x real time",
+    "compliant_carpet_300x": "carpet crossing (two 1 cm carpets) with the compliant contact at >= 300x real time",
 }
 DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0,
-                      "sweep_two_threads_1_7x": 1.7}
+                      "sweep_two_threads_1_7x": 1.7, "compliant_paper_1000x": 1000.0,
+                      "compliant_carpet_300x": 300.0}
+
+COMPLIANT_PAPER = "twowheel: paper scenario, compliant contact"
+COMPLIANT_CARPET = "twowheel: carpet crossing, compliant contact"
 
 #: The sweep rows: runs of this many simulated seconds. A 5 s run is ~5 ms of C++ with the GIL
 #: released at the default 1 ms plant step, and the Python around each run, which holds the GIL,
@@ -215,8 +222,28 @@ def measure(quick: bool, kernels_benchmark):
     paper = tw.paper_scenario()
     result = tw.simulate(paper)  # warm-up, and a sanity check of what is timed
     assert not result.fell
-    scenario_row("twowheel: paper scenario (PaperController, C++)",
-                 best_of(lambda: tw.simulate(paper), repeats=SCENARIO_BEST_OF))
+    rigid_seconds = best_of(lambda: tw.simulate(paper), repeats=SCENARIO_BEST_OF)
+    scenario_row("twowheel: paper scenario (PaperController, C++)", rigid_seconds)
+
+    # The compliant contact (issue 14): the paper scenario and the carpet crossing, and what the
+    # contact costs per plant step against rigid rolling (the same run, the same steps).
+    compliant = paper.replace()
+    options = compliant.options
+    options.contact = tw.ContactParams(compliant=True)
+    compliant.options = options
+    run = tw.simulate(compliant)
+    steps = round(DURATION / run.plant_step)
+    compliant_seconds = best_of(lambda: tw.simulate(compliant), repeats=SCENARIO_BEST_OF)
+    scenario_row(COMPLIANT_PAPER, compliant_seconds,
+                 f"{run.plant_step * 1e3:g} ms RK4 steps; the contact costs "
+                 f"{(compliant_seconds - rigid_seconds) / steps * 1e9:.0f} ns a step over rigid rolling")
+    carpet = experiment.crossing_scenario("compliant", contact=tw.ContactParams(compliant=True))
+    carpet_duration = carpet.options.duration
+    carpet_seconds = best_of(lambda: tw.simulate(carpet), repeats=2 if quick else 3)
+    rows.append({"name": COMPLIANT_CARPET, "seconds": carpet_seconds,
+                 "per": f"{carpet_duration:g} s carpet crossing",
+                 "real_time_factor": carpet_duration / carpet_seconds,
+                 "note": "experiment.crossing_scenario, two 1 cm carpets at 0.1 m/s"})
 
     scenario, model, law, contact, x0 = ref.reference_setup(DURATION)
     scenario_row(
@@ -294,6 +321,8 @@ def evaluate_targets(rows, thresholds, margin):
         "real_time_1000x": package["real_time_factor"],
         "vs_solve_ivp_50x": ivp_row["ratio"],
         "sweep_two_threads_1_7x": None if one is None or two is None else one["seconds"] / two["seconds"],
+        "compliant_paper_1000x": by_name[COMPLIANT_PAPER]["real_time_factor"] if COMPLIANT_PAPER in by_name else None,
+        "compliant_carpet_300x": by_name[COMPLIANT_CARPET]["real_time_factor"] if COMPLIANT_CARPET in by_name else None,
     }
     # Targets that cannot apply on this machine: not measured, and not a miss.
     not_applicable = {"sweep_two_threads_1_7x": "needs 2 cores"} if values["sweep_two_threads_1_7x"] is None else {}

@@ -3,6 +3,7 @@ find_package(pybind11 3.0 CONFIG REQUIRED)
 
 pybind11_add_module(_core
   module.cpp
+  bind_contact.cpp
   bind_controllers.cpp
   bind_environments.cpp
   bind_integrators.cpp

@@ -327,6 +327,7 @@ fall limit, initial state, sensor noise and sensor faults of a run.
       .doc("noise", "SensorNoise.")
       .doc("sensor_faults",
            "Tuple of SensorFault, read-only copies; assign a whole sequence to change them.")
+      .doc("contact", "ContactParams: rigid rolling (default) or the compliant contact.")
       .finish();
   options.cls().def("validate", &SimulationOptions::validate, py::arg("sample_time"), R"doc(
 Raise ValueError naming the first invalid option.
@@ -373,9 +374,26 @@ log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
   log.def_readonly("fell", &SimulationLog::fell, "Whether |θ0| passed the fall angle.");
   log.def_readonly("fall_time", &SimulationLog::fall_time, "s, NaN if it did not fall.");
   log.def_readonly("left_floor", &SimulationLog::left_floor,
-                   "Whether the floor's normal force went negative (the run ends there).");
+                   "Whether the wheel left the floor: rigid rolling, the floor's normal force went "
+                   "negative; compliant contact, longer in the air than "
+                   "contact.air_time_limit (the run ends there).");
   log.def_readonly("left_floor_time", &SimulationLog::left_floor_time, "s, NaN if it did not.");
   log.def_readonly("impact_count", &SimulationLog::impact_count, "Kinks crossed.");
+  log.def_property_readonly(
+      "hops",
+      [](const SimulationLog& self) {
+        py::list out;
+        for (const Hop& hop : self.hops) {
+          py::dict d;
+          d["start_time"] = hop.start_time;
+          d["air_time"] = hop.air_time;
+          d["landing_impulse"] = hop.landing_impulse;
+          out.append(d);
+        }
+        return out;
+      },
+      "list of dict: the compliant contact's flights of the wheel (start_time s, air_time s, "
+      "landing_impulse N·s), in order.");
   log.def_readonly("impact_energy_loss", &SimulationLog::impact_energy_loss,
                    "J, kinetic energy removed by the impacts.");
   log.def_readonly("sample_time", &SimulationLog::sample_time, "s.");

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -30,6 +31,9 @@ py::dict feature_to_dict(const FloorFeature& f) {
       d["length"] = f.length, d["amplitude"] = f.height, d["cell"] = f.cell, d["seed"] = f.seed;
       break;
   }
+  // The compliant contact's material and a step's rounded edge, only where set.
+  if (f.has_material()) d["stiffness"] = f.stiffness, d["damping"] = f.damping;
+  if (f.edge_radius != 0.0) d["edge_radius"] = f.edge_radius;
   return d;
 }
 
@@ -55,15 +59,43 @@ void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
     }
     return value.cast<double>();
   };
+  // Optional keys of every kind: the surface's material (both or neither) and a step's edge.
+  FloorFeature f;
+  const bool has_stiffness = rest.contains("stiffness"), has_damping = rest.contains("damping");
+  if (has_stiffness != has_damping) {
+    throw py::value_error("floor feature '" + kind + "' must give stiffness and damping together, "
+                          "got only " + (has_stiffness ? "stiffness" : "damping"));
+  }
+  if (has_stiffness) {
+    f.stiffness = number("stiffness");
+    f.damping = number("damping");
+    if (!(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
+      throw py::value_error(kind + " stiffness must be a finite number > 0 N/m, got " +
+                            format_value(f.stiffness));
+    }
+    if (!(std::isfinite(f.damping) && f.damping >= 0.0)) {
+      throw py::value_error(kind + " damping must be a finite number >= 0 s/m, got " +
+                            format_value(f.damping));
+    }
+  }
+  if (rest.contains("edge_radius")) f.edge_radius = number("edge_radius");
   if (kind == "step") {
-    const double start = number("start");
-    profile.add_step(start, number("height"));
+    f.kind = FloorFeature::Kind::kStep;
+    f.start = number("start");
+    f.height = number("height");
+    profile.add(f);
   } else if (kind == "ramp") {
-    const double start = number("start"), length = number("length");
-    profile.add_ramp(start, length, number("rise"));
+    f.kind = FloorFeature::Kind::kRamp;
+    f.start = number("start");
+    f.length = number("length");
+    f.height = number("rise");
+    profile.add(f);
   } else if (kind == "bump") {
-    const double start = number("start"), width = number("width");
-    profile.add_bump(start, width, number("height"));
+    f.kind = FloorFeature::Kind::kBump;
+    f.start = number("start");
+    f.length = number("width");
+    f.height = number("height");
+    profile.add(f);
   } else if (kind == "roughness") {
     const double start = number("start"), length = number("length");
     const double amplitude = number("amplitude"), cell = number("cell");
@@ -75,7 +107,10 @@ void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
       throw py::value_error("roughness seed must be an integer in 0..2**64-1, got " +
                             py::repr(seed).cast<std::string>());
     }
-    profile.add_roughness(start, length, amplitude, cell, seed.cast<std::uint64_t>());
+    f.kind = FloorFeature::Kind::kRoughness;
+    f.start = start, f.length = length, f.height = amplitude, f.cell = cell;
+    f.seed = seed.cast<std::uint64_t>();
+    profile.add(f);
   } else {
     throw py::value_error("floor feature kind must be 'step', 'ramp', 'bump' or 'roughness', got '" +
                           kind + "'");

@@ -18,6 +18,8 @@ void bind_model(py::module_& m);
 /// Floor profile and centre path (bind_terrain.cpp); its CentrePath.at returns the
 /// CentrePathPoint of bind_model.
 void bind_terrain(py::module_& m);
+/// ContactParams, CompliantContact and the free-plane dynamics (after terrain, before simulation).
+void bind_contact(py::module_& m);
 /// The integrators (bind_integrators.cpp).
 void bind_integrators(py::module_& m);
 /// Friction, actuators, DOB, RTOB, workspace observer, acceleration control (bind_observers.cpp).

@@ -19,6 +19,7 @@ PYBIND11_MODULE(_core, m) {
   b::bind_params(m);
   b::bind_model(m);
   b::bind_terrain(m);
+  b::bind_contact(m);
   b::bind_integrators(m);
   b::bind_observers(m);
   b::bind_controller_parts(m);  // the gains, before the configuration that holds them

@@ -35,10 +35,10 @@ endfunction()
 twowheel_add_layer(core SOURCES errors.cpp)
 target_link_libraries(twowheel_core PUBLIC Eigen3::Eigen)
 twowheel_add_layer(model DEPENDS core SOURCES
-  actuator.cpp friction.cpp integrators.cpp robot_model.cpp robot_params.cpp
+  actuator.cpp free_plane_dynamics.cpp friction.cpp integrators.cpp robot_model.cpp robot_params.cpp
   virtual_pendulum.cpp)
 twowheel_add_layer(terrain DEPENDS model SOURCES
-  centre_path.cpp floor_contact.cpp floor_profile.cpp)
+  centre_path.cpp compliant_contact.cpp floor_contact.cpp floor_profile.cpp)
 twowheel_add_layer(observers DEPENDS model SOURCES
   disturbance_observer.cpp low_pass_filter.cpp reaction_torque_observer.cpp
   workspace_observer.cpp)
@@ -46,7 +46,8 @@ twowheel_add_layer(control DEPENDS observers SOURCES
   acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp
   motion_command.cpp paper_controller.cpp wheel_controller.cpp)
 twowheel_add_layer(simulation DEPENDS control terrain SOURCES
-  environment.cpp sensors.cpp simulation_log.cpp simulator.cpp)
+  compliant_plant.cpp compliant_simulation.cpp environment.cpp sensors.cpp simulation_log.cpp
+  simulator.cpp)
 
 # Everything: what the Python extension, the tests and the benchmarks link.
 add_library(twowheel INTERFACE)

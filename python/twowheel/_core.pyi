@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -784,6 +784,223 @@ class CentrePath:
     def radius(self) -> float:
         """
         R, m.
+        """
+class ContactParams:
+    """
+    The wheel's contact with the floor (the ``[contact]`` table of a scenario file). With
+    ``compliant=False`` (the default) the wheel rolls rigidly without slip on the floor's centre
+    path (the stiff limit); with ``compliant=True`` the axle is free in the plane, pressed into a
+    compliant tyre and floor (docs/terrain.md, "The compliant contact"). The defaults are a rubber
+    tyre on carpet. Every field is validated when set (``ValueError`` names it and the value).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('compliant', 'friction_coefficient', 'tyre_stiffness', 'tyre_damping', 'floor_stiffness', 'floor_damping', 'slip_velocity', 'air_time_limit')
+    def __copy__(self) -> ContactParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> ContactParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of compliant, friction_coefficient, tyre_stiffness, tyre_damping, floor_stiffness, floor_damping, slip_velocity, air_time_limit.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> ContactParams:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    @property
+    def air_time_limit(self) -> typing.Any:
+        """
+        s: longer in the air ends the run with left_floor.
+        """
+    @air_time_limit.setter
+    def air_time_limit(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def compliant(self) -> typing.Any:
+        """
+        Use the compliant contact (bool, default False).
+        """
+    @compliant.setter
+    def compliant(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def floor_damping(self) -> typing.Any:
+        """
+        s/m, the floor's Hunt–Crossley damping α (>= 0).
+        """
+    @floor_damping.setter
+    def floor_damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def floor_stiffness(self) -> typing.Any:
+        """
+        N/m, the floor's (where no [[floor]] feature sets its own).
+        """
+    @floor_stiffness.setter
+    def floor_stiffness(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def friction_coefficient(self) -> typing.Any:
+        """
+        μ, Coulomb's (>= 0).
+        """
+    @friction_coefficient.setter
+    def friction_coefficient(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def slip_velocity(self) -> typing.Any:
+        """
+        m/s, the friction's regularization: F_t = -μ F_n v / sqrt(v² + slip_velocity²).
+        """
+    @slip_velocity.setter
+    def slip_velocity(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def tyre_damping(self) -> typing.Any:
+        """
+        s/m, the tyre's Hunt–Crossley damping α (>= 0; 0 is elastic).
+        """
+    @tyre_damping.setter
+    def tyre_damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def tyre_stiffness(self) -> typing.Any:
+        """
+        N/m, the tyre's radial stiffness (> 0).
+        """
+    @tyre_stiffness.setter
+    def tyre_stiffness(self, arg0: typing.Any) -> None:
+        ...
+class ContactForces:
+    """
+    The compliant contact's action on the wheel.
+    """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    @property
+    def axle_torque(self) -> float:
+        """
+        N·m, positive as φ.
+        """
+    @property
+    def contacts(self) -> int:
+        """
+        Points touching (0: in the air).
+        """
+    @property
+    def elastic_energy(self) -> float:
+        """
+        J, Σ ½ k δ².
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) N, (x, z) on the wheel.
+        """
+    @property
+    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) unit, out of the floor.
+        """
+    @property
+    def normal_force(self) -> float:
+        """
+        N, summed over the points.
+        """
+    @property
+    def penetration(self) -> float:
+        """
+        m, the deepest.
+        """
+    @property
+    def penetration_rate(self) -> float:
+        """
+        m/s.
+        """
+    @property
+    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) m, the deepest point.
+        """
+    @property
+    def slip_velocity(self) -> float:
+        """
+        m/s.
+        """
+    @property
+    def tangential_force(self) -> float:
+        """
+        N, summed.
+        """
+class CompliantContact:
+    """
+    A wheel of radius R against a floor profile: Hunt–Crossley normal force (never pulling),
+    regularized Coulomb friction, the tyre and the surface in series (docs/terrain.md).
+    
+    Parameters
+    ----------
+    floor : FloorProfile
+    params : ContactParams
+    wheel_radius : float
+        R, m.
+    """
+    def __init__(self, floor: FloorProfile, params: ContactParams, wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def damping(self, piece: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        The combined Hunt–Crossley damping on a piece of the floor, s/m.
+        
+        Parameters
+        ----------
+        piece : int
+            Index into the floor's pieces (-1: the level floor of a flat profile).
+        """
+    def forces(self, centre: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> ContactForces:
+        """
+        The contact forces on the wheel.
+        
+        Parameters
+        ----------
+        centre : array_like, shape (2,)
+            The axle's (x, z), m.
+        velocity : array_like, shape (2,)
+            Its velocity, m/s.
+        wheel_rate : float
+            φ̇, rad/s (positive rolling towards +X).
+        """
+    def stiffness(self, piece: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        The tyre in series with a piece of the floor, N/m.
+        
+        Parameters
+        ----------
+        piece : int
+            Index into the floor's pieces (-1: the level floor of a flat profile).
+        """
+    @property
+    def max_stiffness(self) -> float:
+        """
+        N/m, the stiffest tyre-and-surface pair on this floor.
         """
 class JointFriction:
     """
@@ -2832,7 +3049,7 @@ class SimulationOptions:
     fall limit, initial state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults')
+    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults', 'contact')
     def __copy__(self) -> SimulationOptions:
         ...
     def __deepcopy__(self, memo: dict) -> SimulationOptions:
@@ -2843,7 +3060,7 @@ class SimulationOptions:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults.
+        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults, contact.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2872,6 +3089,14 @@ class SimulationOptions:
         sample_time : float
             The controller's sample time, s (at most 1e6 plant steps).
         """
+    @property
+    def contact(self) -> typing.Any:
+        """
+        ContactParams: rigid rolling (default) or the compliant contact.
+        """
+    @contact.setter
+    def contact(self, arg0: typing.Any) -> None:
+        ...
     @property
     def duration(self) -> typing.Any:
         """
@@ -2949,6 +3174,11 @@ class SimulationLog:
         Whether |θ0| passed the fall angle.
         """
     @property
+    def hops(self) -> list:
+        """
+        list of dict: the compliant contact's flights of the wheel (start_time s, air_time s, landing_impulse N·s), in order.
+        """
+    @property
     def impact_count(self) -> int:
         """
         Kinks crossed.
@@ -2966,7 +3196,7 @@ class SimulationLog:
     @property
     def left_floor(self) -> bool:
         """
-        Whether the floor's normal force went negative (the run ends there).
+        Whether the wheel left the floor: rigid rolling, the floor's normal force went negative; compliant contact, longer in the air than contact.air_time_limit (the run ends there).
         """
     @property
     def left_floor_time(self) -> float:
@@ -3049,6 +3279,23 @@ def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Sup
     -------
     numpy.ndarray, shape (n,)
     """
+def free_plane_terms(model: RobotModel, s: numpy.typing.ArrayLike, ds: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]]:
+    """
+    The free-plane robot's (M, bias, gravity) at s = (x, z, θw, θ0, θ1, θ2, θ3).
+    
+    Parameters
+    ----------
+    model : RobotModel
+    s : array_like, shape (7,)
+        m, m, rad × 5.
+    ds : array_like, shape (7,)
+        m/s, m/s, rad/s × 5.
+    
+    Returns
+    -------
+    tuple
+        M (7, 7) kg / kg·m², bias (7,) and gravity (7,) N / N·m.
+    """
 def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex, n_steps: typing.SupportsInt | typing.SupportsIndex, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, method: str = 'rk4') -> tuple:
     """
     Integrate ``dx/dt = f(t, x)`` with a fixed step.
@@ -3121,6 +3368,15 @@ def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Suppo
     Returns
     -------
     numpy.ndarray, shape (n,)
+    """
+def rolling_constraint_jacobian(wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 5]"]:
+    """
+    Jc = ∂s/∂q (7, 5) of rolling on the level floor: x = R (θw + θ0), z = R.
+    
+    Parameters
+    ----------
+    wheel_radius : float
+        R, m.
     """
 def virtual_pendulum(model: RobotModel, q: numpy.typing.ArrayLike) -> dict:
     """

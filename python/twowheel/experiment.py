@@ -13,7 +13,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ._core import ComplianceParams, FloorProfile, FreeFloor
+from ._core import ComplianceParams, ContactParams, FloorProfile, FreeFloor
 from .simulation import Scenario, SimulationResult, paper_scenario, simulate
 
 CONTROLLERS = ("pd", "compliant")
@@ -35,10 +35,15 @@ def crossing_scenario(
     speed: float = 0.1,
     start_time: float = 1.0,
     duration: float | None = None,
+    contact: ContactParams | None = None,
 ) -> Scenario:
     """The paper's robot and gains balancing, then driving at ``speed`` (m/s) from
     ``start_time`` (s) across ``floor`` (two 1 cm carpets by default). ``duration`` (s) defaults
-    to the time the reference needs to pass the last feature by 0.5 m."""
+    to the time the reference needs to pass the last feature by 0.5 m. ``contact`` (a
+    ContactParams) sets the wheel's contact: rigid rolling by default, the compliant contact with
+    ``ContactParams(compliant=True)``."""
+    if contact is not None and not isinstance(contact, ContactParams):
+        raise TypeError(f"contact must be a ContactParams, got {type(contact).__name__}")
     if controller not in CONTROLLERS:
         raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
     if not speed > 0:
@@ -57,6 +62,8 @@ def crossing_scenario(
     options = scenario.options
     end = floor.end if not floor.is_flat else 0.0
     options.duration = duration if duration is not None else start_time + (end + 0.5) / speed + 2.0
+    if contact is not None:
+        options.contact = contact
     scenario.options = options
     return scenario
 

@@ -106,14 +106,20 @@ class SimulationResult:
     fall_time : float or None
         s.
     left_floor : bool
-        Whether the floor's normal force went negative: the wheel would leave the floor (the
-        run ends there; the model has no flight phase).
+        Whether the wheel left the floor (the run ends there): with rigid rolling, the floor's
+        normal force went negative (that model has no flight phase); with the compliant
+        contact (``options.contact.compliant``), the wheel was in the air longer than
+        ``contact.air_time_limit``.
     left_floor_time : float or None
         s.
     impact_count : int
         Impacts at kinks of the floor (plastic; every strike counts).
     impact_energy_loss : float
         J, the kinetic energy those impacts removed.
+    hops : list of dict
+        The compliant contact's flights of the wheel that ended in a landing: ``start_time``
+        (s), ``air_time`` (s), ``landing_impulse`` (N·s, ∫F_n dt over the landing's
+        compression). Empty with rigid rolling.
     sample_time, plant_step : float
         s.
     name : str
@@ -133,7 +139,7 @@ class SimulationResult:
                  output_labels: Sequence[str], fell: bool, fall_time: float | None,
                  left_floor: bool, left_floor_time: float | None, impact_count: int,
                  impact_energy_loss: float, sample_time: float, plant_step: float,
-                 name: str = "scenario"):
+                 name: str = "scenario", hops: Sequence[dict] = ()):
         self.time = time
         self.states, self.inputs, self.outputs = states, inputs, outputs
         self.state_labels, self.input_labels = list(state_labels), list(input_labels)
@@ -148,6 +154,7 @@ class SimulationResult:
         self.fell, self.fall_time = fell, fall_time
         self.left_floor, self.left_floor_time = left_floor, left_floor_time
         self.impact_count, self.impact_energy_loss = impact_count, impact_energy_loss
+        self.hops = [dict(hop) for hop in hops]
         self.sample_time, self.plant_step, self.name = sample_time, plant_step, name
         self._cache: dict[str, np.ndarray] = {}
 
@@ -162,7 +169,7 @@ class SimulationResult:
             left_floor=bool(log.left_floor),
             left_floor_time=None if math.isnan(log.left_floor_time) else float(log.left_floor_time),
             impact_count=int(log.impact_count), impact_energy_loss=float(log.impact_energy_loss),
-            sample_time=log.sample_time, plant_step=log.plant_step, name=name,
+            sample_time=log.sample_time, plant_step=log.plant_step, name=name, hops=log.hops,
         )
 
     # The sizes, as python-control's responses have them.
@@ -293,8 +300,11 @@ class SimulationResult:
         return pd.DataFrame(values, columns=labels, index=pd.Index(self.time, name="time (s)"))
 
     def plot(self, ax=None) -> ResultPlot:
-        """Body angle (rad), wheel torque (N·m) and wheel force with its estimate (N) against
-        time (s), on three stacked axes (created if ``ax`` is None, else three axes given).
+        """Body angle (rad), wheel torque (N·m) and the force on the wheel (N) against time (s),
+        on three stacked axes (created if ``ax`` is None, else three axes given). The force axes
+        show the environment's force, the true load the RTOB estimates (``wheel_load_force``:
+        the environment's force plus what the floor does beyond level rolling, a step's push
+        back, a slope, slip) and the RTOB's estimate.
 
         Returns
         -------
@@ -312,8 +322,9 @@ class SimulationResult:
             axes[0].plot(self.time, self.body_angle, label="θ0")
             + axes[0].plot(self.time, self.body_angle_command, "--", label="θ0 command"),
             axes[1].plot(self.time, self.wheel_torque),
-            axes[2].plot(self.time, self.wheel_force, label="true")
-            + axes[2].plot(self.time, self.wheel_force_estimate, "--", label="RTOB estimate"),
+            axes[2].plot(self.time, self.wheel_force, label="environment (true)")
+            + axes[2].plot(self.time, self.wheel_force_estimate, "--", label="RTOB estimate")
+            + axes[2].plot(self.time, self.wheel_load_force, ":", label="environment + floor (true load)"),
         ]
         axes[0].set_ylabel("body angle (rad)")
         axes[1].set_ylabel("wheel torque (N·m)")

@@ -28,7 +28,15 @@ file only lists what differs from the paper's scenario::
     [[floor]]                     # FloorProfile features, left to right: kind = "step"
     kind = "step"                 #   (start, height), "ramp" (start, length, rise), "bump"
     start = 1.0                   #   (start, width, height), "roughness" (start, length,
-    height = 0.02                 #   amplitude, cell, seed); m
+    height = 0.02                 #   amplitude, cell, seed); m. Any kind may add the surface's
+    stiffness = 1.0e5             #   stiffness (N/m) and damping (s/m) for the compliant
+    damping = 1.0                 #   contact (both or neither); a step an edge_radius (m)
+    edge_radius = 0.002
+
+    [contact]                     # ContactParams: compliant = true for the compliant contact;
+    compliant = true              #   friction_coefficient, tyre_stiffness, tyre_damping,
+    friction_coefficient = 0.8    #   floor_stiffness, floor_damping, slip_velocity,
+                                  #   air_time_limit
 
     [simulation]                  # SimulationOptions: duration, plant_step, fall_angle,
     duration = 8.0                #   initial_q, initial_dq
@@ -73,8 +81,8 @@ class ScenarioFileError(ValueError):
 MAX_FILE_BYTES = 64 << 20
 
 #: The top-level keys of a scenario file, one loader function each.
-SECTIONS = ("name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise",
-            "sensor_fault")
+SECTIONS = ("name", "robot", "actuators", "controller", "environment", "floor", "contact", "simulation",
+            "noise", "sensor_fault")
 
 
 class _Reader:
@@ -328,7 +336,10 @@ def _load_simulation(reader: _Reader, data: dict, options: _core.SimulationOptio
     """[simulation], [noise] and [[sensor_fault]]: the SimulationOptions, in place."""
     if "simulation" in data:
         reader.assign(options, reader.table(data["simulation"], "simulation"), "simulation",
-                      exclude={"noise": "the [noise] table", "sensor_faults": "the [[sensor_fault]] tables"})
+                      exclude={"noise": "the [noise] table", "sensor_faults": "the [[sensor_fault]] tables",
+                               "contact": "the [contact] table"})
+    if "contact" in data:
+        reader.assign(options.contact, reader.table(data["contact"], "contact"), "contact")
     if "noise" in data:
         reader.assign(options.noise, reader.table(data["noise"], "noise"), "noise")
     if "sensor_fault" in data:
@@ -340,7 +351,7 @@ def _check_together(reader: _Reader, scenario: Scenario) -> None:
     config, options = scenario.controller, scenario.options
     reader.validated("controller", config, lambda c: c.validate())
     reader.validated("simulation", options, lambda o: o.validate(config.sample_time),
-                     keys={"noise": "noise", "sensor_faults": "sensor_fault"})
+                     keys={"noise": "noise", "sensor_faults": "sensor_fault", "contact": "contact"})
     # The wheel on the floor, which simulate() would otherwise reject only when it starts: the
     # radius is to blame if the paper's wheel fits on this floor, else the floor.
     try:
@@ -428,9 +439,15 @@ def _offending_floor_key(floor: _core.FloorProfile, feature: dict) -> str | None
     missing = [key for key in good if key not in feature]
     if missing:
         return missing[0]
-    unknown = [key for key in feature if key not in good]
+    # Keys every kind may add (the compliant contact's material, a step's edge), with values
+    # that fit any feature.
+    optional = {"stiffness": 1.0e5, "damping": 1.0, "edge_radius": 0.0}
+    unknown = [key for key in feature if key not in good and key not in optional]
     if unknown:
         return unknown[0]
+    if ("stiffness" in feature) != ("damping" in feature):
+        return "damping" if "stiffness" in feature else "stiffness"
+    good = {**good, **{key: value for key, value in optional.items() if key in feature}}
     for key in good:
         if key == "kind":
             continue

@@ -120,7 +120,8 @@ def test_compare_quick_runs_and_writes_a_well_formed_report(quick_report):
     assert paper["real_time_factor"] == pytest.approx(10.0 / paper["seconds"], rel=1e-12)
     # Every target is reported, each with a value, its threshold and a verdict.
     assert set(report["targets"]) == {"fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x",
-                                      "sweep_two_threads_1_7x"}
+                                      "sweep_two_threads_1_7x", "compliant_paper_1000x",
+                                      "compliant_carpet_300x"}
     for name, target in report["targets"].items():
         assert isinstance(target["met"], bool) and isinstance(target["passed_with_margin"], bool), name
         assert target["threshold"] > 0 and target["description"]

@@ -102,9 +102,10 @@ def test_plot_returns_its_lines_axes_and_figure(result):
     drawn = result.plot()
     try:
         assert len(drawn.axes) == 3 and drawn.figure is drawn.axes[0].figure
-        assert [len(lines) for lines in drawn.lines] == [2, 1, 2]
+        assert [len(lines) for lines in drawn.lines] == [2, 1, 3]
         np.testing.assert_array_equal(drawn.lines[0][0].get_ydata(), result.body_angle)
         np.testing.assert_array_equal(drawn.lines[2][1].get_ydata(), result.wheel_force_estimate)
+        np.testing.assert_array_equal(drawn.lines[2][2].get_ydata(), result.wheel_load_force)
         assert drawn[0] is drawn.axes[0] and list(drawn) == list(drawn.axes)  # as the axes were
     finally:
         plt.close(drawn.figure)

@@ -20,7 +20,7 @@ const std::vector<std::string> kInputLabels{"current_wheel", "current_arm_1", "c
                                             "current_arm_3"};
 // In the order seat() places the views: measured_q, measured_dq, motor_torques,
 // wheel_position, wheel_force, wheel_centre, floor_force, the floor's three scalars, wedged,
-// cog, arm_cog.
+// cog, arm_cog, wheel_load_force.
 const std::vector<std::string> kPlantOutputLabels = [] {
   std::vector<std::string> all;
   for (const std::string& state : kStateLabels) all.push_back("measured_" + state);
@@ -30,7 +30,7 @@ const std::vector<std::string> kPlantOutputLabels = [] {
   for (const char* name :
        {"wheel_position", "wheel_force", "wheel_centre_x", "wheel_centre_z", "floor_force_x",
         "floor_force_z", "floor_normal_force", "floor_tangential_force", "floor_axle_torque",
-        "wedged", "cog_x", "cog_z", "arm_cog_x", "arm_cog_z"}) {
+        "wedged", "cog_x", "cog_z", "arm_cog_x", "arm_cog_z", "wheel_load_force"}) {
     all.emplace_back(name);
   }
   assert(static_cast<Eigen::Index>(all.size()) == SimulationLog::kPlantOutputs);
@@ -139,6 +139,7 @@ void SimulationLog::write(Eigen::Index k, const LogSample& sample) {
   wedged[k] = sample.wedged ? 1.0 : 0.0;
   cog.row(k) = sample.cog.transpose();
   arm_cog.row(k) = sample.arm_cog.transpose();
+  wheel_load_force[k] = sample.wheel_load_force;
 }
 
 void SimulationLog::write_signals(Eigen::Index k, const Controller& controller) {
@@ -155,6 +156,7 @@ void SimulationLog::copy_scalars(const SimulationLog& other) {
   left_floor_time = other.left_floor_time;
   impact_count = other.impact_count;
   impact_energy_loss = other.impact_energy_loss;
+  hops = other.hops;
   sample_time = other.sample_time;
   plant_step = other.plant_step;
 }
@@ -218,6 +220,7 @@ void SimulationLog::seat(Eigen::Index rows) {
   }
   table(cog, 2);
   table(arm_cog, 2);
+  vector(wheel_load_force);
   table(controller_signals, signal_count());
   // Every channel has its place: channel_count() counts them.
   assert(next == stride);

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "compliant_simulation.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/terrain/floor_contact.hpp"
 #include "twowheel/model/integrators.hpp"
@@ -41,6 +42,7 @@ void SimulationOptions::validate(double sample_time) const {
   for (std::size_t i = 0; i < sensor_faults.size(); ++i) {
     sensor_faults[i].validate("sensor_faults[" + std::to_string(i) + "]");
   }
+  contact.validate();
   require_positive(sample_time, "sample_time");
   const double steps = steps_per_sample(sample_time);
   if (steps > kMaxStepsPerSample) {
@@ -198,6 +200,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   std::vector<std::string> signal_names = controller.signal_names();
   check_run_size(options, ts, samples, substeps,
                  SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
+  if (options.contact.compliant) {
+    return simulate_compliant(plant, controller, environment_parameters, options, floor, progress);
+  }
   SimulationLog log(samples, std::move(signal_names));
   log.sample_time = ts;
   log.plant_step = h;
@@ -266,6 +271,11 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     sample.wedged = contact.wedged();
     sample.cog = model.cog(kinematics);
     sample.arm_cog = model.arm_cog(kinematics);
+    // The load the wheel's observer sees, against the level rolling model (simulation_log.hpp).
+    const LinkKinematics level = floor.is_flat() ? kinematics : model.kinematics(q);
+    sample.wheel_load_force =
+        (model.interactive_torque(level, dq, start.rate.tail<5>(), kWheel, 0.0) - tau[kWheel]) /
+        wheel_radius;
     log.write(k, sample);
     log.write_signals(k, controller);
     logged = k + 1;

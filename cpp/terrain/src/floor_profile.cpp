@@ -59,6 +59,31 @@ FloorProfile& FloorProfile::add_roughness(double start, double length, double am
   return add(FloorFeature{FloorFeature::Kind::kRoughness, start, length, amplitude, cell, seed});
 }
 
+void FloorProfile::validate_material(const FloorFeature& f) {
+  const std::string name = std::string(to_string(f.kind)) + " ";
+  if (f.has_material() && !(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
+    throw std::invalid_argument(name + "stiffness must be a finite number > 0 N/m, got " +
+                                format_value(f.stiffness));
+  }
+  if (f.has_material() != (f.damping == f.damping)) {
+    throw std::invalid_argument(name + "stiffness and damping go together (both set or neither), got "
+                                "stiffness = " + format_value(f.stiffness) + ", damping = " +
+                                format_value(f.damping));
+  }
+  if (f.has_material() && !(std::isfinite(f.damping) && f.damping >= 0.0)) {
+    throw std::invalid_argument(name + "damping must be a finite number >= 0 s/m, got " +
+                                format_value(f.damping));
+  }
+  if (!(std::isfinite(f.edge_radius) && f.edge_radius >= 0.0)) {
+    throw std::invalid_argument(name + "edge_radius must be a finite number >= 0 m, got " +
+                                format_value(f.edge_radius));
+  }
+  if (f.kind != FloorFeature::Kind::kStep && f.edge_radius != 0.0) {
+    throw std::invalid_argument(name + "has no edge to round: edge_radius is for steps, got " +
+                                format_value(f.edge_radius));
+  }
+}
+
 FloorProfile& FloorProfile::add(const FloorFeature& f) {
   const std::string name = std::string(to_string(f.kind)) + " ";
   require_finite(f.start, (name + "start").c_str());
@@ -77,13 +102,24 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
                                 " m overlaps the previous feature, which ends at x = " +
                                 format_value(end_) + " m (features go left to right)");
   }
+  validate_material(f);
   const double z = level_;
   std::vector<Vertex> added;
   double end = f.start, level = z;
   switch (f.kind) {
     case FloorFeature::Kind::kStep:
       if (f.height == 0.0) throw std::invalid_argument("step height must be nonzero, got 0");
-      added = {{Vector2(f.start, z)}, {Vector2(f.start, z + f.height)}};
+      if (!(f.edge_radius <= std::abs(f.height))) {
+        throw std::invalid_argument("step edge_radius must be <= |height| = " +
+                                    format_value(std::abs(f.height)) + " m (the face it rounds), got " +
+                                    format_value(f.edge_radius) + " m");
+      }
+      // The top edge is the convex corner: up, the face's top; down, the edge it falls from.
+      if (f.height > 0.0) {
+        added = {{Vector2(f.start, z)}, {Vector2(f.start, z + f.height), f.edge_radius}};
+      } else {
+        added = {{Vector2(f.start, z), f.edge_radius}, {Vector2(f.start, z + f.height)}};
+      }
       level = z + f.height;
       break;
     case FloorFeature::Kind::kRamp:

@@ -29,6 +29,15 @@ struct LogSample {
   bool wedged = false;                           ///< the wheel sits in a kink
   Vector2 cog = Vector2::Zero();                 ///< (2,) m, true COG rel. axle
   Vector2 arm_cog = Vector2::Zero();             ///< (2,) m, true arm COG rel. shoulder
+  double wheel_load_force = 0.0;                 ///< N, see SimulationLog::wheel_load_force
+};
+
+/// A flight of the wheel in the compliant contact mode: from the last touch to the landing.
+struct Hop {
+  double start_time = 0.0;       ///< s, when the wheel left the floor
+  double air_time = 0.0;         ///< s, in the air
+  double landing_impulse = 0.0;  ///< N·s, ∫F_n dt over the landing's compression (touch-down
+                                 ///< until the penetration stops growing)
 };
 
 /// Logs sampled at the controller's instants t_k = k·Ts, k = 0..n−1 (row k of every view).
@@ -66,7 +75,7 @@ struct SimulationLog {
 
   static constexpr Eigen::Index kStates = 10;        ///< q then dq
   static constexpr Eigen::Index kInputs = 4;         ///< the motor currents
-  static constexpr Eigen::Index kPlantOutputs = 28;  ///< outputs before the controller's signals
+  static constexpr Eigen::Index kPlantOutputs = 29;  ///< outputs before the controller's signals
   /// Channels a sample takes before the controller's signals: time, states, inputs, the
   /// plant's outputs.
   static constexpr Eigen::Index kFixedChannels = 1 + kStates + kInputs + kPlantOutputs;
@@ -86,16 +95,25 @@ struct SimulationLog {
   Vector wedged = empty();             ///< (n,) 1 where the wheel sits in a kink, else 0
   Table cog = empty(2);         ///< (n,2) m, true COG rel. axle, (x, z)
   Table arm_cog = empty(2);     ///< (n,2) m, true arm COG rel. shoulder, (x, z)
+  /// (n,) N: the true load the wheel's reaction torque observer estimates, as a horizontal
+  /// force on the axle: (row θw of the level rolling model's M q̈ + H + G at the true q, q̇,
+  /// q̈, minus the wheel's joint torque) / R. On the level floor with rigid rolling it is the
+  /// environment's force; on a profile or with the compliant contact it adds what the floor
+  /// does beyond level rolling (a step's push back, a slope, slip).
+  Vector wheel_load_force = empty();
   /// (n, k) the controller's signals, column j named signal_names[j] (NaN where the
   /// controller wrote none).
   Table controller_signals = empty(0);
 
   bool fell = false;
   double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< s, NaN if it did not fall
-  /// The floor's normal force went negative: the wheel would leave the floor, and the run ends
-  /// at that sample (the model has no flight phase).
+  /// Rigid rolling: the floor's normal force went negative (the wheel would leave the floor;
+  /// that model has no flight phase). Compliant contact: the wheel was in the air longer than
+  /// ContactParams::air_time_limit. The run ends at that sample.
   bool left_floor = false;
   double left_floor_time = std::numeric_limits<double>::quiet_NaN();  ///< s
+  /// Compliant mode: the wheel's flights that ended in a landing, in order.
+  std::vector<Hop> hops;
   int impact_count = 0;             ///< impacts at kinks (plastic; every strike counts)
   double impact_energy_loss = 0.0;  ///< J, kinetic energy the impacts removed
   double sample_time = 0.0, plant_step = 0.0;  ///< s

@@ -15,6 +15,7 @@
 #include "twowheel/simulation/environment.hpp"
 #include "twowheel/simulation/sensors.hpp"
 #include "twowheel/simulation/simulation_log.hpp"
+#include "twowheel/terrain/compliant_contact.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
 #include "twowheel/model/robot_model.hpp"
 
@@ -54,6 +55,10 @@ struct SimulationOptions {
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
   SensorNoise noise;
   std::vector<SensorFault> sensor_faults;  ///< applied after the noise, in order
+  /// The wheel's contact with the floor: rigid rolling (the default, FloorContact) or, with
+  /// `contact.compliant`, the axle free in the plane on a compliant tyre and floor
+  /// (CompliantContact; docs/terrain.md).
+  ContactParams contact;
   /// RK4 steps per controller interval of `sample_time` (s): ⌈sample_time / plant_step⌉.
   double steps_per_sample(double sample_time) const;
   /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
@@ -78,6 +83,7 @@ struct SimulationOptions {
     visit("initial_dq", &SimulationOptions::initial_dq);
     visit("noise", &SimulationOptions::noise);
     visit("sensor_faults", &SimulationOptions::sensor_faults);
+    visit("contact", &SimulationOptions::contact);
   }
 };
 

@@ -22,6 +22,15 @@ struct FloorFeature {
   double height = 0.0;  ///< m: the rise (negative: down); a bump's peak; roughness's amplitude
   double cell = 0.0;    ///< m: roughness only, the spacing of its random heights
   std::uint64_t seed = 0;  ///< roughness only
+  /// The surface's material for the compliant contact (CompliantContact), from this feature's
+  /// start to the next feature's: normal stiffness N/m and Hunt–Crossley damping s/m. NaN (the
+  /// default): the floor's, ContactParams::floor_stiffness / floor_damping. A carpet is a step
+  /// up with the carpet's material and a step down with none (back to the floor's).
+  double stiffness = std::numeric_limits<double>::quiet_NaN();
+  double damping = std::numeric_limits<double>::quiet_NaN();
+  /// m: a step's top edge rounded to this radius (0: sharp), at most |height|; other kinds 0.
+  double edge_radius = 0.0;
+  bool has_material() const { return stiffness == stiffness; }  ///< stiffness is set
 };
 
 /// "step", "ramp", "bump" or "roughness": the kind's name in messages and scenario files.
@@ -90,6 +99,7 @@ class FloorProfile {
     Vector2 point;
     double fillet = 0.0;  // radius of the arc rounding this corner, m; 0 = sharp
   };
+  static void validate_material(const FloorFeature& feature);
   void append(const FloorFeature& feature, const std::vector<Vertex>& vertices, double end,
               double level);
   // Vertex i of the chain the pieces are built on: 5 m of level floor, the vertices, 5 m of

@@ -1,0 +1,240 @@
+// The closed loop on the compliant contact (SimulationOptions::contact.compliant): the same
+// sampling, sensors, controller and log as simulate()'s rigid rolling loop (simulator.cpp),
+// with the plant the free-plane robot on a CompliantContact, sub-stepped as the contact's
+// stiffness requires (CompliantPlant::substeps), and the wheel's flights logged as hops.
+
+#include "compliant_simulation.hpp"
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "twowheel/core/errors.hpp"
+#include "twowheel/simulation/compliant_plant.hpp"
+
+namespace twowheel {
+
+namespace {
+
+using State = CompliantPlant::State;
+constexpr int kN = kFreeCoordinates;
+
+// One controller sample, with simulate()'s messages (simulator.cpp's controller_step).
+Vector4 compliant_controller_step(Controller& controller, const Measurement& m, bool first, long k,
+                                  const Sensors& sensors) {
+  Vector4 currents;
+  bool resetting = first;
+  try {
+    if (resetting) controller.reset(m);
+    resetting = false;
+    currents = controller.update(m);
+  } catch (const std::invalid_argument& error) {
+    const std::string note = sensors.non_finite_note(m);
+    if (resetting && note.empty()) throw;
+    throw SimulationError((note.empty() ? "controller failed at step "
+                                        : "controller rejected the measurement at step ") +
+                          std::to_string(k) + " (t = " + format_value(m.time) + " s)" + note +
+                          ": " + error.what());
+  }
+  for (int j = 0; j < 4; ++j) {
+    if (!std::isfinite(currents[j])) {
+      throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
+                            format_value(currents[j]) + " at step " + std::to_string(k) +
+                            " (t = " + format_value(m.time) + " s)" + sensors.non_finite_note(m));
+    }
+  }
+  return currents;
+}
+
+ContactState contact_state_of(const State& x, const ContactForces& contact, double radius) {
+  ContactState state;
+  state.axle_position = Vector2(x[kFreeX], x[kFreeZ]);
+  state.axle_velocity = Vector2(x[kN + kFreeX], x[kN + kFreeZ]);
+  state.wheel_radius = radius;
+  state.floor_point = contact.contacts > 0 ? contact.point
+                                           : Vector2(state.axle_position - Vector2(0.0, radius));
+  return state;
+}
+
+// Beyond these the integration diverged (as simulator.cpp's bounds).
+constexpr double kMaxAxleSpeed = 1e3;  // m/s
+constexpr double kMaxLinkRate = 1e4;   // rad/s
+
+void check_state(const State& x, long k, double t, double ts, double step, double radius,
+                 double penetration) {
+  for (int i = 0; i < 2 * kN; ++i) {
+    if (!std::isfinite(x[i])) {
+      throw SimulationError("compliant plant state " + std::to_string(i) + " became " +
+                            format_value(x[i]) + " during step " + std::to_string(k) + " (t = " +
+                            format_value(t) + " s to " + format_value(t + ts) + " s)");
+    }
+  }
+  const double speed = std::hypot(x[kN + kFreeX], x[kN + kFreeZ]);
+  double rate = 0.0;
+  for (int i = kFreeWheel; i < kN; ++i) rate = std::max(rate, std::abs(x[kN + i]));
+  if (speed > kMaxAxleSpeed || rate > kMaxLinkRate || penetration > 0.5 * radius) {
+    throw SimulationError(
+        "the compliant plant diverged during step " + std::to_string(k) + " (t = " +
+        format_value(t) + " s): axle speed " + format_value(speed) + " m/s, fastest joint " +
+        format_value(rate) + " rad/s, penetration " + format_value(penetration) +
+        " m (bounds 1e3 m/s, 1e4 rad/s, R/2; RK4 substep " + format_value(step) + " s)");
+  }
+}
+
+// The wheel's flights, followed at every RK4 step's start.
+struct HopTracker {
+  bool airborne = false, landing = false;
+  double air_start = 0.0;
+  Hop current;
+  void update(double t, const ContactForces& contact, double step, std::vector<Hop>& hops) {
+    if (contact.contacts == 0) {
+      if (landing) hops.push_back(current), landing = false;
+      if (!airborne) airborne = true, air_start = t;
+      return;
+    }
+    if (airborne) {
+      airborne = false;
+      landing = true;
+      current = Hop{air_start, t - air_start, 0.0};
+    }
+    if (landing) {
+      current.landing_impulse += contact.normal_force * step;
+      if (contact.penetration_rate <= 0.0) hops.push_back(current), landing = false;
+    }
+  }
+};
+
+}  // namespace
+
+SimulationLog simulate_compliant(const PlantParams& plant, Controller& controller,
+                                 const Environment& environment_parameters,
+                                 const SimulationOptions& options, const FloorProfile& floor,
+                                 const ProgressCallback& progress) {
+  const double ts = controller.sample_time();
+  const RobotModel model(plant.robot);
+  const CompliantPlant compliant(model, floor, options.contact);
+  const long steps = static_cast<long>(options.steps_per_sample(ts));
+  const double h = ts / static_cast<double>(steps);
+  State x = compliant.initial_state(options.initial_q, options.initial_dq);
+  const long substeps = steps * compliant.substeps(h, x);
+  const double hc = ts / static_cast<double>(substeps);
+  const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
+  if (static_cast<double>(samples) * static_cast<double>(substeps) > SimulationOptions::kMaxPlantSteps) {
+    throw std::invalid_argument("plant_step = " + format_value(options.plant_step) +
+                                " s with the contact's " + std::to_string(substeps / steps) +
+                                " substeps over duration = " + format_value(options.duration) +
+                                " s takes more than " +
+                                format_value(SimulationOptions::kMaxPlantSteps) +
+                                " RK4 steps: shorten duration or soften the contact");
+  }
+  const double radius = plant.robot.wheel_radius;
+  const constexpr int motor_row[4] = {kFreeWheel, kFreeBody + 1, kFreeBody + 2, kFreeBody + 3};
+
+  SimulationLog log(samples, controller.signal_names());
+  log.sample_time = ts;
+  log.plant_step = hc;
+  Sensors sensors(options.noise, options.sensor_faults);
+  const std::unique_ptr<Environment> run_environment = environment_parameters.clone();
+  Environment& environment = *run_environment;
+  environment.reset();
+
+  Vector4 currents = Vector4::Zero();
+  // The generalized forces besides the contact's at (t, x): the motors through their
+  // actuators (current held, friction at the joint's rate) and the environment's force on x.
+  const auto applied = [&](double t, const State& xs, const ContactForces& contact,
+                           double* force_out) {
+    Vector7 q = Vector7::Zero();
+    for (int j = 0; j < 4; ++j) {
+      q[motor_row[j]] = plant.actuators[j].joint_torque(currents[j], xs[kN + motor_row[j]]);
+    }
+    const Vector5 qs = xs.segment<5>(kFreeWheel), dqs = xs.segment<5>(kN + kFreeWheel);
+    const double force = environment.wheel_force(t, qs, dqs, contact_state_of(xs, contact, radius));
+    if (!std::isfinite(force)) {
+      throw SimulationError("environment returned wheel_force = " + format_value(force) +
+                            " at t = " + format_value(t) + " s");
+    }
+    q[kFreeX] += force;
+    if (force_out) *force_out = force;
+    return q;
+  };
+  // ẋ at (t, x): the contact first (the environment reads where the wheel touches).
+  const auto derivative = [&](double t, const State& xs, ContactForces* contact_out,
+                              double* force_out, Vector7* applied_out) {
+    const ContactForces contact = compliant.contact_forces(xs);
+    const Vector7 forces = applied(t, xs, contact, force_out);
+    if (contact_out) *contact_out = contact;
+    if (applied_out) *applied_out = forces;
+    const Vector7 s = xs.head<kN>(), ds = xs.tail<kN>();
+    State out;
+    out << ds, free_plane_acceleration(model, s, ds, forces + CompliantPlant::generalized_force(contact));
+    return out;
+  };
+
+  HopTracker hops;
+  long logged = 0;
+  for (long k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * ts;
+    const Vector5 q = x.segment<5>(kFreeWheel), dq = x.segment<5>(kN + kFreeWheel);
+    ContactForces contact = compliant.contact_forces(x);
+    environment.sample(t, q, dq, contact_state_of(x, contact, radius));
+    const Measurement m = sensors.measure(t, q, dq);
+    currents = compliant_controller_step(controller, m, k == 0, k, sensors);
+    double force = 0.0;
+    Vector7 forces;
+    State rate = derivative(t, x, &contact, &force, &forces);
+    LogSample sample;
+    sample.time = t;
+    sample.q = q;
+    sample.dq = dq;
+    sample.measurement = m;
+    sample.currents = currents;
+    for (int j = 0; j < 4; ++j) sample.motor_torques[j] = plant.actuators[j].motor_torque(currents[j]);
+    sample.wheel_position = x[kFreeX];
+    sample.wheel_force = force;
+    sample.wheel_centre = Vector2(x[kFreeX], x[kFreeZ]);
+    sample.floor.force = contact.force;
+    sample.floor.normal = contact.normal_force;
+    sample.floor.tangential = contact.tangential_force;
+    sample.floor.axle_torque = contact.axle_torque;
+    const LinkKinematics kinematics = model.kinematics(q);
+    sample.cog = model.cog(kinematics);
+    sample.arm_cog = model.arm_cog(kinematics);
+    const Vector5 ddq = rate.segment<5>(kN + kFreeWheel);
+    sample.wheel_load_force =
+        (model.interactive_torque(kinematics, dq, ddq, kWheel, 0.0) - forces[kFreeWheel]) / radius;
+    log.write(k, sample);
+    log.write_signals(k, controller);
+    logged = k + 1;
+
+    if (std::abs(q[kBody]) > options.fall_angle) {
+      log.fell = true;
+      log.fall_time = t;
+      break;
+    }
+    if (hops.airborne && t - hops.air_start > options.contact.air_time_limit) {
+      log.left_floor = true;
+      log.left_floor_time = t;
+      break;
+    }
+    if (k + 1 == samples) break;
+    if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
+    double deepest = 0.0;
+    for (long i = 0; i < substeps; ++i) {
+      const double t0 = t + static_cast<double>(i) * hc;
+      if (i > 0) rate = derivative(t0, x, &contact, nullptr, nullptr);
+      hops.update(t0, contact, hc, log.hops);
+      deepest = std::max(deepest, contact.penetration);
+      const State k2 = derivative(t0 + 0.5 * hc, x + 0.5 * hc * rate, nullptr, nullptr, nullptr);
+      const State k3 = derivative(t0 + 0.5 * hc, x + 0.5 * hc * k2, nullptr, nullptr, nullptr);
+      const State k4 = derivative(t0 + hc, x + hc * k3, nullptr, nullptr, nullptr);
+      x += (hc / 6.0) * (rate + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    check_state(x, k, t, ts, hc, radius, deepest);
+  }
+  if (progress) progress(logged, samples);
+  if (logged < samples) log.truncate(logged);
+  return log;
+}
+
+}  // namespace twowheel
