@@ -233,10 +233,12 @@ def measure(quick: bool, kernels_benchmark):
     compliant.options = options
     run = tw.simulate(compliant)
     steps = round(DURATION / run.plant_step)
+    rigid_steps = round(DURATION / result.plant_step)
     compliant_seconds = best_of(lambda: tw.simulate(compliant), repeats=SCENARIO_BEST_OF)
     scenario_row(COMPLIANT_PAPER, compliant_seconds,
-                 f"{run.plant_step * 1e3:g} ms RK4 steps; the contact costs "
-                 f"{(compliant_seconds - rigid_seconds) / steps * 1e9:.0f} ns a step over rigid rolling")
+                 f"{steps} RK4 steps of {run.plant_step * 1e3:g} ms, {compliant_seconds / steps * 1e9:.0f} ns "
+                 f"each, against rigid rolling's {rigid_steps} of "
+                 f"{rigid_seconds / rigid_steps * 1e9:.0f} ns (controller samples included in both)")
     carpet = experiment.crossing_scenario("compliant", contact=tw.ContactParams(compliant=True))
     carpet_duration = carpet.options.duration
     carpet_seconds = best_of(lambda: tw.simulate(carpet), repeats=2 if quick else 3)
