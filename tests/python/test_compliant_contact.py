@@ -245,3 +245,12 @@ def test_compliant_runs_are_deterministic():
     again, _ = experiment.run_crossing("pd", floor, duration=3.0, start_time=0.2, speed=0.3, contact=contact)
     np.testing.assert_array_equal(first.states, again.states)
     np.testing.assert_array_equal(first.outputs, again.outputs)
+
+
+def test_on_the_level_floor_the_true_load_is_the_environments_force():
+    """wheel_load_force is the level rolling model's residual on the wheel's row: with rigid
+    rolling on the level floor it is the environment's force itself (the paper scenario's
+    injected force, up to round-off)."""
+    result = tw.simulate(tw.paper_scenario())
+    assert np.max(np.abs(result.wheel_force)) > 10.0
+    np.testing.assert_allclose(result.wheel_load_force, result.wheel_force, atol=1e-8 * np.max(np.abs(result.wheel_force)) + 1e-9)
