@@ -122,6 +122,7 @@ def test_compare_quick_runs_and_writes_a_well_formed_report(quick_report):
     # Every target is reported, each with a value, its threshold and a verdict.
     assert set(report["targets"]) == {"fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x",
                                       "sweep_two_threads_1_7x", "vs_mujoco_rk4_5x", "vs_mujoco_euler_1x",
+                                      "compliant_paper_1000x", "compliant_carpet_300x",
                                       "interrupt_within_0_2s"}
     # MuJoCo on the exported robot, beside the paper scenario: the same 10 s, the same step.
     assert {"MuJoCo: exported robot, RK4", "MuJoCo: exported robot, Euler (its default)"} <= set(names)

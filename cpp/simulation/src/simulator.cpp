@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "compliant_simulation.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/terrain/floor_contact.hpp"
 #include "twowheel/model/integrators.hpp"
@@ -42,6 +43,7 @@ void SimulationOptions::validate(double sample_time) const {
   for (std::size_t i = 0; i < sensor_faults.size(); ++i) {
     sensor_faults[i].validate("sensor_faults[" + std::to_string(i) + "]");
   }
+  contact.validate();
   require_positive(sample_time, "sample_time");
   const double steps = steps_per_sample(sample_time);
   if (steps > kMaxStepsPerSample) {
@@ -215,6 +217,9 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   Vector2 reference = Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
   check_run_size(options, ts, samples, substeps,
                  SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
+  if (options.contact.compliant) {
+    return simulate_compliant(plant, controller, environment_parameters, options, floor, progress);
+  }
   SimulationLog log(samples, std::move(signal_names));
   log.sample_time = ts;
   log.plant_step = h;
@@ -295,6 +300,11 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     sample.wedged = contact.wedged();
     sample.cog = model.cog(kinematics);
     sample.arm_cog = model.arm_cog(kinematics);
+    // The load the wheel's observer sees, against the level rolling model (simulation_log.hpp).
+    const LinkKinematics level = floor.is_flat() ? kinematics : model.kinematics(q);
+    sample.wheel_load_force =
+        (model.interactive_torque(level, dq, start.rate.tail<5>(), kWheel, 0.0) - tau[kWheel]) /
+        wheel_radius;
     log.write(k, sample);
     logged = k + 1;
 
