@@ -6,10 +6,14 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
+    """
+class RunCancelled(RuntimeError):
+    """
+    A run stopped before its end because its CancelToken was set; nothing of it is returned.
     """
 class RobotParams:
     """
@@ -911,12 +915,12 @@ class ContactForces:
         J, Σ ½ k δ².
         """
     @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) N, (x, z) on the wheel.
         """
     @property
-    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) unit, out of the floor.
         """
@@ -936,7 +940,7 @@ class ContactForces:
         m/s.
         """
     @property
-    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, the deepest point.
         """
@@ -1744,9 +1748,9 @@ class BalanceController:
         rad.
         """
     @property
-    def gains(self) -> BalanceGains:
+    def gains(self) -> typing.Any:
         """
-        BalanceGains.
+        BalanceGains, read-only (the controller was designed on them: build a new one to change them).
         """
     @property
     def rate_command(self) -> float:
@@ -2358,6 +2362,16 @@ class ContactState:
         (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
         """
     @property
+    def reference_position(self) -> float:
+        """
+        x^ref of (53), m: the controller's signal 'wheel_reference_position' at its last sample (NaN when it publishes none).
+        """
+    @property
+    def reference_velocity(self) -> float:
+        """
+        ẋ^ref, m/s: the controller's signal 'wheel_reference_velocity' (NaN when it publishes none).
+        """
+    @property
     def wedged(self) -> bool:
         """
         Whether the wheel sits in a kink.
@@ -2481,7 +2495,9 @@ class ConstantWheelForce(Environment):
         """
 class SpringDamperContact(Environment):
     """
-    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
+    the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
+    printed, and the paper scenario's); the wheel rebounds off it. While the wheel's
     front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
     ``F = −(K_e p + D_e ṗ)``, clipped to push only.
     
@@ -2558,6 +2574,102 @@ class SpringDamperContact(Environment):
         """
         Surface position as configured, m (NaN: placed at start_time).
         """
+class ReferenceSpringDamperContact(Environment):
+    """
+    The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
+    controller's position reference x^ref (``contact.reference_position``: the controller's signal
+    ``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
+    ``p = x^ref + R − surface`` and ``ṗ = ẋ^ref``, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
+    ``p > 0``, clipped to push only (N, +X): SpringDamperContact's law, only Δx's origin differs. The
+    reference that keeps moving into the object keeps the force on through the window; the
+    compliance, moving the reference back, yields to it. The force is decided in ``sample`` from the
+    reference published at that sample and held over the interval. The paper scenario's environment
+    (:func:`twowheel.paper_scenario`).
+    
+    Parameters
+    ----------
+    stiffness : float
+        K_e, N/m (Table 5: 6000).
+    damping : float
+        D_e, N·s/m (Table 5: 600).
+    start_time, end_time : float
+        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s.
+    surface : float, optional
+        Surface position, m; by default where the reference's front (x^ref + R) is at the first
+        sample at or after ``start_time``.
+    
+    Raises
+    ------
+    ValueError
+        From the run, at the first sample in the window whose reference is not finite: the
+        controller publishes no ``wheel_reference_position`` / ``wheel_reference_velocity``.
+    """
+    @staticmethod
+    def paper_injection() -> ReferenceSpringDamperContact:
+        """
+        The paper's force injection (§6A): Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface
+        where the reference's front is at 4.5 s.
+        """
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def force(self, reference_position: typing.SupportsFloat | typing.SupportsIndex, reference_velocity: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        F of (52)-(53): the closed form ``sample`` evaluates.
+        
+        Parameters
+        ----------
+        reference_position : float
+            x^ref, m.
+        reference_velocity : float
+            ẋ^ref, m/s.
+        wheel_radius : float
+            R, m.
+        surface : float
+            x_s, m.
+        
+        Returns
+        -------
+        float
+            N, +X (≤ 0: it pushes, never pulls).
+        """
+    @property
+    def damping(self) -> float:
+        """
+        N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def placed_surface(self) -> float:
+        """
+        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position as configured, m (NaN: placed at start_time).
+        """
 class Measurement:
     """
     What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
@@ -2568,14 +2680,14 @@ class Measurement:
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
+    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (5,) rad/s.
+        (5,) rad/s, a read-only array.
         """
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (5,) rad.
+        (5,) rad, a read-only array.
         """
     @property
     def time(self) -> float:
@@ -2832,6 +2944,10 @@ class PaperController(Controller):
     ----------
     config : PaperControllerConfig, optional
     """
+    def __copy__(self) -> typing.Any:
+        ...
+    def __deepcopy__(self, memo: dict) -> typing.Any:
+        ...
     def __init__(self, config: PaperControllerConfig | None = None) -> None:
         ...
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
@@ -3238,7 +3354,33 @@ class SimulationLog:
         """
         (n,) s.
         """
-def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
+class CancelToken:
+    """
+    Stops the runs it is given, from any thread: ``token.cancel()`` ends each within about a
+    millisecond of plant steps, raising :class:`RunCancelled` in the thread that runs it.
+    
+    Give it to ``twowheel.simulate(scenario, cancel=token)``; ``twowheel.run_sweep`` makes its own to
+    stop its running runs on Ctrl-C. Copies share the flag. It cannot be pickled: a run in another
+    process cannot see it.
+    """
+    def __getstate__(self) -> typing.Any:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def cancel(self) -> None:
+        """
+        Ask every run holding this token to stop.
+        """
+    @property
+    def cancelled(self) -> bool:
+        """
+        bool, whether cancel() was called.
+        """
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None, cancel: CancelToken | None = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
     
@@ -3256,6 +3398,9 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
         The floor the wheel rolls on (flat by default).
     progress : callable, optional
         Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
+    cancel : CancelToken, optional
+        Setting it stops the run with RunCancelled. In the main thread, SIGINT (Ctrl-C) stops it
+        too, with KeyboardInterrupt, whether or not a token is given.
     
     Returns
     -------
@@ -3279,7 +3424,7 @@ def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Sup
     -------
     numpy.ndarray, shape (n,)
     """
-def free_plane_terms(model: RobotModel, s: numpy.typing.ArrayLike, ds: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]]:
+def free_plane_terms(model: RobotModel, s: numpy.typing.ArrayLike, ds: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7, 7)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7,)"]]:
     """
     The free-plane robot's (M, bias, gravity) at s = (x, z, θw, θ0, θ1, θ2, θ3).
     
@@ -3369,7 +3514,7 @@ def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Suppo
     -------
     numpy.ndarray, shape (n,)
     """
-def rolling_constraint_jacobian(wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 5]"]:
+def rolling_constraint_jacobian(wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7, 5)"]:
     """
     Jc = ∂s/∂q (7, 5) of rolling on the level floor: x = R (θw + θ0), z = R.
     
