@@ -235,7 +235,7 @@ def to_mjcf(params: RobotParams | PlantParams | None = None, floor: FloorProfile
         ]
         indent += "  "
         offset = length
-    for i in reversed(range(3)):
+    for _ in range(3):
         indent = indent[:-2]
         lines.append(f"{indent}</body>")
     lines += ['    </body>', '  </worldbody>', '</mujoco>', '']

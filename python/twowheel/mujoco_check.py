@@ -27,7 +27,8 @@ import argparse
 import dataclasses
 import json
 import sys
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 

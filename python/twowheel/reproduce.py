@@ -174,7 +174,6 @@ def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None):
 
 
 def fig12_environment_torque(run: PaperRun):
-def fig12_environment_torque(run: PaperRun):
     """Fig. 12: the contact model's torque on the wheel joint, −R·F (N·m), itself and through
     the RTOB's own lag g/(s + g) (what the RMS figure of the summary compares with), against the
     RTOB estimate.

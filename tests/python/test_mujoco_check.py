@@ -15,7 +15,6 @@ platforms; a model error (a 1 % heavier body, checked below) is far outside them
 import numpy as np
 import pytest
 
-import twowheel as tw
 from twowheel import mujoco_check as mc
 
 from conftest import import_or_skip
