@@ -80,9 +80,15 @@ corrected model: Kpd = 108.6, Kvd = 27.2.
 Parameters
 ----------
 )doc" TWOWHEEL_GEOMETRY_DOC)
+      .def_static("robot_default", &BalanceGains::robot_default, R"doc(
+The gains of ``PaperControllerConfig.robot_design()``: ``for_robot`` on Table 6's robot at the paper scenario's arm
+posture (0.8, -1.4, 0.6) rad with ωn = 9.76 rad/s, ζ = 1, the body equation with the wheel
+motor's reaction (docs/errata.md).
+)doc")
       .def_static("default_design", &BalanceGains::default_design, py::arg("wheel_radius") = 0.2,
                   py::arg("body_length") = 0.125, py::arg("gravity") = 9.81, R"doc(
-The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
+The default, on the cart model (13): the paper's ωn with ζ = 1 through the
+corrected (17) with l0 (Kpd ≈ 108.6, Kvd ≈ 12.2).
 
 Parameters
 ----------
@@ -445,14 +451,74 @@ tuple of float
     (travel m from the start, velocity m/s, acceleration m/s²).
 )doc");
 
-  StructBinder<MotionGains>(m, "MotionGains", R"doc(
+  StructBinder<MotionGains> motion_gains(m, "MotionGains", R"doc(
 The outer loop from the trajectory error to the COG lean.
-)doc")
-      .doc("position_gain", "k_x, s⁻².")
+)doc");
+  motion_gains.doc("position_gain", "k_x, s⁻².")
       .doc("velocity_gain", "k_v, s⁻¹.")
       .doc("hold_velocity_gain", "Drift damping while balancing in place, s⁻¹.")
       .doc("max_acceleration", "m/s².")
+      .doc("tracking_error_bound",
+           "b, m: the reference waits while the robot lags it by more than b/2 (stopped at b) "
+           "and the error is clamped to ±b; inf: neither (before issue 15).")
       .finish();
+  motion_gains.cls()
+      .def_static("cart_model_default", &MotionGains::cart_model_default, R"doc(
+The defaults (as before issue 15), tuned with ``BalanceGains.default_design()``: k_x = 3,
+k_v = 4, k_hold = 0.1, 1 m/s², no error bound.
+)doc")
+      .def_static("robot_design", &MotionGains::robot_design, R"doc(
+The gains of ``PaperControllerConfig.robot_design()``: k_x = 1, k_v = 2, k_hold = 0.03,
+1 m/s², error bound 0.3 m.
+)doc");
+
+  py::class_<MotionReference>(m, "MotionReference", R"doc(
+The motion profile's reference with a clock that waits: the profile time advances by σ·Ts per
+sample, σ = clamp(2 (1 − L/b), 0, 1) with L the robot's lag behind the reference in the
+direction of travel and b the error bound; velocity and acceleration are σ times the profile's.
+
+Parameters
+----------
+profile : MotionProfile
+error_bound : float
+    b, m, > 0 (inf: never waits).
+sample_time : float
+    Ts, s.
+)doc")
+      .def(py::init<const MotionProfile&, double, double>(), py::arg("profile"),
+           py::arg("error_bound"), py::arg("sample_time"))
+      .def("start", &MotionReference::start, py::arg("position"), R"doc(
+Start the profile at the robot's travel (τ = 0).
+
+Parameters
+----------
+position : float
+    m.
+)doc")
+      .def(
+          "update",
+          [](MotionReference& self, double position) {
+            const MotionSample s = self.update(position);
+            return py::make_tuple(s.position, s.velocity, s.acceleration);
+          },
+          py::arg("position"), R"doc(
+The reference at this sample for the robot at ``position`` (m).
+
+Parameters
+----------
+position : float
+    m.
+
+Returns
+-------
+tuple of float
+    (x_ref m, absolute; velocity m/s; acceleration m/s²).
+)doc")
+      .def_property_readonly("profile_time", &MotionReference::profile_time, "τ, s.")
+      .def_property_readonly("waiting", &MotionReference::waiting,
+                             "Whether the last update slowed the clock.")
+      .def_property_readonly("clock_rate", &MotionReference::clock_rate,
+                             "σ of the last update.");
 }
 
 void bind_virtual_pendulum(py::module_& m) {

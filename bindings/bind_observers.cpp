@@ -18,6 +18,7 @@
 #include "twowheel/model/actuator.hpp"
 #include "twowheel/observers/disturbance_observer.hpp"
 #include "twowheel/core/errors.hpp"
+#include "twowheel/observers/pseudo_differentiator.hpp"
 #include "twowheel/observers/reaction_torque_observer.hpp"
 #include "twowheel/observers/workspace_observer.hpp"
 
@@ -428,6 +429,55 @@ velocity : float, optional
   def_copy(cls);
 }
 
+void bind_pseudo_differentiator(py::module_& m) {
+  py::class_<PseudoDifferentiator> cls(m, "PseudoDifferentiator", R"doc(
+The paper's pseudo-differentiator s·g/(s + g) of a sampled signal, discretized as the DOB:
+``y[k] = a y[k-1] + (1 - a) (u[k] - u[k-1]) / Ts``, ``a = exp(-g Ts)``. A ramp ``c t`` from
+rest gives ``c (1 - exp(-g t))`` at the samples.
+
+Parameters
+----------
+cutoff : float
+    g, rad/s, below the Nyquist rate π / sample_time.
+sample_time : float
+    Ts, s.
+)doc");
+  cls.def(py::init<double, double>(), py::arg("cutoff"), py::arg("sample_time"));
+  cls.def(
+      "update",
+      [](PseudoDifferentiator& self, double input) {
+        require_finite(input, "input");
+        return self.update(input);
+      },
+      py::arg("input"), R"doc(
+Advance one sample.
+
+Parameters
+----------
+input : float
+    The signal now.
+
+Returns
+-------
+float
+    Its derivative estimate, the signal's unit per s.
+)doc");
+  cls.def("reset", &PseudoDifferentiator::reset, py::arg("input"), py::arg("derivative") = 0.0,
+          R"doc(
+Take ``input`` as the previous sample and ``derivative`` as the current estimate.
+
+Parameters
+----------
+input : float
+derivative : float, optional
+)doc");
+  cls.def_property_readonly("output", &PseudoDifferentiator::output, "The last estimate.");
+  cls.def_property_readonly("cutoff", &PseudoDifferentiator::cutoff, "g, rad/s.");
+  cls.def_property_readonly("sample_time", &PseudoDifferentiator::sample_time, "Ts, s.");
+  cls.def_property_readonly("pole", &PseudoDifferentiator::pole, "exp(-g Ts).");
+  def_copy(cls);
+}
+
 }  // namespace
 
 void bind_observers(py::module_& m) {
@@ -436,6 +486,7 @@ void bind_observers(py::module_& m) {
   bind_disturbance_observer(m);
   bind_reaction_torque_observer(m);
   bind_workspace_observer(m);
+  bind_pseudo_differentiator(m);
   bind_acceleration_controller(m);
 }
 

@@ -160,7 +160,19 @@ gives a value and the documented choices elsewhere (docs/controller.md).
              "The θ̈_d term of (15).")
       .doc("arm_cog_control",
              "The arm's COG task (False: hold the joints).")
+      .doc("pseudo_differentiation",
+           "Derivatives of measured signals (joint accelerations, θ̇_d and θ̈_d of (15)) through "
+           "pseudo-differentiators s·g/(s + g); False: raw backward differences (before issue 15).")
+      .doc("differentiator_cutoff", "g of those pseudo-differentiators, rad/s, below π/Ts.")
+      .doc("wheel_reaction_lean",
+           "The lean for an acceleration with the wheel motor's reaction on the body "
+           "(M10·a/R = g·Σm·x_COG); False: the cart model's atan(a·z/(g·l0)) (before issue 15).")
       .finish();
+  config.cls().def_static("robot_design", &PaperControllerConfig::robot_design, R"doc(
+The controller designed on the corrected model for a real robot (issue 15, docs/controller.md):
+``BalanceGains.robot_default()``, pseudo-differentiation at 100 rad/s, the lean with the wheel's
+reaction and ``MotionGains.robot_design()`` (the waiting reference). Set ``model`` to the plant's.
+)doc");
   config.cls().def("validate", &PaperControllerConfig::validate,
                    "Raise ValueError naming the first invalid field.");
 
@@ -270,14 +282,71 @@ The plant: the robot's rigid-body parameters and one ActuatorParams per motor (w
   plant.cls()
       .def_static("paper", &PlantParams::paper, "The paper scenario's plant.");
 
-  StructBinder<SensorNoise>(m, "SensorNoise", R"doc(
+  StructBinder<SensorNoise> noise(m, "SensorNoise", R"doc(
 Gaussian sensor noise per coordinate, from its own seeded generator (the same sequence on every
 machine).
-)doc")
-      .doc("angle_std", "(5,) rad.")
+)doc");
+  noise.doc("angle_std", "(5,) rad.")
       .doc("rate_std", "(5,) rad/s.")
       .doc("seed", "Seed of the generator.")
       .finish();
+  noise.cls().def_static("realistic", &SensorNoise::realistic, py::arg("seed") = 0, R"doc(
+The noise of the ``realistic`` sensors: on the body (index 1) a BMI088-class MEMS gyro's
+0.014 °/s/√Hz over the 500 Hz band of a 1 kHz sample (rate_std 5.5e-3 rad/s) and 1e-3 rad on
+the IMU's fused inclination; none on the encoders, whose error is their quantization.
+
+Parameters
+----------
+seed : int
+    Seed of the generator.
+)doc");
+
+  StructBinder<SensorModel> sensors(m, "SensorModel", R"doc(
+What the sensors are besides their noise, per coordinate of q = (θw, θ0, θ1, θ2, θ3); the
+default is ideal (the paper reproduction). Applied in this order: the angle plus ``angle_bias``
+and the noise, quantized to ``encoder_counts`` per revolution (the nearest count); the rate
+plus ``rate_bias`` and the noise or, with ``rates_from_counts``, the pseudo-derivative of the
+quantized angle; everything ``delay`` old; then the SensorFaults. ``SensorModel.realistic()``
+is a real robot's (docs/controller.md, "Sensors").
+)doc");
+  sensors.doc("encoder_counts",
+           "(5,) counts per revolution, whole numbers > 0, or inf (not quantized).")
+      .doc("rates_from_counts",
+           "The quantized coordinates' rates from their counts through a pseudo-differentiator.")
+      .doc("rate_cutoff", "g of that pseudo-differentiator, rad/s, below π/Ts.")
+      .doc("angle_bias", "(5,) rad, constant offsets (index 1: the IMU's inclination).")
+      .doc("rate_bias", "(5,) rad/s, constant offsets (index 1: the gyro's).")
+      .doc("delay", "s: 0 or a whole number of the controller's samples.")
+      .finish();
+  sensors.cls()
+      .def_static("realistic", &SensorModel::realistic, R"doc(
+17-bit encoders (131072 counts/rev) on the four motors with rates from their counts
+(300 rad/s pseudo-differentiator); a gyro bias of 0.05 °/s and an inclination bias of 1e-3 rad
+on the body; no delay. Its noise: ``SensorNoise.realistic()``.
+)doc")
+      .def("validate", &SensorModel::validate, py::arg("sample_time"), R"doc(
+Raise ValueError naming the first invalid field and its value.
+
+Parameters
+----------
+sample_time : float
+    The controller's Ts, s.
+)doc");
+  m.def("quantize_angle", &quantize_angle, py::arg("angle"), py::arg("counts"), R"doc(
+The angle an encoder of ``counts`` per revolution reports: the nearest multiple of 2π/counts.
+
+Parameters
+----------
+angle : float
+    rad.
+counts : float
+    Counts per revolution (inf: the angle itself).
+
+Returns
+-------
+float
+    rad.
+)doc");
 
   StructBinder<SensorFault> fault(m, "SensorFault", R"doc(
 A sensor fault on one coordinate, its angle and its rate, during ``[start_time, end_time)``:
@@ -327,6 +396,7 @@ fall limit, initial state, sensor noise and sensor faults of a run.
       .doc("noise", "SensorNoise.")
       .doc("sensor_faults",
            "Tuple of SensorFault, read-only copies; assign a whole sequence to change them.")
+      .doc("sensors", "SensorModel: quantization, biases, rates from counts, delay.")
       .finish();
   options.cls().def("validate", &SimulationOptions::validate, py::arg("sample_time"), R"doc(
 Raise ValueError naming the first invalid option.

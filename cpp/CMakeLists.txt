@@ -40,7 +40,8 @@ twowheel_add_layer(model DEPENDS core SOURCES
 twowheel_add_layer(terrain DEPENDS model SOURCES
   centre_path.cpp floor_contact.cpp floor_profile.cpp)
 twowheel_add_layer(observers DEPENDS model SOURCES
-  disturbance_observer.cpp low_pass_filter.cpp reaction_torque_observer.cpp
+  disturbance_observer.cpp low_pass_filter.cpp pseudo_differentiator.cpp
+  reaction_torque_observer.cpp
   workspace_observer.cpp)
 twowheel_add_layer(control DEPENDS observers SOURCES
   acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp

@@ -28,13 +28,16 @@ from ._core import (
     Measurement,
     MotionGains,
     MotionProfile,
+    MotionReference,
     PaperController,
     PaperControllerConfig,
     PlantParams,
+    PseudoDifferentiator,
     ReactionTorqueObserver,
     RobotModel,
     RobotParams,
     SensorFault,
+    SensorModel,
     SensorNoise,
     SimulationError,
     SimulationOptions,
@@ -44,6 +47,7 @@ from ._core import (
     __version__,
     euler_step,
     integrate,
+    quantize_angle,
     reduced_pendulum_model,
     rk4_step,
     virtual_pendulum,
@@ -51,7 +55,7 @@ from ._core import (
 )
 from . import friction
 from .scenario_file import ScenarioFileError, load_scenario
-from .simulation import Scenario, SimulationResult, paper_scenario, simulate
+from .simulation import Scenario, SimulationResult, paper_scenario, realistic_sensors, simulate
 from . import sweep  # the module (callable as before, with a DeprecationWarning)
 from .sweep import run_sweep
 
@@ -78,15 +82,18 @@ __all__ = [
     "Measurement",
     "MotionGains",
     "MotionProfile",
+    "MotionReference",
     "PaperController",
     "PaperControllerConfig",
     "PlantParams",
+    "PseudoDifferentiator",
     "ReactionTorqueObserver",
     "RobotModel",
     "RobotParams",
     "Scenario",
     "ScenarioFileError",
     "SensorFault",
+    "SensorModel",
     "SensorNoise",
     "SimulationError",
     "SimulationOptions",
@@ -98,8 +105,10 @@ __all__ = [
     "euler_step",
     "friction",
     "integrate",
+    "quantize_angle",
     "load_scenario",
     "paper_scenario",
+    "realistic_sensors",
     "reduced_pendulum_model",
     "rk4_step",
     "run_sweep",

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -1230,6 +1230,70 @@ class WorkspaceObserver:
         """
         s.
         """
+class PseudoDifferentiator:
+    """
+    The paper's pseudo-differentiator s·g/(s + g) of a sampled signal, discretized as the DOB:
+    ``y[k] = a y[k-1] + (1 - a) (u[k] - u[k-1]) / Ts``, ``a = exp(-g Ts)``. A ramp ``c t`` from
+    rest gives ``c (1 - exp(-g t))`` at the samples.
+    
+    Parameters
+    ----------
+    cutoff : float
+        g, rad/s, below the Nyquist rate π / sample_time.
+    sample_time : float
+        Ts, s.
+    """
+    def __copy__(self) -> PseudoDifferentiator:
+        ...
+    def __deepcopy__(self, memo: dict) -> PseudoDifferentiator:
+        ...
+    def __init__(self, cutoff: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def reset(self, input: typing.SupportsFloat | typing.SupportsIndex, derivative: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Take ``input`` as the previous sample and ``derivative`` as the current estimate.
+        
+        Parameters
+        ----------
+        input : float
+        derivative : float, optional
+        """
+    def update(self, input: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Advance one sample.
+        
+        Parameters
+        ----------
+        input : float
+            The signal now.
+        
+        Returns
+        -------
+        float
+            Its derivative estimate, the signal's unit per s.
+        """
+    @property
+    def cutoff(self) -> float:
+        """
+        g, rad/s.
+        """
+    @property
+    def output(self) -> float:
+        """
+        The last estimate.
+        """
+    @property
+    def pole(self) -> float:
+        """
+        exp(-g Ts).
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        Ts, s.
+        """
 class AccelerationController:
     """
     Observer-based acceleration control of one motor (paper Fig. 5, 8).
@@ -1329,7 +1393,8 @@ class BalanceGains:
     @staticmethod
     def default_design(wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
         """
-        The default: the paper's ωn with ζ = 1 (Kpd ≈ 108.6, Kvd ≈ 12.2).
+        The default, on the cart model (13): the paper's ωn with ζ = 1 through the
+        corrected (17) with l0 (Kpd ≈ 108.6, Kvd ≈ 12.2).
         
         Parameters
         ----------
@@ -1394,6 +1459,13 @@ class BalanceGains:
             l0, m.
         gravity : float, optional
             g, m/s².
+        """
+    @staticmethod
+    def robot_default() -> BalanceGains:
+        """
+        The gains of ``PaperControllerConfig.robot_design()``: ``for_robot`` on Table 6's robot at the paper scenario's arm
+        posture (0.8, -1.4, 0.6) rad with ωn = 9.76 rad/s, ζ = 1, the body equation with the wheel
+        motor's reaction (docs/errata.md).
         """
     def __copy__(self) -> BalanceGains:
         ...
@@ -2039,7 +2111,19 @@ class MotionGains:
     The outer loop from the trajectory error to the COG lean.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('position_gain', 'velocity_gain', 'hold_velocity_gain', 'max_acceleration')
+    _fields: typing.ClassVar[tuple] = ('position_gain', 'velocity_gain', 'hold_velocity_gain', 'max_acceleration', 'tracking_error_bound')
+    @staticmethod
+    def cart_model_default() -> MotionGains:
+        """
+        The defaults (as before issue 15), tuned with ``BalanceGains.default_design()``: k_x = 3,
+        k_v = 4, k_hold = 0.1, 1 m/s², no error bound.
+        """
+    @staticmethod
+    def robot_design() -> MotionGains:
+        """
+        The gains of ``PaperControllerConfig.robot_design()``: k_x = 1, k_v = 2, k_hold = 0.03,
+        1 m/s², error bound 0.3 m.
+        """
     def __copy__(self) -> MotionGains:
         ...
     def __deepcopy__(self, memo: dict) -> MotionGains:
@@ -2050,7 +2134,7 @@ class MotionGains:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of position_gain, velocity_gain, hold_velocity_gain, max_acceleration.
+        Keyword arguments: any of position_gain, velocity_gain, hold_velocity_gain, max_acceleration, tracking_error_bound.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2095,6 +2179,14 @@ class MotionGains:
     def position_gain(self, arg0: typing.Any) -> None:
         ...
     @property
+    def tracking_error_bound(self) -> typing.Any:
+        """
+        b, m: the reference waits while the robot lags it by more than b/2 (stopped at b) and the error is clamped to ±b; inf: neither (before issue 15).
+        """
+    @tracking_error_bound.setter
+    def tracking_error_bound(self, arg0: typing.Any) -> None:
+        ...
+    @property
     def velocity_gain(self) -> typing.Any:
         """
         k_v, s⁻¹.
@@ -2102,6 +2194,62 @@ class MotionGains:
     @velocity_gain.setter
     def velocity_gain(self, arg0: typing.Any) -> None:
         ...
+class MotionReference:
+    """
+    The motion profile's reference with a clock that waits: the profile time advances by σ·Ts per
+    sample, σ = clamp(2 (1 − L/b), 0, 1) with L the robot's lag behind the reference in the
+    direction of travel and b the error bound; velocity and acceleration are σ times the profile's.
+    
+    Parameters
+    ----------
+    profile : MotionProfile
+    error_bound : float
+        b, m, > 0 (inf: never waits).
+    sample_time : float
+        Ts, s.
+    """
+    def __init__(self, profile: MotionProfile, error_bound: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def start(self, position: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Start the profile at the robot's travel (τ = 0).
+        
+        Parameters
+        ----------
+        position : float
+            m.
+        """
+    def update(self, position: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float]:
+        """
+        The reference at this sample for the robot at ``position`` (m).
+        
+        Parameters
+        ----------
+        position : float
+            m.
+        
+        Returns
+        -------
+        tuple of float
+            (x_ref m, absolute; velocity m/s; acceleration m/s²).
+        """
+    @property
+    def clock_rate(self) -> float:
+        """
+        σ of the last update.
+        """
+    @property
+    def profile_time(self) -> float:
+        """
+        τ, s.
+        """
+    @property
+    def waiting(self) -> bool:
+        """
+        Whether the last update slowed the clock.
+        """
 class ContactState:
     """
     Where the wheel is, as the simulator's floor contact has it: what an environment acts on.
@@ -2371,7 +2519,14 @@ class PaperControllerConfig:
     gives a value and the documented choices elsewhere (docs/controller.md).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('sample_time', 'model', 'balance', 'wheel', 'compliance', 'arm', 'motion', 'motion_gains', 'dob_gain', 'rtob_gain', 'nominal_inertias', 'nominal_torque_constants', 'current_limits', 'disturbance_compensation', 'rtob_friction', 'rtob_interactive_torque', 'pendulum_interaction', 'arm_cog_control')
+    _fields: typing.ClassVar[tuple] = ('sample_time', 'model', 'balance', 'wheel', 'compliance', 'arm', 'motion', 'motion_gains', 'dob_gain', 'rtob_gain', 'nominal_inertias', 'nominal_torque_constants', 'current_limits', 'disturbance_compensation', 'rtob_friction', 'rtob_interactive_torque', 'pendulum_interaction', 'arm_cog_control', 'pseudo_differentiation', 'differentiator_cutoff', 'wheel_reaction_lean')
+    @staticmethod
+    def robot_design() -> PaperControllerConfig:
+        """
+        The controller designed on the corrected model for a real robot (issue 15, docs/controller.md):
+        ``BalanceGains.robot_default()``, pseudo-differentiation at 100 rad/s, the lean with the wheel's
+        reaction and ``MotionGains.robot_design()`` (the waiting reference). Set ``model`` to the plant's.
+        """
     def __copy__(self) -> PaperControllerConfig:
         ...
     def __deepcopy__(self, memo: dict) -> PaperControllerConfig:
@@ -2382,7 +2537,7 @@ class PaperControllerConfig:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of sample_time, model, balance, wheel, compliance, arm, motion, motion_gains, dob_gain, rtob_gain, nominal_inertias, nominal_torque_constants, current_limits, disturbance_compensation, rtob_friction, rtob_interactive_torque, pendulum_interaction, arm_cog_control.
+        Keyword arguments: any of sample_time, model, balance, wheel, compliance, arm, motion, motion_gains, dob_gain, rtob_gain, nominal_inertias, nominal_torque_constants, current_limits, disturbance_compensation, rtob_friction, rtob_interactive_torque, pendulum_interaction, arm_cog_control, pseudo_differentiation, differentiator_cutoff, wheel_reaction_lean.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2445,6 +2600,14 @@ class PaperControllerConfig:
         """
     @current_limits.setter
     def current_limits(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def differentiator_cutoff(self) -> typing.Any:
+        """
+        g of those pseudo-differentiators, rad/s, below π/Ts.
+        """
+    @differentiator_cutoff.setter
+    def differentiator_cutoff(self, arg0: typing.Any) -> None:
         ...
     @property
     def disturbance_compensation(self) -> typing.Any:
@@ -2511,6 +2674,14 @@ class PaperControllerConfig:
     def pendulum_interaction(self, arg0: typing.Any) -> None:
         ...
     @property
+    def pseudo_differentiation(self) -> typing.Any:
+        """
+        Derivatives of measured signals (joint accelerations, θ̇_d and θ̈_d of (15)) through pseudo-differentiators s·g/(s + g); False: raw backward differences (before issue 15).
+        """
+    @pseudo_differentiation.setter
+    def pseudo_differentiation(self, arg0: typing.Any) -> None:
+        ...
+    @property
     def rtob_friction(self) -> typing.Any:
         """
         The identified wheel friction the RTOB removes.
@@ -2549,6 +2720,14 @@ class PaperControllerConfig:
         """
     @wheel.setter
     def wheel(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def wheel_reaction_lean(self) -> typing.Any:
+        """
+        The lean for an acceleration with the wheel motor's reaction on the body (M10·a/R = g·Σm·x_COG); False: the cart model's atan(a·z/(g·l0)) (before issue 15).
+        """
+    @wheel_reaction_lean.setter
+    def wheel_reaction_lean(self, arg0: typing.Any) -> None:
         ...
 class Controller:
     """
@@ -2696,6 +2875,18 @@ class SensorNoise:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('angle_std', 'rate_std', 'seed')
+    @staticmethod
+    def realistic(seed: typing.SupportsInt | typing.SupportsIndex = 0) -> SensorNoise:
+        """
+        The noise of the ``realistic`` sensors: on the body (index 1) a BMI088-class MEMS gyro's
+        0.014 °/s/√Hz over the 500 Hz band of a 1 kHz sample (rate_std 5.5e-3 rad/s) and 1e-3 rad on
+        the IMU's fused inclination; none on the encoders, whose error is their quantization.
+        
+        Parameters
+        ----------
+        seed : int
+            Seed of the generator.
+        """
     def __copy__(self) -> SensorNoise:
         ...
     def __deepcopy__(self, memo: dict) -> SensorNoise:
@@ -2749,6 +2940,111 @@ class SensorNoise:
         """
     @seed.setter
     def seed(self, arg0: typing.Any) -> None:
+        ...
+class SensorModel:
+    """
+    What the sensors are besides their noise, per coordinate of q = (θw, θ0, θ1, θ2, θ3); the
+    default is ideal (the paper reproduction). Applied in this order: the angle plus ``angle_bias``
+    and the noise, quantized to ``encoder_counts`` per revolution (the nearest count); the rate
+    plus ``rate_bias`` and the noise or, with ``rates_from_counts``, the pseudo-derivative of the
+    quantized angle; everything ``delay`` old; then the SensorFaults. ``SensorModel.realistic()``
+    is a real robot's (docs/controller.md, "Sensors").
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('encoder_counts', 'rates_from_counts', 'rate_cutoff', 'angle_bias', 'rate_bias', 'delay')
+    @staticmethod
+    def realistic() -> SensorModel:
+        """
+        17-bit encoders (131072 counts/rev) on the four motors with rates from their counts
+        (300 rad/s pseudo-differentiator); a gyro bias of 0.05 °/s and an inclination bias of 1e-3 rad
+        on the body; no delay. Its noise: ``SensorNoise.realistic()``.
+        """
+    def __copy__(self) -> SensorModel:
+        ...
+    def __deepcopy__(self, memo: dict) -> SensorModel:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of encoder_counts, rates_from_counts, rate_cutoff, angle_bias, rate_bias, delay.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> SensorModel:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    def validate(self, sample_time: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Raise ValueError naming the first invalid field and its value.
+        
+        Parameters
+        ----------
+        sample_time : float
+            The controller's Ts, s.
+        """
+    @property
+    def angle_bias(self) -> typing.Any:
+        """
+        (5,) rad, constant offsets (index 1: the IMU's inclination).
+        """
+    @angle_bias.setter
+    def angle_bias(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def delay(self) -> typing.Any:
+        """
+        s: 0 or a whole number of the controller's samples.
+        """
+    @delay.setter
+    def delay(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def encoder_counts(self) -> typing.Any:
+        """
+        (5,) counts per revolution, whole numbers > 0, or inf (not quantized).
+        """
+    @encoder_counts.setter
+    def encoder_counts(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def rate_bias(self) -> typing.Any:
+        """
+        (5,) rad/s, constant offsets (index 1: the gyro's).
+        """
+    @rate_bias.setter
+    def rate_bias(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def rate_cutoff(self) -> typing.Any:
+        """
+        g of that pseudo-differentiator, rad/s, below π/Ts.
+        """
+    @rate_cutoff.setter
+    def rate_cutoff(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def rates_from_counts(self) -> typing.Any:
+        """
+        The quantized coordinates' rates from their counts through a pseudo-differentiator.
+        """
+    @rates_from_counts.setter
+    def rates_from_counts(self, arg0: typing.Any) -> None:
         ...
 class SensorFault:
     """
@@ -2832,7 +3128,7 @@ class SimulationOptions:
     fall limit, initial state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults')
+    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults', 'sensors')
     def __copy__(self) -> SimulationOptions:
         ...
     def __deepcopy__(self, memo: dict) -> SimulationOptions:
@@ -2843,7 +3139,7 @@ class SimulationOptions:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults.
+        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults, sensors.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2927,6 +3223,14 @@ class SimulationOptions:
         """
     @sensor_faults.setter
     def sensor_faults(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def sensors(self) -> typing.Any:
+        """
+        SensorModel: quantization, biases, rates from counts, delay.
+        """
+    @sensors.setter
+    def sensors(self, arg0: typing.Any) -> None:
         ...
 class SimulationLog:
     """
@@ -3082,6 +3386,22 @@ def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typin
         Bad arguments, or ``f`` returning the wrong number of values.
     SimulationError
         The state became NaN or infinite (the message names the step and time).
+    """
+def quantize_angle(angle: typing.SupportsFloat | typing.SupportsIndex, counts: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The angle an encoder of ``counts`` per revolution reports: the nearest multiple of 2π/counts.
+    
+    Parameters
+    ----------
+    angle : float
+        rad.
+    counts : float
+        Counts per revolution (inf: the angle itself).
+    
+    Returns
+    -------
+    float
+        rad.
     """
 def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
     """

@@ -13,12 +13,22 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ._core import ComplianceParams, FloorProfile, FreeFloor
-from .simulation import Scenario, SimulationResult, paper_scenario, simulate
+from ._core import ComplianceParams, FloorProfile, FreeFloor, PaperControllerConfig
+from .simulation import Scenario, SimulationResult, paper_scenario, realistic_sensors, simulate
 
 CONTROLLERS = ("pd", "compliant")
 """``"pd"``: the conventional PD wheel control (compliance off); ``"compliant"``: the paper's
 compliance-controlled wheel with the experiment's compliance (Table 5, experiment column)."""
+
+SENSORS = ("ideal", "realistic")
+"""``"ideal"``: the true state, as the paper's simulation (§6A) has it (the default);
+``"realistic"``: a real robot's sensors (``realistic_sensors``: 17-bit encoders, a MEMS gyro's
+noise and bias)."""
+
+DESIGNS = ("paper", "robot")
+"""``"paper"``: the default controller (``PaperControllerConfig()``); ``"robot"``: the one
+designed on the corrected model for a real robot, ``PaperControllerConfig.robot_design()``
+(docs/controller.md)."""
 
 
 def carpet_floor(height: float = 0.01, carpets: Sequence[tuple[float, float]] = ((0.5, 0.4), (1.3, 0.4))) -> FloorProfile:
@@ -35,12 +45,21 @@ def crossing_scenario(
     speed: float = 0.1,
     start_time: float = 1.0,
     duration: float | None = None,
+    sensors: str = "ideal",
+    seed: int = 0,
+    design: str = "paper",
 ) -> Scenario:
     """The paper's robot and gains balancing, then driving at ``speed`` (m/s) from
     ``start_time`` (s) across ``floor`` (two 1 cm carpets by default). ``duration`` (s) defaults
-    to the time the reference needs to pass the last feature by 0.5 m."""
+    to the time the reference needs to pass the last feature by 0.5 m. ``sensors``: one of
+    :data:`SENSORS`, ``seed`` the noise's seed; ``design``: one of :data:`DESIGNS`. The real
+    robot's analogue is ``sensors="realistic", design="robot"``."""
     if controller not in CONTROLLERS:
         raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+    if sensors not in SENSORS:
+        raise ValueError(f"sensors must be one of {SENSORS}, got {sensors!r}")
+    if design not in DESIGNS:
+        raise ValueError(f"design must be one of {DESIGNS}, got {design!r}")
     if not speed > 0:
         raise ValueError(f"speed must be > 0 m/s, got {speed!r}")
     floor = carpet_floor() if floor is None else floor
@@ -48,6 +67,10 @@ def crossing_scenario(
     scenario.name = f"{controller} over the floor"
     scenario.environment = FreeFloor()
     scenario.floor = floor
+    if design == "robot":
+        robot_config = PaperControllerConfig.robot_design()
+        robot_config.model = scenario.plant.robot
+        scenario.controller = robot_config
     config = scenario.controller
     config.compliance = ComplianceParams.paper_experiment() if controller == "compliant" else ComplianceParams.off()
     motion = config.motion
@@ -57,6 +80,8 @@ def crossing_scenario(
     options = scenario.options
     end = floor.end if not floor.is_flat else 0.0
     options.duration = duration if duration is not None else start_time + (end + 0.5) / speed + 2.0
+    if sensors == "realistic":
+        options = realistic_sensors(options, seed)
     scenario.options = options
     return scenario
 

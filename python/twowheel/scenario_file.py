@@ -32,6 +32,9 @@ file only lists what differs from the paper's scenario::
 
     [simulation]                  # SimulationOptions: duration, plant_step, fall_angle,
     duration = 8.0                #   initial_q, initial_dq
+    [sensors]                     # SensorModel: encoder_counts, rates_from_counts, rate_cutoff,
+    preset = "realistic"          #   angle_bias, rate_bias, delay; preset = "realistic" also
+                                  #   sets [noise] to SensorNoise.realistic() (ideal: "ideal")
     [noise]                       # SensorNoise: angle_std, rate_std, seed
     seed = 1
 
@@ -74,7 +77,7 @@ MAX_FILE_BYTES = 64 << 20
 
 #: The top-level keys of a scenario file, one loader function each.
 SECTIONS = ("name", "robot", "actuators", "controller", "environment", "floor", "simulation", "noise",
-            "sensor_fault")
+            "sensors", "sensor_fault")
 
 
 class _Reader:
@@ -325,10 +328,23 @@ def _load_controller(reader: _Reader, data: dict, config: _core.PaperControllerC
 
 
 def _load_simulation(reader: _Reader, data: dict, options: _core.SimulationOptions) -> None:
-    """[simulation], [noise] and [[sensor_fault]]: the SimulationOptions, in place."""
+    """[simulation], [sensors], [noise] and [[sensor_fault]]: the SimulationOptions, in place."""
     if "simulation" in data:
         reader.assign(options, reader.table(data["simulation"], "simulation"), "simulation",
-                      exclude={"noise": "the [noise] table", "sensor_faults": "the [[sensor_fault]] tables"})
+                      exclude={"noise": "the [noise] table", "sensor_faults": "the [[sensor_fault]] tables",
+                               "sensors": "the [sensors] table"})
+    if "sensors" in data:
+        table = reader.table(data["sensors"], "sensors")
+        presets = {"realistic": _core.SensorModel.realistic, "ideal": _core.SensorModel}
+        model, rest = _preset(reader, table, "sensors", presets, {})
+        if model is not None:
+            options.sensors = model
+            # A preset is the whole sensor, its noise with it ([noise] may change that after).
+            realistic = table["preset"] == "realistic"
+            options.noise = _core.SensorNoise.realistic() if realistic else _core.SensorNoise()
+        sensors = options.sensors
+        reader.assign(sensors, rest, "sensors")
+        options.sensors = sensors
     if "noise" in data:
         reader.assign(options.noise, reader.table(data["noise"], "noise"), "noise")
     if "sensor_fault" in data:
@@ -340,7 +356,7 @@ def _check_together(reader: _Reader, scenario: Scenario) -> None:
     config, options = scenario.controller, scenario.options
     reader.validated("controller", config, lambda c: c.validate())
     reader.validated("simulation", options, lambda o: o.validate(config.sample_time),
-                     keys={"noise": "noise", "sensor_faults": "sensor_fault"})
+                     keys={"noise": "noise", "sensor_faults": "sensor_fault", "sensors": "sensors"})
     # The wheel on the floor, which simulate() would otherwise reject only when it starts: the
     # radius is to blame if the paper's wheel fits on this floor, else the floor.
     try:

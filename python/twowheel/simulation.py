@@ -91,6 +91,19 @@ def paper_scenario() -> Scenario:
     )
 
 
+def realistic_sensors(options: _core.SimulationOptions, seed: int = 0) -> _core.SimulationOptions:
+    """``options`` with the ``realistic`` sensors: ``SensorModel.realistic()`` (17-bit encoders
+    on the four motors, rates from their counts, the IMU's biases) and
+    ``SensorNoise.realistic(seed)`` (a BMI088-class gyro); docs/controller.md, "Sensors".
+    Returns a copy; ``options`` is not changed."""
+    if not isinstance(options, _core.SimulationOptions):
+        raise TypeError(f"options must be a SimulationOptions, got {type(options).__name__}")
+    result = options.replace()
+    result.sensors = _core.SensorModel.realistic()
+    result.noise = _core.SensorNoise.realistic(seed)
+    return result
+
+
 def _copy_for_run(value: Any, field: str) -> Any:
     """A run's own copy of a Python subclass of Controller or Environment: a fresh instance of
     its class with a deep copy of its attributes (or the class's own ``__deepcopy__``). The

@@ -381,9 +381,9 @@ TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 57 values"),
+    EXPECT_NE(message.find("duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 59 values"),
               std::string::npos) << message;
-    EXPECT_NE(message.find("45.6 GB, more than the 4 GB a run may log"), std::string::npos) << message;
+    EXPECT_NE(message.find("47.2 GB, more than the 4 GB a run may log"), std::string::npos) << message;
   }
   options.duration = 10.0;
   options.plant_step = 1e-9;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -102,7 +103,8 @@ TEST(MotionProfile, SignAndTheLimitingCases) {
 // The outer loop: a = a_ref + k_x (x_ref − x) + k_v (ẋ_ref − ẋ) while following, a = −k_hold ẋ
 // before, each clipped to ±max_acceleration.
 TEST(MotionGains, OuterLoopAccelerationAndItsClip) {
-  MotionGains gains;  // k_x 3, k_v 4, k_hold 0.1, 1 m/s²
+  // The loop before issue 15 (no error bound): k_x 3, k_v 4, k_hold 0.1, 1 m/s².
+  MotionGains gains = MotionGains::cart_model_default();
   const MotionSample reference{1.0, 0.1, 0.2};
   EXPECT_DOUBLE_EQ(gains.tracking_acceleration(reference, 0.98, 0.05),
                    0.2 + 3.0 * (1.0 - 0.98) + 4.0 * (0.1 - 0.05));
@@ -139,6 +141,91 @@ TEST(MotionProfile, RejectsBadArgumentsNamingThemAndTheirValues) {
                           "motion_gains.max_acceleration must be a finite number > 0, got 0");
   EXPECT_INVALID_ARGUMENT(bad.tracking_acceleration(MotionSample{}, 0.0, 0.0),
                           "motion_gains.max_acceleration must be a finite number > 0, got 0");
+}
+
+// The error the loop acts on is clamped to ±b: a robot 0.5 m behind asks for what one b behind
+// asks for.
+TEST(MotionGains, TheTrackingErrorIsClampedToTheBound) {
+  MotionGains gains = MotionGains::cart_model_default();
+  gains.tracking_error_bound = 0.05;
+  const MotionSample reference{1.0, 0.1, 0.0};
+  EXPECT_DOUBLE_EQ(gains.tracking_acceleration(reference, 0.5, 0.1), 3.0 * 0.05);
+  EXPECT_DOUBLE_EQ(gains.tracking_acceleration(reference, 1.5, 0.1), -3.0 * 0.05);
+  EXPECT_NEAR(gains.tracking_acceleration(reference, 0.98, 0.1), 3.0 * 0.02, 1e-15);
+  gains.tracking_error_bound = 0.0;
+  EXPECT_INVALID_ARGUMENT(gains.validate(),
+                          "motion_gains.tracking_error_bound must be > 0 m (inf: no bound), got 0");
+  EXPECT_NO_THROW(MotionGains::cart_model_default().validate());  // inf: no bound
+}
+
+// The waiting reference against its closed forms. A robot held at x = 0 in the cruise (v) from
+// lag L = b/2 on: L[k+1] = L[k] + Ts·v·2(1 − L[k]/b), so b − L[k] = (b/2)(1 − 2vTs/b)^k, never
+// above b; with the robot on time (L ≤ b/2) the reference is the profile's own.
+TEST(MotionReference, AHeldRobotSeesTheLagApproachTheBoundGeometrically) {
+  const double ts = 1e-3, b = 0.05, v = 0.1;
+  MotionProfile p = profile(0.0, v, 1e6, kInf);  // cruising from the start (a ramp of 0.1 ms)
+  MotionReference reference(p, b, ts);
+  reference.start(0.0);
+  // Robot on time: the profile's own samples.
+  double x_ref = reference.update(0.0).position;
+  EXPECT_EQ(x_ref, 0.0);
+  for (int k = 1; k <= 5; ++k) {
+    const MotionSample s = reference.update(p.evaluate(k * ts).position);
+    EXPECT_EQ(s.position, p.evaluate(k * ts).position);
+    EXPECT_EQ(reference.clock_rate(), 1.0);
+  }
+  // Now held at x = 0.
+  MotionReference held(p, b, ts);
+  held.start(0.0);
+  held.update(0.0);
+  double lag = 0.0;
+  int k = 0;
+  while (lag < 0.5 * b) {  // full rate: v·Ts per sample
+    lag = held.update(0.0).position;
+    ++k;
+    ASSERT_LT(k, 1000);
+  }
+  const double ratio = 1.0 - 2.0 * v * ts / b;
+  // From the first sample past b/2: one Euler step of the rate law per sample.
+  double expected = lag;
+  double worst = 0.0;
+  for (int n = 0; n < 3000; ++n) {
+    const MotionSample s = held.update(0.0);
+    expected = expected + ts * v * std::clamp(2.0 * (1.0 - expected / b), 0.0, 1.0);
+    worst = std::max(worst, std::abs(s.position - expected));
+    EXPECT_LE(s.position, b);
+    EXPECT_NEAR(s.velocity, v * held.clock_rate(), 1e-15);
+  }
+  EXPECT_LT(worst, 1e-12);
+  // b − L decays by (1 − 2vTs/b) per sample: after 3000 samples from below b/2 + v·Ts ...
+  EXPECT_NEAR(b - expected, (b - lag) * std::pow(ratio, 3000), 1e-12);
+  EXPECT_GT(held.clock_rate(), 0.0);
+  EXPECT_LT(held.clock_rate(), 1e-4);
+}
+
+// Released after being held, the reference is at most b ahead: the robot catches up a bounded
+// lag, not the distance the profile covered while it was held.
+TEST(MotionReference, AfterAHoldTheReferenceIsAtMostTheBoundAhead) {
+  const double ts = 1e-3, b = 0.05;
+  const MotionProfile p = profile(1.0, 0.1, 0.2, kInf);
+  MotionReference reference(p, b, ts);
+  reference.start(0.3);
+  for (int k = 0; k < 10000; ++k) {  // 10 s held at 0.3 m
+    const MotionSample s = reference.update(0.3);
+    EXPECT_LE(s.position - 0.3, b);
+  }
+  EXPECT_LT(reference.profile_time(), 2.0);  // the profile alone would be at 10 s
+  EXPECT_TRUE(reference.waiting());
+  // Backwards profiles wait the same way, mirrored.
+  MotionReference backwards(profile(0.0, -0.1, 0.2, kInf), b, ts);
+  backwards.start(0.0);
+  for (int k = 0; k < 10000; ++k) EXPECT_GE(backwards.update(0.0).position, -b);
+  EXPECT_INVALID_ARGUMENT(MotionReference(p, 0.0, ts),
+                          "error_bound must be > 0 m (inf: never waits), got 0");
+  MotionReference unbounded(p, kInf, ts);
+  unbounded.start(0.0);
+  for (int k = 0; k <= 3000; ++k) unbounded.update(0.0);
+  EXPECT_NEAR(unbounded.update(0.0).position, p.evaluate(1.0 + 3.001).position, 1e-12);
 }
 
 }  // namespace

@@ -168,9 +168,9 @@ TEST(PaperController, DeclaresItsSignalsAndWritesOneValueForEach) {
   config.model = PlantParams::paper().robot;
   PaperController controller(config);
   const std::vector<std::string> names = controller.signal_names();
-  ASSERT_EQ(names.size(), 14u);
+  ASSERT_EQ(names.size(), 16u);
   EXPECT_EQ(names.front(), "reference_position");
-  EXPECT_EQ(names.back(), "pendulum_angle");
+  EXPECT_EQ(names.back(), "reference_clock_rate");
   // The four that were logged and read by nothing, and the COG (written, never read), are gone.
   for (const char* removed : {"reference_velocity", "wheel_acceleration_command",
                               "wheel_velocity_command", "wheel_acceleration_reference", "cog"}) {
@@ -181,13 +181,14 @@ TEST(PaperController, DeclaresItsSignalsAndWritesOneValueForEach) {
 
   const SimulationLog log = run(controller, 0.5);
   ASSERT_EQ(log.signal_names(), names);
-  // Before the motion starts (2 s) there is no reference; the COG command is the upright
-  // second pendulum (x = 0, z > 0); every other signal is written at every sample.
+  // Before the motion starts (2 s) there is no reference (nor its clock); the COG command is the
+  // upright second pendulum (x = 0, z > 0); every other signal is written at every sample.
   EXPECT_TRUE((log.signal("reference_position").array().isNaN()).all());
+  EXPECT_TRUE((log.signal("reference_clock_rate").array().isNaN()).all());
   EXPECT_TRUE((log.signal("cog_command_x").array() == 0.0).all());
   EXPECT_TRUE((log.signal("cog_command_z").array() > 0.1).all());
   for (const std::string& name : names) {
-    if (name == "reference_position") continue;
+    if (name == "reference_position" || name == "reference_clock_rate") continue;
     EXPECT_TRUE(log.signal(name).allFinite()) << name;
   }
   // F_env is τ̂_reac / R, as documented.

@@ -15,7 +15,8 @@ PAPER_SIGNALS = ["reference_position", "body_angle_command", "wheel_position_com
                  "reaction_torque_estimate", "environment_force_estimate", "compliance_position",
                  "disturbance_estimate_wheel", "disturbance_estimate_arm_1",
                  "disturbance_estimate_arm_2", "disturbance_estimate_arm_3",
-                 "cog_command_x", "cog_command_z", "pendulum_length", "pendulum_angle"]
+                 "cog_command_x", "cog_command_z", "pendulum_length", "pendulum_angle",
+                 "pendulum_acceleration", "reference_clock_rate"]
 
 
 @pytest.fixture(scope="module")
@@ -116,7 +117,7 @@ def test_the_repr_is_a_few_lines(result):
     text = repr(result)
     assert len(text.splitlines()) == 4 and len(text) < 500, text
     assert text.startswith("SimulationResult('paper': completed, 2501 samples")
-    assert f"outputs ({result.noutputs})" in text and "pendulum_angle" in text
+    assert f"outputs ({result.noutputs})" in text and "reference_clock_rate" in text
 
 
 def test_a_pickled_result_keeps_its_values_and_labels(result):

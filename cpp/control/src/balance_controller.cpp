@@ -37,6 +37,16 @@ BalanceGains BalanceGains::default_design(double wheel_radius, double body_lengt
   return from_response(omega, 1.0, wheel_radius, body_length, gravity);
 }
 
+BalanceGains BalanceGains::robot_default() {
+  static const BalanceGains gains = [] {
+    const RobotModel model{RobotParams{}};
+    Vector5 posture;
+    posture << 0.0, 0.0, 0.8, -1.4, 0.6;
+    return for_robot(model, posture, kRobotDefaultNaturalFrequency, kRobotDefaultDampingRatio);
+  }();
+  return gains;
+}
+
 BalanceGains BalanceGains::for_robot(const RobotModel& model, const Vector5& posture,
                                      double natural_frequency, double damping_ratio) {
   require_positive(natural_frequency, "natural_frequency");

@@ -66,7 +66,9 @@ double MotionGains::tracking_acceleration(const MotionSample& reference, double 
   require_finite(reference.acceleration, "reference.acceleration");
   require_finite(position, "position");
   require_finite(velocity, "velocity");
-  const double wanted = reference.acceleration + position_gain * (reference.position - position) +
+  const double error = std::clamp(reference.position - position, -tracking_error_bound,
+                                  tracking_error_bound);
+  const double wanted = reference.acceleration + position_gain * error +
                         velocity_gain * (reference.velocity - velocity);
   return std::clamp(wanted, -max_acceleration, max_acceleration);
 }
@@ -76,6 +78,73 @@ void MotionGains::validate() const {
   require_non_negative(velocity_gain, "motion_gains.velocity_gain");
   require_non_negative(hold_velocity_gain, "motion_gains.hold_velocity_gain");
   require_positive(max_acceleration, "motion_gains.max_acceleration");
+  if (!(tracking_error_bound > 0.0)) {  // inf allowed: no bound
+    throw std::invalid_argument("motion_gains.tracking_error_bound must be > 0 m (inf: no bound), got " +
+                                format_value(tracking_error_bound));
+  }
+}
+
+MotionGains MotionGains::cart_model_default() {
+  MotionGains gains;
+  gains.position_gain = 3.0;
+  gains.velocity_gain = 4.0;
+  gains.hold_velocity_gain = 0.1;
+  gains.max_acceleration = 1.0;
+  gains.tracking_error_bound = std::numeric_limits<double>::infinity();
+  return gains;
+}
+
+MotionGains MotionGains::robot_design() {
+  MotionGains gains;
+  gains.position_gain = 1.0;
+  gains.velocity_gain = 2.0;
+  gains.hold_velocity_gain = 0.03;
+  gains.max_acceleration = 1.0;
+  gains.tracking_error_bound = 0.3;
+  return gains;
+}
+
+MotionReference::MotionReference(const MotionProfile& profile, double error_bound,
+                                 double sample_time)
+    : profile_(profile), error_bound_(error_bound), sample_time_(sample_time) {
+  profile_.validate();
+  if (!(error_bound > 0.0)) {
+    throw std::invalid_argument("error_bound must be > 0 m (inf: never waits), got " +
+                                format_value(error_bound));
+  }
+  require_positive(sample_time, "sample_time");
+}
+
+void MotionReference::start(double position) {
+  require_finite(position, "position");
+  start_position_ = position;
+  profile_time_ = 0.0;
+  first_ = true;
+  waiting_ = false;
+}
+
+MotionSample MotionReference::update(double position) {
+  require_finite(position, "position");
+  const double start = profile_.start_time;
+  if (first_) {
+    first_ = false;
+    MotionSample sample = profile_.evaluate(start);
+    sample.position += start_position_;
+    return sample;
+  }
+  // The clock's rate σ: 1 while the lag L (in the direction of travel) is at most b/2,
+  // falling linearly to 0 at L = b; the reference moves at σ times the profile's velocity.
+  const double direction = profile_.speed < 0.0 ? -1.0 : 1.0;
+  const MotionSample now = profile_.evaluate(start + profile_time_);
+  const double lag = direction * (start_position_ + now.position - position);
+  rate_ = std::isinf(error_bound_) ? 1.0 : std::clamp(2.0 * (1.0 - lag / error_bound_), 0.0, 1.0);
+  waiting_ = rate_ < 1.0;
+  profile_time_ += rate_ * sample_time_;
+  MotionSample next = profile_.evaluate(start + profile_time_);
+  next.position += start_position_;
+  next.velocity *= rate_;
+  next.acceleration *= rate_;
+  return next;
 }
 
 }  // namespace twowheel

@@ -35,6 +35,17 @@ void PaperControllerConfig::validate() const {
   validate_observer_timing(dob_gain, sample_time, "dob_gain");
   validate_observer_timing(rtob_gain, sample_time, "rtob_gain");
   validate_observer_timing(arm.workspace_gain, sample_time, "arm.workspace_gain");
+  validate_differentiator_cutoff(differentiator_cutoff, sample_time, "differentiator_cutoff");
+}
+
+PaperControllerConfig PaperControllerConfig::robot_design() {
+  PaperControllerConfig config;
+  config.balance = BalanceGains::robot_default();
+  config.pseudo_differentiation = true;
+  config.differentiator_cutoff = 100.0;
+  config.wheel_reaction_lean = true;
+  config.motion_gains = MotionGains::robot_design();
+  return config;
 }
 
 PaperController::PaperController(const PaperControllerConfig& config)
@@ -51,7 +62,8 @@ constexpr const char* kSignalNames[] = {
     "reaction_torque_estimate",   "environment_force_estimate", "compliance_position",
     "disturbance_estimate_wheel", "disturbance_estimate_arm_1", "disturbance_estimate_arm_2",
     "disturbance_estimate_arm_3", "cog_command_x",              "cog_command_z",
-    "pendulum_length",            "pendulum_angle"};
+    "pendulum_length",            "pendulum_angle",             "pendulum_acceleration",
+    "reference_clock_rate"};
 constexpr Eigen::Index kSignalCount = sizeof(kSignalNames) / sizeof(kSignalNames[0]);
 }  // namespace
 
@@ -70,7 +82,8 @@ void PaperController::write_signals(SignalValues values) const {
       s.reaction_torque_estimate, s.environment_force_estimate, s.compliance_position;
   values.segment<4>(6) = s.disturbance_estimates;
   values.segment<2>(10) = s.cog_command;
-  values.tail<2>() << s.pendulum_length, s.pendulum_angle;
+  values.tail<4>() << s.pendulum_length, s.pendulum_angle, s.pendulum_acceleration,
+      s.reference_clock_rate;
 }
 
 void PaperController::reset(const Measurement& m) {
@@ -116,13 +129,32 @@ void PaperController::reset(const Measurement& m) {
 
   start_position_ = p.wheel_radius * (m.q[kWheel] + m.q[kBody]);
   motion_started_ = false;
+  reference_.emplace(config_.motion, config_.motion_gains.tracking_error_bound, ts);
   const Vector2 nominal_cog = model_.cog(nominal_q);
   cog_height_ = nominal_cog.y();
   cog_lean_offset_ = std::atan2(nominal_cog.x(), nominal_cog.y());
+  // The steady lean at a constant travel acceleration a: with every joint's acceleration but
+  // the wheel's zero (θ̈w = a/R relative to the body) and no velocity terms (the mass matrix
+  // does not depend on θw and the arm is still), the passive θ0 row of (4) is
+  // M10·a/R + G1 = 0, G1 = −g·Σm·x_COG. With the arm's COG task the arm's COG stays above the
+  // shoulder, x_COG·Σm = Σm·l0·sin θ0; with the joints held the whole COG turns with the body,
+  // x_COG = |COG|·sin(θ0 + β0). The cart model (13) has Σm·z_COG in place of M10/R.
+  const double carried_mass = p.body_mass + p.link_masses[0] + p.link_masses[1] + p.link_masses[2];
+  const double lever = config_.arm_cog_control ? p.body_length : nominal_cog.norm();
+  lean_gain_ = model_.mass_matrix(nominal_q)(kBody, kWheel) /
+               (p.wheel_radius * p.gravity * carried_mass * lever);
+  for (int j = 0; j < 5; ++j) {
+    acceleration_filters_[j].emplace(config_.differentiator_cutoff, ts);
+    acceleration_filters_[j]->reset(m.dq[j]);
+  }
+  pendulum_rate_filter_.emplace(config_.differentiator_cutoff, ts);
+  pendulum_acceleration_filter_.emplace(config_.differentiator_cutoff, ts);
   arm_cog_command_ = Vector2(0.0, model_.arm_cog(nominal_q).norm());
   const VirtualPendulumState vdip = virtual_pendulum(model_, m.q);
   pendulum_angle_ = vdip.angle;
   pendulum_rate_ = 0.0;
+  pendulum_rate_filter_->reset(vdip.angle);
+  pendulum_acceleration_filter_->reset(0.0);
   currents_.setZero();
   previous_ = m;
   anchor_ = model_.kinematics(m.q);
@@ -135,8 +167,15 @@ Vector4 PaperController::update(const Measurement& m) {
   require_finite(m.dq, "dq");
   const double r = model_.params().wheel_radius;
 
-  // Accelerations over the last interval by backward difference (pseudo-differentiation).
-  const Vector5 acceleration = (m.dq - previous_.dq) / config_.sample_time;
+  // Accelerations of the measured rates: pseudo-differentiated (the paper's "pseudo-
+  // differentiator"), or the raw backward difference over the last interval.
+  // The RTOB takes the raw difference: its τ_int enters before the RTOB's own g/(s + g), which
+  // is its pseudo-differentiator (48), as the DOB's is; filtering it first would lag it twice.
+  const Vector5 raw_acceleration = (m.dq - previous_.dq) / config_.sample_time;
+  Vector5 acceleration = raw_acceleration;
+  if (config_.pseudo_differentiation) {
+    for (int j = 0; j < 5; ++j) acceleration[j] = acceleration_filters_[j]->update(m.dq[j]);
+  }
 
   // One set of sines and cosines at q serves the whole update (the pendulum, the arm's COG
   // task); it and the interval's midpoint's come by angle addition from the anchor while q
@@ -147,7 +186,7 @@ Vector4 PaperController::update(const Measurement& m) {
   // The travel R(θw + θ0) and its rate: the motion and wheel loops are closed on it.
   const Travel travel{r * (m.q[kWheel] + m.q[kBody]), r * (m.dq[kWheel] + m.dq[kBody])};
   const double body_command = motion_step(m.time, travel);
-  wheel_step(m, acceleration, kinematics, travel, body_command);
+  wheel_step(m, raw_acceleration, acceleration, kinematics, travel, body_command);
   arm_step(m, kinematics);
   for (int j = 0; j < 4; ++j) signals_.disturbance_estimates[j] = motors_[j]->observer().estimate();
   previous_ = m;
@@ -165,12 +204,18 @@ double PaperController::motion_step(double time, const Travel& travel) {
     if (!motion_started_) {
       motion_started_ = true;
       start_position_ = travel.position;  // the profile starts from where the robot stands
+      reference_->start(travel.position);
     }
-    const MotionSample ref = config_.motion.evaluate(time);
-    x_ref = start_position_ + ref.position;
+    // The reference waits while the robot lags it by more than the bound (MotionReference),
+    // and the error the loop acts on is clamped to it: a robot held back does not wind up.
+    const MotionSample ref = reference_->update(travel.position);
+    x_ref = ref.position;
     v_ref = ref.velocity;
-    wanted = ref.acceleration + mg.position_gain * (x_ref - travel.position) +
+    const double error = std::clamp(x_ref - travel.position, -mg.tracking_error_bound,
+                                    mg.tracking_error_bound);
+    wanted = ref.acceleration + mg.position_gain * error +
              mg.velocity_gain * (v_ref - travel.velocity);
+    signals_.reference_clock_rate = reference_->clock_rate();
   }
   wanted = std::clamp(wanted, -mg.max_acceleration, mg.max_acceleration);
   // An inverted pendulum accelerates by leaning its COG forward by z·a/g. With the COG task
@@ -178,14 +223,21 @@ double PaperController::motion_step(double time, const Travel& travel) {
   // COG by z·a/g is a·z / (g·l0): a lean θ0 moves the carried COG by l0·θ0 ((m0 + M1) l0 θ0
   // over m0 + M1).
   // With the arm's joints held, the lean also corrects the COG offset of the arm's posture.
-  const double lean = std::atan2(wanted * cog_height_, p.gravity * p.body_length);
+  // With the wheel's reaction: the steady lean for `wanted`, less the lag the balance law (15)
+  // needs to ask for that acceleration, θ̈w = Kpd (θ0 − θ0_cmd) = a/R.
+  const double lean =
+      config_.wheel_reaction_lean
+          ? std::asin(std::clamp(lean_gain_ * wanted, -1.0, 1.0)) -
+                wanted / (p.wheel_radius * config_.balance.kpd)
+          : std::atan2(wanted * cog_height_, p.gravity * p.body_length);
   const double body_command = config_.arm_cog_control ? lean : lean - cog_lean_offset_;
   signals_.reference_position = x_ref;
   signals_.body_angle_command = body_command;
   return body_command;
 }
 
-void PaperController::wheel_step(const Measurement& m, const Vector5& acceleration,
+void PaperController::wheel_step(const Measurement& m, const Vector5& raw_acceleration,
+                                 const Vector5& acceleration,
                                  const LinkKinematics& kinematics, const Travel& travel,
                                  double body_command) {
   const RobotParams& p = model_.params();
@@ -195,7 +247,7 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& accelerati
   double interactive = 0.0;
   if (config_.rtob_interactive_torque) {
     const LinkKinematics midpoint = model_.kinematics(0.5 * (m.q + previous_.q), anchor_);
-    interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), acceleration,
+    interactive = model_.interactive_torque(midpoint, 0.5 * (m.dq + previous_.dq), raw_acceleration,
                                             kWheel, nominal_inertias_[0]);
   }
   rtob_->update(currents_[0], m.dq[kWheel], interactive);
@@ -203,8 +255,14 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& accelerati
 
   // Virtual double pendulum and the interactive term of (15).
   const VirtualPendulumState vdip = virtual_pendulum(model_, kinematics);
-  const double pendulum_rate = (vdip.angle - pendulum_angle_) / ts;
-  const double pendulum_acceleration = (pendulum_rate - pendulum_rate_) / ts;
+  double pendulum_rate, pendulum_acceleration;
+  if (config_.pseudo_differentiation) {
+    pendulum_rate = pendulum_rate_filter_->update(vdip.angle);
+    pendulum_acceleration = pendulum_acceleration_filter_->update(pendulum_rate);
+  } else {  // the double backward difference, a gain of 1/Ts² on the angle's noise
+    pendulum_rate = (vdip.angle - pendulum_angle_) / ts;
+    pendulum_acceleration = (pendulum_rate - pendulum_rate_) / ts;
+  }
   pendulum_angle_ = vdip.angle;
   pendulum_rate_ = pendulum_rate;
   const double interaction =
@@ -229,6 +287,7 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& accelerati
   signals_.compliance_position = wheel_->compliance_position();
   signals_.pendulum_length = vdip.length;
   signals_.pendulum_angle = vdip.angle;
+  signals_.pendulum_acceleration = pendulum_acceleration;
 }
 
 void PaperController::arm_step(const Measurement& m, const LinkKinematics& kinematics) {

@@ -1,5 +1,6 @@
 #include "twowheel/simulation/sensors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -21,6 +22,64 @@ void SensorNoise::validate() const {
       }
     }
   }
+}
+
+SensorNoise SensorNoise::realistic(std::uint64_t seed) {
+  SensorNoise noise;
+  // BMI088-class gyro: 0.014 °/s/√Hz white rate noise, sampled at 1 kHz (a 500 Hz band).
+  constexpr double kDegree = 3.141592653589793 / 180.0;
+  noise.rate_std[1] = 0.014 * kDegree * std::sqrt(500.0);
+  noise.angle_std[1] = 1e-3;  // the IMU's fused inclination
+  noise.seed = seed;
+  return noise;
+}
+
+void SensorModel::validate(double sample_time) const {
+  require_positive(sample_time, "sample_time");
+  for (int i = 0; i < 5; ++i) {
+    const std::string index = "[" + std::to_string(i) + "]";
+    const double counts = encoder_counts[i];
+    if (!(counts > 0.0) || (std::isfinite(counts) && counts != std::floor(counts)) ||
+        (std::isfinite(counts) && counts > 9.007199254740992e15)) {
+      throw std::invalid_argument("sensors.encoder_counts" + index +
+                                  " must be a whole number of counts per revolution > 0, or inf "
+                                  "(not quantized), got " + format_value(counts));
+    }
+    require_finite(angle_bias[i], ("sensors.angle_bias" + index).c_str());
+    require_finite(rate_bias[i], ("sensors.rate_bias" + index).c_str());
+  }
+  validate_differentiator_cutoff(rate_cutoff, sample_time, "sensors.rate_cutoff");
+  require_non_negative(delay, "sensors.delay");
+  const double samples = delay / sample_time;
+  if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples) ||
+      samples > 1e6) {
+    throw std::invalid_argument("sensors.delay must be a whole number of samples of sample_time = " +
+                                format_value(sample_time) + " s (at most 1e6), got " +
+                                format_value(delay) + " s (" + format_value(samples) +
+                                " samples)");
+  }
+}
+
+bool SensorModel::ideal() const {
+  return !(encoder_counts.array().isFinite().any()) && (angle_bias.array() == 0.0).all() &&
+         (rate_bias.array() == 0.0).all() && delay == 0.0;
+}
+
+SensorModel SensorModel::realistic() {
+  SensorModel model;
+  const double counts = 131072.0;  // 17 bits
+  for (const int joint : {0, 2, 3, 4}) model.encoder_counts[joint] = counts;
+  model.rates_from_counts = true;
+  model.rate_cutoff = 300.0;
+  model.rate_bias[1] = 0.05 * 3.141592653589793 / 180.0;
+  model.angle_bias[1] = 1e-3;
+  return model;
+}
+
+double quantize_angle(double angle, double counts) {
+  if (!std::isfinite(counts)) return angle;
+  const double step = 6.283185307179586 / counts;
+  return std::round(angle / step) * step;
 }
 
 const char* to_string(SensorFault::Mode mode) {
@@ -66,17 +125,56 @@ double NormalSource::next() {
   return radius * std::cos(angle);
 }
 
-Sensors::Sensors(const SensorNoise& noise, const std::vector<SensorFault>& faults)
+Sensors::Sensors(const SensorNoise& noise, const std::vector<SensorFault>& faults,
+                 const SensorModel& model, double sample_time)
     : noise_(noise),
       faults_(faults),
       normal_(noise.seed),
-      noisy_((noise.angle_std.array() > 0).any() || (noise.rate_std.array() > 0).any()) {}
+      noisy_((noise.angle_std.array() > 0).any() || (noise.rate_std.array() > 0).any()),
+      model_(model),
+      ideal_model_(model.ideal()) {
+  model_.validate(sample_time);
+  delay_samples_ = static_cast<long>(std::round(model_.delay / sample_time));
+  if (model_.rates_from_counts) {
+    for (int i = 0; i < 5; ++i) {
+      if (std::isfinite(model_.encoder_counts[i])) rate_filters_[i].emplace(model_.rate_cutoff, sample_time);
+    }
+  }
+  pending_.resize(static_cast<std::size_t>(delay_samples_ + 1));
+}
 
 Measurement Sensors::measure(double t, const Vector5& q, const Vector5& dq) {
   Measurement m{t, q, dq};
+  if (!ideal_model_) {
+    m.q += model_.angle_bias;
+    m.dq += model_.rate_bias;
+  }
   if (noisy_) {
     for (int i = 0; i < 5; ++i) m.q[i] += noise_.angle_std[i] * normal_.next();
     for (int i = 0; i < 5; ++i) m.dq[i] += noise_.rate_std[i] * normal_.next();
+  }
+  if (!ideal_model_) {
+    for (int i = 0; i < 5; ++i) {
+      m.q[i] = quantize_angle(m.q[i], model_.encoder_counts[i]);
+      if (!rate_filters_[i]) continue;
+      // The encoder gives positions only: its rate is the pseudo-derivative of its counts,
+      // starting from rest at the first reading.
+      if (recorded_ == 0) rate_filters_[i]->reset(m.q[i]);
+      m.dq[i] = rate_filters_[i]->update(m.q[i]);
+    }
+    if (delay_samples_ > 0) {
+      const long size = delay_samples_ + 1;
+      pending_[static_cast<std::size_t>(next_)] = m;
+      ++recorded_;
+      next_ = (next_ + 1) % size;
+      // Until delay_samples_ readings are old, the controller gets the first one.
+      const long oldest = recorded_ < size ? 0 : next_;
+      const Measurement& delayed = pending_[static_cast<std::size_t>(oldest)];
+      m.q = delayed.q;
+      m.dq = delayed.dq;
+    } else {
+      ++recorded_;
+    }
   }
   if (faults_.empty()) return m;
   bool faulty[5] = {false, false, false, false, false};

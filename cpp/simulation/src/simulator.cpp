@@ -42,6 +42,7 @@ void SimulationOptions::validate(double sample_time) const {
     sensor_faults[i].validate("sensor_faults[" + std::to_string(i) + "]");
   }
   require_positive(sample_time, "sample_time");
+  sensors.validate(sample_time);
   const double steps = steps_per_sample(sample_time);
   if (steps > kMaxStepsPerSample) {
     throw std::invalid_argument("plant_step must be >= sample_time / " +
@@ -205,7 +206,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   using State = FloorContact::State;
   State x;
   x << options.initial_q, options.initial_dq;
-  Sensors sensors(options.noise, options.sensor_faults);
+  Sensors sensors(options.noise, options.sensor_faults, options.sensors, ts);
 
   // The run's own environment: its switches and placements never reach the caller's instance.
   const std::unique_ptr<Environment> run_environment = environment_parameters.clone();

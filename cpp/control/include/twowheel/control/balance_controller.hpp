@@ -27,10 +27,18 @@ struct BalanceGains {
   /// ζ ≈ 2.23), realized on the corrected model: Kpd ≈ 108.6, Kvd = 27.2.
   static BalanceGains paper_response(double wheel_radius, double body_length, double gravity);
 
-  /// The default: the paper's ωn (≈ 9.76 rad/s, from its own (17)) with ζ = 1, Kpd ≈ 108.6,
-  /// Kvd ≈ 12.2. The printed Kvd's ζ ≈ 2.23 leaves a slow pole at −2.3 rad/s that caps any
-  /// position loop around it at −0.76 rad/s; ζ = 1 allows −2.7 (docs/controller.md).
+  /// The default, designed on the cart model (13) with l0: the paper's ωn
+  /// (≈ 9.76 rad/s, from its own (17)) with ζ = 1 through the corrected (17), Kpd ≈ 108.6,
+  /// Kvd ≈ 12.2. On the robot, whose body equation has the wheel motor's reaction (for_robot),
+  /// this loop is faster and less damped than designed (docs/errata.md).
   static BalanceGains default_design(double wheel_radius, double body_length, double gravity);
+
+  /// The gains of PaperControllerConfig::robot_design(): for_robot() on Table 6's robot (RobotParams::paper()) at the
+  /// paper scenario's posture (θ1, θ2, θ3) = (0.8, −1.4, 0.6) rad, with ωn and ζ below
+  /// (docs/controller.md). Computed once.
+  static constexpr double kRobotDefaultNaturalFrequency = 9.76;  ///< rad/s
+  static constexpr double kRobotDefaultDampingRatio = 1.0;
+  static BalanceGains robot_default();
 
   /// Gains for (ωn, ζ) on the body's equation of the actual robot, with the wheel motor's
   /// reaction torque on the body that (13) leaves out. From the θ0 row of the full model (the

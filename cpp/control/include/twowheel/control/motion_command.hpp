@@ -41,7 +41,9 @@ struct MotionProfile {
 };
 
 /// Outer loop: the acceleration wanted from the tracking error,
-///   a = a_ref + k_x (x_ref − x) + k_v (ẋ_ref − ẋ), clipped to ±max_acceleration,
+///   a = a_ref + k_x sat_b(x_ref − x) + k_v (ẋ_ref − ẋ), clipped to ±max_acceleration,
+/// sat_b clamping the error to ±tracking_error_bound (b), and the reference waiting
+/// (MotionReference) while the robot lags it by more than b,
 /// with the profile starting from wherever the robot is at its start time; before that,
 /// a = −k_hold ẋ.
 /// realized the way an inverted pendulum accelerates: by leaning its COG forward by
@@ -55,12 +57,25 @@ struct MotionGains {
   /// for the drift left by a 0.05 rad start. s⁻¹.
   double hold_velocity_gain = 0.1;
   double max_acceleration = 1.0;  ///< m/s²
+  /// b, m: the largest tracking error the loop acts on. The reference slows from a lag of b/2
+  /// and waits at b (MotionReference), and the error is clamped to ±b, so a robot held back does
+  /// not wind the loop up; inf (the default, the loop before issue 15): neither.
+  double tracking_error_bound = std::numeric_limits<double>::infinity();
+
+  /// The gains before issue 15 (still the defaults), tuned with the balance gains designed on
+  /// the cart model (13) (BalanceGains::default_design): k_x = 3, k_v = 4, k_hold = 0.1,
+  /// 1 m/s², no error bound.
+  static MotionGains cart_model_default();
+  /// The gains for PaperControllerConfig::robot_design() (the lean with the wheel's reaction,
+  /// which realizes the acceleration asked for): k_x = 1 s⁻², k_v = 2 s⁻¹ (a double pole at
+  /// −1 rad/s), k_hold = 0.03 s⁻¹, 1 m/s², b = 0.3 m (docs/controller.md, "Motion").
+  static MotionGains robot_design();
 
   /// Both accelerations check the gains first (validate()).
   /// Before the profile starts: a = −k_hold ẋ, clipped to ±max_acceleration, m/s².
   /// \param velocity ẋ, m/s, finite
   double hold_acceleration(double velocity) const;
-  /// While following the profile: a = a_ref + k_x (x_ref − x) + k_v (ẋ_ref − ẋ), clipped to
+  /// While following the profile: a = a_ref + k_x sat_b(x_ref − x) + k_v (ẋ_ref − ẋ), clipped to
   /// ±max_acceleration, m/s². \param reference x_ref (m, absolute travel), ẋ_ref (m/s),
   /// a_ref (m/s²) \param position x, m \param velocity ẋ, m/s; all finite
   double tracking_acceleration(const MotionSample& reference, double position,
@@ -76,7 +91,42 @@ struct MotionGains {
     visit("velocity_gain", &MotionGains::velocity_gain);
     visit("hold_velocity_gain", &MotionGains::hold_velocity_gain);
     visit("max_acceleration", &MotionGains::max_acceleration);
+    visit("tracking_error_bound", &MotionGains::tracking_error_bound);
   }
+};
+
+/// The profile's reference with a clock that waits. With L the robot's lag behind the
+/// reference in the profile's direction of travel and b = `error_bound` (m), the profile time
+/// advances each sample by σ·Ts, σ = clamp(2 (1 − L/b), 0, 1): at full rate while L ≤ b/2,
+/// stopped at L = b; the reference's velocity and acceleration are σ times the profile's. A
+/// robot held still in the cruise sees the lag approach b as b − L[k] = (b/2)(1 − 2 v Ts/b)^k
+/// from L = b/2 on, never beyond it; released, it chases a reference at most b ahead, not the
+/// distance the profile would have covered meanwhile (docs/controller.md, "Motion").
+class MotionReference {
+ public:
+  /// \param profile checked (validate()) \param error_bound b, m, > 0 (inf: never waits)
+  /// \param sample_time Ts, s, > 0; std::invalid_argument naming the argument otherwise
+  MotionReference(const MotionProfile& profile, double error_bound, double sample_time);
+
+  /// Starts the profile at the robot's travel `position` (m), τ = 0: the first update
+  /// returns the profile's start.
+  void start(double position);
+  /// The reference (x_ref absolute, m; ẋ_ref, m/s; ẍ_ref, m/s²) at this sample for the robot at
+  /// travel `position` (m, finite); advances τ by σ·Ts first (the first update: τ = 0).
+  MotionSample update(double position);
+
+  /// τ, s: how far along the profile the reference is.
+  double profile_time() const { return profile_time_; }
+  /// Whether the last update slowed the clock (σ < 1).
+  bool waiting() const { return waiting_; }
+  /// σ of the last update, in [0, 1].
+  double clock_rate() const { return rate_; }
+
+ private:
+  MotionProfile profile_;
+  double error_bound_, sample_time_;
+  double start_position_ = 0.0, profile_time_ = 0.0, rate_ = 1.0;
+  bool first_ = true, waiting_ = false;
 };
 
 }  // namespace twowheel

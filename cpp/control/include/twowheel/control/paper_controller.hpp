@@ -17,6 +17,7 @@
 #include "twowheel/control/wheel_controller.hpp"
 #include "twowheel/model/friction.hpp"
 #include "twowheel/model/robot_model.hpp"
+#include "twowheel/observers/pseudo_differentiator.hpp"
 #include "twowheel/observers/reaction_torque_observer.hpp"
 
 namespace twowheel {
@@ -27,6 +28,8 @@ struct PaperControllerConfig {
   double sample_time = 1e-3;  ///< Ts, s
   /// The controller's nominal model (the plant may differ).
   RobotParams model;
+  /// Designed on the cart model (13) (BalanceGains::default_design()); robot_design() has
+  /// the gains designed with the wheel's reaction (BalanceGains::robot_default()).
   BalanceGains balance = BalanceGains::default_design(0.2, 0.125, 9.81);
   WheelGains wheel;
   ComplianceParams compliance = ComplianceParams::paper_simulation();
@@ -45,6 +48,22 @@ struct PaperControllerConfig {
   bool rtob_interactive_torque = true;   ///< remove τ_int from the model in the RTOB
   bool pendulum_interaction = true;      ///< the θ̈_d term of (15)
   bool arm_cog_control = true;           ///< false: the arm holds its joints (PD, Khp/Khv)
+  /// Derivatives of measured signals (the joints' accelerations, θ̇_d and θ̈_d of (15)) through
+  /// pseudo-differentiators s·g/(s + g) (PseudoDifferentiator); false: raw backward
+  /// differences, the default (θ̈_d a double difference, a gain of 1/Ts²); robot_design(): on.
+  bool pseudo_differentiation = false;
+  double differentiator_cutoff = 100.0;  ///< g of those differentiators, rad/s, < π/Ts
+  /// The lean for an acceleration a with the wheel motor's reaction on the body (the steady θ0
+  /// row of the full model, M10·a/R = g·Σm·x_COG: docs/controller.md), less the lag the balance
+  /// law needs to ask for a, a/(R·Kpd); false: the cart model's atan(a·z_cog/(g·l0)), the
+  /// default; robot_design(): on.
+  bool wheel_reaction_lean = false;
+
+  /// The controller designed on the corrected model for a real robot (issue 15,
+  /// docs/controller.md): BalanceGains::robot_default(), pseudo-differentiation at 100 rad/s,
+  /// the lean with the wheel's reaction, MotionGains::robot_design() (the waiting reference).
+  /// The rest as the defaults; `model` is the default RobotParams (set it to the plant's).
+  static PaperControllerConfig robot_design();
 
   void validate() const;
 
@@ -71,6 +90,9 @@ struct PaperControllerConfig {
     visit("rtob_interactive_torque", &PaperControllerConfig::rtob_interactive_torque);
     visit("pendulum_interaction", &PaperControllerConfig::pendulum_interaction);
     visit("arm_cog_control", &PaperControllerConfig::arm_cog_control);
+    visit("pseudo_differentiation", &PaperControllerConfig::pseudo_differentiation);
+    visit("differentiator_cutoff", &PaperControllerConfig::differentiator_cutoff);
+    visit("wheel_reaction_lean", &PaperControllerConfig::wheel_reaction_lean);
   }
 };
 
@@ -95,6 +117,8 @@ class PaperController : public Controller {
   ///   cog_command_x, cog_command_z  the arm COG's command rel. the shoulder, m
   ///   pendulum_length             l_d of the virtual double pendulum, m
   ///   pendulum_angle              θ_d (absolute), rad
+  ///   pendulum_acceleration       θ̈_d as the controller estimates it, rad/s²
+  ///   reference_clock_rate        σ of the waiting reference (1: on time), NaN before it starts
   std::vector<std::string> signal_names() const override;
   void write_signals(SignalValues values) const override;
 
@@ -113,9 +137,10 @@ class PaperController : public Controller {
   /// COG for the acceleration the motion profile wants.
   double motion_step(double time, const Travel& travel);
   /// The wheel: the RTOB's force (23), the virtual pendulum's term and balance (15) towards
-  /// `body_command` (rad), the compliant PD (25), the wheel motor's current. `acceleration`:
-  /// (5,) rad/s² by backward difference; `kinematics` at m.q.
-  void wheel_step(const Measurement& m, const Vector5& acceleration,
+  /// `body_command` (rad), the compliant PD (25), the wheel motor's current.
+  /// `raw_acceleration`: (5,) rad/s² by backward difference (for the RTOB, inside its own
+  /// low-pass); `acceleration`: (5,) rad/s² pseudo-differentiated; `kinematics` at m.q.
+  void wheel_step(const Measurement& m, const Vector5& raw_acceleration, const Vector5& acceleration,
                   const LinkKinematics& kinematics, const Travel& travel, double body_command);
   /// The arm: the COG task (32)-(36) (or a joint hold), then the three arm motors' currents.
   void arm_step(const Measurement& m, const LinkKinematics& kinematics);
@@ -128,6 +153,10 @@ class PaperController : public Controller {
   std::optional<ArmCogController> arm_;
   std::optional<ReactionTorqueObserver> rtob_;
   std::array<std::optional<AccelerationController>, 4> motors_;
+  std::array<std::optional<PseudoDifferentiator>, 5> acceleration_filters_;
+  std::optional<PseudoDifferentiator> pendulum_rate_filter_, pendulum_acceleration_filter_;
+  std::optional<MotionReference> reference_;
+  double lean_gain_ = 0.0;  // sin θ_lean per m/s²: M10 / (R·g·Σm·lever), s²/m
   Measurement previous_;
   LinkKinematics anchor_;  // the last kinematics from sin and cos (RobotModel::kinematics)
   Vector4 currents_ = Vector4::Zero();
@@ -148,6 +177,7 @@ class PaperController : public Controller {
     Vector4 disturbance_estimates = Vector4::Constant(kNaN);
     Vector2 cog_command = Vector2::Constant(kNaN);
     double pendulum_length = kNaN, pendulum_angle = kNaN;
+    double pendulum_acceleration = kNaN, reference_clock_rate = kNaN;
   };
   LoggedSignals signals_;
 };

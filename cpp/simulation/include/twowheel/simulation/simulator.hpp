@@ -54,6 +54,9 @@ struct SimulationOptions {
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
   SensorNoise noise;
   std::vector<SensorFault> sensor_faults;  ///< applied after the noise, in order
+  /// Quantization, biases, rates from counts and delay (default: ideal, the paper
+  /// reproduction; SensorModel::realistic() a real robot's).
+  SensorModel sensors;
   /// RK4 steps per controller interval of `sample_time` (s): ⌈sample_time / plant_step⌉.
   double steps_per_sample(double sample_time) const;
   /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
@@ -78,6 +81,7 @@ struct SimulationOptions {
     visit("initial_dq", &SimulationOptions::initial_dq);
     visit("noise", &SimulationOptions::noise);
     visit("sensor_faults", &SimulationOptions::sensor_faults);
+    visit("sensors", &SimulationOptions::sensors);
   }
 };
 
