@@ -43,15 +43,18 @@ from ._core import (
     Measurement,
     MotionGains,
     MotionProfile,
+    MotionReference,
     PaperController,
     PaperControllerConfig,
     PlantParams,
+    PseudoDifferentiator,
     ReactionTorqueObserver,
     ReferenceSpringDamperContact,
     RobotModel,
     RobotParams,
     RunCancelled,
     SensorFault,
+    SensorModel,
     SensorNoise,
     SimulationError,
     SimulationOptions,
@@ -62,6 +65,7 @@ from ._core import (
     euler_step,
     free_plane_terms,
     integrate,
+    quantize_angle,
     reduced_pendulum_model,
     rk4_step,
     rolling_constraint_jacobian,
@@ -71,7 +75,7 @@ from ._core import (
 from . import friction
 from .export import to_mjcf, to_urdf
 from .scenario_file import ScenarioFileError, load_scenario
-from .simulation import Scenario, SimulationResult, paper_scenario, simulate
+from .simulation import Scenario, SimulationResult, paper_scenario, realistic_sensors, simulate
 from . import sweep  # the module (callable as before, with a DeprecationWarning)
 from .sweep import run_sweep
 
@@ -102,9 +106,11 @@ __all__ = [
     "Measurement",
     "MotionGains",
     "MotionProfile",
+    "MotionReference",
     "PaperController",
     "PaperControllerConfig",
     "PlantParams",
+    "PseudoDifferentiator",
     "ReactionTorqueObserver",
     "ReferenceSpringDamperContact",
     "RobotModel",
@@ -113,6 +119,7 @@ __all__ = [
     "Scenario",
     "ScenarioFileError",
     "SensorFault",
+    "SensorModel",
     "SensorNoise",
     "SimulationError",
     "SimulationOptions",
@@ -125,8 +132,10 @@ __all__ = [
     "free_plane_terms",
     "friction",
     "integrate",
+    "quantize_angle",
     "load_scenario",
     "paper_scenario",
+    "realistic_sensors",
     "reduced_pendulum_model",
     "rk4_step",
     "rolling_constraint_jacobian",

@@ -59,12 +59,15 @@ struct SimulationOptions {
   /// `contact.compliant`, the axle free in the plane on a compliant tyre and floor
   /// (CompliantContact; docs/terrain.md).
   ContactParams contact;
+  /// Quantization, biases, rates from counts and delay (default: ideal, the paper
+  /// reproduction; SensorModel::realistic() a real robot's).
+  SensorModel sensors;
   /// RK4 steps per controller interval of `sample_time` (s): ⌈sample_time / plant_step⌉.
   double steps_per_sample(double sample_time) const;
   /// The most steps an interval may take (a plant_step far below Ts is a mistake, not a plan).
   static constexpr double kMaxStepsPerSample = 1e6;
   /// The most a run may log, bytes (4 GB: an hour at 1 kHz with the paper controller's
-  /// 16 signals takes 1.7 GB). simulate() checks it before it allocates, naming `duration`.
+  /// 18 signals takes 1.8 GB). simulate() checks it before it allocates, naming `duration`.
   static constexpr double kMaxLogBytes = 4e9;
   /// The most RK4 steps a run may take (1e9: about 20 min at the 1 µs a step measured for the
   /// paper scenario). simulate() checks it before it starts, naming `plant_step`.
@@ -84,6 +87,7 @@ struct SimulationOptions {
     visit("noise", &SimulationOptions::noise);
     visit("sensor_faults", &SimulationOptions::sensor_faults);
     visit("contact", &SimulationOptions::contact);
+    visit("sensors", &SimulationOptions::sensors);
   }
 };
 
