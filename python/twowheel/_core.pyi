@@ -6,10 +6,14 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantWheelController', 'ConstantWheelForce', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'RobotModel', 'RobotParams', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
+    """
+class RunCancelled(RuntimeError):
+    """
+    A run stopped before its end because its CancelToken was set; nothing of it is returned.
     """
 class RobotParams:
     """
@@ -207,28 +211,28 @@ class CentrePathPoint:
     def __repr__(self) -> str:
         ...
     @property
-    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def curvature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/rad².
         """
     @curvature.setter
-    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def curvature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
     @property
-    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) (x, z), m.
         """
     @position.setter
-    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
     @property
-    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def tangent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/rad.
         """
     @tangent.setter
-    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tangent(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(2,)"]) -> None:
         ...
 class FloorReaction:
     """
@@ -243,7 +247,7 @@ class FloorReaction:
         N·m.
         """
     @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) N.
         """
@@ -289,7 +293,7 @@ class RobotModel:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def arm_cog(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         COG of the three arm masses relative to the shoulder, in world axes: the virtual second
         pendulum (its length is l_d, its angle from the vertical θ_d).
@@ -304,7 +308,7 @@ class RobotModel:
         numpy.ndarray, shape (2,)
             (x, z), m.
         """
-    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+    def arm_cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2, 5)"]:
         """
         Jacobian of :meth:`arm_cog` with respect to q.
         
@@ -318,7 +322,7 @@ class RobotModel:
         numpy.ndarray, shape (2, 5)
             m/rad.
         """
-    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def cog(self, q: numpy.typing.ArrayLike, include_wheel: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Centre of gravity relative to the wheel axle (paper eq. (5)-(6), corrected).
         
@@ -338,7 +342,7 @@ class RobotModel:
         numpy.ndarray, shape (2,)
             (x, z), m.
         """
-    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
+    def cog_jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2, 5)"]:
         """
         Jacobian of :meth:`cog` (include_wheel=False) with respect to q.
         
@@ -353,7 +357,7 @@ class RobotModel:
             m/rad.
         """
     @typing.overload
-    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Coriolis and centrifugal generalized forces H(q, dq).
         
@@ -370,11 +374,11 @@ class RobotModel:
             N·m. Quadratic in ``dq``.
         """
     @typing.overload
-    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def coriolis_centrifugal(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         H(q, dq) on `path`, (5,) N·m.
         """
-    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]]:
+    def dynamics_terms(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]]:
         """
         M, H and G evaluated together.
         
@@ -408,7 +412,7 @@ class RobotModel:
             The centre path at φ = q[0] + q[1].
         """
     @typing.overload
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Accelerations ``ddq = M⁻¹ (tau + J_wᵀ F - H - G)``.
         
@@ -431,12 +435,12 @@ class RobotModel:
             rad/s².
         """
     @typing.overload
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, wheel_force: typing.SupportsFloat | typing.SupportsIndex, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         ddq on `path`, (5,) rad/s².
         """
     @typing.overload
-    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def gravity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Gravity generalized forces G(q), the gradient of the potential energy.
         
@@ -452,11 +456,11 @@ class RobotModel:
             ``G[1] = -g Σm x_cog``: gravity tips the upright body further.
         """
     @typing.overload
-    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def gravity(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         G(q) on `path`, (5,) N·m; G[0] = g m c'_z.
         """
-    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def impact_momentum_map(self, q: numpy.typing.ArrayLike, tangent_before: numpy.typing.ArrayLike, tangent_after: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         The momentum map N (5, 5) of a plastic impact: the velocity after solves
         ``M(q, after) dq⁺ = N dq⁻``.
@@ -495,7 +499,7 @@ class RobotModel:
         float
             N·m.
         """
-    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def inverse_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, ddq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Generalized forces ``tau = M ddq + H + G`` that produce ``ddq`` with no external force.
         
@@ -531,7 +535,7 @@ class RobotModel:
         J.
         """
     @typing.overload
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         Inertia matrix M(q).
         
@@ -546,12 +550,12 @@ class RobotModel:
             Symmetric positive definite, kg·m² (the wheel column mixes in kg·m via R).
         """
     @typing.overload
-    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
         M(q) with the axle on `path`, (5, 5).
         """
     @typing.overload
-    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+    def mass_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 2)"]:
         """
         World positions of the wheel centre and the four point masses.
         
@@ -567,7 +571,7 @@ class RobotModel:
             z = 0 and the axle starts at x = 0 when ``θw + θ0 = 0``.
         """
     @typing.overload
-    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
+    def mass_positions(self, q: numpy.typing.ArrayLike, path: CentrePathPoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 2)"]:
         """
         (5, 2) m, the axle at path.position.
         """
@@ -586,7 +590,7 @@ class RobotModel:
         """
         J, the axle at path.position.
         """
-    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
         
@@ -757,7 +761,7 @@ class CentrePath:
         wheel_angle : float
             φ = θw + θ0, rad.
         """
-    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def centre(self, arc_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m, 2)"]:
         """
         Axle positions along the path, for drawing: an (n, 2) array of (x, z), m.
         
@@ -784,6 +788,223 @@ class CentrePath:
     def radius(self) -> float:
         """
         R, m.
+        """
+class ContactParams:
+    """
+    The wheel's contact with the floor (the ``[contact]`` table of a scenario file). With
+    ``compliant=False`` (the default) the wheel rolls rigidly without slip on the floor's centre
+    path (the stiff limit); with ``compliant=True`` the axle is free in the plane, pressed into a
+    compliant tyre and floor (docs/terrain.md, "The compliant contact"). The defaults are a rubber
+    tyre on carpet. Every field is validated when set (``ValueError`` names it and the value).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('compliant', 'friction_coefficient', 'tyre_stiffness', 'tyre_damping', 'floor_stiffness', 'floor_damping', 'slip_velocity', 'air_time_limit')
+    def __copy__(self) -> ContactParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> ContactParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of compliant, friction_coefficient, tyre_stiffness, tyre_damping, floor_stiffness, floor_damping, slip_velocity, air_time_limit.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> ContactParams:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    @property
+    def air_time_limit(self) -> typing.Any:
+        """
+        s: longer in the air ends the run with left_floor.
+        """
+    @air_time_limit.setter
+    def air_time_limit(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def compliant(self) -> typing.Any:
+        """
+        Use the compliant contact (bool, default False).
+        """
+    @compliant.setter
+    def compliant(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def floor_damping(self) -> typing.Any:
+        """
+        s/m, the floor's Hunt–Crossley damping α (>= 0).
+        """
+    @floor_damping.setter
+    def floor_damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def floor_stiffness(self) -> typing.Any:
+        """
+        N/m, the floor's (where no [[floor]] feature sets its own).
+        """
+    @floor_stiffness.setter
+    def floor_stiffness(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def friction_coefficient(self) -> typing.Any:
+        """
+        μ, Coulomb's (>= 0).
+        """
+    @friction_coefficient.setter
+    def friction_coefficient(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def slip_velocity(self) -> typing.Any:
+        """
+        m/s, the friction's regularization: F_t = -μ F_n v / sqrt(v² + slip_velocity²).
+        """
+    @slip_velocity.setter
+    def slip_velocity(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def tyre_damping(self) -> typing.Any:
+        """
+        s/m, the tyre's Hunt–Crossley damping α (>= 0; 0 is elastic).
+        """
+    @tyre_damping.setter
+    def tyre_damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def tyre_stiffness(self) -> typing.Any:
+        """
+        N/m, the tyre's radial stiffness (> 0).
+        """
+    @tyre_stiffness.setter
+    def tyre_stiffness(self, arg0: typing.Any) -> None:
+        ...
+class ContactForces:
+    """
+    The compliant contact's action on the wheel.
+    """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    @property
+    def axle_torque(self) -> float:
+        """
+        N·m, positive as φ.
+        """
+    @property
+    def contacts(self) -> int:
+        """
+        Points touching (0: in the air).
+        """
+    @property
+    def elastic_energy(self) -> float:
+        """
+        J, Σ ½ k δ².
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
+        """
+        (2,) N, (x, z) on the wheel.
+        """
+    @property
+    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
+        """
+        (2,) unit, out of the floor.
+        """
+    @property
+    def normal_force(self) -> float:
+        """
+        N, summed over the points.
+        """
+    @property
+    def penetration(self) -> float:
+        """
+        m, the deepest.
+        """
+    @property
+    def penetration_rate(self) -> float:
+        """
+        m/s.
+        """
+    @property
+    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
+        """
+        (2,) m, the deepest point.
+        """
+    @property
+    def slip_velocity(self) -> float:
+        """
+        m/s.
+        """
+    @property
+    def tangential_force(self) -> float:
+        """
+        N, summed.
+        """
+class CompliantContact:
+    """
+    A wheel of radius R against a floor profile: Hunt–Crossley normal force (never pulling),
+    regularized Coulomb friction, the tyre and the surface in series (docs/terrain.md).
+    
+    Parameters
+    ----------
+    floor : FloorProfile
+    params : ContactParams
+    wheel_radius : float
+        R, m.
+    """
+    def __init__(self, floor: FloorProfile, params: ContactParams, wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def damping(self, piece: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        The combined Hunt–Crossley damping on a piece of the floor, s/m.
+        
+        Parameters
+        ----------
+        piece : int
+            Index into the floor's pieces (-1: the level floor of a flat profile).
+        """
+    def forces(self, centre: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike, wheel_rate: typing.SupportsFloat | typing.SupportsIndex) -> ContactForces:
+        """
+        The contact forces on the wheel.
+        
+        Parameters
+        ----------
+        centre : array_like, shape (2,)
+            The axle's (x, z), m.
+        velocity : array_like, shape (2,)
+            Its velocity, m/s.
+        wheel_rate : float
+            φ̇, rad/s (positive rolling towards +X).
+        """
+    def stiffness(self, piece: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        The tyre in series with a piece of the floor, N/m.
+        
+        Parameters
+        ----------
+        piece : int
+            Index into the floor's pieces (-1: the level floor of a flat profile).
+        """
+    @property
+    def max_stiffness(self) -> float:
+        """
+        N/m, the stiffest tyre-and-surface pair on this floor.
         """
 class JointFriction:
     """
@@ -1199,7 +1420,7 @@ class WorkspaceObserver:
         velocity : array_like, shape (2,), optional
             m/s, taken as the previous sample.
         """
-    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def update(self, acceleration_reference: numpy.typing.ArrayLike, velocity: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Advance one sample.
         
@@ -1216,7 +1437,7 @@ class WorkspaceObserver:
             ẍ_err, m/s².
         """
     @property
-    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         ẍ_err (2,), m/s².
         """
@@ -1599,9 +1820,9 @@ class BalanceController:
         rad.
         """
     @property
-    def gains(self) -> BalanceGains:
+    def gains(self) -> typing.Any:
         """
-        BalanceGains.
+        BalanceGains, read-only (the controller was designed on them: build a new one to change them).
         """
     @property
     def rate_command(self) -> float:
@@ -1986,7 +2207,7 @@ class ArmCogController:
         dq : array_like, shape (5,)
             rad/s.
         """
-    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    def update(self, model: RobotModel, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, cog_command: numpy.typing.ArrayLike, cog_velocity_command: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"]:
         """
         One sample.
         
@@ -2009,7 +2230,7 @@ class ArmCogController:
             Arm joint acceleration references, rad/s².
         """
     @property
-    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Arm COG rel. shoulder, (2,) m.
         """
@@ -2019,7 +2240,7 @@ class ArmCogController:
         Ts, s.
         """
     @property
-    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def workspace_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         ẍ' applied, (2,) m/s².
         """
@@ -2274,19 +2495,29 @@ class ContactState:
     def __repr__(self) -> str:
         ...
     @property
-    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def axle_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, the wheel centre's (x, z).
         """
     @property
-    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def axle_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m/s (zero while wedged).
         """
     @property
-    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def floor_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         (2,) m, where the wheel touches the floor (wedged: on the stretch before the kink).
+        """
+    @property
+    def reference_position(self) -> float:
+        """
+        x^ref of (53), m: the controller's signal 'wheel_reference_position' at its last sample (NaN when it publishes none).
+        """
+    @property
+    def reference_velocity(self) -> float:
+        """
+        ẋ^ref, m/s: the controller's signal 'wheel_reference_velocity' (NaN when it publishes none).
         """
     @property
     def wedged(self) -> bool:
@@ -2320,7 +2551,7 @@ class Environment:
         """
         Called before a run.
         """
-    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> None:
+    def sample(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], contact: ContactState) -> None:
         """
         Called at each controller sample with the true state.
         
@@ -2335,7 +2566,7 @@ class Environment:
         contact : ContactState
             The wheel as the floor contact has it (axle position and velocity, floor point, R).
         """
-    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], contact: ContactState) -> float:
+    def wheel_force(self, time: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "(5,)"], contact: ContactState) -> float:
         """
         Horizontal force on the wheel centre.
         
@@ -2412,7 +2643,9 @@ class ConstantWheelForce(Environment):
         """
 class SpringDamperContact(Environment):
     """
-    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9): while the wheel's
+    Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
+    the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
+    printed, and the paper scenario's); the wheel rebounds off it. While the wheel's
     front (the contact state's axle x plus the plant's wheel radius) passes the surface by p > 0,
     ``F = −(K_e p + D_e ṗ)``, clipped to push only.
     
@@ -2489,6 +2722,102 @@ class SpringDamperContact(Environment):
         """
         Surface position as configured, m (NaN: placed at start_time).
         """
+class ReferenceSpringDamperContact(Environment):
+    """
+    The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
+    controller's position reference x^ref (``contact.reference_position``: the controller's signal
+    ``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
+    ``p = x^ref + R − surface`` and ``ṗ = ẋ^ref``, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
+    ``p > 0``, clipped to push only (N, +X): SpringDamperContact's law, only Δx's origin differs. The
+    reference that keeps moving into the object keeps the force on through the window; the
+    compliance, moving the reference back, yields to it. The force is decided in ``sample`` from the
+    reference published at that sample and held over the interval. The paper scenario's environment
+    (:func:`twowheel.paper_scenario`).
+    
+    Parameters
+    ----------
+    stiffness : float
+        K_e, N/m (Table 5: 6000).
+    damping : float
+        D_e, N·s/m (Table 5: 600).
+    start_time, end_time : float
+        The contact exists over the sample intervals that start in ``[start_time, end_time)``, s.
+    surface : float, optional
+        Surface position, m; by default where the reference's front (x^ref + R) is at the first
+        sample at or after ``start_time``.
+    
+    Raises
+    ------
+    ValueError
+        From the run, at the first sample in the window whose reference is not finite: the
+        controller publishes no ``wheel_reference_position`` / ``wheel_reference_velocity``.
+    """
+    @staticmethod
+    def paper_injection() -> ReferenceSpringDamperContact:
+        """
+        The paper's force injection (§6A): Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface
+        where the reference's front is at 4.5 s.
+        """
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def force(self, reference_position: typing.SupportsFloat | typing.SupportsIndex, reference_velocity: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        F of (52)-(53): the closed form ``sample`` evaluates.
+        
+        Parameters
+        ----------
+        reference_position : float
+            x^ref, m.
+        reference_velocity : float
+            ẋ^ref, m/s.
+        wheel_radius : float
+            R, m.
+        surface : float
+            x_s, m.
+        
+        Returns
+        -------
+        float
+            N, +X (≤ 0: it pushes, never pulls).
+        """
+    @property
+    def damping(self) -> float:
+        """
+        N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def placed_surface(self) -> float:
+        """
+        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position as configured, m (NaN: placed at start_time).
+        """
 class Measurement:
     """
     What a controller sees at a sample: ``time`` (s), ``q`` (5,) rad and ``dq`` (5,) rad/s from the
@@ -2499,14 +2828,14 @@ class Measurement:
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
     @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def dq(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (5,) rad/s.
+        (5,) rad/s, a read-only array.
         """
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (5,) rad.
+        (5,) rad, a read-only array.
         """
     @property
     def time(self) -> float:
@@ -2761,7 +3090,7 @@ class Controller:
         -------
         list of str
         """
-    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def signals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
         """
         The values of the signals after the last ``update``, one per name of ``signal_names()`` (NaN
         for a value not written). A Python subclass that declares signal names overrides this; the
@@ -2771,7 +3100,7 @@ class Controller:
         -------
         numpy.ndarray, shape (len(signal_names()),)
         """
-    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def update(self, measurement: Measurement) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(4,)"]:
         """
         One sample.
         
@@ -2794,6 +3123,10 @@ class PaperController(Controller):
     ----------
     config : PaperControllerConfig, optional
     """
+    def __copy__(self) -> typing.Any:
+        ...
+    def __deepcopy__(self, memo: dict) -> typing.Any:
+        ...
     def __init__(self, config: PaperControllerConfig | None = None) -> None:
         ...
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
@@ -3128,7 +3461,7 @@ class SimulationOptions:
     fall limit, initial state, sensor noise and sensor faults of a run.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults', 'sensors')
+    _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults', 'contact', 'sensors')
     def __copy__(self) -> SimulationOptions:
         ...
     def __deepcopy__(self, memo: dict) -> SimulationOptions:
@@ -3139,7 +3472,7 @@ class SimulationOptions:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults, sensors.
+        Keyword arguments: any of duration, plant_step, fall_angle, initial_q, initial_dq, noise, sensor_faults, contact, sensors.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -3168,6 +3501,14 @@ class SimulationOptions:
         sample_time : float
             The controller's sample time, s (at most 1e6 plant steps).
         """
+    @property
+    def contact(self) -> typing.Any:
+        """
+        ContactParams: rigid rolling (default) or the compliant contact.
+        """
+    @contact.setter
+    def contact(self, arg0: typing.Any) -> None:
+        ...
     @property
     def duration(self) -> typing.Any:
         """
@@ -3253,6 +3594,11 @@ class SimulationLog:
         Whether |θ0| passed the fall angle.
         """
     @property
+    def hops(self) -> list:
+        """
+        list of dict: the compliant contact's flights of the wheel (start_time s, air_time s, landing_impulse N·s), in order.
+        """
+    @property
     def impact_count(self) -> int:
         """
         Kinks crossed.
@@ -3270,7 +3616,7 @@ class SimulationLog:
     @property
     def left_floor(self) -> bool:
         """
-        Whether the floor's normal force went negative (the run ends there).
+        Whether the wheel left the floor: rigid rolling, the floor's normal force went negative; compliant contact, longer in the air than contact.air_time_limit (the run ends there).
         """
     @property
     def left_floor_time(self) -> float:
@@ -3312,7 +3658,33 @@ class SimulationLog:
         """
         (n,) s.
         """
-def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None) -> SimulationLog:
+class CancelToken:
+    """
+    Stops the runs it is given, from any thread: ``token.cancel()`` ends each within about a
+    millisecond of plant steps, raising :class:`RunCancelled` in the thread that runs it.
+    
+    Give it to ``twowheel.simulate(scenario, cancel=token)``; ``twowheel.run_sweep`` makes its own to
+    stop its running runs on Ctrl-C. Copies share the flag. It cannot be pickled: a run in another
+    process cannot see it.
+    """
+    def __getstate__(self) -> typing.Any:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def cancel(self) -> None:
+        """
+        Ask every run holding this token to stop.
+        """
+    @property
+    def cancelled(self) -> bool:
+        """
+        bool, whether cancel() was called.
+        """
+def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None, cancel: CancelToken | None = None) -> SimulationLog:
     """
     Run a controller against the plant (the GIL is released; Python overrides take it back).
     
@@ -3330,12 +3702,15 @@ def _simulate(plant: PlantParams, controller: Controller, environment: Environme
         The floor the wheel rolls on (flat by default).
     progress : callable, optional
         Called as ``progress(samples_done, samples_total)`` every 1000 samples and at the end.
+    cancel : CancelToken, optional
+        Setting it stops the run with RunCancelled. In the main thread, SIGINT (Ctrl-C) stops it
+        too, with KeyboardInterrupt, whether or not a token is given.
     
     Returns
     -------
     SimulationLog
     """
-def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
     """
     One explicit Euler step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
     
@@ -3352,6 +3727,23 @@ def euler_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Sup
     Returns
     -------
     numpy.ndarray, shape (n,)
+    """
+def free_plane_terms(model: RobotModel, s: numpy.typing.ArrayLike, ds: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7, 7)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7,)"]]:
+    """
+    The free-plane robot's (M, bias, gravity) at s = (x, z, θw, θ0, θ1, θ2, θ3).
+    
+    Parameters
+    ----------
+    model : RobotModel
+    s : array_like, shape (7,)
+        m, m, rad × 5.
+    ds : array_like, shape (7,)
+        m/s, m/s, rad/s × 5.
+    
+    Returns
+    -------
+    tuple
+        M (7, 7) kg / kg·m², bias (7,) and gravity (7,) N / N·m.
     """
 def integrate(f: collections.abc.Callable, x0: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex, n_steps: typing.SupportsInt | typing.SupportsIndex, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, method: str = 'rk4') -> tuple:
     """
@@ -3403,7 +3795,7 @@ def quantize_angle(angle: typing.SupportsFloat | typing.SupportsIndex, counts: t
     float
         rad.
     """
-def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, arm_mass: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3, 3)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3,)"]]:
     """
     The reduced model (10) with Table 3, (11), (12) corrected.
     
@@ -3424,7 +3816,7 @@ def reduced_pendulum_model(params: RobotParams, qd: numpy.typing.ArrayLike, dqd:
     tuple
         ``(M_d (3, 3), h_d (3,), g_d (3,))``.
     """
-def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.SupportsIndex, x: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m,)"]:
     """
     One classical RK4 step of ``dx/dt = f(t, x)`` from ``(t, x)`` over ``dt``.
     
@@ -3442,6 +3834,15 @@ def rk4_step(f: collections.abc.Callable, t: typing.SupportsFloat | typing.Suppo
     -------
     numpy.ndarray, shape (n,)
     """
+def rolling_constraint_jacobian(wheel_radius: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(7, 5)"]:
+    """
+    Jc = ∂s/∂q (7, 5) of rolling on the level floor: x = R (θw + θ0), z = R.
+    
+    Parameters
+    ----------
+    wheel_radius : float
+        R, m.
+    """
 def virtual_pendulum(model: RobotModel, q: numpy.typing.ArrayLike) -> dict:
     """
     The virtual second pendulum (corrected (8)-(9)).
@@ -3458,7 +3859,7 @@ def virtual_pendulum(model: RobotModel, q: numpy.typing.ArrayLike) -> dict:
         ``arm_mass`` M1 (kg), ``length`` l_d (m), ``angle`` θ_d absolute (rad),
         ``relative_angle`` θ_d − θ0 (rad), ``arm_cog`` relative to the axle ((2,), m).
     """
-def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 2]"]:
+def weighted_pseudo_inverse(jacobian: numpy.typing.ArrayLike, weights: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(3, 2)"]:
     """
     ``J⁺ = W⁻¹ Jᵀ (J W⁻¹ Jᵀ)⁻¹`` (the paper's (33), corrected).
     

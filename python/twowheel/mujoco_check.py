@@ -207,11 +207,21 @@ def run_twowheel(case: Case, params: RobotParams | None = None, mode: str = "rig
                       q=np.asarray(result.q))
 
 
+def _import_mujoco():
+    """MuJoCo, or an ImportError naming the extra that installs it."""
+    try:
+        import mujoco
+    except ImportError as error:
+        raise ImportError("the MuJoCo cross-check needs MuJoCo: pip install 'twowheel[mujoco]' "
+                          "(or pip install mujoco)") from error
+    return mujoco
+
+
 def mujoco_model(params: RobotParams | None = None, floor: FloorProfile | None = None,
                  contact: MujocoContact = MujocoContact(), step: float = 1e-3, integrator: str = "RK4"):
     """The exported model loaded in MuJoCo with ``contact``, ``step`` (s) and ``integrator``
     (a name of ``mujoco.mjtIntegrator`` without its ``mjINT_`` prefix: "RK4", "Euler", ...)."""
-    import mujoco
+    mujoco = _import_mujoco()
 
     params = default_robot() if params is None else params
     model = mujoco.MjModel.from_xml_string(to_mjcf(params, floor))
@@ -240,7 +250,7 @@ def initial_mujoco_state(case: Case, params: RobotParams | None = None) -> tuple
 def run_mujoco(case: Case, params: RobotParams | None = None, contact: MujocoContact = MujocoContact(),
                integrator: str = "RK4") -> Trajectory:
     """``case`` in MuJoCo on the exported model (see :func:`mujoco_model`), a sample per step."""
-    import mujoco
+    mujoco = _import_mujoco()
 
     params = default_robot() if params is None else params
     model = mujoco_model(params, case.floor, contact, case.step, integrator)

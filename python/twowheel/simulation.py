@@ -119,7 +119,15 @@ def realistic_sensors(options: _core.SimulationOptions, seed: int = 0) -> _core.
     """``options`` with the ``realistic`` sensors: ``SensorModel.realistic()`` (17-bit encoders
     on the four motors, rates from their counts, the IMU's biases) and
     ``SensorNoise.realistic(seed)`` (a BMI088-class gyro); docs/controller.md, "Sensors".
-    Returns a copy; ``options`` is not changed."""
+    Returns a copy; ``options`` is not changed.
+
+    Parameters
+    ----------
+    options : SimulationOptions
+        The options to start from.
+    seed : int, optional
+        The sensor noise's seed.
+    """
     if not isinstance(options, _core.SimulationOptions):
         raise TypeError(f"options must be a SimulationOptions, got {type(options).__name__}")
     result = options.replace()

@@ -23,7 +23,7 @@ import time
 
 import twowheel as tw
 
-MODES = ("cpp", "progress", "python_controller", "sweep", "sweep_thread_pool")
+MODES = ("cpp", "progress", "python_controller", "compliant", "sweep", "sweep_thread_pool")
 
 
 def long_scenario() -> tw.Scenario:
@@ -82,6 +82,9 @@ def main(mode: str) -> int:
             tw.simulate(scenario)
         elif mode == "progress":
             tw.simulate(scenario, progress=True)
+        elif mode == "compliant":  # the compliant contact's loop, a loop of its own
+            scenario.options.contact = tw.ContactParams(compliant=True)
+            tw.simulate(scenario)
         elif mode == "python_controller":
             scenario.controller = Delegating()
             tw.simulate(scenario)

@@ -254,3 +254,20 @@ def test_on_the_level_floor_the_true_load_is_the_environments_force():
     result = tw.simulate(tw.paper_scenario())
     assert np.max(np.abs(result.wheel_force)) > 10.0
     np.testing.assert_allclose(result.wheel_load_force, result.wheel_force, atol=1e-8 * np.max(np.abs(result.wheel_force)) + 1e-9)
+
+
+def test_the_compliant_loop_hands_over_the_reference_and_reads_the_sensor_model():
+    # The compliant loop is a loop of its own: it must give (53) the controller's reference (the
+    # paper scenario's obstacle acts, the run completes) and measure through options.sensors
+    # (every measured motor angle a whole count of the realistic 17-bit encoders).
+    scenario = tw.paper_scenario()
+    scenario.options.contact = tw.ContactParams(compliant=True)
+    scenario.options.sensors = tw.SensorModel.realistic()
+    result = tw.simulate(scenario)
+    assert result.outcome == "completed"
+    during = (result.time >= 4.5) & (result.time < 5.0)
+    assert np.max(np.abs(result.wheel_force[during])) > 1.0
+    assert np.all(result.wheel_force[result.time >= 5.0] == 0.0)
+    step = 2 * math.pi / 131072
+    counts = result.measured_q[:, [0, 2, 3, 4]] / step
+    assert np.max(np.abs(counts - np.round(counts))) < 1e-6

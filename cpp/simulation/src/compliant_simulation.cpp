@@ -5,7 +5,9 @@
 
 #include "compliant_simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,8 +49,13 @@ Vector4 compliant_controller_step(Controller& controller, const Measurement& m, 
   return currents;
 }
 
-ContactState contact_state_of(const State& x, const ContactForces& contact, double radius) {
+// The environment's view of the wheel at x, with the controller's published position reference
+// (53) (NaN where it publishes none), held over the sample interval as in the rigid loop.
+ContactState contact_state_of(const State& x, const ContactForces& contact, double radius,
+                              const Vector2& reference) {
   ContactState state;
+  state.reference_position = reference[0];
+  state.reference_velocity = reference[1];
   state.axle_position = Vector2(x[kFreeX], x[kFreeZ]);
   state.axle_velocity = Vector2(x[kN + kFreeX], x[kN + kFreeZ]);
   state.wheel_radius = radius;
@@ -110,7 +117,7 @@ struct HopTracker {
 SimulationLog simulate_compliant(const PlantParams& plant, Controller& controller,
                                  const Environment& environment_parameters,
                                  const SimulationOptions& options, const FloorProfile& floor,
-                                 const ProgressCallback& progress) {
+                                 const ProgressCallback& progress, const InterruptCheck& interrupt) {
   const double ts = controller.sample_time();
   const RobotModel model(plant.robot);
   const CompliantPlant compliant(model, floor, options.contact);
@@ -131,10 +138,18 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   const double radius = plant.robot.wheel_radius;
   const constexpr int motor_row[4] = {kFreeWheel, kFreeBody + 1, kFreeBody + 2, kFreeBody + 3};
 
-  SimulationLog log(samples, controller.signal_names());
+  const std::vector<std::string> signal_names = controller.signal_names();
+  const auto signal_index = [&](const char* name) {
+    const auto found = std::find(signal_names.begin(), signal_names.end(), name);
+    return found == signal_names.end() ? Eigen::Index{-1} : Eigen::Index(found - signal_names.begin());
+  };
+  const Eigen::Index reference_signals[2] = {signal_index(kReferencePositionSignal),
+                                             signal_index(kReferenceVelocitySignal)};
+  Vector2 reference = Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
+  SimulationLog log(samples, signal_names);
   log.sample_time = ts;
   log.plant_step = hc;
-  Sensors sensors(options.noise, options.sensor_faults);
+  Sensors sensors(options.noise, options.sensor_faults, options.sensors, ts);
   const std::unique_ptr<Environment> run_environment = environment_parameters.clone();
   Environment& environment = *run_environment;
   environment.reset();
@@ -149,7 +164,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
       q[motor_row[j]] = plant.actuators[j].joint_torque(currents[j], xs[kN + motor_row[j]]);
     }
     const Vector5 qs = xs.segment<5>(kFreeWheel), dqs = xs.segment<5>(kN + kFreeWheel);
-    const double force = environment.wheel_force(t, qs, dqs, contact_state_of(xs, contact, radius));
+    const double force =
+        environment.wheel_force(t, qs, dqs, contact_state_of(xs, contact, radius, reference));
     if (!std::isfinite(force)) {
       throw SimulationError("environment returned wheel_force = " + format_value(force) +
                             " at t = " + format_value(t) + " s");
@@ -173,13 +189,19 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
 
   HopTracker hops;
   long logged = 0;
+  long steps_unchecked = 0;  // plant steps since the last interrupt check
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.segment<5>(kFreeWheel), dq = x.segment<5>(kN + kFreeWheel);
     ContactForces contact = compliant.contact_forces(x);
-    environment.sample(t, q, dq, contact_state_of(x, contact, radius));
     const Measurement m = sensors.measure(t, q, dq);
     currents = compliant_controller_step(controller, m, k == 0, k, sensors);
+    log.write_signals(k, controller);
+    // The environment samples after the controller, with the reference it just published.
+    for (int i = 0; i < 2; ++i) {
+      if (reference_signals[i] >= 0) reference[i] = log.controller_signals(k, reference_signals[i]);
+    }
+    environment.sample(t, q, dq, contact_state_of(x, contact, radius, reference));
     double force = 0.0;
     Vector7 forces;
     State rate = derivative(t, x, &contact, &force, &forces);
@@ -204,7 +226,6 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     sample.wheel_load_force =
         (model.interactive_torque(kinematics, dq, ddq, kWheel, 0.0) - forces[kFreeWheel]) / radius;
     log.write(k, sample);
-    log.write_signals(k, controller);
     logged = k + 1;
 
     if (std::abs(q[kBody]) > options.fall_angle) {
@@ -229,6 +250,10 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
       const State k3 = derivative(t0 + 0.5 * hc, x + 0.5 * hc * k2, nullptr, nullptr, nullptr);
       const State k4 = derivative(t0 + hc, x + hc * k3, nullptr, nullptr, nullptr);
       x += (hc / 6.0) * (rate + 2.0 * k2 + 2.0 * k3 + k4);
+      if (interrupt && ++steps_unchecked >= kInterruptInterval) {
+        steps_unchecked = 0;
+        interrupt();
+      }
     }
     check_state(x, k, t, ts, hc, radius, deepest);
   }

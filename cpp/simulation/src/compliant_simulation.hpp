@@ -8,6 +8,7 @@ namespace twowheel {
 
 SimulationLog simulate_compliant(const PlantParams& plant, Controller& controller,
                                  const Environment& environment, const SimulationOptions& options,
-                                 const FloorProfile& floor, const ProgressCallback& progress);
+                                 const FloorProfile& floor, const ProgressCallback& progress,
+                                 const InterruptCheck& interrupt);
 
 }  // namespace twowheel

@@ -219,7 +219,8 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   check_run_size(options, ts, samples, substeps,
                  SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
   if (options.contact.compliant) {
-    return simulate_compliant(plant, controller, environment_parameters, options, floor, progress);
+    return simulate_compliant(plant, controller, environment_parameters, options, floor, progress,
+                              interrupt);
   }
   SimulationLog log(samples, std::move(signal_names));
   log.sample_time = ts;
