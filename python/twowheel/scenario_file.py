@@ -430,21 +430,37 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
 def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
     if not isinstance(value, list):
         raise reader.error("floor", "must be an array of tables ([[floor]]), one per feature")
-    floor = _core.FloorProfile()
     for index, feature in enumerate(value):
         if not isinstance(feature, dict):
             line = reader.line_of("floor")
             where = f"{reader.path}, line {line}" if line else str(reader.path)
             raise ScenarioFileError(f"{where}: floor[{index}]: must be a table, got {type(feature).__name__}")
+    features = [dict(feature) for feature in value]
+    try:
+        return _core.FloorProfile(features)  # one build, O(n) in the features
+    except (TypeError, ValueError):
+        pass
+    # Which feature is bad: a profile of the first k features fails exactly when one of them
+    # does (each is checked against those before it only), so bisect for the first failing
+    # prefix: O(n log n) on this error path, instead of a rebuild per feature.
+    good, bad = 0, len(features)
+    while bad - good > 1:
+        middle = (good + bad) // 2
         try:
-            floor = _core.FloorProfile(list(floor.features) + [dict(feature)])
-        except (TypeError, ValueError) as error:
-            message = error.args[0] if error.args else str(error)
-            key = _offending_floor_key(floor, feature)
-            line = _line_in_array_table(reader, "floor", index, key)
-            where = f"{reader.path}, line {line}" if line else str(reader.path)
-            raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
-    return floor
+            _core.FloorProfile(features[:middle])
+            good = middle
+        except (TypeError, ValueError):
+            bad = middle
+    index = bad - 1
+    floor = _core.FloorProfile(features[:index])
+    try:
+        _core.FloorProfile(features[:bad])
+    except (TypeError, ValueError) as error:
+        message = error.args[0] if error.args else str(error)
+    key = _offending_floor_key(floor, features[index])
+    line = _line_in_array_table(reader, "floor", index, key)
+    where = f"{reader.path}, line {line}" if line else str(reader.path)
+    raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
 
 
 def _good_feature(kind: str, start: float) -> dict | None:

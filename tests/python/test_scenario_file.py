@@ -162,3 +162,42 @@ def test_a_bad_floor_feature_is_named_by_its_key_and_line(tmp_path, feature, key
     path.write_text(f"[[floor]]\n{feature}\n")
     with pytest.raises(tw.ScenarioFileError, match=rf"floor.toml, line {line}: {re.escape(key)}: "):
         tw.load_scenario(path)
+
+
+class CountingProfile:
+    """FloorProfile, counting the profiles built and the features they were built from."""
+
+    def __init__(self, monkeypatch):
+        self.builds = self.features = 0
+        real = tw.FloorProfile
+
+        def build(*args):
+            self.builds += 1
+            self.features += len(args[0]) if args else 0
+            return real(*args)
+
+        from twowheel import scenario_file
+
+        monkeypatch.setattr(scenario_file._core, "FloorProfile", build)
+
+
+def test_a_long_floor_is_built_once_and_a_bad_feature_found_by_bisection(tmp_path, monkeypatch):
+    # 2000 steps: one profile of 2000 features (each rebuilt the profile before: 2e6 feature
+    # builds); with the 1501st bad, a bisection of 12 prefix builds finds it, O(n log n).
+    n = 2000
+    good = "".join(f'[[floor]]\nkind = "step"\nstart = {0.5 + 0.01 * i:.2f}\nheight = 0.001\n\n' for i in range(n))
+    path = tmp_path / "long.toml"
+    path.write_text(good)
+    counting = CountingProfile(monkeypatch)
+    assert len(tw.load_scenario(path).floor.features) == n
+    assert (counting.builds, counting.features) == (1, n)
+
+    lines = good.splitlines(keepends=True)
+    bad_line = 5 * 1500 + 4  # floor[1500]'s height (5 lines a feature)
+    lines[bad_line - 1] = "height = -1e9\n"  # deeper than the floor: refused by the profile
+    path.write_text("".join(lines))
+    counting = CountingProfile(monkeypatch)
+    with pytest.raises(tw.ScenarioFileError, match=rf"long.toml, line {bad_line}: floor\[1500\]\.height: "):
+        tw.load_scenario(path)
+    assert counting.builds <= 3 + 2 * 12  # the whole, the bisection, the good prefix and the key's search
+    assert counting.features < 40 * n

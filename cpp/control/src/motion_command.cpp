@@ -66,8 +66,8 @@ double MotionGains::tracking_acceleration(const MotionSample& reference, double 
   require_finite(reference.acceleration, "reference.acceleration");
   require_finite(position, "position");
   require_finite(velocity, "velocity");
-  const double error = std::clamp(reference.position - position, -tracking_error_bound,
-                                  tracking_error_bound);
+  const double error =
+      std::clamp(reference.position - position, -tracking_error_bound, tracking_error_bound);
   const double wanted = reference.acceleration + position_gain * error +
                         velocity_gain * (reference.velocity - velocity);
   return std::clamp(wanted, -max_acceleration, max_acceleration);
@@ -79,8 +79,9 @@ void MotionGains::validate() const {
   require_non_negative(hold_velocity_gain, "motion_gains.hold_velocity_gain");
   require_positive(max_acceleration, "motion_gains.max_acceleration");
   if (!(tracking_error_bound > 0.0)) {  // inf allowed: no bound
-    throw std::invalid_argument("motion_gains.tracking_error_bound must be > 0 m (inf: no bound), got " +
-                                format_value(tracking_error_bound));
+    throw std::invalid_argument(
+        "motion_gains.tracking_error_bound must be > 0 m (inf: no bound), got " +
+        format_value(tracking_error_bound));
   }
 }
 

@@ -33,9 +33,9 @@ struct BalanceGains {
   /// this loop is faster and less damped than designed (docs/errata.md).
   static BalanceGains default_design(double wheel_radius, double body_length, double gravity);
 
-  /// The gains of PaperControllerConfig::robot_design(): for_robot() on Table 6's robot (RobotParams::paper()) at the
-  /// paper scenario's posture (θ1, θ2, θ3) = (0.8, −1.4, 0.6) rad, with ωn and ζ below
-  /// (docs/controller.md). Computed once.
+  /// The gains of PaperControllerConfig::robot_design(): for_robot() on Table 6's robot
+  /// (RobotParams::paper()) at the paper scenario's posture (θ1, θ2, θ3) = (0.8, −1.4, 0.6) rad,
+  /// with ωn and ζ below (docs/controller.md). Computed once.
   static constexpr double kRobotDefaultNaturalFrequency = 9.76;  ///< rad/s
   static constexpr double kRobotDefaultDampingRatio = 1.0;
   static BalanceGains robot_default();

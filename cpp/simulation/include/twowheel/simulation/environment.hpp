@@ -192,8 +192,7 @@ class ReferenceSpringDamperContact : public Environment {
  public:
   /// \param stiffness K_e, N/m (Table 5: 6000) \param damping D_e, N·s/m (Table 5: 600)
   /// \param start_time, end_time s \param surface x_s, m, or SpringDamperContact::kPlaceAtStart
-  ReferenceSpringDamperContact(double stiffness, double damping, double start_time,
-                               double end_time,
+  ReferenceSpringDamperContact(double stiffness, double damping, double start_time, double end_time,
                                double surface = SpringDamperContact::kPlaceAtStart);
 
   /// The paper's force injection (§6A): contact from 4.5 s to 5.0 s, Table 5's K_e and D_e, the
