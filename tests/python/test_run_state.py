@@ -7,12 +7,17 @@ from __future__ import annotations
 
 import copy
 import math
+import sys
 import threading
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import twowheel as tw
+
+sys.path.insert(0, str(Path(__file__).parent))
+import interrupt_child  # noqa: E402
 
 
 def short_paper(duration: float = 5.2) -> tw.Scenario:
@@ -272,27 +277,8 @@ def test_an_environment_without_wheel_force_is_a_type_error_naming_it():
         tw.simulate(short_paper(0.1).replace(environment=Forgetful()))
 
 
-class HoldsPaperController(tw.Controller):
-    """A Python controller that delegates to a PaperController it holds (its run state)."""
-
-    def __init__(self):
-        super().__init__()
-        self.inner = tw.PaperController(tw.paper_scenario().controller)
-
-    def sample_time(self):
-        return self.inner.sample_time()
-
-    def reset(self, measurement):
-        self.inner.reset(measurement)
-
-    def update(self, measurement):
-        return self.inner.update(measurement)
-
-    def signal_names(self):  # the paper scenario's obstacle, (53), reads the wheel's reference
-        return self.inner.signal_names()
-
-    def signals(self):
-        return self.inner.signals()
+# A Python controller that delegates to a PaperController it holds (its run state).
+HoldsPaperController = interrupt_child.Delegating
 
 
 def test_a_python_controller_holding_a_paper_controller_is_copied_per_run_with_it():

@@ -19,6 +19,19 @@ void require_window(double start_time, double end_time) {
   }
 }
 
+// The arguments both spring-damper contacts take: (52)'s K_e, D_e ≥ 0, the window, and a
+// surface that is a position or NaN (placed when the window opens).
+void require_contact_arguments(double stiffness, double damping, double start_time,
+                               double end_time, double surface) {
+  require_non_negative(stiffness, "stiffness");
+  require_non_negative(damping, "damping");
+  require_window(start_time, end_time);
+  if (std::isinf(surface)) {
+    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
+                                format_value(surface));
+  }
+}
+
 // (52) as corrected (SpringDamperContact's docs): F (N) for penetration p (m) at rate ṗ (m/s).
 double spring_damper_force(double stiffness, double damping, double penetration, double rate) {
   if (penetration <= 0.0) return 0.0;
@@ -60,13 +73,7 @@ SpringDamperContact::SpringDamperContact(double stiffness, double damping, doubl
       end_time_(end_time),
       surface_(surface),
       placed_(surface) {
-  require_non_negative(stiffness, "stiffness");
-  require_non_negative(damping, "damping");
-  require_window(start_time, end_time);
-  if (std::isinf(surface)) {
-    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
-                                format_value(surface));
-  }
+  require_contact_arguments(stiffness, damping, start_time, end_time, surface);
 }
 
 SpringDamperContact SpringDamperContact::paper_injection() {
@@ -106,13 +113,7 @@ ReferenceSpringDamperContact::ReferenceSpringDamperContact(double stiffness, dou
       end_time_(end_time),
       surface_(surface),
       placed_(surface) {
-  require_non_negative(stiffness, "stiffness");
-  require_non_negative(damping, "damping");
-  require_window(start_time, end_time);
-  if (std::isinf(surface)) {
-    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
-                                format_value(surface));
-  }
+  require_contact_arguments(stiffness, damping, start_time, end_time, surface);
 }
 
 ReferenceSpringDamperContact ReferenceSpringDamperContact::paper_injection() {
