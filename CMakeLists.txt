@@ -73,7 +73,9 @@ endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests/cpp)
-  if(TWOWHEEL_INSTALL)
+  # Not under the sanitizers: the consumer, a user's own build, is not instrumented, and an
+  # instrumented library would not link into it.
+  if(TWOWHEEL_INSTALL AND NOT TWOWHEEL_SANITIZE)
     # Installs this build into a fresh prefix, then builds and runs tests/cpp/consumer against it
     # with find_package(twowheel): the C++ package as a user gets it.
     if(DEFINED Python3_EXECUTABLE)

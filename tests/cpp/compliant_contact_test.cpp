@@ -244,7 +244,8 @@ TEST(CompliantPlant, ASpunWheelSlipsOnALowFrictionFloorAndRollsOnAHighOne) {
   for (double mu : {0.05, 1.0}) {
     ContactParams p;
     p.friction_coefficient = mu;
-    const CompliantPlant plant(model, FloorProfile(), p);
+    const FloorProfile level;  // the plant holds it by reference
+    const CompliantPlant plant(model, level, p);
     State x = plant.initial_state(q, dq);
     for (int i = 0; i < 500; ++i) x = rk4(plant, x, 1e-4, applied);
     const double speed = x[kFreeCoordinates + kFreeX];

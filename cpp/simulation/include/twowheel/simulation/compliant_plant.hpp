@@ -16,7 +16,10 @@ class CompliantPlant {
   using State = Eigen::Matrix<double, 2 * kFreeCoordinates, 1>;  ///< (14,) s then ṡ
 
   /// std::invalid_argument naming the field for bad contact parameters.
+  /// `model` and `floor` are held by reference: they must outlive the plant.
   CompliantPlant(const RobotModel& model, const FloorProfile& floor, const ContactParams& params);
+  CompliantPlant(const RobotModel&, FloorProfile&&, const ContactParams&) = delete;
+  CompliantPlant(RobotModel&&, const FloorProfile&, const ContactParams&) = delete;
 
   /// The state of the rigid model's (q, q̇) on this floor: x = R (θw + θ0), the axle at rest on
   /// the floor under it pressed in by the static deflection m g / k, ẋ = R (θ̇w + θ̇0), ż = 0.
