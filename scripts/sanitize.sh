@@ -60,11 +60,16 @@ stdcxx_lib="$(g++ -print-file-name=libstdc++.so)"
 [ -f "$asan_lib" ] || { echo "sanitize.sh: no libasan.so from g++ ($asan_lib)" >&2; exit 1; }
 asan_lib="$asan_lib:$stdcxx_lib"
 # The stub test compares the stub with the installed module and pybind11-stubgen; the
-# Pinocchio cross-check loads another big uninstrumented C++ library: both are covered by the
-# normal run.
+# Pinocchio and MuJoCo cross-checks (and the export's) load other big uninstrumented C++
+# libraries; the interrupt tests time runs of minutes in subprocesses, and the docs and
+# packaging tests build the site's examples and the sdist: all are covered by the normal run.
 LD_PRELOAD="$asan_lib" PYTHONPATH="$stage" TWOWHEEL_SANITIZED=1 PATH="$(dirname "$python"):$PATH" \
   "$python" -m pytest tests/python -q -p no:cacheprovider -m "not slow" \
-  --ignore tests/python/test_stub.py --ignore tests/python/test_pinocchio_crosscheck.py
+  --ignore tests/python/test_stub.py --ignore tests/python/test_pinocchio_crosscheck.py \
+  --ignore tests/python/test_free_plane_pinocchio.py --ignore tests/python/test_export.py \
+  --ignore tests/python/test_mujoco_check.py --ignore tests/python/test_interrupt.py \
+  --ignore tests/python/test_docs.py --ignore tests/python/test_packaging.py \
+  --ignore tests/python/test_packaging_typing.py
 LD_PRELOAD="$asan_lib" PYTHONPATH="$stage" "$python" -c \
   "import twowheel, sys; f = twowheel._core.__file__; print('sanitized extension:', f); sys.exit(0 if f.startswith('$stage') else 1)"
 
