@@ -81,7 +81,7 @@ Parameters
 ----------
 )doc" TWOWHEEL_GEOMETRY_DOC)
       .def_static("robot_default", &BalanceGains::robot_default, R"doc(
-The gains of ``PaperControllerConfig.robot_design()``: ``for_robot`` on Table 6's robot at the paper scenario's arm
+The default gains (``PaperControllerConfig()``, ``robot_design()``): ``for_robot`` on Table 6's robot at the paper scenario's arm
 posture (0.8, -1.4, 0.6) rad with ωn = 9.76 rad/s, ζ = 1, the body equation with the wheel
 motor's reaction (docs/errata.md).
 )doc")
@@ -467,12 +467,13 @@ The outer loop from the trajectory error to the COG lean.
       .finish();
   motion_gains.cls()
       .def_static("cart_model_default", &MotionGains::cart_model_default, R"doc(
-The defaults (as before issue 15), tuned with ``BalanceGains.default_design()``: k_x = 3,
-k_v = 4, k_hold = 0.1, 1 m/s², no error bound.
+The defaults before issue 15 (``PaperControllerConfig.cart_model_design()``), tuned with
+``BalanceGains.default_design()`` and the cart model's lean: k_x = 3, k_v = 4, k_hold = 0.1,
+1 m/s², no error bound.
 )doc")
       .def_static("robot_design", &MotionGains::robot_design, R"doc(
-The gains of ``PaperControllerConfig.robot_design()``: k_x = 1, k_v = 2, k_hold = 0.03,
-1 m/s², error bound 0.3 m.
+The defaults (``MotionGains()``, ``PaperControllerConfig.robot_design()``): k_x = 1, k_v = 2,
+k_hold = 0.03, 0.3 m/s² (with the true lean, 1 m/s² asks for 0.39 rad), error bound 0.3 m.
 )doc");
 
   py::class_<MotionReference>(m, "MotionReference", R"doc(

@@ -24,6 +24,18 @@ std::string float_text(double value) {
   return py::repr(py::float_(value));
 }
 
+// The repr both spring-damper obstacles share: `name(stiffness=..., ..., surface=...)`.
+std::string obstacle_repr(const char* name, const SpringDamperObstacle& e) {
+  return std::string(name) + "(stiffness=" + float_text(e.stiffness()) +
+         ", damping=" + float_text(e.damping()) + ", start_time=" + float_text(e.start_time()) +
+         ", end_time=" + float_text(e.end_time()) + ", surface=" + float_text(e.surface()) + ")";
+}
+
+// The pickled state both share: their constructor's arguments.
+py::tuple obstacle_state(const SpringDamperObstacle& e) {
+  return py::make_tuple(e.stiffness(), e.damping(), e.start_time(), e.end_time(), e.surface());
+}
+
 std::string type_name(py::handle object) {
   return py::str(py::type::handle_of(object).attr("__name__"));
 }
@@ -258,7 +270,41 @@ end_time : float, optional
                                       t[2].cast<double>());
           }));
 
-  py::classh<SpringDamperContact, Environment>(m, "SpringDamperContact", R"doc(
+  py::classh<SpringDamperObstacle, Environment>(m, "SpringDamperObstacle", R"doc(
+The spring-damper law (52) and the window the paper's obstacle has in both readings of (53),
+the base of :class:`SpringDamperContact` (the penetration measured from the wheel) and
+:class:`ReferenceSpringDamperContact` (from the controller's reference): with p (m) the
+penetration of the surface and ṗ (m/s) its rate, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
+``p > 0``, clipped to push only (N, +X); the contact exists over the sample intervals that start
+in ``[start_time, end_time)``, the surface placed, unless given, when the window opens. Not
+constructed itself.
+)doc")
+      .def("law", &SpringDamperObstacle::law, py::arg("penetration"), py::arg("rate"), R"doc(
+(52): the force for a penetration and its rate.
+
+Parameters
+----------
+penetration : float
+    p, m (≤ 0: apart).
+rate : float
+    ṗ, m/s.
+
+Returns
+-------
+float
+    N, +X (≤ 0: it pushes, never pulls).
+)doc")
+      .def_property_readonly("stiffness", &SpringDamperObstacle::stiffness, "K_e, N/m.")
+      .def_property_readonly("damping", &SpringDamperObstacle::damping, "D_e, N·s/m.")
+      .def_property_readonly("start_time", &SpringDamperObstacle::start_time, "s.")
+      .def_property_readonly("end_time", &SpringDamperObstacle::end_time, "s.")
+      .def_property_readonly("surface", &SpringDamperObstacle::surface,
+                             "Surface position as configured, m (NaN: placed at start_time).")
+      .def_property_readonly("placed_surface", &SpringDamperObstacle::placed_surface,
+                             "The surface this instance's own sample() calls placed, m (NaN "
+                             "until placed; a simulation places it in its copy, never here).");
+
+  py::classh<SpringDamperContact, SpringDamperObstacle>(m, "SpringDamperContact", R"doc(
 Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
 the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
 printed, and the paper scenario's); the wheel rebounds off it. While the wheel's
@@ -317,27 +363,10 @@ Parameters
 radius : float, optional
     Deprecated and ignored (DeprecationWarning): the plant's wheel radius is used.
 )doc")
-      .def_property_readonly("stiffness", &SpringDamperContact::stiffness, "N/m.")
-      .def_property_readonly("damping", &SpringDamperContact::damping, "N·s/m.")
-      .def_property_readonly("start_time", &SpringDamperContact::start_time, "s.")
-      .def_property_readonly("end_time", &SpringDamperContact::end_time, "s.")
-      .def_property_readonly("surface", &SpringDamperContact::surface,
-                             "Surface position as configured, m (NaN: placed at start_time).")
-      .def_property_readonly("placed_surface", &SpringDamperContact::placed_surface,
-                             "The surface this instance's own sample() calls placed, m (NaN "
-                             "until placed; a simulation places it in its copy, never here).")
       .def("__repr__",
-           [](const SpringDamperContact& e) {
-             return "SpringDamperContact(stiffness=" + float_text(e.stiffness()) +
-                    ", damping=" + float_text(e.damping()) + ", start_time=" +
-                    float_text(e.start_time()) + ", end_time=" + float_text(e.end_time()) +
-                    ", surface=" + float_text(e.surface()) + ")";
-           })
+           [](const SpringDamperContact& e) { return obstacle_repr("SpringDamperContact", e); })
       .def(py::pickle(
-          [](const SpringDamperContact& e) {
-            return py::make_tuple(e.stiffness(), e.damping(), e.start_time(), e.end_time(),
-                                  e.surface());
-          },
+          [](const SpringDamperContact& e) { return obstacle_state(e); },
           [](const py::tuple& t) {
             // A 6-tuple is the older pickle with the radius third: it is dropped.
             const std::size_t shift = t.size() == 6 ? 1 : 0;
@@ -350,7 +379,7 @@ radius : float, optional
                                        t[4 + shift].cast<double>());
           }));
 
-  py::classh<ReferenceSpringDamperContact, Environment>(m, "ReferenceSpringDamperContact", R"doc(
+  py::classh<ReferenceSpringDamperContact, SpringDamperObstacle>(m, "ReferenceSpringDamperContact", R"doc(
 The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
 controller's position reference x^ref (``contact.reference_position``: the controller's signal
 ``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
@@ -406,27 +435,10 @@ Returns
 float
     N, +X (≤ 0: it pushes, never pulls).
 )doc")
-      .def_property_readonly("stiffness", &ReferenceSpringDamperContact::stiffness, "N/m.")
-      .def_property_readonly("damping", &ReferenceSpringDamperContact::damping, "N·s/m.")
-      .def_property_readonly("start_time", &ReferenceSpringDamperContact::start_time, "s.")
-      .def_property_readonly("end_time", &ReferenceSpringDamperContact::end_time, "s.")
-      .def_property_readonly("surface", &ReferenceSpringDamperContact::surface,
-                             "Surface position as configured, m (NaN: placed at start_time).")
-      .def_property_readonly("placed_surface", &ReferenceSpringDamperContact::placed_surface,
-                             "The surface this instance's own sample() calls placed, m (NaN "
-                             "until placed; a simulation places it in its copy, never here).")
       .def("__repr__",
-           [](const ReferenceSpringDamperContact& e) {
-             return "ReferenceSpringDamperContact(stiffness=" + float_text(e.stiffness()) +
-                    ", damping=" + float_text(e.damping()) + ", start_time=" +
-                    float_text(e.start_time()) + ", end_time=" + float_text(e.end_time()) +
-                    ", surface=" + float_text(e.surface()) + ")";
-           })
+           [](const ReferenceSpringDamperContact& e) { return obstacle_repr("ReferenceSpringDamperContact", e); })
       .def(py::pickle(
-          [](const ReferenceSpringDamperContact& e) {
-            return py::make_tuple(e.stiffness(), e.damping(), e.start_time(), e.end_time(),
-                                  e.surface());
-          },
+          [](const ReferenceSpringDamperContact& e) { return obstacle_state(e); },
           [](const py::tuple& t) {
             if (t.size() != 5) {
               throw py::value_error("ReferenceSpringDamperContact state must have 5 items, got " +

@@ -188,11 +188,40 @@ gives a value and the documented choices elsewhere (docs/controller.md).
       .doc("wheel_reaction_lean",
            "The lean for an acceleration with the wheel motor's reaction on the body "
            "(M10·a/R = g·Σm·x_COG); False: the cart model's atan(a·z/(g·l0)) (before issue 15).")
+      .doc("obstacle_reference",
+           "What the controller publishes as (53)'s x^ref (signals wheel_reference_position, "
+           "wheel_reference_velocity): 'acceleration' (ẍ^ref of (25) integrated twice, the "
+           "default), 'motion' (the motion profile's reference) or 'compliance' (x_cmd − x_e).")
+      .custom(
+          "obstacle_reference",
+          [](const PaperControllerConfig& self) {
+            return py::object(py::str(to_string(self.obstacle_reference)));
+          },
+          [](PaperControllerConfig& self, py::handle value) {
+            if (!py::isinstance<py::str>(value)) {
+              throw py::type_error(
+                  "obstacle_reference must be a str, 'acceleration', 'motion' or 'compliance', "
+                  "got " +
+                  std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+            }
+            self.obstacle_reference =
+                obstacle_reference_from_string(value.cast<std::string>(), "obstacle_reference");
+          })
       .finish();
   config.cls().def_static("robot_design", &PaperControllerConfig::robot_design, R"doc(
-The controller designed on the corrected model for a real robot (issue 15, docs/controller.md):
-``BalanceGains.robot_default()``, pseudo-differentiation at 100 rad/s, the lean with the wheel's
-reaction and ``MotionGains.robot_design()`` (the waiting reference). Set ``model`` to the plant's.
+The controller designed on the corrected model for a real robot (issue 15, docs/controller.md),
+the defaults since issue 15: ``BalanceGains.robot_default()``, pseudo-differentiation at
+100 rad/s, the lean with the wheel's reaction and ``MotionGains.robot_design()`` (the waiting
+reference). Set ``model`` to the plant's.
+)doc");
+  config.cls().def_static("cart_model_design", &PaperControllerConfig::cart_model_design, R"doc(
+The defaults before issue 15, everything designed on the cart model (13), which does not hold
+for this robot (docs/errata.md): ``BalanceGains.default_design()`` (Kpd = 108.6, Kvd = 12.2), raw
+backward differences, the cart model's lean, ``MotionGains.cart_model_default()`` (no waiting).
+)doc");
+  config.cls().def_static("paper_printed", &PaperControllerConfig::paper_printed, R"doc(
+``cart_model_design()`` with Table 7's printed balance gains (``BalanceGains.paper_printed()``,
+Kpd = 10.5, Kvd = 27.2), which cannot balance the corrected model: the paper's values by name.
 )doc");
   config.cls().def("validate", &PaperControllerConfig::validate,
                    "Raise ValueError naming the first invalid field.");

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'SpringDamperObstacle', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -1684,7 +1684,7 @@ class BalanceGains:
     @staticmethod
     def robot_default() -> BalanceGains:
         """
-        The gains of ``PaperControllerConfig.robot_design()``: ``for_robot`` on Table 6's robot at the paper scenario's arm
+        The default gains (``PaperControllerConfig()``, ``robot_design()``): ``for_robot`` on Table 6's robot at the paper scenario's arm
         posture (0.8, -1.4, 0.6) rad with ωn = 9.76 rad/s, ζ = 1, the body equation with the wheel
         motor's reaction (docs/errata.md).
         """
@@ -2336,14 +2336,15 @@ class MotionGains:
     @staticmethod
     def cart_model_default() -> MotionGains:
         """
-        The defaults (as before issue 15), tuned with ``BalanceGains.default_design()``: k_x = 3,
-        k_v = 4, k_hold = 0.1, 1 m/s², no error bound.
+        The defaults before issue 15 (``PaperControllerConfig.cart_model_design()``), tuned with
+        ``BalanceGains.default_design()`` and the cart model's lean: k_x = 3, k_v = 4, k_hold = 0.1,
+        1 m/s², no error bound.
         """
     @staticmethod
     def robot_design() -> MotionGains:
         """
-        The gains of ``PaperControllerConfig.robot_design()``: k_x = 1, k_v = 2, k_hold = 0.03,
-        1 m/s², error bound 0.3 m.
+        The defaults (``MotionGains()``, ``PaperControllerConfig.robot_design()``): k_x = 1, k_v = 2,
+        k_hold = 0.03, 0.3 m/s² (with the true lean, 1 m/s² asks for 0.39 rad), error bound 0.3 m.
         """
     def __copy__(self) -> MotionGains:
         ...
@@ -2641,7 +2642,65 @@ class ConstantWheelForce(Environment):
         """
         s.
         """
-class SpringDamperContact(Environment):
+class SpringDamperObstacle(Environment):
+    """
+    The spring-damper law (52) and the window the paper's obstacle has in both readings of (53),
+    the base of :class:`SpringDamperContact` (the penetration measured from the wheel) and
+    :class:`ReferenceSpringDamperContact` (from the controller's reference): with p (m) the
+    penetration of the surface and ṗ (m/s) its rate, ``F = −(K_e p + D_e·min(1, p/1 mm)·ṗ)`` while
+    ``p > 0``, clipped to push only (N, +X); the contact exists over the sample intervals that start
+    in ``[start_time, end_time)``, the surface placed, unless given, when the window opens. Not
+    constructed itself.
+    """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def law(self, penetration: typing.SupportsFloat | typing.SupportsIndex, rate: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        (52): the force for a penetration and its rate.
+        
+        Parameters
+        ----------
+        penetration : float
+            p, m (≤ 0: apart).
+        rate : float
+            ṗ, m/s.
+        
+        Returns
+        -------
+        float
+            N, +X (≤ 0: it pushes, never pulls).
+        """
+    @property
+    def damping(self) -> float:
+        """
+        D_e, N·s/m.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def placed_surface(self) -> float:
+        """
+        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        s.
+        """
+    @property
+    def stiffness(self) -> float:
+        """
+        K_e, N/m.
+        """
+    @property
+    def surface(self) -> float:
+        """
+        Surface position as configured, m (NaN: placed at start_time).
+        """
+class SpringDamperContact(SpringDamperObstacle):
     """
     Spring-damper obstacle (52) acting on the wheel's actual position (errata 9), a physical wall:
     the named variant of the paper's obstacle (:class:`ReferenceSpringDamperContact` is (53) as
@@ -2678,7 +2737,7 @@ class SpringDamperContact(Environment):
         radius : float, optional
             Deprecated and ignored (DeprecationWarning): the plant's wheel radius is used.
         """
-    def __getstate__(self) -> tuple[float, float, float, float, float]:
+    def __getstate__(self) -> tuple:
         ...
     @typing.overload
     def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
@@ -2692,37 +2751,7 @@ class SpringDamperContact(Environment):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    @property
-    def damping(self) -> float:
-        """
-        N·s/m.
-        """
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def placed_surface(self) -> float:
-        """
-        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def stiffness(self) -> float:
-        """
-        N/m.
-        """
-    @property
-    def surface(self) -> float:
-        """
-        Surface position as configured, m (NaN: placed at start_time).
-        """
-class ReferenceSpringDamperContact(Environment):
+class ReferenceSpringDamperContact(SpringDamperObstacle):
     """
     The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
     controller's position reference x^ref (``contact.reference_position``: the controller's signal
@@ -2758,7 +2787,7 @@ class ReferenceSpringDamperContact(Environment):
         The paper's force injection (§6A): Table 5's obstacle, contact from 4.5 s to 5.0 s, the surface
         where the reference's front is at 4.5 s.
         """
-    def __getstate__(self) -> tuple[float, float, float, float, float]:
+    def __getstate__(self) -> tuple:
         ...
     def __init__(self, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, *, start_time: typing.SupportsFloat | typing.SupportsIndex, end_time: typing.SupportsFloat | typing.SupportsIndex, surface: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
         ...
@@ -2787,36 +2816,6 @@ class ReferenceSpringDamperContact(Environment):
         -------
         float
             N, +X (≤ 0: it pushes, never pulls).
-        """
-    @property
-    def damping(self) -> float:
-        """
-        N·s/m.
-        """
-    @property
-    def end_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def placed_surface(self) -> float:
-        """
-        The surface this instance's own sample() calls placed, m (NaN until placed; a simulation places it in its copy, never here).
-        """
-    @property
-    def start_time(self) -> float:
-        """
-        s.
-        """
-    @property
-    def stiffness(self) -> float:
-        """
-        N/m.
-        """
-    @property
-    def surface(self) -> float:
-        """
-        Surface position as configured, m (NaN: placed at start_time).
         """
 class Measurement:
     """
@@ -2848,13 +2847,27 @@ class PaperControllerConfig:
     gives a value and the documented choices elsewhere (docs/controller.md).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('sample_time', 'model', 'balance', 'wheel', 'compliance', 'arm', 'motion', 'motion_gains', 'dob_gain', 'rtob_gain', 'nominal_inertias', 'nominal_torque_constants', 'current_limits', 'disturbance_compensation', 'rtob_friction', 'rtob_interactive_torque', 'pendulum_interaction', 'arm_cog_control', 'pseudo_differentiation', 'differentiator_cutoff', 'wheel_reaction_lean')
+    _fields: typing.ClassVar[tuple] = ('sample_time', 'model', 'balance', 'wheel', 'compliance', 'arm', 'motion', 'motion_gains', 'dob_gain', 'rtob_gain', 'nominal_inertias', 'nominal_torque_constants', 'current_limits', 'disturbance_compensation', 'rtob_friction', 'rtob_interactive_torque', 'pendulum_interaction', 'arm_cog_control', 'pseudo_differentiation', 'differentiator_cutoff', 'wheel_reaction_lean', 'obstacle_reference')
+    @staticmethod
+    def cart_model_design() -> PaperControllerConfig:
+        """
+        The defaults before issue 15, everything designed on the cart model (13), which does not hold
+        for this robot (docs/errata.md): ``BalanceGains.default_design()`` (Kpd = 108.6, Kvd = 12.2), raw
+        backward differences, the cart model's lean, ``MotionGains.cart_model_default()`` (no waiting).
+        """
+    @staticmethod
+    def paper_printed() -> PaperControllerConfig:
+        """
+        ``cart_model_design()`` with Table 7's printed balance gains (``BalanceGains.paper_printed()``,
+        Kpd = 10.5, Kvd = 27.2), which cannot balance the corrected model: the paper's values by name.
+        """
     @staticmethod
     def robot_design() -> PaperControllerConfig:
         """
-        The controller designed on the corrected model for a real robot (issue 15, docs/controller.md):
-        ``BalanceGains.robot_default()``, pseudo-differentiation at 100 rad/s, the lean with the wheel's
-        reaction and ``MotionGains.robot_design()`` (the waiting reference). Set ``model`` to the plant's.
+        The controller designed on the corrected model for a real robot (issue 15, docs/controller.md),
+        the defaults since issue 15: ``BalanceGains.robot_default()``, pseudo-differentiation at
+        100 rad/s, the lean with the wheel's reaction and ``MotionGains.robot_design()`` (the waiting
+        reference). Set ``model`` to the plant's.
         """
     def __copy__(self) -> PaperControllerConfig:
         ...
@@ -2866,7 +2879,7 @@ class PaperControllerConfig:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of sample_time, model, balance, wheel, compliance, arm, motion, motion_gains, dob_gain, rtob_gain, nominal_inertias, nominal_torque_constants, current_limits, disturbance_compensation, rtob_friction, rtob_interactive_torque, pendulum_interaction, arm_cog_control, pseudo_differentiation, differentiator_cutoff, wheel_reaction_lean.
+        Keyword arguments: any of sample_time, model, balance, wheel, compliance, arm, motion, motion_gains, dob_gain, rtob_gain, nominal_inertias, nominal_torque_constants, current_limits, disturbance_compensation, rtob_friction, rtob_interactive_torque, pendulum_interaction, arm_cog_control, pseudo_differentiation, differentiator_cutoff, wheel_reaction_lean, obstacle_reference.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2993,6 +3006,14 @@ class PaperControllerConfig:
         """
     @nominal_torque_constants.setter
     def nominal_torque_constants(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def obstacle_reference(self) -> typing.Any:
+        """
+        What the controller publishes as (53)'s x^ref (signals wheel_reference_position, wheel_reference_velocity): 'acceleration' (ẍ^ref of (25) integrated twice, the default), 'motion' (the motion profile's reference) or 'compliance' (x_cmd − x_e).
+        """
+    @obstacle_reference.setter
+    def obstacle_reference(self, arg0: typing.Any) -> None:
         ...
     @property
     def pendulum_interaction(self) -> typing.Any:

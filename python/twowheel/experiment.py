@@ -25,10 +25,17 @@ SENSORS = ("ideal", "realistic")
 ``"realistic"``: a real robot's sensors (``realistic_sensors``: 17-bit encoders, a MEMS gyro's
 noise and bias)."""
 
-DESIGNS = ("paper", "robot")
-"""``"paper"``: the default controller (``PaperControllerConfig()``); ``"robot"``: the one
-designed on the corrected model for a real robot, ``PaperControllerConfig.robot_design()``
-(docs/controller.md)."""
+DESIGNS = ("default", "robot", "cart_model")
+"""``"default"``: the default controller (``PaperControllerConfig()``), since issue 15 the one
+designed on the corrected model; ``"robot"``: that design by name,
+``PaperControllerConfig.robot_design()``; ``"cart_model"``: the defaults before issue 15,
+``PaperControllerConfig.cart_model_design()`` (docs/controller.md)."""
+
+_DESIGN_CONFIGS = {
+    "default": PaperControllerConfig,
+    "robot": PaperControllerConfig.robot_design,
+    "cart_model": PaperControllerConfig.cart_model_design,
+}
 
 
 def carpet_floor(height: float = 0.01, carpets: Sequence[tuple[float, float]] = ((0.5, 0.4), (1.3, 0.4))) -> FloorProfile:
@@ -54,7 +61,7 @@ def crossing_scenario(
     contact: ContactParams | None = None,
     sensors: str = "ideal",
     seed: int = 0,
-    design: str = "paper",
+    design: str = "default",
 ) -> Scenario:
     """The paper's robot and gains balancing, then driving at ``speed`` (m/s) from
     ``start_time`` (s) across ``floor`` (two 1 cm carpets by default). ``duration`` (s) defaults
@@ -74,7 +81,8 @@ def crossing_scenario(
     seed : int, optional
         The sensor noise's seed.
     design : str, optional
-        One of :data:`DESIGNS`: the paper's controller or ``robot_design()``.
+        One of :data:`DESIGNS`: the default controller, ``robot_design()`` or
+        ``cart_model_design()``.
     """
     if contact is not None and not isinstance(contact, ContactParams):
         raise TypeError(f"contact must be a ContactParams, got {type(contact).__name__}")
@@ -91,10 +99,9 @@ def crossing_scenario(
     scenario.name = f"{controller} over the floor"
     scenario.environment = FreeFloor()
     scenario.floor = floor
-    if design == "robot":
-        robot_config = PaperControllerConfig.robot_design()
-        robot_config.model = scenario.plant.robot
-        scenario.controller = robot_config
+    design_config = _DESIGN_CONFIGS[design]()
+    design_config.model = scenario.plant.robot
+    scenario.controller = design_config
     config = scenario.controller
     config.compliance = ComplianceParams.paper_experiment() if controller == "compliant" else ComplianceParams.off()
     motion = config.motion

@@ -12,10 +12,11 @@ file only lists what differs from the paper's scenario::
     current_limit = 25.0
     friction = { coulomb = 0.96, viscous = 13.6 }   # or coulomb_pos, viscous_neg, ...
 
-    [controller]                  # PaperControllerConfig
-    dob_gain = 30.0
-    [controller.balance]          # kpd/kvd, natural_frequency/damping_ratio, or
-    preset = "default"            #   preset = "default" | "paper_printed" | "paper_response"
+    [controller]                  # PaperControllerConfig; preset = "default" | "robot_design"
+    dob_gain = 30.0               #   | "cart_model_design" | "paper_printed" first sets the whole
+                                  #   controller (docs/controller.md), the keys then change it
+    [controller.balance]          # kpd/kvd, natural_frequency/damping_ratio, or preset =
+    preset = "default"            #   "default" | "cart_model" | "paper_printed" | "paper_response"
     [controller.compliance]       # preset = "paper_simulation" | "paper_experiment" | "off",
     preset = "off"                #   natural_frequency/damping_ratio/compliance, or the fields
     [controller.motion]           # MotionProfile
@@ -301,6 +302,20 @@ def _load_controller(reader: _Reader, data: dict, config: _core.PaperControllerC
     if "controller" not in data:
         return
     values = dict(reader.table(data["controller"], "controller"))
+    if "preset" in values:
+        designs = {
+            "default": _core.PaperControllerConfig,
+            "robot_design": _core.PaperControllerConfig.robot_design,
+            "cart_model_design": _core.PaperControllerConfig.cart_model_design,
+            "paper_printed": _core.PaperControllerConfig.paper_printed,
+        }
+        name = values.pop("preset")
+        if not isinstance(name, str) or name not in designs:
+            raise reader.error("controller.preset", f"must be one of {sorted(designs)}, got {name!r}")
+        design = designs[name]()
+        for field in _core.PaperControllerConfig._fields:
+            if field != "model":
+                setattr(config, field, getattr(design, field))
     special = {key: reader.table(values.pop(key), f"controller.{key}")
                for key in ("balance", "compliance", "rtob_friction") if key in values}
     reader.assign(config, values, "controller")  # the model before the balance, which reads it
@@ -311,7 +326,8 @@ def _load_controller(reader: _Reader, data: dict, config: _core.PaperControllerC
             special["balance"],
             "controller.balance",
             {
-                "default": _core.BalanceGains.default_design,
+                "default": _core.BalanceGains.robot_default,
+                "cart_model": _core.BalanceGains.default_design,
                 "paper_printed": _core.BalanceGains.paper_printed,
                 "paper_response": _core.BalanceGains.paper_response,
             },

@@ -72,7 +72,13 @@ struct ObserverRun {
 
 ObserverRun run_with_drag(bool interactive, bool friction) {
   ClosedLoopRun run;
-  run.config.motion.start_time = 1.0;  // cruising at 0.1 m/s, so friction matters
+  // The design before issue 15, which cruises at 0.1 m/s against the drag, so friction
+  // matters. The default's waiting reference (error clamped at b = 0.3 m, k_x b = 0.3 m/s²)
+  // asks at most for about the lean the 10 N takes, and it creeps at 0.015 m/s over 8–10 s,
+  // where friction is a fraction of the drag (docs/controller.md, "Motion").
+  run.config = PaperControllerConfig::cart_model_design();
+  run.config.model = run.plant.robot;
+  run.config.motion.start_time = 1.0;
   run.config.rtob_interactive_torque = interactive;
   if (!friction) run.config.rtob_friction = JointFriction{};
   run.options.duration = 10.0;
@@ -178,8 +184,14 @@ TEST(ClosedLoop, SurvivesThePaperForceInjection) {
   EXPECT_LT(peak_force, -10.0) << "the wheel never pressed on the obstacle";
 }
 
-TEST(ClosedLoop, ThePassiveAngleReturnsToItsValueBeforeContact) {
+// A claim of the design before issue 15, which is cruising steadily when it meets the wall; the
+// default is still in the start's slow transient then (θ0 = 1.1e-3 rad) and is held to its
+// cruise value instead (test_controller_realism.py,
+// test_after_the_contact_the_body_returns_to_its_cruise_within_five_seconds).
+TEST(ClosedLoop, TheCartModelDesignsPassiveAngleReturnsToItsValueBeforeContact) {
   ClosedLoopRun run;
+  run.config = PaperControllerConfig::cart_model_design();
+  run.config.model = run.plant.robot;
   run.options.duration = 15.0;
   SpringDamperContact contact = SpringDamperContact::paper_injection();
   const SimulationLog log = run(contact);

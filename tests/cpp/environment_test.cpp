@@ -90,7 +90,12 @@ struct PaperRun {
 
 TEST(Simulator, GivesTheEnvironmentTheFloorContactsAxleOnAProfile) {
   PaperRun run;
-  run.options.duration = 6.0;  // drives forward at 0.1 m/s from 2 s onto the ramp
+  // The design before issue 15 drives forward at 0.1 m/s from 2 s onto the ramp; the default's
+  // waiting reference climbs a 5 % ramp only slowly (1.0 mm by 6 s: its push while waiting is
+  // k_x b = 0.3 m/s²), and this test needs the axle off the level floor.
+  run.config = PaperControllerConfig::cart_model_design();
+  run.config.model = run.plant.robot;
+  run.options.duration = 6.0;
   FloorProfile ramp;
   ramp.add_ramp(0.1, 1.0, 0.05);
   const Recorder recorder;

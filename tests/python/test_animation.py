@@ -28,8 +28,9 @@ def flat_run():
 
 @pytest.fixture(scope="module")
 def carpet_run():
-    """The compliant wheel driving over the two 1 cm carpets, the whole run."""
-    scenario = experiment.crossing_scenario("compliant")
+    """The compliant wheel driving over the two 1 cm carpets, the whole run, with the design
+    before issue 15, which gets over them (the default stops at the first edge)."""
+    scenario = experiment.crossing_scenario("compliant", design="cart_model")
     return scenario, tw.simulate(scenario)
 
 

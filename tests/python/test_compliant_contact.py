@@ -37,7 +37,10 @@ def step_runs():
     floor = tw.FloorProfile().add_step(EDGE, 0.001)
     runs = {}
     for name, contact in (("rigid", None), ("compliant", tw.ContactParams(compliant=True))):
-        runs[name] = experiment.run_crossing("compliant", floor, duration=12.0, contact=contact)
+        # The design before issue 15, whose reference winds up and so gets over; the default's
+        # waiting reference cannot push over even 1 mm at 0.1 m/s (g·tan φ = 0.98 m/s² > 0.3).
+        runs[name] = experiment.run_crossing("compliant", floor, duration=12.0, contact=contact,
+                                             design="cart_model")
     return runs
 
 

@@ -17,8 +17,7 @@ SEEDS = (1, 2, 3)
 
 def robot_scenario(contact: str = "wall") -> tw.Scenario:
     """The paper scenario with the controller designed for a real robot (issue 15), its obstacle
-    the wall on the wheel's actual position: a contact a real robot meets. In the literal (53),
-    which pushes against the controller's own reference, robot_design() falls (the xfail below)."""
+    the wall on the wheel's actual position by default: a contact a real robot meets."""
     scenario = tw.paper_scenario(contact)
     config = tw.PaperControllerConfig.robot_design()
     config.model = scenario.plant.robot
@@ -48,9 +47,12 @@ def test_the_paper_scenario_with_noise_on_every_joint_stays_up(noise_free, seed)
 
 
 def test_with_raw_differences_the_same_noise_makes_the_robot_fall():
-    # The control of the test above: the default controller, with the raw differences (1/Ts² on
-    # the angle noise), falls under the same noise.
-    scenario = _noisy(tw.paper_scenario("wall"), SEEDS[0])
+    # The control of the test above: the design before issue 15, with the raw differences
+    # (1/Ts² on the angle noise), falls under the same noise.
+    scenario = tw.paper_scenario("wall")
+    config = tw.PaperControllerConfig.cart_model_design()
+    config.model = scenario.plant.robot
+    scenario = _noisy(scenario.replace(controller=config), SEEDS[0])
     assert not scenario.controller.pseudo_differentiation
     assert tw.simulate(scenario).outcome == "fell"
 
@@ -83,10 +85,16 @@ def test_over_carpets_the_motion_loop_does_not_wind_up_and_race(controller, heig
     moving = result.time >= scenario.controller.motion.start_time
     axle_speed = np.gradient(result.wheel_centre[:, 0], result.time)[moving]
     assert np.max(axle_speed) <= 0.25
-    # The error never winds up (it reached 1.28 m before): the reference waits at b, and the
-    # edge throws the wheel back a few cm more after it stopped.
+    # The error never winds up (it reached 1.28 m before): the reference waits at b (its clock
+    # stopped wherever the lag passes b, 1 cm allowed for the axle's x against the travel the
+    # reference is measured on over an edge), so the lag exceeds b only by how far an edge
+    # throws the wheel back after the reference stopped (13 cm at 20 mm with the 0.3 m/s² clip).
     lag = result.reference_position - result.wheel_centre[:, 0]
-    assert np.nanmax(lag) <= scenario.controller.motion_gains.tracking_error_bound + 0.1
+    bound = scenario.controller.motion_gains.tracking_error_bound
+    assert np.all(result.reference_clock_rate[lag > bound + 0.01] == 0.0)
+    x = result.wheel_centre[:, 0]
+    thrown_back = np.max(np.maximum.accumulate(x) - x)
+    assert np.nanmax(lag) <= bound + thrown_back + 0.01
 
 
 def _steady_lean_run(wheel_reaction_lean: bool):
@@ -176,11 +184,23 @@ def test_the_sensors_table_of_a_scenario_file(tmp_path):
         tw.load_scenario(bad)
 
 
-def test_the_defaults_and_the_robot_design_are_available_by_name():
+def test_the_defaults_are_the_robot_design_and_the_designs_before_are_available_by_name():
+    default = tw.PaperControllerConfig()
+    assert default == tw.PaperControllerConfig.robot_design()
+    assert default.motion_gains == tw.MotionGains() == tw.MotionGains.robot_design()
+    assert default.obstacle_reference == "acceleration"
     old = tw.BalanceGains.default_design()
     assert (round(old.kpd, 1), round(old.kvd, 1)) == (108.6, 12.2)
-    assert tw.PaperControllerConfig().balance == old
-    assert tw.PaperControllerConfig().motion_gains == tw.MotionGains.cart_model_default()
+    cart = tw.PaperControllerConfig.cart_model_design()
+    assert cart.balance == old
+    assert cart.motion_gains == tw.MotionGains.cart_model_default()
+    assert not (cart.pseudo_differentiation or cart.wheel_reaction_lean)
+    printed = tw.PaperControllerConfig.paper_printed()
+    assert (printed.balance.kpd, printed.balance.kvd) == (10.5, 27.2)
+    assert printed.replace(balance=old) == cart
+    # Only the designed parts differ: Table 7's gains are every design's.
+    assert cart.replace(balance=default.balance, motion_gains=default.motion_gains,
+                        pseudo_differentiation=True, wheel_reaction_lean=True) == default
     legacy = tw.MotionGains.cart_model_default()
     assert (legacy.position_gain, legacy.velocity_gain, legacy.max_acceleration) == (3.0, 4.0, 1.0)
     assert math.isinf(legacy.tracking_error_bound)
@@ -209,10 +229,15 @@ def test_after_the_contact_the_body_returns_to_its_cruise_within_five_seconds():
     assert last_off.size and last_off[-1] - 5.0 < 5.0
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "measured: in the literal (53) (the paper scenario's default since issue 14), which pushes "
-    "on the wheel from the controller's own position reference, robot_design() falls at 6.47 s "
-    "without noise (6.18-6.64 s with it); the paper's own controller survives it. The "
-    "waiting reference and the (53) contact have not been studied together (issue 16)."))
-def test_robot_design_stays_up_in_the_literal_53_paper_scenario():
-    assert tw.simulate(robot_scenario("reference")).outcome == "completed"
+@pytest.mark.parametrize("seed", (None,) + SEEDS)
+def test_robot_design_stays_up_in_the_literal_53_paper_scenario(seed):
+    # With the 1 m/s² clip of before, robot_design() fell here at 6.47 s (6.18-6.64 s with the
+    # noise): pushed back at 0.4 m/s, the motion loop asked for the clip, whose true lean is
+    # 0.39 rad, and the wheel saturated at 60 N·m; the waiting reference never waited (σ = 1
+    # until 5 s). Its clip is now 0.3 m/s² (docs/controller.md, "Motion").
+    scenario = robot_scenario("reference")
+    if seed is not None:
+        scenario = _noisy(scenario, seed)
+    result = tw.simulate(scenario)
+    assert result.outcome == "completed"
+    assert np.abs(result.body_angle).max() < 0.2

@@ -107,15 +107,25 @@ def test_without_rotor_inertias_the_dob_controlled_robot_cannot_balance():
     assert result.time[-1] < 2.0
 
 
+def _balancing_with(config: tw.PaperControllerConfig, feedforward: bool) -> np.ndarray:
+    """max |θ0| after 1 s balancing in place with `config`, the feedforward on or off."""
+    scenario = _balancing_in_place()
+    config.model = scenario.plant.robot
+    config.motion.start_time = math.inf
+    config.wheel.acceleration_feedforward = feedforward
+    result = tw.simulate(scenario.replace(controller=config))
+    return np.abs(result.body_angle[result.time > 1.0]).max()
+
+
 def test_the_acceleration_feedforward_damps_the_balancing_oscillation():
-    # docs/controller.md: max |θ0| after 1 s, 6.4e-4 rad with it and 4.2e-3 rad without.
-    with_it = tw.simulate(_balancing_in_place())
-    without = _balancing_in_place()
-    without.controller.wheel.acceleration_feedforward = False
-    without = tw.simulate(without)
-    settled = with_it.time > 1.0
-    assert np.abs(with_it.body_angle[settled]).max() < 1e-3
-    assert np.abs(without.body_angle[without.time > 1.0]).max() > 3e-3
+    # docs/controller.md: with the cart-model design's stiffer balance gains (Kpd = 108.6),
+    # max |θ0| after 1 s, 6.4e-4 rad with it and 4.2e-3 rad without (a lightly damped
+    # oscillation through the PD's lag); with the default's (Kpd = 82.46) 5.8e-4 and 1.4e-3.
+    cart = tw.PaperControllerConfig.cart_model_design
+    assert _balancing_with(cart(), True) < 1e-3
+    assert _balancing_with(cart(), False) > 3e-3
+    with_it, without = _balancing_with(tw.PaperControllerConfig(), True), _balancing_with(tw.PaperControllerConfig(), False)
+    assert with_it < 1e-3 and without > 2.0 * with_it
 
 
 # --- (53) as printed: Δx from the controller's position reference ------------------------------
@@ -169,9 +179,11 @@ def test_the_paper_scenarios_contact_force_is_zero_outside_4_5_to_5_s(paper_refe
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "issue 14's 'Done when': in this model the literal (53) pushes only from 4.501 to 4.608 s "
-    "(21.6 % of the window above 1 N): the wheel is pushed back and the acceleration reference, "
-    "integrated, follows it out of the obstacle (docs/reproduce.md)"))
+    "issue 14's 'Done when', measured: with x^ref = ∫∫ẍ^ref ((53) as its symbols read, the "
+    "default) the force acts from 4.501 to 4.615 s, 23.0 % of the window above 1 N (21.6 % with "
+    "cart_model_design()): the reference follows the wheel out of the obstacle. The reading that "
+    "sustains it, the motion profile's reference (obstacle_reference='motion', 99.8 %), grows it "
+    "to 260 N and every design falls (docs/reproduce.md, 'Which x^ref')"))
 def test_the_paper_scenarios_contact_force_exceeds_1_N_for_80_percent_of_the_window(paper_reference_run):
     _, r = paper_reference_run
     window = (r.time >= 4.5) & (r.time < 5.0)
@@ -257,3 +269,69 @@ def test_python_controllers_publish_a_reference_and_python_environments_receive_
     _SEEN.clear()
     tw.simulate(_held_still_publishing_a_reference(_Recorder()))
     np.testing.assert_array_equal(np.array(_SEEN), np.column_stack([0.2 * t, np.full(t.size, 0.2)]))
+
+
+# --- Which x^ref: the readings of (53) the controller can publish ------------------------------
+
+
+@pytest.mark.parametrize("reading", ["acceleration", "motion", "compliance"])
+def test_the_controller_publishes_the_chosen_reading_of_x_ref(reading):
+    scenario = tw.paper_scenario()
+    scenario.options.duration = 4.0
+    scenario.environment = tw.FreeFloor()
+    scenario.controller.obstacle_reference = reading
+    r = tw.simulate(scenario)
+    default = tw.simulate(scenario.replace(controller=tw.paper_scenario().controller))
+    np.testing.assert_array_equal(r.states, default.states)  # only what it publishes differs
+    moving = r.time >= scenario.controller.motion.start_time
+    published = r.wheel_reference_position
+    if reading == "acceleration":
+        np.testing.assert_array_equal(published, default.wheel_reference_position)
+    elif reading == "motion":
+        np.testing.assert_array_equal(published[moving], r.reference_position[moving])
+        # ẋ^ref: the profile's 0.1 m/s cruise, 0.2 m/s² ramp (the reference does not wait here).
+        cruise = r.time >= scenario.controller.motion.start_time + 0.5 + 0.1
+        np.testing.assert_allclose(r.wheel_reference_velocity[cruise], 0.1, atol=1e-12)
+        before = ~moving
+        travel = 0.2 * (r.theta_w + r.theta_0)
+        np.testing.assert_allclose(published[before], travel[before], atol=1e-12)
+    else:
+        np.testing.assert_allclose(published, r.wheel_position_command - r.compliance_position,
+                                   atol=1e-12)
+
+
+def test_the_motion_reading_sustains_the_force_through_the_window_and_the_robot_falls():
+    # The reading the paper's text implies: the force lasts 4.5-5.0 s. It grows at K_e·0.1 m/s,
+    # beyond what the robot can hold (Σm g l0 sin θ0 / R = 68 N at the fall angle).
+    scenario = tw.paper_scenario()
+    scenario.controller.obstacle_reference = "motion"
+    r = tw.simulate(scenario)
+    window = (r.time >= 4.5) & (r.time < 5.0)
+    assert np.mean(np.abs(r.wheel_force[window]) > 1.0) >= 0.8
+    assert np.all(r.wheel_force[~window] == 0.0)
+    assert np.abs(r.wheel_force).max() > 200.0
+    assert r.outcome == "fell"
+    p = scenario.plant.robot
+    carried = p.body_mass + sum(p.link_masses)
+    assert carried * p.gravity * p.body_length * math.sin(0.8) / p.wheel_radius < 70.0
+
+
+def test_a_bad_obstacle_reference_is_a_clear_error():
+    config = tw.PaperControllerConfig()
+    with pytest.raises(ValueError, match="obstacle_reference must be 'acceleration', 'motion' or 'compliance', got 'wheel'"):
+        config.obstacle_reference = "wheel"
+    with pytest.raises(TypeError, match="obstacle_reference must be a str"):
+        config.obstacle_reference = 1
+
+
+def test_both_contacts_share_the_law_and_the_window_of_their_base():
+    wall = tw.SpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0, surface=1.0)
+    literal = tw.ReferenceSpringDamperContact(6000.0, 600.0, start_time=4.5, end_time=5.0, surface=1.0)
+    for contact in (wall, literal):
+        assert isinstance(contact, tw.SpringDamperObstacle)
+        for penetration, rate in [(0.0005, 0.1), (0.002, 0.1), (0.003, -0.05), (-0.001, 0.1)]:
+            assert contact.law(penetration, rate) == pytest.approx(_law_52(penetration, rate), abs=1e-9)
+    assert literal.force(1.0 - 0.2 + 0.002, 0.1, 0.2, 1.0) == pytest.approx(literal.law(0.002, 0.1), rel=1e-12)
+    assert repr(literal).startswith("ReferenceSpringDamperContact(stiffness=6000.0")
+    with pytest.raises(TypeError):
+        tw.SpringDamperObstacle()

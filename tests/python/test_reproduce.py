@@ -10,9 +10,12 @@ import shutil
 import subprocess
 import sys
 
+import math
+
 import numpy as np
 import pytest
 
+import twowheel as tw
 from twowheel import reproduce as rp
 
 PAPER_FIGURES = ["fig12_environment_torque", "fig13_wheel_torque", "fig14_passive_angle", "fig15_cog_x", "fig16_cog_z"]
@@ -83,22 +86,43 @@ def test_cog_stays_within_its_command_band(reproduced):
 
 def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
     # The paper: the conventional PD failed to get over the carpets, the compliant wheel
-    # passed. This model (docs/reproduce.md): over 1 cm carpets both pass after several
-    # attempts at the first edge, and both first fail at 14 mm.
+    # passed. This model with the default controller (docs/reproduce.md, issue 15): neither
+    # gets over any carpet of the sweep, both stop at the first edge upright, the wheel against
+    # it: arriving at about the commanded 0.1 m/s it cannot climb 2 mm, and pushing over
+    # quasi-statically takes more than the motion loop's 0.3 m/s². (The design before issue 15
+    # passed 1 cm only because its reference wound up: test_the_cart_model_design_passes_the_
+    # carpets_by_winding_up.)
     summary = reproduced[1]
     for controller in ("pd", "compliant"):
         outcome = summary["experiment"][controller]
-        assert outcome["passed"], outcome
-        assert outcome["impacts"] >= 4
+        assert not outcome["passed"] and outcome["outcome"] == "completed", outcome
+        # The axle where the wheel touches the 1 cm edge at 0.5 m: 0.5 − sqrt(R² − (R − h)²).
+        touching = 0.5 - math.sqrt(0.2**2 - 0.19**2)
+        assert touching - 0.03 < outcome["final_x_m"] < touching + 1e-3, outcome
+        assert outcome["impacts"] >= 1
     sweep = summary["step_height_sweep"]
-    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.014)
-    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.014)
-    assert sweep["pd_passed"][0] and sweep["compliant_passed"][0]
+    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.002)
+    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.002)
+    assert not any(sweep["pd_passed"]) and not any(sweep["compliant_passed"])
+
+
+def test_the_cart_model_design_passes_the_carpets_by_winding_up():
+    # The claim of the defaults before issue 15: both wheel controllers got over 1 cm carpets
+    # after several attempts at the first edge, as their reference ran on (docs/controller.md).
+    from twowheel.experiment import carpet_floor, crossing_outcome, crossing_scenario
+    for controller in ("pd", "compliant"):
+        scenario = crossing_scenario(controller, carpet_floor(0.01), design="cart_model")
+        result = tw.simulate(scenario)
+        outcome = crossing_outcome(result, scenario.floor)
+        assert outcome.passed, outcome
+        assert outcome.impacts >= 4
+        lag = result.reference_position - result.wheel_centre[:, 0]
+        assert np.nanmax(lag) > 0.5  # the wound-up error that carried it over
 
 
 def test_the_command_prints_the_outcomes(reproduced):
     stdout = reproduced[2]
-    assert "Experiment, pd: passed" in stdout
+    assert "Experiment, pd: did not get over" in stdout
     assert re.search(r"RTOB RMS error \d+\.\d+% of it", stdout)
 
 

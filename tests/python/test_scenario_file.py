@@ -201,3 +201,36 @@ def test_a_long_floor_is_built_once_and_a_bad_feature_found_by_bisection(tmp_pat
         tw.load_scenario(path)
     assert counting.builds <= 3 + 2 * 12  # the whole, the bisection, the good prefix and the key's search
     assert counting.features < 40 * n
+
+
+@pytest.mark.parametrize("preset, build", [
+    ("default", tw.PaperControllerConfig),
+    ("robot_design", tw.PaperControllerConfig.robot_design),
+    ("cart_model_design", tw.PaperControllerConfig.cart_model_design),
+    ("paper_printed", tw.PaperControllerConfig.paper_printed),
+])
+def test_a_controller_preset_sets_the_whole_design_and_the_keys_then_change_it(tmp_path, preset, build):
+    path = tmp_path / "s.toml"
+    path.write_text(f'[controller]\npreset = "{preset}"\ndob_gain = 25.0\nobstacle_reference = "motion"\n'
+                    '[controller.motion]\nspeed = 0.2\n')
+    config = tw.load_scenario(path).controller
+    expected = build()
+    expected.model = tw.PlantParams.paper().robot
+    expected.dob_gain = 25.0
+    expected.obstacle_reference = "motion"
+    expected.motion.speed = 0.2
+    assert config == expected
+
+
+def test_the_balance_presets_and_a_bad_controller_preset(tmp_path):
+    path = tmp_path / "s.toml"
+    path.write_text('[controller.balance]\npreset = "cart_model"\n')
+    assert tw.load_scenario(path).controller.balance == tw.BalanceGains.default_design()
+    path.write_text('[controller.balance]\npreset = "default"\n')
+    assert tw.load_scenario(path).controller.balance == tw.BalanceGains.robot_default()
+    path.write_text('[controller]\npreset = "fast"\n')
+    with pytest.raises(tw.ScenarioFileError, match=r"controller\.preset.*must be one of"):
+        tw.load_scenario(path)
+    path.write_text('[controller]\nobstacle_reference = "wheel"\n')
+    with pytest.raises(tw.ScenarioFileError, match=r"controller\.obstacle_reference.*'acceleration', 'motion' or 'compliance'"):
+        tw.load_scenario(path)

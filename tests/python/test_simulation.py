@@ -28,18 +28,22 @@ def test_paper_scenario_runs_and_the_robot_stays_up(paper_result):
 
 
 def _recovery_after_contact(result, tolerance=1e-3):
-    """s after the contact's end from which θ0 stays within `tolerance` (rad) of its value just
-    before the contact (None: not by the end of the run)."""
+    """s after the contact's end from which θ0 stays within `tolerance` (rad) of its cruise
+    value, its mean over the run's last second (None: not by the end of the run). The default
+    controller is still in the start's slow transient just before the contact (θ0 = 1.1e-3 rad
+    there), so its value then is no value to return to."""
     t, theta0 = result.time, result.body_angle
-    before = theta0[np.searchsorted(t, 4.5) - 1]
+    before = np.mean(theta0[t >= t[-1] - 1.0])
     away = np.flatnonzero((t >= 4.5) & (np.abs(theta0 - before) > tolerance))
     return None if away[-1] + 1 >= t.size else max(0.0, t[away[-1] + 1] - 5.0)
 
 
 def test_the_robot_recovers_from_both_contact_models():
-    # docs/reproduce.md: the wall returns θ0 within 1 mrad 4.66 s after the contact; the paper's
-    # (53) pushes the wheel back 17 cm and the motion loop needs 8.3 s to catch up.
+    # docs/reproduce.md: the wall returns θ0 within 1 mrad of the cruise 4.56 s after the
+    # contact; the paper's (53) pushes the wheel back 33 cm and the motion loop needs 8.2 s to
+    # catch up. Both 16 s, so the last second is the cruise.
     wall = tw.paper_scenario("wall")
+    wall.options.duration = 16.0
     assert _recovery_after_contact(tw.simulate(wall)) < 5.0
     reference = tw.paper_scenario()
     reference.options.duration = 16.0
@@ -318,6 +322,10 @@ def body_angle_deviation(gains, natural_frequency, damping_ratio, dob_gain):
     config.dob_gain = dob_gain
     config.motion.start_time = float("inf")
     config.motion_gains.hold_velocity_gain = 0.0
+    # The wheel's acceleration imposed, as (16)-(17) assume: the motor's −θ̈0 term by the raw
+    # difference, not through the default's 100 rad/s pseudo-differentiator, whose lag is a
+    # controller's, not the model's.
+    config.pseudo_differentiation = False
     config.balance = gains
     scenario.options.duration = 2.0
     scenario.options.initial_q = [0.0, 0.01, 0.8, -1.4, 0.6]

@@ -121,7 +121,10 @@ def test_reaction_torque_observer_measures_the_slope_of_a_ramp():
     # along the slope times R, the torque the observer should report.
     slope = math.radians(3.0)
     floor = tw.FloorProfile().add_ramp(0.3, 3.0, 3.0 * math.tan(slope))
-    scenario = experiment.crossing_scenario("pd", floor, duration=16.0)
+    # The design before issue 15 drives up it; the default's waiting reference, pushing at most
+    # k_x b = 0.3 m/s² while it waits, creeps (docs/controller.md, "What switching the defaults
+    # moved").
+    scenario = experiment.crossing_scenario("pd", floor, duration=16.0, design="cart_model")
     result = tw.simulate(scenario)
     model = tw.RobotModel(scenario.plant.robot)
     expected = model.total_mass * scenario.plant.robot.gravity * scenario.plant.robot.wheel_radius * math.sin(slope)
@@ -131,13 +134,14 @@ def test_reaction_torque_observer_measures_the_slope_of_a_ramp():
     assert np.mean(result.reaction_torque_estimate[on_ramp]) == pytest.approx(expected, rel=1e-5)  # measured 7e-7
 
 
-# The balancing robot driving at 0.1 m/s at one step up, with the paper's gains: what the
-# simulation shows (docs/terrain.md, "Driving over a step"). Both controllers roll over 5 mm;
+# The balancing robot driving at 0.1 m/s at one step up, with the design before issue 15
+# (cart_model_design(), whose reference winds up: the default's cannot climb 2 mm at 0.1 m/s,
+# docs/reproduce.md): what the simulation shows (docs/terrain.md, "Driving over a step"). Both controllers roll over 5 mm;
 # at 2 cm both are stopped at the edge without falling (they lean on the step, roll back and
 # try again). The compliant wheel does not change the outcome at either height.
 @pytest.mark.parametrize("controller", experiment.CONTROLLERS)
 def test_driving_over_a_small_step_passes(controller):
-    _, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.005))
+    _, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.005), design="cart_model")
     assert outcome.passed, outcome.describe()
     assert outcome.impacts >= 1
 
@@ -151,7 +155,8 @@ def test_driving_at_a_two_centimetre_step_is_stopped_without_falling(controller)
     assert result.wheel_centre[:, 0].max() > edge - 1e-9  # but did reach the step
 
 
-# The carpet crossing (docs/reproduce.md: two 1 cm carpets, 25 s, 14 impacts) at the default
+# The carpet crossing of the design before issue 15 (cart_model_design(), which gets over: two
+# 1 cm carpets, 25 s, 14 impacts) at the default
 # plant step (1 ms, one RK4 step per sample) and at a quarter of it: the edges are kinks of the
 # centre path, located within a step by bisection (docs/terrain.md), so the impacts, their
 # number and the outcome must not depend on the step. Measured: the same outcome and impact
@@ -162,7 +167,7 @@ def test_driving_at_a_two_centimetre_step_is_stopped_without_falling(controller)
 def test_the_carpet_crossing_does_not_depend_on_the_plant_step(controller):
     outcomes = []
     for fraction in (1, 4):
-        scenario = experiment.crossing_scenario(controller)
+        scenario = experiment.crossing_scenario(controller, design="cart_model")
         scenario.options.plant_step /= fraction
         result = tw.simulate(scenario)
         outcomes.append(experiment.crossing_outcome(result, scenario.floor))

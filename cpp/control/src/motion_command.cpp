@@ -100,7 +100,7 @@ MotionGains MotionGains::robot_design() {
   gains.position_gain = 1.0;
   gains.velocity_gain = 2.0;
   gains.hold_velocity_gain = 0.03;
-  gains.max_acceleration = 1.0;
+  gains.max_acceleration = 0.3;
   gains.tracking_error_bound = 0.3;
   return gains;
 }

@@ -12,6 +12,28 @@
 
 namespace twowheel {
 
+const char* to_string(ObstacleReference reference) {
+  switch (reference) {
+    case ObstacleReference::acceleration:
+      return "acceleration";
+    case ObstacleReference::motion:
+      return "motion";
+    case ObstacleReference::compliance:
+      return "compliance";
+  }
+  return "?";
+}
+
+ObstacleReference obstacle_reference_from_string(const std::string& text, const char* field) {
+  for (ObstacleReference reference : {ObstacleReference::acceleration, ObstacleReference::motion,
+                                      ObstacleReference::compliance}) {
+    if (text == to_string(reference)) return reference;
+  }
+  throw std::invalid_argument(std::string(field) +
+                              " must be 'acceleration', 'motion' or 'compliance', got '" + text +
+                              "'");
+}
+
 void PaperControllerConfig::validate() const {
   require_positive(sample_time, "sample_time");
   model.validate();
@@ -45,6 +67,23 @@ PaperControllerConfig PaperControllerConfig::robot_design() {
   config.differentiator_cutoff = 100.0;
   config.wheel_reaction_lean = true;
   config.motion_gains = MotionGains::robot_design();
+  return config;
+}
+
+PaperControllerConfig PaperControllerConfig::cart_model_design() {
+  PaperControllerConfig config;
+  const RobotParams nominal;
+  config.balance =
+      BalanceGains::default_design(nominal.wheel_radius, nominal.body_length, nominal.gravity);
+  config.pseudo_differentiation = false;
+  config.wheel_reaction_lean = false;
+  config.motion_gains = MotionGains::cart_model_default();
+  return config;
+}
+
+PaperControllerConfig PaperControllerConfig::paper_printed() {
+  PaperControllerConfig config = cart_model_design();
+  config.balance = BalanceGains::paper_printed();
   return config;
 }
 
@@ -131,6 +170,7 @@ void PaperController::reset(const Measurement& m) {
   start_position_ = p.wheel_radius * (m.q[kWheel] + m.q[kBody]);
   // (53)'s x^ref starts where the wheel is, at its rate.
   wheel_reference_ = Vector2(start_position_, p.wheel_radius * (m.dq[kWheel] + m.dq[kBody]));
+  motion_reference_ = wheel_reference_;
   motion_started_ = false;
   reference_.emplace(config_.motion, config_.motion_gains.tracking_error_bound, ts);
   const Vector2 nominal_cog = model_.cog(nominal_q);
@@ -203,6 +243,7 @@ double PaperController::motion_step(double time, const Travel& travel) {
   double x_ref = std::numeric_limits<double>::quiet_NaN(), v_ref = 0.0, wanted;
   if (time < config_.motion.start_time) {
     wanted = -mg.hold_velocity_gain * travel.velocity;  // balancing in place: only damp the drift
+    motion_reference_ = Vector2(travel.position, travel.velocity);
   } else {
     if (!motion_started_) {
       motion_started_ = true;
@@ -214,6 +255,7 @@ double PaperController::motion_step(double time, const Travel& travel) {
     const MotionSample ref = reference_->update(travel.position);
     x_ref = ref.position;
     v_ref = ref.velocity;
+    motion_reference_ = Vector2(x_ref, v_ref);
     const double error = std::clamp(x_ref - travel.position, -mg.tracking_error_bound,
                                     mg.tracking_error_bound);
     wanted = ref.acceleration + mg.position_gain * error +
@@ -285,9 +327,16 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& raw_accele
   currents_[0] = motors_[0]->update(motor_reference, m.dq[kWheel]);
 
   // (53): x^ref = ∫ẋ^ref dt, ẋ^ref = ∫ẍ^ref, the wheel's acceleration reference held over the
-  // interval (zero-order hold, so the integration is exact). Published at t_k, then advanced.
-  signals_.wheel_reference_position = wheel_reference_[0];
-  signals_.wheel_reference_velocity = wheel_reference_[1];
+  // interval (zero-order hold, so the integration is exact). Published at t_k, then advanced;
+  // or the motion loop's reference, or the compliance-moved command (ObstacleReference).
+  Vector2 published = wheel_reference_;
+  if (config_.obstacle_reference == ObstacleReference::motion) {
+    published = motion_reference_;
+  } else if (config_.obstacle_reference == ObstacleReference::compliance) {
+    published = Vector2(x_cmd - wheel_->compliance_position(), v_cmd - wheel_->compliance_velocity());
+  }
+  signals_.wheel_reference_position = published[0];
+  signals_.wheel_reference_velocity = published[1];
   wheel_reference_ += Vector2(ts * wheel_reference_[1] + 0.5 * ts * ts * x_ddot_ref, ts * x_ddot_ref);
 
   signals_.wheel_position_command = x_cmd;

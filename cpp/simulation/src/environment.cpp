@@ -19,29 +19,6 @@ void require_window(double start_time, double end_time) {
   }
 }
 
-// The arguments both spring-damper contacts take: (52)'s K_e, D_e ≥ 0, the window, and a
-// surface that is a position or NaN (placed when the window opens).
-void require_contact_arguments(double stiffness, double damping, double start_time,
-                               double end_time, double surface) {
-  require_non_negative(stiffness, "stiffness");
-  require_non_negative(damping, "damping");
-  require_window(start_time, end_time);
-  if (std::isinf(surface)) {
-    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
-                                format_value(surface));
-  }
-}
-
-// (52) as corrected (SpringDamperContact's docs): F (N) for penetration p (m) at rate ṗ (m/s).
-double spring_damper_force(double stiffness, double damping, double penetration, double rate) {
-  if (penetration <= 0.0) return 0.0;
-  // The damper engages over the first kDampingDepth of penetration: (52) as printed jumps by
-  // −D·ṗ at first touch, a discontinuity in the state that no fixed-step integrator converges
-  // through (RK4 dropped to first order); the ramp keeps the force continuous.
-  const double ramped = damping * std::min(1.0, penetration / SpringDamperContact::kDampingDepth);
-  return std::min(0.0, -(stiffness * penetration + ramped * rate));
-}
-
 }  // namespace
 
 ContactState ContactState::level(double wheel_radius, double wheel_angle,
@@ -65,16 +42,38 @@ std::unique_ptr<Environment> ConstantWheelForce::clone() const {
   return std::make_unique<ConstantWheelForce>(*this);
 }
 
-SpringDamperContact::SpringDamperContact(double stiffness, double damping, double start_time,
-                                         double end_time, double surface)
+SpringDamperObstacle::SpringDamperObstacle(double stiffness, double damping, double start_time,
+                                           double end_time, double surface)
     : stiffness_(stiffness),
       damping_(damping),
       start_time_(start_time),
       end_time_(end_time),
       surface_(surface),
       placed_(surface) {
-  require_contact_arguments(stiffness, damping, start_time, end_time, surface);
+  require_non_negative(stiffness, "stiffness");
+  require_non_negative(damping, "damping");
+  require_window(start_time, end_time);
+  if (std::isinf(surface)) {
+    throw std::invalid_argument("surface must be finite or NaN (placed at start), got " +
+                                format_value(surface));
+  }
 }
+
+double SpringDamperObstacle::law(double penetration, double rate) const {
+  if (penetration <= 0.0) return 0.0;
+  const double ramped = damping_ * std::min(1.0, penetration / kDampingDepth);
+  return std::min(0.0, -(stiffness_ * penetration + ramped * rate));
+}
+
+void SpringDamperObstacle::reset() { placed_ = surface_; }
+
+void SpringDamperObstacle::place(double time, double front) {
+  if (std::isnan(placed_) && time >= start_time_) placed_ = front;
+}
+
+SpringDamperContact::SpringDamperContact(double stiffness, double damping, double start_time,
+                                         double end_time, double surface)
+    : SpringDamperObstacle(stiffness, damping, start_time, end_time, surface) {}
 
 SpringDamperContact SpringDamperContact::paper_injection() {
   return SpringDamperContact(6000.0, 600.0, 4.5, 5.0);
@@ -85,36 +84,27 @@ std::unique_ptr<Environment> SpringDamperContact::clone() const {
 }
 
 void SpringDamperContact::reset() {
-  placed_ = surface_;
+  SpringDamperObstacle::reset();
   active_ = false;
 }
 
 void SpringDamperContact::sample(double time, const Vector5&, const Vector5&,
                                  const ContactState& contact) {
-  active_ = time >= start_time_ && time < end_time_;
-  if (std::isnan(placed_) && time >= start_time_) {
-    placed_ = contact.axle_position.x() + contact.wheel_radius;
-  }
+  active_ = in_window(time);
+  place(time, contact.axle_position.x() + contact.wheel_radius);
 }
 
 double SpringDamperContact::wheel_force(double, const Vector5&, const Vector5&,
                                         const ContactState& contact) const {
-  if (!active_ || std::isnan(placed_)) return 0.0;
-  const double penetration = contact.axle_position.x() + contact.wheel_radius - placed_;
-  return spring_damper_force(stiffness_, damping_, penetration, contact.axle_velocity.x());
+  if (!active_ || std::isnan(placed_surface())) return 0.0;
+  return law(contact.axle_position.x() + contact.wheel_radius - placed_surface(),
+             contact.axle_velocity.x());
 }
 
 ReferenceSpringDamperContact::ReferenceSpringDamperContact(double stiffness, double damping,
                                                            double start_time, double end_time,
                                                            double surface)
-    : stiffness_(stiffness),
-      damping_(damping),
-      start_time_(start_time),
-      end_time_(end_time),
-      surface_(surface),
-      placed_(surface) {
-  require_contact_arguments(stiffness, damping, start_time, end_time, surface);
-}
+    : SpringDamperObstacle(stiffness, damping, start_time, end_time, surface) {}
 
 ReferenceSpringDamperContact ReferenceSpringDamperContact::paper_injection() {
   return ReferenceSpringDamperContact(6000.0, 600.0, 4.5, 5.0);
@@ -125,21 +115,20 @@ std::unique_ptr<Environment> ReferenceSpringDamperContact::clone() const {
 }
 
 void ReferenceSpringDamperContact::reset() {
-  placed_ = surface_;
+  SpringDamperObstacle::reset();
   held_force_ = 0.0;
 }
 
 double ReferenceSpringDamperContact::force(double reference_position, double reference_velocity,
                                            double wheel_radius, double surface) const {
   // (53): Δx = x_env − x^ref, so the penetration −Δx is the reference's front past the surface.
-  return spring_damper_force(stiffness_, damping_, reference_position + wheel_radius - surface,
-                             reference_velocity);
+  return law(reference_position + wheel_radius - surface, reference_velocity);
 }
 
 void ReferenceSpringDamperContact::sample(double time, const Vector5&, const Vector5&,
                                           const ContactState& contact) {
   held_force_ = 0.0;
-  if (!(time >= start_time_ && time < end_time_)) return;
+  if (!in_window(time)) return;
   if (!std::isfinite(contact.reference_position) || !std::isfinite(contact.reference_velocity)) {
     throw std::invalid_argument(
         std::string("ReferenceSpringDamperContact measures (53)'s Δx from the controller's "
@@ -150,9 +139,9 @@ void ReferenceSpringDamperContact::sample(double time, const Vector5&, const Vec
         "' (m/s), as PaperController does; for a wall on the wheel's actual position use "
         "SpringDamperContact");
   }
-  if (std::isnan(placed_)) placed_ = contact.reference_position + contact.wheel_radius;
+  place(time, contact.reference_position + contact.wheel_radius);
   held_force_ = force(contact.reference_position, contact.reference_velocity,
-                      contact.wheel_radius, placed_);
+                      contact.wheel_radius, placed_surface());
 }
 
 }  // namespace twowheel

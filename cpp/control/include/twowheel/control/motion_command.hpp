@@ -50,25 +50,29 @@ struct MotionProfile {
 /// z_cog · a / g. The COG command goes to the arm COG task, and the body-angle command to the
 /// balance law is the lean that puts the COG there at the nominal arm posture.
 struct MotionGains {
-  double position_gain = 3.0;     ///< k_x, s⁻², while following the profile
-  double velocity_gain = 4.0;     ///< k_v, s⁻¹, while following the profile
+  /// The defaults are robot_design()'s, the gains of the default PaperControllerConfig.
+  double position_gain = 1.0;     ///< k_x, s⁻², while following the profile
+  double velocity_gain = 2.0;     ///< k_v, s⁻¹, while following the profile
   /// Before the profile starts the robot only balances: the outer loop just damps its drift,
-  /// a = −k_hold ẋ, gently enough that the lean it asks for (a·z/(g·l0)) stays below ~1e-3 rad
-  /// for the drift left by a 0.05 rad start. s⁻¹.
-  double hold_velocity_gain = 0.1;
-  double max_acceleration = 1.0;  ///< m/s²
+  /// a = −k_hold ẋ, gently enough that the lean it asks for stays below ~1e-3 rad for the drift
+  /// left by a 0.05 rad start (docs/controller.md). s⁻¹.
+  double hold_velocity_gain = 0.03;
+  /// m/s²: 0.3, the acceleration the clip of 1 m/s² really allowed with the cart model's lean
+  /// (a third of the true one); with the true lean 1 m/s² asks for a 0.39 rad lean and the
+  /// robot pushed back in the paper scenario fell (docs/controller.md, "Motion").
+  double max_acceleration = 0.3;
   /// b, m: the largest tracking error the loop acts on. The reference slows from a lag of b/2
   /// and waits at b (MotionReference), and the error is clamped to ±b, so a robot held back does
-  /// not wind the loop up; inf (the default, the loop before issue 15): neither.
-  double tracking_error_bound = std::numeric_limits<double>::infinity();
+  /// not wind the loop up; inf: neither (the loop before issue 15).
+  double tracking_error_bound = 0.3;
 
-  /// The gains before issue 15 (still the defaults), tuned with the balance gains designed on
-  /// the cart model (13) (BalanceGains::default_design): k_x = 3, k_v = 4, k_hold = 0.1,
-  /// 1 m/s², no error bound.
+  /// The defaults before issue 15, tuned with the balance gains designed on the cart model (13)
+  /// (BalanceGains::default_design) and the cart model's lean: k_x = 3, k_v = 4, k_hold = 0.1,
+  /// 1 m/s², no error bound (PaperControllerConfig::cart_model_design()).
   static MotionGains cart_model_default();
-  /// The gains for PaperControllerConfig::robot_design() (the lean with the wheel's reaction,
-  /// which realizes the acceleration asked for): k_x = 1 s⁻², k_v = 2 s⁻¹ (a double pole at
-  /// −1 rad/s), k_hold = 0.03 s⁻¹, 1 m/s², b = 0.3 m (docs/controller.md, "Motion").
+  /// The defaults, for the lean with the wheel's reaction (which realizes the acceleration
+  /// asked for): k_x = 1 s⁻², k_v = 2 s⁻¹ (a double pole at −1 rad/s), k_hold = 0.03 s⁻¹,
+  /// 0.3 m/s², b = 0.3 m (docs/controller.md, "Motion").
   static MotionGains robot_design();
 
   /// Both accelerations check the gains first (validate()).

@@ -22,15 +22,38 @@
 
 namespace twowheel {
 
+/// Which of the controller's references PaperController publishes as (53)'s x^ref (its signals
+/// wheel_reference_position, m, and wheel_reference_velocity, m/s), the position an obstacle
+/// like ReferenceSpringDamperContact measures Δx from (docs/reproduce.md, "Which x^ref"):
+enum class ObstacleReference {
+  /// (53) as printed: ẍ^ref of (25) integrated twice (zero-order hold, exact) from the travel
+  /// at reset, the default. Nothing closes a loop on it: it integrates the acceleration
+  /// control's residual error.
+  acceleration,
+  /// The motion profile's reference x_ref, ẋ_ref (the waiting one); before the profile starts,
+  /// the travel R(θw + θ0) and its rate. It keeps moving into an object whatever the wheel does.
+  motion,
+  /// The position the compliant PD (25) tracks, x_cmd − x_e, and its rate ẋ_cmd − ẋ_e: the
+  /// command the compliance has moved back.
+  compliance,
+};
+/// "acceleration", "motion" or "compliance".
+const char* to_string(ObstacleReference reference);
+/// The inverse of to_string; std::invalid_argument naming `field` and the text otherwise.
+ObstacleReference obstacle_reference_from_string(const std::string& text, const char* field);
+
 /// Everything the paper's controller is configured by. Defaults: the paper's Tables 5–7 where
-/// it gives a value, otherwise the choices documented in docs/controller.md.
+/// it gives a value, otherwise the choices documented in docs/controller.md; since issue 15 the
+/// design on the corrected model (robot_design(): the balance gains on the corrected (17), the
+/// lean with the wheel's reaction, pseudo-differentiation, the waiting reference). The design
+/// before it is cart_model_design(), the printed balance gains paper_printed().
 struct PaperControllerConfig {
   double sample_time = 1e-3;  ///< Ts, s
   /// The controller's nominal model (the plant may differ).
   RobotParams model;
-  /// Designed on the cart model (13) (BalanceGains::default_design()); robot_design() has
-  /// the gains designed with the wheel's reaction (BalanceGains::robot_default()).
-  BalanceGains balance = BalanceGains::default_design(0.2, 0.125, 9.81);
+  /// Designed on the corrected (17), with the wheel's reaction (BalanceGains::robot_default());
+  /// cart_model_design() has those designed on the cart model (13) (default_design()).
+  BalanceGains balance = BalanceGains::robot_default();
   WheelGains wheel;
   ComplianceParams compliance = ComplianceParams::paper_simulation();
   ArmCogGains arm;
@@ -49,21 +72,33 @@ struct PaperControllerConfig {
   bool pendulum_interaction = true;      ///< the θ̈_d term of (15)
   bool arm_cog_control = true;           ///< false: the arm holds its joints (PD, Khp/Khv)
   /// Derivatives of measured signals (the joints' accelerations, θ̇_d and θ̈_d of (15)) through
-  /// pseudo-differentiators s·g/(s + g) (PseudoDifferentiator); false: raw backward
-  /// differences, the default (θ̈_d a double difference, a gain of 1/Ts²); robot_design(): on.
-  bool pseudo_differentiation = false;
+  /// pseudo-differentiators s·g/(s + g) (PseudoDifferentiator), the default; false: raw
+  /// backward differences (θ̈_d a double difference, a gain of 1/Ts²; cart_model_design()).
+  bool pseudo_differentiation = true;
   double differentiator_cutoff = 100.0;  ///< g of those differentiators, rad/s, < π/Ts
   /// The lean for an acceleration a with the wheel motor's reaction on the body (the steady θ0
   /// row of the full model, M10·a/R = g·Σm·x_COG: docs/controller.md), less the lag the balance
-  /// law needs to ask for a, a/(R·Kpd); false: the cart model's atan(a·z_cog/(g·l0)), the
-  /// default; robot_design(): on.
-  bool wheel_reaction_lean = false;
+  /// law needs to ask for a, a/(R·Kpd), the default; false: the cart model's
+  /// atan(a·z_cog/(g·l0)) (cart_model_design()).
+  bool wheel_reaction_lean = true;
+  /// What the controller publishes as (53)'s x^ref (ObstacleReference).
+  ObstacleReference obstacle_reference = ObstacleReference::acceleration;
 
   /// The controller designed on the corrected model for a real robot (issue 15,
-  /// docs/controller.md): BalanceGains::robot_default(), pseudo-differentiation at 100 rad/s,
-  /// the lean with the wheel's reaction, MotionGains::robot_design() (the waiting reference).
-  /// The rest as the defaults; `model` is the default RobotParams (set it to the plant's).
+  /// docs/controller.md), the defaults since issue 15: BalanceGains::robot_default(),
+  /// pseudo-differentiation at 100 rad/s, the lean with the wheel's reaction,
+  /// MotionGains::robot_design() (the waiting reference). `model` is the default RobotParams
+  /// (set it to the plant's).
   static PaperControllerConfig robot_design();
+  /// The defaults before issue 15, everything designed on the cart model (13), which does not
+  /// hold for this robot (docs/errata.md): BalanceGains::default_design() (Kpd = 108.6,
+  /// Kvd = 12.2), raw backward differences, the cart model's lean, MotionGains::
+  /// cart_model_default() (no waiting).
+  static PaperControllerConfig cart_model_design();
+  /// cart_model_design() with Table 7's printed balance gains (BalanceGains::paper_printed(),
+  /// Kpd = 10.5, Kvd = 27.2), which cannot balance the corrected model: the paper's values by
+  /// name.
+  static PaperControllerConfig paper_printed();
 
   void validate() const;
 
@@ -93,6 +128,7 @@ struct PaperControllerConfig {
     visit("pseudo_differentiation", &PaperControllerConfig::pseudo_differentiation);
     visit("differentiator_cutoff", &PaperControllerConfig::differentiator_cutoff);
     visit("wheel_reaction_lean", &PaperControllerConfig::wheel_reaction_lean);
+    visit("obstacle_reference", &PaperControllerConfig::obstacle_reference);
   }
 };
 
@@ -117,11 +153,12 @@ class PaperController : public Controller {
   ///   cog_command_x, cog_command_z  the arm COG's command rel. the shoulder, m
   ///   pendulum_length             l_d of the virtual double pendulum, m
   ///   pendulum_angle              θ_d (absolute), rad
-  ///   wheel_reference_position    x^ref of (53), m: the wheel's acceleration reference ẍ_ref of
-  ///                               (25) integrated twice (zero-order hold), from the travel
-  ///                               R(θw + θ0) at reset; the position reference an environment
+  ///   wheel_reference_position    x^ref of (53), m, as config.obstacle_reference chooses (by
+  ///                               default the wheel's acceleration reference ẍ_ref of (25)
+  ///                               integrated twice, zero-order hold, from the travel
+  ///                               R(θw + θ0) at reset); the position reference an environment
   ///                               like ReferenceSpringDamperContact acts on
-  ///   wheel_reference_velocity    ẋ^ref = ∫ẍ_ref, m/s
+  ///   wheel_reference_velocity    ẋ^ref, m/s
   ///   pendulum_acceleration       θ̈_d as the controller estimates it, rad/s²
   ///   reference_clock_rate        σ of the waiting reference (1: on time), NaN before it starts
   std::vector<std::string> signal_names() const override;
@@ -171,7 +208,8 @@ class PaperController : public Controller {
   Vector2 arm_cog_command_ = Vector2::Zero();  // the second pendulum upright, at its length
   Vector3 posture_ = Vector3::Zero();
   double pendulum_angle_ = 0.0, pendulum_rate_ = 0.0;
-  Vector2 wheel_reference_ = Vector2::Zero();  // (x^ref, ẋ^ref) of (53) at the next sample, m, m/s
+  Vector2 wheel_reference_ = Vector2::Zero();  // ∫∫ẍ_ref and ∫ẍ_ref at the next sample, m, m/s
+  Vector2 motion_reference_ = Vector2::Zero();  // the motion loop's (x_ref, ẋ_ref) at this sample
   bool started_ = false;
   bool motion_started_ = false;
   // The values signal_names() lists, from the last update (NaN before the first).

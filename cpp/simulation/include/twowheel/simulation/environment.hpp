@@ -116,29 +116,68 @@ class ConstantWheelForce : public Environment {
   bool active_ = false;
 };
 
-/// Spring–damper contact (52) on the wheel's actual position, a physical wall (the named
-/// variant of the paper's; ReferenceSpringDamperContact is (53) as printed): while the wheel's
-/// front x + R is past the surface at x_s,
-/// penetration p = x + R − x_s > 0, the surface pushes back with
-///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ), clipped to F ≤ 0 (a contact pushes, never pulls);
-/// the damping ramps in over the first millimetre so that F is continuous at first touch.
-/// x, ẋ and R are the contact state's axle position, velocity and wheel radius.
-/// The paper's (53) measures Δx from the controller's reference x^ref; a physical surface acts
-/// on the wheel's actual position (errata 9), as here: the wheel rebounds, and in the paper
-/// scenario the force lasts 4.501–4.624 s. K_e is a stiffness (N/m) and D_e a damping (N·s/m),
-/// though the paper calls them damping and viscosity.
+/// The spring–damper law (52) and the window both readings of (53) share: with p (m) the
+/// penetration of the surface at x_s and ṗ (m/s) its rate,
+///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ) while p > 0, clipped to F ≤ 0, else 0 (N, +X):
+/// a contact pushes, never pulls, and the damping ramps in over the first millimetre so that F
+/// is continuous at first touch (the printed (52) jumps by −D_e·ṗ there, which no fixed-step
+/// integrator converges through: RK4 dropped to first order). K_e is a stiffness (N/m) and D_e
+/// a damping (N·s/m), though the paper calls them damping and viscosity.
 ///
-/// The surface is either fixed (`surface` finite) or, as in the paper's simulation, placed
-/// where the wheel's front is at the first sample at or after `start_time`; the contact exists
-/// over the sample intervals whose start lies in [start_time, end_time) (decided in sample():
-/// wheel_force ignores its time argument and acts while the last sample() left it on).
-class SpringDamperContact : public Environment {
+/// The surface is either fixed (`surface` finite) or, as in the paper's simulation, placed at
+/// the first sample at or after `start_time` where the derived class's front is (the wheel's
+/// or the reference's); the contact exists over the sample intervals whose start lies in
+/// [start_time, end_time), decided in sample(). Only what p is measured from differs between
+/// SpringDamperContact (the wheel) and ReferenceSpringDamperContact (the controller's
+/// reference).
+class SpringDamperObstacle : public Environment {
  public:
   static constexpr double kPlaceAtStart = std::numeric_limits<double>::quiet_NaN();
-  /// Penetration (m) over which the damping engages linearly, so that the force is
-  /// continuous at first touch (the printed (52) jumps by −D_e·ṗ there).
+  /// Penetration (m) over which the damping engages linearly.
   static constexpr double kDampingDepth = 1e-3;
 
+  /// (52) as above: F (N, +X) for the penetration p (m) at the rate ṗ (m/s).
+  double law(double penetration, double rate) const;
+
+  void reset() override;
+
+  double stiffness() const { return stiffness_; }
+  double damping() const { return damping_; }
+  double start_time() const { return start_time_; }
+  double end_time() const { return end_time_; }
+  /// The surface position as configured, m (NaN: placed at start_time).
+  double surface() const { return surface_; }
+  /// The surface this instance's own sample() calls placed, m (NaN until placed; a run places
+  /// it in its copy, never here).
+  double placed_surface() const { return placed_; }
+
+ protected:
+  /// \param stiffness K_e, N/m (Table 5: 6000), ≥ 0 \param damping D_e, N·s/m (Table 5: 600),
+  /// ≥ 0 \param start_time, end_time s, end_time >= start_time \param surface x_s, m, or
+  /// kPlaceAtStart; std::invalid_argument naming the argument otherwise
+  SpringDamperObstacle(double stiffness, double damping, double start_time, double end_time,
+                       double surface);
+  /// Whether the window holds the sample instant `time` (s).
+  bool in_window(double time) const { return time >= start_time_ && time < end_time_; }
+  /// At a sample at `time` (s): places the surface at `front` (m) if it is still unplaced and
+  /// the window has opened.
+  void place(double time, double front);
+
+ private:
+  double stiffness_, damping_, start_time_, end_time_, surface_;
+  double placed_;
+};
+
+/// Spring–damper contact (52) on the wheel's actual position, a physical wall (the named
+/// variant of the paper's; ReferenceSpringDamperContact is (53) as printed): the penetration is
+/// the wheel's front x + R past the surface, p = x + R − x_s, at the rate ẋ, with x, ẋ and R the
+/// contact state's axle position, velocity and wheel radius (SpringDamperObstacle's law and
+/// window). The paper's (53) measures Δx from the controller's reference x^ref; a physical
+/// surface acts on the wheel's actual position (errata 9), as here: the wheel rebounds, and in
+/// the paper scenario the force lasts 4.501–4.624 s. wheel_force evaluates the law at every
+/// integrator stage while the last sample() left the window open (it ignores its time).
+class SpringDamperContact : public SpringDamperObstacle {
+ public:
   /// \param stiffness K_e, N/m (Table 5: 6000) \param damping D_e, N·s/m (Table 5: 600)
   /// \param start_time, end_time s \param surface x_s, m, or kPlaceAtStart
   SpringDamperContact(double stiffness, double damping, double start_time, double end_time,
@@ -155,45 +194,30 @@ class SpringDamperContact : public Environment {
   double wheel_force(double time, const Vector5& q, const Vector5& dq,
                      const ContactState& contact) const override;
 
-  double stiffness() const { return stiffness_; }
-  double damping() const { return damping_; }
-  double start_time() const { return start_time_; }
-  double end_time() const { return end_time_; }
-  /// The surface position as configured, m (NaN: placed at start_time).
-  double surface() const { return surface_; }
-  /// The surface this instance's own sample() calls placed, m (NaN until placed; a run places
-  /// it in its copy, never here).
-  double placed_surface() const { return placed_; }
-
  private:
-  double stiffness_, damping_, start_time_, end_time_, surface_;
-  double placed_;
   bool active_ = false;
 };
 
 /// The paper's obstacle as (52)–(53) print it: Δx = x_env − x^ref is measured from the
 /// controller's position reference x^ref (ContactState::reference_position, the controller's
-/// signal kReferencePositionSignal), not from the wheel. With p = x^ref + R − x_s (m) the
-/// reference's penetration of the surface at x_s and ṗ = ẋ^ref (m/s),
-///   F = −(K_e p + D_e·min(1, p/1 mm)·ṗ) while p > 0, clipped to F ≤ 0, else 0 (N, +X),
-/// the law of SpringDamperContact (push-only, the damping ramped over the first millimetre):
-/// only Δx's origin differs. So the reference that keeps moving into the object keeps the force
-/// on, and what yields to it is the compliance (24)–(25), which moves the reference back: the
-/// paper's "force injected into the wheel controller" for the whole 4.5–5.0 s.
+/// signal kReferencePositionSignal), not from the wheel: p = x^ref + R − x_s (m), the
+/// reference's penetration of the surface at x_s, and ṗ = ẋ^ref (m/s), in SpringDamperObstacle's
+/// law. So a reference that keeps moving into the object keeps the force on, and what yields to
+/// it is the compliance (24)–(25), which moves the reference back: the paper's "force injected
+/// into the wheel controller" for the whole 4.5–5.0 s. Which of the controller's references is
+/// x^ref is the controller's choice (PaperControllerConfig::obstacle_reference).
 ///
 /// The force is decided in sample() from the reference the controller published at that sample
 /// and held over the interval (wheel_force ignores its arguments): the reference itself is held.
-/// The surface is fixed (`surface` finite) or placed where the reference's front is,
-/// x^ref + R, at the first sample at or after `start_time`; the contact exists over the sample
-/// intervals whose start lies in [start_time, end_time). A sample inside the window whose
-/// reference is not finite (a controller that publishes none) throws std::invalid_argument
-/// naming the signals and the time.
-class ReferenceSpringDamperContact : public Environment {
+/// The surface is placed where the reference's front is, x^ref + R, when the window opens. A
+/// sample inside the window whose reference is not finite (a controller that publishes none)
+/// throws std::invalid_argument naming the signals and the time.
+class ReferenceSpringDamperContact : public SpringDamperObstacle {
  public:
   /// \param stiffness K_e, N/m (Table 5: 6000) \param damping D_e, N·s/m (Table 5: 600)
-  /// \param start_time, end_time s \param surface x_s, m, or SpringDamperContact::kPlaceAtStart
+  /// \param start_time, end_time s \param surface x_s, m, or kPlaceAtStart
   ReferenceSpringDamperContact(double stiffness, double damping, double start_time, double end_time,
-                               double surface = SpringDamperContact::kPlaceAtStart);
+                               double surface = kPlaceAtStart);
 
   /// The paper's force injection (§6A): contact from 4.5 s to 5.0 s, Table 5's K_e and D_e, the
   /// surface where the reference's front is at 4.5 s.
@@ -212,18 +236,7 @@ class ReferenceSpringDamperContact : public Environment {
     return held_force_;
   }
 
-  double stiffness() const { return stiffness_; }
-  double damping() const { return damping_; }
-  double start_time() const { return start_time_; }
-  double end_time() const { return end_time_; }
-  /// The surface position as configured, m (NaN: placed at start_time).
-  double surface() const { return surface_; }
-  /// The surface this instance's own sample() calls placed, m (NaN until placed).
-  double placed_surface() const { return placed_; }
-
  private:
-  double stiffness_, damping_, start_time_, end_time_, surface_;
-  double placed_;
   double held_force_ = 0.0;
 };
 
