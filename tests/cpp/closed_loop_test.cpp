@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "twowheel/control/paper_controller.hpp"
@@ -458,6 +459,39 @@ TEST(Simulator, ACancelTokenSetElsewhereStopsTheRunHoldingACopyWithRunCancelled)
   EXPECT_THROW(simulate(run.plant, again, FreeFloor(), run.options, FloorProfile(), nullptr,
                         [held] { held.throw_if_cancelled(); }),
                RunCancelled);
+}
+
+// Issue 15: the default is the design on the corrected model, and the designs before it stay
+// by name, differing only in the designed parts.
+TEST(PaperControllerConfig, TheDefaultIsTheRobotDesignAndTheDesignsBeforeAreNamed) {
+  const PaperControllerConfig fallback, robot = PaperControllerConfig::robot_design();
+  const PaperControllerConfig cart = PaperControllerConfig::cart_model_design();
+  const PaperControllerConfig printed = PaperControllerConfig::paper_printed();
+  EXPECT_EQ(fallback.balance.kpd, BalanceGains::robot_default().kpd);
+  EXPECT_EQ(fallback.balance.kvd, robot.balance.kvd);
+  EXPECT_TRUE(fallback.pseudo_differentiation && fallback.wheel_reaction_lean);
+  EXPECT_EQ(fallback.motion_gains.max_acceleration, 0.3);
+  EXPECT_EQ(fallback.motion_gains.tracking_error_bound, 0.3);
+  EXPECT_EQ(fallback.obstacle_reference, ObstacleReference::acceleration);
+  const BalanceGains cart_gains = BalanceGains::default_design(0.2, 0.125, 9.81);
+  EXPECT_EQ(cart.balance.kpd, cart_gains.kpd);
+  EXPECT_EQ(cart.balance.kvd, cart_gains.kvd);
+  EXPECT_FALSE(cart.pseudo_differentiation || cart.wheel_reaction_lean);
+  EXPECT_EQ(cart.motion_gains.max_acceleration, 1.0);
+  EXPECT_TRUE(std::isinf(cart.motion_gains.tracking_error_bound));
+  EXPECT_EQ(printed.balance.kpd, 10.5);
+  EXPECT_EQ(printed.balance.kvd, 27.2);
+  EXPECT_EQ(printed.motion_gains.position_gain, cart.motion_gains.position_gain);
+  EXPECT_EQ(std::string(to_string(ObstacleReference::motion)), "motion");
+  EXPECT_EQ(obstacle_reference_from_string("compliance", "obstacle_reference"),
+            ObstacleReference::compliance);
+  try {
+    obstacle_reference_from_string("wheel", "obstacle_reference");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("obstacle_reference must be"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("'wheel'"), std::string::npos);
+  }
 }
 
 }  // namespace
