@@ -31,16 +31,38 @@ Vector2 to_vector2(py::handle obj, const char* name) {
 void bind_contact(py::module_& m) {
   StructBinder<ContactParams>(m, "ContactParams", R"doc(
 The wheel's contact with the floor (the ``[contact]`` table of a scenario file). With
-``compliant=False`` (the default) the wheel rolls rigidly without slip on the floor's centre
-path (the stiff limit); with ``compliant=True`` the axle is free in the plane, pressed into a
-compliant tyre and floor (docs/terrain.md, "The compliant contact"). The defaults are a rubber
-tyre on carpet. Every field is validated when set (``ValueError`` names it and the value).
+``compliant=None`` (the default) a floor with features uses the compliant contact: the axle free
+in the plane, pressed into a tyre that envelops the floor under it and a compliant floor
+(docs/terrain.md, "The compliant contact"); the level floor keeps rigid rolling, with which it
+agrees. ``compliant=True`` uses the compliant contact on every floor, ``compliant=False`` rigid
+rolling without slip on the floor's centre path (the stiff limit) on every floor. The defaults
+are a solid rubber tyre on carpet. Every field is validated when set (``ValueError`` names it and
+the value).
 )doc")
-      .doc("compliant", "Use the compliant contact (bool, default False).")
+      .doc("compliant",
+           "None (the default: compliant on a floor with features, rigid on the level floor), "
+           "True (compliant everywhere) or False (rigid rolling everywhere).")
+      .custom(
+          "compliant",
+          [](const ContactParams& self) {
+            return self.compliant ? py::object(py::bool_(*self.compliant)) : py::object(py::none());
+          },
+          [](ContactParams& self, py::handle value) {
+            if (value.is_none()) {
+              self.compliant.reset();
+            } else if (py::isinstance<py::bool_>(value)) {
+              self.compliant = value.cast<bool>();
+            } else {
+              throw py::type_error(
+                  "ContactParams.compliant must be None, True or False, got " +
+                  std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+            }
+          })
       .doc("friction_coefficient", "μ, Coulomb's (>= 0).")
-      .doc("tyre_stiffness", "N/m, the tyre's radial stiffness (> 0).")
+      .doc("tyre_stiffness", "N/m², the tyre's radial stiffness per metre of contact length (> 0).")
       .doc("tyre_damping", "s/m, the tyre's Hunt–Crossley damping α (>= 0; 0 is elastic).")
-      .doc("floor_stiffness", "N/m, the floor's (where no [[floor]] feature sets its own).")
+      .doc("floor_stiffness",
+           "N/m² per metre of contact length, the floor's (where no [[floor]] feature sets its own).")
       .doc("floor_damping", "s/m, the floor's Hunt–Crossley damping α (>= 0).")
       .doc("slip_velocity",
            "m/s, the friction's regularization: F_t = -μ F_n v / sqrt(v² + slip_velocity²).")
@@ -53,17 +75,19 @@ tyre on carpet. Every field is validated when set (``ValueError`` names it and t
       .def_readonly("axle_torque", &ContactForces::axle_torque, "N·m, positive as φ.")
       .def_readonly("normal_force", &ContactForces::normal_force, "N, summed over the points.")
       .def_readonly("tangential_force", &ContactForces::tangential_force, "N, summed.")
-      .def_readonly("contacts", &ContactForces::contacts, "Points touching (0: in the air).")
+      .def_readonly("contacts", &ContactForces::contacts, "Stretches of floor in contact (0: in the air).")
       .def_readonly("point", &ContactForces::point, "(2,) m, the deepest point.")
-      .def_readonly("normal", &ContactForces::normal, "(2,) unit, out of the floor.")
-      .def_readonly("penetration", &ContactForces::penetration, "m, the deepest.")
+      .def_readonly("normal", &ContactForces::normal, "(2,) unit, radial at the deepest point, towards the axle.")
+      .def_readonly("penetration", &ContactForces::penetration, "m, the deepest local deflection (floor above the undeformed rim).")
       .def_readonly("penetration_rate", &ContactForces::penetration_rate, "m/s.")
       .def_readonly("slip_velocity", &ContactForces::slip_velocity, "m/s.")
-      .def_readonly("elastic_energy", &ContactForces::elastic_energy, "J, Σ ½ k δ².");
+      .def_readonly("elastic_energy", &ContactForces::elastic_energy, "J, ∫ ½ k δ² dξ over the contact length.");
 
   py::class_<CompliantContact>(m, "CompliantContact", R"doc(
-A wheel of radius R against a floor profile: Hunt–Crossley normal force (never pulling),
-regularized Coulomb friction, the tyre and the surface in series (docs/terrain.md).
+A wheel of radius R against a floor profile: a tyre that envelops the floor, springs over
+the contact length (per metre, the tyre and the surface in series) with Hunt–Crossley damping
+on each one's deflection rate (never pulling) and regularized Coulomb friction
+(docs/terrain.md).
 
 Parameters
 ----------
@@ -95,9 +119,10 @@ wheel_rate : float
     φ̇, rad/s (positive rolling towards +X).
 )doc")
       .def_property_readonly("max_stiffness", &CompliantContact::max_stiffness,
-                             "N/m, the stiffest tyre-and-surface pair on this floor.")
+                             "N/m, a bound on the normal stiffness: the stiffest tyre-and-surface pair "
+                             "per metre over the disc's width 2R.")
       .def("stiffness", &CompliantContact::stiffness, py::arg("piece"), R"doc(
-The tyre in series with a piece of the floor, N/m.
+The tyre in series with a piece of the floor, N/m² (per metre of contact length).
 
 Parameters
 ----------
@@ -111,6 +136,16 @@ Parameters
 ----------
 piece : int
     Index into the floor's pieces (-1: the level floor of a flat profile).
+)doc")
+      .def("resting_height", &CompliantContact::resting_height, py::arg("x"), py::arg("load"), R"doc(
+The axle's height at which a wheel at rest at ``x`` carries ``load`` vertically, m.
+
+Parameters
+----------
+x : float
+    m.
+load : float
+    N, > 0.
 )doc");
 
   m.def(

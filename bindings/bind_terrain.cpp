@@ -70,7 +70,7 @@ void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
     f.stiffness = number("stiffness");
     f.damping = number("damping");
     if (!(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
-      throw py::value_error(kind + " stiffness must be a finite number > 0 N/m, got " +
+      throw py::value_error(kind + " stiffness must be a finite number > 0 N/m² (per metre of contact length), got " +
                             format_value(f.stiffness));
     }
     if (!(std::isfinite(f.damping) && f.damping >= 0.0)) {

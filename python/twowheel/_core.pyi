@@ -792,10 +792,13 @@ class CentrePath:
 class ContactParams:
     """
     The wheel's contact with the floor (the ``[contact]`` table of a scenario file). With
-    ``compliant=False`` (the default) the wheel rolls rigidly without slip on the floor's centre
-    path (the stiff limit); with ``compliant=True`` the axle is free in the plane, pressed into a
-    compliant tyre and floor (docs/terrain.md, "The compliant contact"). The defaults are a rubber
-    tyre on carpet. Every field is validated when set (``ValueError`` names it and the value).
+    ``compliant=None`` (the default) a floor with features uses the compliant contact: the axle free
+    in the plane, pressed into a tyre that envelops the floor under it and a compliant floor
+    (docs/terrain.md, "The compliant contact"); the level floor keeps rigid rolling, with which it
+    agrees. ``compliant=True`` uses the compliant contact on every floor, ``compliant=False`` rigid
+    rolling without slip on the floor's centre path (the stiff limit) on every floor. The defaults
+    are a solid rubber tyre on carpet. Every field is validated when set (``ValueError`` names it and
+    the value).
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('compliant', 'friction_coefficient', 'tyre_stiffness', 'tyre_damping', 'floor_stiffness', 'floor_damping', 'slip_velocity', 'air_time_limit')
@@ -840,7 +843,7 @@ class ContactParams:
     @property
     def compliant(self) -> typing.Any:
         """
-        Use the compliant contact (bool, default False).
+        None (the default: compliant on a floor with features, rigid on the level floor), True (compliant everywhere) or False (rigid rolling everywhere).
         """
     @compliant.setter
     def compliant(self, arg0: typing.Any) -> None:
@@ -856,7 +859,7 @@ class ContactParams:
     @property
     def floor_stiffness(self) -> typing.Any:
         """
-        N/m, the floor's (where no [[floor]] feature sets its own).
+        N/m² per metre of contact length, the floor's (where no [[floor]] feature sets its own).
         """
     @floor_stiffness.setter
     def floor_stiffness(self, arg0: typing.Any) -> None:
@@ -888,7 +891,7 @@ class ContactParams:
     @property
     def tyre_stiffness(self) -> typing.Any:
         """
-        N/m, the tyre's radial stiffness (> 0).
+        N/m², the tyre's radial stiffness per metre of contact length (> 0).
         """
     @tyre_stiffness.setter
     def tyre_stiffness(self, arg0: typing.Any) -> None:
@@ -907,12 +910,12 @@ class ContactForces:
     @property
     def contacts(self) -> int:
         """
-        Points touching (0: in the air).
+        Stretches of floor in contact (0: in the air).
         """
     @property
     def elastic_energy(self) -> float:
         """
-        J, Σ ½ k δ².
+        J, ∫ ½ k δ² dξ over the contact length.
         """
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
@@ -922,7 +925,7 @@ class ContactForces:
     @property
     def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
-        (2,) unit, out of the floor.
+        (2,) unit, radial at the deepest point, towards the axle.
         """
     @property
     def normal_force(self) -> float:
@@ -932,7 +935,7 @@ class ContactForces:
     @property
     def penetration(self) -> float:
         """
-        m, the deepest.
+        m, the deepest local deflection (floor above the undeformed rim).
         """
     @property
     def penetration_rate(self) -> float:
@@ -956,8 +959,10 @@ class ContactForces:
         """
 class CompliantContact:
     """
-    A wheel of radius R against a floor profile: Hunt–Crossley normal force (never pulling),
-    regularized Coulomb friction, the tyre and the surface in series (docs/terrain.md).
+    A wheel of radius R against a floor profile: a tyre that envelops the floor, springs over
+    the contact length (per metre, the tyre and the surface in series) with Hunt–Crossley damping
+    on each one's deflection rate (never pulling) and regularized Coulomb friction
+    (docs/terrain.md).
     
     Parameters
     ----------
@@ -992,9 +997,20 @@ class CompliantContact:
         wheel_rate : float
             φ̇, rad/s (positive rolling towards +X).
         """
+    def resting_height(self, x: typing.SupportsFloat | typing.SupportsIndex, load: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The axle's height at which a wheel at rest at ``x`` carries ``load`` vertically, m.
+        
+        Parameters
+        ----------
+        x : float
+            m.
+        load : float
+            N, > 0.
+        """
     def stiffness(self, piece: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
-        The tyre in series with a piece of the floor, N/m.
+        The tyre in series with a piece of the floor, N/m² (per metre of contact length).
         
         Parameters
         ----------
@@ -1004,7 +1020,7 @@ class CompliantContact:
     @property
     def max_stiffness(self) -> float:
         """
-        N/m, the stiffest tyre-and-surface pair on this floor.
+        N/m, a bound on the normal stiffness: the stiffest tyre-and-surface pair per metre over the disc's width 2R.
         """
 class JointFriction:
     """

@@ -67,8 +67,9 @@ def crossing_scenario(
         The wheel controller: the paper's compliant wheel PD (25) or the conventional PD
         (``"pd"``, the compliance off).
     contact : ContactParams, optional
-        The wheel's contact: rigid rolling by default, the compliant contact with
-        ``ContactParams(compliant=True)``.
+        The wheel's contact: by default (``ContactParams()``) the compliant contact on a floor
+        with features and rigid rolling on the level floor; ``ContactParams(compliant=False)``
+        rigid rolling on every floor (docs/terrain.md).
     sensors : str, optional
         One of :data:`SENSORS`: ideal sensors (the paper's) or the ``realistic`` preset.
     seed : int, optional

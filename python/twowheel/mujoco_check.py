@@ -34,6 +34,7 @@ import numpy as np
 
 from ._core import (
     ActuatorParams,
+    ContactParams,
     Controller,
     FloorProfile,
     FreeFloor,
@@ -172,9 +173,18 @@ class _NoCurrent(Controller):
         return _NoCurrent(self._sample_time)
 
 
+def _rigid(scenario):
+    """The scenario with rigid rolling on every floor (the default contact is compliant on a
+    floor with features, such as the step push's)."""
+    options = scenario.options
+    options.contact = ContactParams(compliant=False)
+    scenario.options = options
+    return scenario
+
+
 #: twowheel's contact modes by name: each takes the scenario the harness built and returns the
-#: one to simulate. "rigid": the rolling wheel of docs/terrain.md as the simulator runs it today.
-TWOWHEEL_MODES: dict[str, Callable[[Any], Any]] = {"rigid": lambda scenario: scenario}
+#: one to simulate. "rigid": the rolling wheel of docs/terrain.md (``ContactParams(compliant=False)``).
+TWOWHEEL_MODES: dict[str, Callable[[Any], Any]] = {"rigid": _rigid}
 
 
 def default_robot() -> RobotParams:

@@ -29,13 +29,15 @@ file only lists what differs from the paper's scenario::
     kind = "step"                 #   (start, height), "ramp" (start, length, rise), "bump"
     start = 1.0                   #   (start, width, height), "roughness" (start, length,
     height = 0.02                 #   amplitude, cell, seed); m. Any kind may add the surface's
-    stiffness = 1.0e5             #   stiffness (N/m) and damping (s/m) for the compliant
-    damping = 1.0                 #   contact (both or neither); a step an edge_radius (m)
-    edge_radius = 0.002
+    stiffness = 3.0e6             #   stiffness (N/m² per metre of contact length) and damping
+    damping = 1.0                 #   (s/m) for the compliant contact (both or neither); a step
+    edge_radius = 0.002           #   an edge_radius (m)
 
-    [contact]                     # ContactParams: compliant = true for the compliant contact;
-    compliant = true              #   friction_coefficient, tyre_stiffness, tyre_damping,
-    friction_coefficient = 0.8    #   floor_stiffness, floor_damping, slip_velocity,
+    [contact]                     # ContactParams: compliant = true/false for the compliant
+    compliant = true              #   contact/rigid rolling on every floor (left out: compliant
+    friction_coefficient = 0.8    #   on a floor with features, rigid on the level floor);
+                                  #   friction_coefficient, tyre_stiffness, tyre_damping,
+                                  #   floor_stiffness, floor_damping, slip_velocity,
                                   #   air_time_limit
 
     [simulation]                  # SimulationOptions: duration, plant_step, fall_angle,

@@ -345,10 +345,13 @@ TEST(Simulator, AWheelThatWouldLeaveTheFloorEndsTheRunAndIsReported) {
 }
 
 // A step placed far beyond where the robot goes leaves the run bitwise the same as the flat
-// floor's until the end: the terrain code adds nothing where the floor is level.
+// floor's until the end: the terrain code adds nothing where the floor is level. Rigid rolling
+// by name (the claim is about its centre path; a floor with features defaults to the
+// compliant contact).
 TEST(Simulator, ALevelStretchOfAProfileGivesTheFlatFloorsRun) {
   ClosedLoopRun run;
   run.options.duration = 3.0;
+  run.options.contact.compliant = false;
   SpringDamperContact flat_env = SpringDamperContact::paper_injection();
   SpringDamperContact profile_env = SpringDamperContact::paper_injection();
   PaperController a(run.config), b(run.config);

@@ -1,5 +1,5 @@
-// The compliant contact: its law (Hunt–Crossley normal force, regularized Coulomb friction,
-// springs in series, rounded edges), the plant it drives (energy, slip), hops and bad input.
+// The compliant contact: its law (an enveloping tyre: springs over the contact length, their
+// Hunt–Crossley damping, regularized Coulomb friction, springs in series, rounded edges), the plant it drives (energy, slip), hops and bad input.
 
 #include "twowheel/terrain/compliant_contact.hpp"
 
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "twowheel/model/robot_model.hpp"
 #include "twowheel/simulation/compliant_plant.hpp"
 #include "twowheel/simulation/simulator.hpp"
 
@@ -29,26 +30,79 @@ std::string message_of(F&& call) {
   return "(no exception)";
 }
 
-TEST(CompliantContact, NormalForceIsHuntCrossleyAndNeverPulls) {
+// The closed form of a flat patch: a rim of radius R pressed δ into a level floor dips under it
+// over |u| <= a = √(R² − (R − δ)²), the local deflection δ(u) = √(R² − u²) − (R − δ), and the
+// springs carry F_z = k ∫ δ(u) du = k (R² asin(a/R) − a (R − δ)).
+double flat_patch_load(double k, double depth) {
+  const double a = std::sqrt(kR * kR - (kR - depth) * (kR - depth));
+  return k * (kR * kR * std::asin(a / kR) - a * (kR - depth));
+}
+
+// ∫ ½ k δ(u)² du by the composite Simpson rule on 20000 intervals (an independent quadrature).
+double flat_patch_energy(double k, double depth) {
+  const double a = std::sqrt(kR * kR - (kR - depth) * (kR - depth));
+  const int n = 20000;
+  double sum = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double u = -a + 2.0 * a * i / n;
+    const double d = std::max(0.0, std::sqrt(kR * kR - u * u) - (kR - depth));
+    sum += (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0)) * 0.5 * k * d * d;
+  }
+  return sum * 2.0 * a / n / 3.0;
+}
+
+TEST(CompliantContact, AFlatPatchCarriesTheIntegralOfItsSpringsAndNeverPulls) {
   ContactParams p;
   const CompliantContact contact(FloorProfile(), p, kR);
   const double k = series(p.tyre_stiffness, p.floor_stiffness);
   const double alpha = (p.tyre_damping / p.tyre_stiffness + p.floor_damping / p.floor_stiffness) /
                        (1.0 / p.tyre_stiffness + 1.0 / p.floor_stiffness);
   EXPECT_DOUBLE_EQ(contact.stiffness(-1), k);
+  for (double depth : {1e-5, 0.001, 0.003, 0.01}) {
+    const ContactForces at_rest = contact.forces(Vector2(0.4, kR - depth), Vector2::Zero(), 0.0);
+    ASSERT_EQ(at_rest.contacts, 1);
+    EXPECT_NEAR(at_rest.force.y(), flat_patch_load(k, depth), 1e-10 * flat_patch_load(k, depth));
+    EXPECT_NEAR(at_rest.force.x(), 0.0, 1e-9 * at_rest.force.y());  // symmetric about the axle
+    // The deepest quadrature node, the nearest to u = 0 (at 0.18 of the half-length a).
+    EXPECT_LT(at_rest.penetration, depth);
+    EXPECT_GT(at_rest.penetration, 0.95 * depth);  // δ (1 − 0.18²) at most below
+    EXPECT_NEAR(at_rest.elastic_energy, flat_patch_energy(k, depth), 1e-6 * flat_patch_energy(k, depth));
+  }
   const double depth = 0.003;
-  const ContactForces at_rest = contact.forces(Vector2(0.4, kR - depth), Vector2::Zero(), 0.0);
-  ASSERT_EQ(at_rest.contacts, 1);
-  EXPECT_NEAR(at_rest.normal_force, k * depth, 1e-9);
-  EXPECT_NEAR(at_rest.elastic_energy, 0.5 * k * depth * depth, 1e-12);
-  const ContactForces pressing = contact.forces(Vector2(0.4, kR - depth), Vector2(0.0, -0.4), 0.0);
-  EXPECT_NEAR(pressing.normal_force, k * depth * (1.0 + alpha * 0.4), 1e-9);
+  // Pressed down at 0.4 m/s: every spring's rate is 0.4 m/s (without friction, which a rim
+  // pressed in slides against, its points moving along their tangents).
+  ContactParams frictionless = p;
+  frictionless.friction_coefficient = 0.0;
+  const CompliantContact contact_without_friction(FloorProfile(), frictionless, kR);
+  const ContactForces pressing = contact_without_friction.forces(Vector2(0.4, kR - depth), Vector2(0.0, -0.4), 0.0);
+  EXPECT_NEAR(pressing.force.y(), flat_patch_load(k, depth) * (1.0 + alpha * 0.4), 1e-9 * pressing.force.y());
   // Leaving faster than 1/α: the damping term would pull, the force is zero instead.
   const ContactForces leaving = contact.forces(Vector2(0.4, kR - depth), Vector2(0.0, 2.0 / alpha), 0.0);
   EXPECT_EQ(leaving.normal_force, 0.0);
   EXPECT_EQ(leaving.force.norm(), 0.0);
   const ContactForces in_air = contact.forces(Vector2(0.4, kR + 1e-6), Vector2::Zero(), 0.0);
   EXPECT_EQ(in_air.contacts, 0);
+  EXPECT_EQ(in_air.force.norm(), 0.0);
+}
+
+// The static deflection under the robot's weight: the depth at which the closed form carries it
+// (found here by the closed form's own bisection) is where resting_height puts the axle.
+TEST(CompliantContact, TheRestingHeightCarriesTheLoadAtTheClosedFormsDeflection) {
+  ContactParams p;
+  const CompliantContact contact(FloorProfile(), p, kR);
+  const double k = series(p.tyre_stiffness, p.floor_stiffness);
+  const double weight = RobotModel().total_mass() * 9.81;
+  double low = 0.0, high = 0.05;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (low + high);
+    (flat_patch_load(k, mid) < weight ? low : high) = mid;
+  }
+  const double z = contact.resting_height(0.3, weight);
+  std::printf("static deflection under %.1f N: %.4f mm (closed form %.4f mm), contact length %.1f mm\n",
+              weight, (kR - z) * 1e3, low * 1e3,
+              2e3 * std::sqrt(kR * kR - (kR - low) * (kR - low)));
+  EXPECT_NEAR(kR - z, low, 1e-10);
+  EXPECT_NEAR(contact.forces(Vector2(0.3, z), Vector2::Zero(), 0.0).force.y(), weight, 1e-6 * weight);
 }
 
 TEST(CompliantContact, FrictionOpposesTheSlipAndIsBoundedByMuTimesTheNormalForce) {
@@ -57,7 +111,8 @@ TEST(CompliantContact, FrictionOpposesTheSlipAndIsBoundedByMuTimesTheNormalForce
   const CompliantContact contact(FloorProfile(), p, kR);
   const Vector2 centre(0.0, kR - 0.002);
   for (double slip : {-3.0, -0.1, -0.01, 0.0, 0.01, 0.1, 3.0}) {
-    // Slip = ẋ − R φ̇ (the tread at the free radius): spin the wheel at rest.
+    // Slip = ċ·t − R φ̇ (the tread at the free radius): spin the wheel at rest, the same slip
+    // at every point of the patch.
     const double wheel_rate = -slip / kR;
     const ContactForces f = contact.forces(centre, Vector2::Zero(), wheel_rate);
     EXPECT_NEAR(f.slip_velocity, slip, 1e-12);
@@ -66,36 +121,51 @@ TEST(CompliantContact, FrictionOpposesTheSlipAndIsBoundedByMuTimesTheNormalForce
     const double expected = -p.friction_coefficient * f.normal_force * slip /
                             std::sqrt(slip * slip + p.slip_velocity * p.slip_velocity);
     EXPECT_NEAR(f.tangential_force, expected, 1e-9);
-    // A backward friction at the bottom turns the wheel forward: torque −d F_t.
+    // A backward friction at the bottom turns the wheel forward: torque −R F_t.
     EXPECT_NEAR(f.axle_torque, -kR * f.tangential_force, 1e-9);
-    EXPECT_NEAR(f.force.x(), f.tangential_force, 1e-9);
+    // Horizontal: each point's tangent is tilted by its angle ψ (|ψ| < 0.15 rad here).
+    EXPECT_NEAR(f.force.x(), f.tangential_force, 0.01 * std::abs(f.tangential_force) + 1e-12);
   }
 }
 
-// At the foot of a sharp step the wheel touches the floor and the edge: two contacts, the
-// edge's force along the line from the corner to the axle.
-TEST(CompliantContact, ASharpStepEdgePushesAlongTheLineFromTheCornerToTheAxle) {
+// Every spring pushes radially, through the axle: without friction the contact has no torque
+// about the axle. At a small step's sharp edge, touched only there (the wheel lifted clear of the
+// lower floor), the force points along the line from the corner to the axle, as a rigid edge's
+// would; pressed onto both, the edge's share pushes back and the floor's up.
+TEST(CompliantContact, ASmallEdgesForceActsThroughTheAxle) {
   FloorProfile floor;
-  floor.add_step(1.0, 0.02);
+  floor.add_step(1.0, 0.001);
   ContactParams p;
   p.tyre_damping = p.floor_damping = 0.0;
   p.friction_coefficient = 0.0;
   const CompliantContact contact(floor, p, kR);
-  const Vector2 corner(1.0, 0.02);
-  const double floor_depth = 0.001;
-  // Centre low enough to touch the floor and near enough for the corner.
-  const double z = kR - floor_depth;
-  const double dz = z - corner.y();
-  const double to_corner = kR - 0.002;
-  const Vector2 centre(corner.x() - std::sqrt(to_corner * to_corner - dz * dz), z);
+  const Vector2 corner(1.0, 0.001);
+  // The rim dips 1e-6 m under the corner's height at the corner, the axle 1.5 cm before it.
+  const double u = -0.015;
+  const Vector2 centre(corner.x() + u, corner.y() - 1e-6 + std::sqrt(kR * kR - u * u));
+  ASSERT_GT(centre.y() - kR, 0.0);  // clear of the lower floor
   const ContactForces f = contact.forces(centre, Vector2::Zero(), 0.0);
-  ASSERT_EQ(f.contacts, 2);
-  const double k = contact.max_stiffness();
-  const Vector2 expected = Vector2(0.0, k * floor_depth) + k * 0.002 * (centre - corner).normalized();
-  EXPECT_LT((f.force - expected).norm(), 1e-9 * expected.norm());
+  ASSERT_EQ(f.contacts, 1);
+  const Vector2 towards_axle = (centre - corner).normalized();
+  std::printf("edge alone: force (%.4g, %.4g) N, %.2e rad from the corner-axle line\n", f.force.x(),
+              f.force.y(), std::acos(f.force.normalized().dot(towards_axle)));
+  EXPECT_LT(std::acos(std::min(1.0, f.force.normalized().dot(towards_axle))), 1e-3);
+  EXPECT_LT(f.force.x(), 0.0);
+  EXPECT_EQ(f.axle_torque, 0.0);
+  // Pressed 2 mm into the lower floor at the same x: the step's 1 mm loads the springs past the
+  // edge, the total still through the axle, pushing back less than the edge alone would tilt it.
+  const Vector2 pressed(centre.x(), kR - 0.002);
+  const ContactForces both = contact.forces(pressed, Vector2::Zero(), 0.0);
+  EXPECT_EQ(both.contacts, 2);
+  EXPECT_EQ(both.axle_torque, 0.0);
+  EXPECT_LT(both.force.x(), 0.0);
+  const double tilt = std::atan2(-both.force.x(), both.force.y());
+  EXPECT_GT(tilt, 0.0);
+  EXPECT_LT(tilt, std::atan2(-towards_axle.x(), towards_axle.y()));
 }
 
-// A rounded edge (edge_radius r): the surface is the arc of radius r about (x_e − r, h − r).
+// A rounded edge (edge_radius r): the surface is the arc of radius r about (x_e + r, h − r).
+// Touched at 10° from the vertical only there, the force is along the arc's normal there.
 TEST(CompliantContact, ARoundedEdgeIsTheArcOfItsRadius) {
   FloorFeature step;
   step.kind = FloorFeature::Kind::kStep;
@@ -106,16 +176,13 @@ TEST(CompliantContact, ARoundedEdgeIsTheArcOfItsRadius) {
   floor.add(step);
   const CompliantContact contact(floor, ContactParams{}, kR);
   const Vector2 arc_centre(1.0 + 0.004, 0.01 - 0.004);
-  // 10° from the vertical, towards the wheel coming from the left: clear of the lower floor,
-  // the face and the top.
   const double tilt = 10.0 * M_PI / 180.0;
   const Vector2 direction(-std::sin(tilt), std::cos(tilt));
-  const Vector2 centre = arc_centre + (0.004 + kR - 0.001) * direction;
+  const Vector2 centre = arc_centre + (0.004 + kR - 1e-6) * direction;
   const ContactForces f = contact.forces(centre, Vector2::Zero(), 0.0);
   ASSERT_EQ(f.contacts, 1);
-  EXPECT_NEAR(f.penetration, 0.001, 1e-12);
-  EXPECT_LT((f.normal - direction).norm(), 1e-12);
-  EXPECT_LT((f.point - (arc_centre + 0.004 * direction)).norm(), 1e-12);
+  EXPECT_LT(std::acos(std::min(1.0, f.force.normalized().dot(direction))), 1e-3);
+  EXPECT_LT((f.point - (arc_centre + 0.004 * direction)).norm(), 1e-4);
 }
 
 // A carpet: a step up with its own material and a step down back to the floor's.
@@ -124,7 +191,7 @@ TEST(CompliantContact, AFeaturesMaterialHoldsFromItsStartToTheNextFeature) {
   up.kind = FloorFeature::Kind::kStep;
   up.start = 1.0;
   up.height = 0.005;
-  up.stiffness = 2e4;
+  up.stiffness = 2e5;
   up.damping = 2.0;
   FloorFeature down = up;
   down.start = 2.0;
@@ -133,14 +200,15 @@ TEST(CompliantContact, AFeaturesMaterialHoldsFromItsStartToTheNextFeature) {
   FloorProfile floor;
   floor.add(up).add(down);
   ContactParams p;
-  p.floor_stiffness = 1e8;
+  p.floor_stiffness = 1e9;
   const CompliantContact contact(floor, p, kR);
   const ContactForces on_floor = contact.forces(Vector2(0.5, kR - 0.001), Vector2::Zero(), 0.0);
   const ContactForces on_carpet = contact.forces(Vector2(1.5, 0.005 + kR - 0.001), Vector2::Zero(), 0.0);
   const ContactForces after = contact.forces(Vector2(2.5, kR - 0.001), Vector2::Zero(), 0.0);
-  EXPECT_NEAR(on_floor.normal_force, series(p.tyre_stiffness, 1e8) * 0.001, 1e-9);
-  EXPECT_NEAR(on_carpet.normal_force, series(p.tyre_stiffness, 2e4) * 0.001, 1e-9);
-  EXPECT_NEAR(after.normal_force, on_floor.normal_force, 1e-9);
+  const double floor_load = flat_patch_load(series(p.tyre_stiffness, 1e9), 0.001);
+  EXPECT_NEAR(on_floor.force.y(), floor_load, 1e-9 * floor_load);
+  EXPECT_NEAR(on_carpet.force.y(), flat_patch_load(series(p.tyre_stiffness, 2e5), 0.001), 1e-9 * floor_load);
+  EXPECT_NEAR(after.force.y(), on_floor.force.y(), 1e-9 * floor_load);
 }
 
 // --- the plant ---
@@ -189,8 +257,10 @@ TEST(CompliantPlant, APassiveCrossingCreatesNoEnergy) {
 }
 
 // The same crossing without friction (μ = 0) and without damping conserves the energy: the
-// normal force is the gradient of ½ k δ². The drift is RK4's: 5.0e-6 J of 128 J at 0.1 ms
-// (bound 1e-5 J), and it shrinks by more than 4 when the step halves (measured 10.5x: 4.8e-7 J at 0.05 ms).
+// normal force is the gradient of ∫ ½ k δ² dξ. The drift is RK4's: 1.96e-7 J of 128 J at
+// 0.1 ms (bound 5e-7 J), shrinking 2.2x when the step halves (9.05e-8 J at 0.05 ms): about first
+// order, not RK4's fourth, because the force is only C¹ in the state where a stretch of contact
+// begins (at the edge's first touch the load grows as the rim's dip to the power 3/2).
 TEST(CompliantPlant, AFrictionlessElasticCrossingConservesTheEnergy) {
   const RobotModel model;
   FloorFeature step;
@@ -223,8 +293,8 @@ TEST(CompliantPlant, AFrictionlessElasticCrossingConservesTheEnergy) {
     drifts[halving] = drift;
   }
   const double drift = drifts[0];
-  EXPECT_GT(drifts[0], 4.0 * drifts[1]);
-  EXPECT_LT(drift, 1e-5);
+  EXPECT_GT(drifts[0], 1.5 * drifts[1]);
+  EXPECT_LT(drift, 5e-7);
 }
 
 // An external torque of 20 N·m on the wheel from rest, 50 ms: traction near 65 N. On μ = 0.05
@@ -330,7 +400,7 @@ TEST(CompliantContact, BadParametersAreRejectedNamingTheKeyAndTheValue) {
     change(p);
     return message_of([&] { p.validate(); });
   };
-  EXPECT_NE(with([](ContactParams& p) { p.tyre_stiffness = 0.0; }).find("tyre_stiffness must be a finite number > 0 N/m, got 0"), std::string::npos);
+  EXPECT_NE(with([](ContactParams& p) { p.tyre_stiffness = 0.0; }).find("tyre_stiffness must be a finite number > 0 N/m² (per metre of contact length), got 0"), std::string::npos);
   EXPECT_NE(with([](ContactParams& p) { p.floor_stiffness = std::nan(""); }).find("floor_stiffness"), std::string::npos);
   EXPECT_NE(with([](ContactParams& p) { p.tyre_damping = -1.0; }).find("tyre_damping must be a finite number >= 0 s/m, got -1"), std::string::npos);
   EXPECT_NE(with([](ContactParams& p) { p.friction_coefficient = -0.1; }).find("friction_coefficient must be a finite number >= 0, got -0.1"), std::string::npos);
@@ -345,7 +415,7 @@ TEST(CompliantContact, BadParametersAreRejectedNamingTheKeyAndTheValue) {
   step.edge_radius = 0.0;
   step.stiffness = -5.0;
   step.damping = 1.0;
-  EXPECT_NE(message_of([&] { FloorProfile().add(step); }).find("step stiffness must be a finite number > 0 N/m, got -5"), std::string::npos);
+  EXPECT_NE(message_of([&] { FloorProfile().add(step); }).find("step stiffness must be a finite number > 0 N/m² (per metre of contact length), got -5"), std::string::npos);
   step.stiffness = 1e5;
   step.damping = -1.0;
   EXPECT_NE(message_of([&] { FloorProfile().add(step); }).find("step damping must be a finite number >= 0 s/m, got -1"), std::string::npos);
@@ -359,7 +429,7 @@ TEST(CompliantContact, BadParametersAreRejectedNamingTheKeyAndTheValue) {
   options.contact.floor_stiffness = 1e14;
   ZeroCurrents controller;
   const std::string stiff = message_of([&] { simulate(plant, controller, FreeFloor(), options); });
-  EXPECT_NE(stiff.find("contact.tyre_stiffness = 1e+14 N/m"), std::string::npos) << stiff;
+  EXPECT_NE(stiff.find("contact.tyre_stiffness = 1e+14 N/m²"), std::string::npos) << stiff;
   EXPECT_NE(stiff.find("too stiff for plant_step = 0.001 s"), std::string::npos) << stiff;
 }
 

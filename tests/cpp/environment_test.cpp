@@ -88,9 +88,12 @@ struct PaperRun {
   }
 };
 
+// Rigid rolling by name: the claim is about FloorContact's axle on its centre path (a floor with
+// features defaults to the compliant contact).
 TEST(Simulator, GivesTheEnvironmentTheFloorContactsAxleOnAProfile) {
   PaperRun run;
   run.options.duration = 6.0;  // drives forward at 0.1 m/s from 2 s onto the ramp
+  run.options.contact.compliant = false;
   FloorProfile ramp;
   ramp.add_ramp(0.1, 1.0, 0.05);
   const Recorder recorder;

@@ -28,8 +28,10 @@ def flat_run():
 
 @pytest.fixture(scope="module")
 def carpet_run():
-    """The compliant wheel driving over the two 1 cm carpets, the whole run."""
-    scenario = experiment.crossing_scenario("compliant")
+    """The compliant wheel driving over the two 1 cm carpets, the whole run, on rigid rolling
+    by name (the frames are checked against its geometry: the wheel on the floor's surface; the
+    default compliant contact presses it 2.25 mm in)."""
+    scenario = experiment.crossing_scenario("compliant", contact=tw.ContactParams(compliant=False))
     return scenario, tw.simulate(scenario)
 
 

@@ -36,7 +36,7 @@ def roll_back(result, start):
 def step_runs():
     floor = tw.FloorProfile().add_step(EDGE, 0.001)
     runs = {}
-    for name, contact in (("rigid", None), ("compliant", tw.ContactParams(compliant=True))):
+    for name, contact in (("rigid", tw.ContactParams(compliant=False)), ("compliant", tw.ContactParams(compliant=True))):
         runs[name] = experiment.run_crossing("compliant", floor, duration=12.0, contact=contact)
     return runs
 
@@ -48,12 +48,9 @@ def disc_touch(result, edge=EDGE, height=0.001):
     return int(np.argmax(gap < R))
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 14's 'Done when' is not met yet: the point contact measures the edge's indentation "
-    "from the undeformed tyre circle, so the sinkage (4.7 mm with the defaults) adds to the 1 mm "
-    "step: the disc reaches the edge at 6.1 s (x = 0.553 m), rolls back 19 mm and passes the edge "
-    "at 10.2 s. A tyre that envelops the edge (radial springs over the contact patch) is the "
-    "remaining work (docs/terrain.md)"))
+# Issue 14's "Done when": the enveloping tyre rolls over a 1 mm step without rolling back.
+# Measured: the disc reaches the edge at 6.260 s, the axle passes it at 6.709 s (0.449 s),
+# roll-back 0.00 mm; rigid rolling strikes the kink, rolls back 23.6 mm and is over after 2.73 s.
 def test_a_1mm_step_is_crossed_at_0_1_m_per_s_without_rolling_back(step_runs):
     result, _ = step_runs["compliant"]
     touch, over = disc_touch(result), first_touch_and_over(result)[1]
@@ -105,10 +102,12 @@ def test_a_crossing_converges_to_the_rigid_model_as_the_contact_stiffens():
     axle's x against the rigid run's as the tyre and floor stiffen together and the friction's
     regularization shrinks with them (the rows of docs/terrain.md's convergence table)."""
     floor = tw.FloorProfile().add_bump(0.3, 0.4, 0.02)
-    rigid, _ = experiment.run_crossing("compliant", floor, duration=6.0)
+    rigid, _ = experiment.run_crossing("compliant", floor, duration=6.0, contact=tw.ContactParams(compliant=False))
     errors = []
+    defaults = tw.ContactParams()
     for scale in (1.0, 10.0, 100.0):
-        contact = tw.ContactParams(compliant=True, tyre_stiffness=1e5 * scale, floor_stiffness=1e5 * scale,
+        contact = tw.ContactParams(compliant=True, tyre_stiffness=defaults.tyre_stiffness * scale,
+                                   floor_stiffness=defaults.floor_stiffness * scale,
                                    slip_velocity=0.05 / math.sqrt(scale))
         result, outcome = experiment.run_crossing("compliant", floor, duration=6.0, contact=contact)
         assert outcome.outcome == "completed"
@@ -158,8 +157,8 @@ class _ZeroCurrents(tw.Controller):
 @pytest.mark.parametrize(
     "field, value, match",
     [
-        ("tyre_stiffness", 0.0, "tyre_stiffness must be a finite number > 0 N/m, got 0"),
-        ("floor_stiffness", math.inf, "floor_stiffness must be a finite number > 0 N/m, got inf"),
+        ("tyre_stiffness", 0.0, r"tyre_stiffness must be a finite number > 0 N/m² \(per metre of contact length\), got 0"),
+        ("floor_stiffness", math.inf, r"floor_stiffness must be a finite number > 0 N/m² \(per metre of contact length\), got inf"),
         ("tyre_damping", -1.0, "tyre_damping must be a finite number >= 0 s/m, got -1"),
         ("floor_damping", math.nan, "floor_damping must be a finite number >= 0 s/m, got nan"),
         ("friction_coefficient", -0.5, "friction_coefficient must be a finite number >= 0, got -0.5"),
@@ -178,7 +177,7 @@ def test_bad_contact_parameters_are_value_errors_naming_the_field(field, value, 
         ({"kind": "step", "start": 1.0, "height": 0.01, "edge_radius": 0.02},
          r"step edge_radius must be <= \|height\| = 0.01 m"),
         ({"kind": "step", "start": 1.0, "height": 0.01, "stiffness": -1.0, "damping": 1.0},
-         "step stiffness must be a finite number > 0 N/m, got -1"),
+         r"step stiffness must be a finite number > 0 N/m² \(per metre of contact length\), got -1"),
         ({"kind": "step", "start": 1.0, "height": 0.01, "stiffness": 1e5, "damping": -2.0},
          "step damping must be a finite number >= 0 s/m, got -2"),
         ({"kind": "step", "start": 1.0, "height": 0.01, "stiffness": 1e5},
@@ -198,7 +197,7 @@ def test_a_contact_too_stiff_for_the_plant_step_is_a_value_error_naming_the_key(
     options.duration = 0.01
     options.contact = tw.ContactParams(compliant=True, tyre_stiffness=1e14, floor_stiffness=1e14)
     scenario.options = options
-    with pytest.raises(ValueError, match=r"contact.tyre_stiffness = 1e\+14 N/m .* too stiff for plant_step"):
+    with pytest.raises(ValueError, match=r"contact.tyre_stiffness = 1e\+14 N/m² .* too stiff for plant_step"):
         tw.simulate(scenario)
 
 
@@ -222,7 +221,7 @@ def test_scenario_files_read_the_contact_table_and_floor_materials(tmp_path):
 @pytest.mark.parametrize(
     "text, match",
     [
-        ("[contact]\ntyre_stiffness = -1.0\n", r"line 2: contact.tyre_stiffness: .*> 0 N/m, got -1"),
+        ("[contact]\ntyre_stiffness = -1.0\n", r"line 2: contact.tyre_stiffness: .*> 0 N/m² \(per metre of contact length\), got -1"),
         ("[contact]\nfriction_coefficient = -0.2\n", r"line 2: contact.friction_coefficient"),
         ("[contact]\ngrip = 1.0\n", r"line 2: contact.grip: unknown key"),
         ("[[floor]]\nkind = \"step\"\nstart = 1.0\nheight = 0.01\nedge_radius = 0.05\n",
@@ -271,3 +270,81 @@ def test_the_compliant_loop_hands_over_the_reference_and_reads_the_sensor_model(
     step = 2 * math.pi / 131072
     counts = result.measured_q[:, [0, 2, 3, 4]] / step
     assert np.max(np.abs(counts - np.round(counts))) < 1e-6
+
+
+def test_the_default_contact_is_compliant_on_a_floor_with_features_and_rigid_on_the_level_floor():
+    """ContactParams() leaves `compliant` unset: a floor with features runs the compliant loop
+    (its RK4 substep is the contact's, 0.5 ms, and the axle sinks into the floor), the level
+    floor the rigid one (the plant step 1 ms, the axle at R); True and False choose for every
+    floor."""
+    assert tw.ContactParams().compliant is None
+    step = tw.FloorProfile().add_step(5.0, 0.001)  # beyond the run: the level floor under the wheel
+    runs = {}
+    for floor_name, floor in (("level", tw.FloorProfile()), ("step", step)):
+        for compliant in (None, True, False):
+            scenario = experiment.crossing_scenario("pd", floor, duration=0.2, contact=tw.ContactParams(compliant=compliant))
+            runs[floor_name, compliant] = tw.simulate(scenario)
+    for key, result in runs.items():
+        compliant = key[1] if key[1] is not None else key[0] == "step"
+        sunk = result.wheel_centre[0, 1] < R - 1e-4
+        assert sunk == compliant, key
+        assert (result.plant_step < 1e-3) == compliant, key
+    np.testing.assert_array_equal(runs["step", None].states, runs["step", True].states)
+    np.testing.assert_array_equal(runs["level", None].states, runs["level", False].states)
+
+
+def test_compliant_is_none_true_or_false():
+    assert tw.ContactParams(compliant=True).compliant is True
+    assert tw.ContactParams(compliant=False).compliant is False
+    params = tw.ContactParams(compliant=True)
+    params.compliant = None
+    assert params == tw.ContactParams()
+    with pytest.raises(TypeError, match="ContactParams.compliant must be None, True or False, got str"):
+        tw.ContactParams(compliant="yes")
+    import pickle
+
+    assert pickle.loads(pickle.dumps(tw.ContactParams(compliant=False))).compliant is False
+
+
+def test_on_the_level_floor_the_compliant_contact_agrees_with_rigid_rolling():
+    """Why the level floor keeps rigid rolling by default: balancing and driving at 0.1 m/s for
+    8 s, the compliant run stays within 3.8 mm (x) and 8.1e-3 rad (θ0, against a largest lean of
+    0.066 rad) of the rigid one (measured; bounds about twice). The difference is mostly the
+    friction's creep: with a slip_velocity four times the default it grows to 5.7 mm and
+    3.6e-2 rad, beyond the bound, so the bound can fail."""
+    def run(contact):
+        scenario = experiment.crossing_scenario("compliant", tw.FloorProfile(), duration=8.0, contact=contact)
+        return tw.simulate(scenario)
+
+    def apart(a, b):
+        return (float(np.max(np.abs(a.wheel_centre[:, 0] - b.wheel_centre[:, 0]))),
+                float(np.max(np.abs(a.body_angle - b.body_angle))))
+
+    rigid, compliant = run(tw.ContactParams(compliant=False)), run(tw.ContactParams(compliant=True))
+    dx, dtheta = apart(rigid, compliant)
+    print(f"level floor: max |Δx| {dx * 1e3:.3f} mm, max |Δθ0| {dtheta:.2e} rad")
+    assert compliant.outcome == rigid.outcome == "completed"
+    assert dx < 8e-3
+    assert dtheta < 1.6e-2
+    creeping = run(tw.ContactParams(compliant=True, slip_velocity=0.2))
+    assert apart(rigid, creeping)[1] > 1.6e-2
+
+
+@pytest.mark.parametrize("height", [0.005, 0.01])
+def test_higher_steps_at_0_1_m_per_s_in_both_contacts(height):
+    """The 5 mm and 1 cm steps of docs/terrain.md's crossing table: rigid rolling strikes the
+    kink, rolls back (measured 65 mm, 155 mm) and gets over on a later try within 16 s; the
+    enveloping tyre meets no impact and, with the lean the controller gives, stalls against the
+    edge (measured: pressed at x = 0.560 m and 0.464 m, never over within 16 s)."""
+    floor = tw.FloorProfile().add_step(EDGE, height)
+    rigid, rigid_outcome = experiment.run_crossing("compliant", floor, duration=16.0,
+                                                   contact=tw.ContactParams(compliant=False))
+    compliant, compliant_outcome = experiment.run_crossing("compliant", floor, duration=16.0,
+                                                           contact=tw.ContactParams(compliant=True))
+    touch, over = first_touch_and_over(rigid, height=height)
+    print(f"h = {height * 1e3:g} mm: rigid {rigid_outcome.describe()}, roll-back "
+          f"{roll_back(rigid, touch) * 1e3:.1f} mm; compliant {compliant_outcome.describe()}")
+    assert rigid_outcome.passed and roll_back(rigid, touch) > 0.02
+    assert not compliant_outcome.passed and compliant_outcome.outcome == "completed"
+    assert np.max(compliant.wheel_centre[:, 0]) < EDGE
+    assert np.max(compliant.wheel_centre[:, 0]) > EDGE - math.sqrt(height * (2 * R - height)) - 0.01

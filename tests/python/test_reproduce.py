@@ -83,16 +83,19 @@ def test_cog_stays_within_its_command_band(reproduced):
 
 def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
     # The paper: the conventional PD failed to get over the carpets, the compliant wheel
-    # passed. This model (docs/reproduce.md): over 1 cm carpets both pass after several
-    # attempts at the first edge, and both first fail at 14 mm.
+    # passed. This model, with the compliant contact that floors with features now default to
+    # (docs/terrain.md, "The §6B carpet crossing: what the default moved"): over 1 cm carpets
+    # both pass, without impacts (the tyre envelops the edges; rigid rolling struck them 14
+    # times); the PD first fails at 4 mm (it stands pressed against the first edge for 18 s),
+    # the compliant wheel at 12 mm (with rigid rolling both first failed at 14 mm).
     summary = reproduced[1]
     for controller in ("pd", "compliant"):
         outcome = summary["experiment"][controller]
         assert outcome["passed"], outcome
-        assert outcome["impacts"] >= 4
+        assert outcome["impacts"] == 0
     sweep = summary["step_height_sweep"]
-    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.014)
-    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.014)
+    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.004)
+    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.012)
     assert sweep["pd_passed"][0] and sweep["compliant_passed"][0]
 
 

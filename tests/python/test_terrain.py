@@ -12,6 +12,8 @@ import pytest
 import twowheel as tw
 from twowheel import experiment
 
+RIGID = tw.ContactParams(compliant=False)  # rigid rolling, the stiff limit, by name
+
 
 def test_profile_chains_round_trips_and_pickles():
     floor = tw.FloorProfile().add_step(1.0, 0.02).add_ramp(1.5, 1.0, 0.1).add_bump(3.0, 1.0, -0.03)
@@ -121,7 +123,9 @@ def test_reaction_torque_observer_measures_the_slope_of_a_ramp():
     # along the slope times R, the torque the observer should report.
     slope = math.radians(3.0)
     floor = tw.FloorProfile().add_ramp(0.3, 3.0, 3.0 * math.tan(slope))
-    scenario = experiment.crossing_scenario("pd", floor, duration=16.0)
+    # Rigid rolling by name: the load is then the slope's alone (the compliant contact adds its
+    # creep and rolling resistance).
+    scenario = experiment.crossing_scenario("pd", floor, duration=16.0, contact=RIGID)
     result = tw.simulate(scenario)
     model = tw.RobotModel(scenario.plant.robot)
     expected = model.total_mass * scenario.plant.robot.gravity * scenario.plant.robot.wheel_radius * math.sin(slope)
@@ -131,27 +135,30 @@ def test_reaction_torque_observer_measures_the_slope_of_a_ramp():
     assert np.mean(result.reaction_torque_estimate[on_ramp]) == pytest.approx(expected, rel=1e-5)  # measured 7e-7
 
 
-# The balancing robot driving at 0.1 m/s at one step up, with the paper's gains: what the
-# simulation shows (docs/terrain.md, "Driving over a step"). Both controllers roll over 5 mm;
+# The balancing robot driving at 0.1 m/s at one step up, with the paper's gains, on rigid
+# rolling (by name: the claims are about its impacts; the compliant contact's crossings are in
+# test_compliant_contact.py): what the simulation shows (docs/terrain.md, "Driving over a
+# step"). Both controllers roll over 5 mm;
 # at 2 cm both are stopped at the edge without falling (they lean on the step, roll back and
 # try again). The compliant wheel does not change the outcome at either height.
 @pytest.mark.parametrize("controller", experiment.CONTROLLERS)
 def test_driving_over_a_small_step_passes(controller):
-    _, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.005))
+    _, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.005), contact=RIGID)
     assert outcome.passed, outcome.describe()
     assert outcome.impacts >= 1
 
 
 @pytest.mark.parametrize("controller", experiment.CONTROLLERS)
 def test_driving_at_a_two_centimetre_step_is_stopped_without_falling(controller):
-    result, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.02))
+    result, outcome = experiment.run_crossing(controller, tw.FloorProfile().add_step(0.5, 0.02), contact=RIGID)
     assert not outcome.passed and outcome.outcome == "completed", outcome.describe()
     edge = 0.5 - math.sqrt(0.02 * (2 * 0.2 - 0.02))
     assert result.wheel_centre[:, 0].max() < 0.5  # never got its axle over the edge
     assert result.wheel_centre[:, 0].max() > edge - 1e-9  # but did reach the step
 
 
-# The carpet crossing (docs/reproduce.md: two 1 cm carpets, 25 s, 14 impacts) at the default
+# The carpet crossing on rigid rolling (by name: the claim is about its impacts; docs/reproduce.md
+# before the compliant default: two 1 cm carpets, 25 s, 14 impacts) at the default
 # plant step (1 ms, one RK4 step per sample) and at a quarter of it: the edges are kinks of the
 # centre path, located within a step by bisection (docs/terrain.md), so the impacts, their
 # number and the outcome must not depend on the step. Measured: the same outcome and impact
@@ -162,7 +169,7 @@ def test_driving_at_a_two_centimetre_step_is_stopped_without_falling(controller)
 def test_the_carpet_crossing_does_not_depend_on_the_plant_step(controller):
     outcomes = []
     for fraction in (1, 4):
-        scenario = experiment.crossing_scenario(controller)
+        scenario = experiment.crossing_scenario(controller, contact=RIGID)
         scenario.options.plant_step /= fraction
         result = tw.simulate(scenario)
         outcomes.append(experiment.crossing_outcome(result, scenario.floor))

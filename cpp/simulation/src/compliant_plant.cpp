@@ -21,14 +21,8 @@ CompliantPlant::State CompliantPlant::initial_state(const Vector5& q, const Vect
   const double r = model_.params().wheel_radius;
   State x = State::Zero();
   x.head<kFreeCoordinates>() = s0;
-  // The floor under the axle, and the piece's combined stiffness there, from a probe contact
-  // with the wheel just touching: the static deflection under the whole weight.
-  const double floor_z = floor_.height(s0[kFreeX]);
-  x[kFreeZ] = floor_z + r;
-  const ContactForces probe = contact_.forces(Vector2(s0[kFreeX], floor_z + r * (1.0 - 1e-9)),
-                                              Vector2::Zero(), 0.0);
-  const double k = probe.contacts > 0 ? probe.normal_force / (r * 1e-9) : contact_.stiffness(-1);
-  x[kFreeZ] -= model_.total_mass() * model_.params().gravity / k;
+  // The axle's height at which the contact carries the whole weight at rest.
+  x[kFreeZ] = contact_.resting_height(s0[kFreeX], model_.total_mass() * model_.params().gravity);
   x.tail<kFreeCoordinates>() << r * (dq[kWheel] + dq[kBody]), 0.0, dq;
   return x;
 }
@@ -88,7 +82,8 @@ int CompliantPlant::substeps(double plant_step, const State& x) const {
     const bool normal = normal_steps >= friction_steps;
     const std::string key =
         normal ? "contact.tyre_stiffness = " + format_value(p.tyre_stiffness) +
-                     " N/m (in series with the floor's, at most " + format_value(k) + " N/m)"
+                     " N/m² (in series with the floor's, at most " + format_value(k) +
+                     " N/m over the disc's width)"
                : "contact.slip_velocity = " + format_value(p.slip_velocity) + " m/s";
     throw std::invalid_argument(
         key + " is too stiff for plant_step = " + format_value(plant_step) + " s: it needs " +

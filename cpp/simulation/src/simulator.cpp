@@ -218,7 +218,7 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   Vector2 reference = Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
   check_run_size(options, ts, samples, substeps,
                  SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
-  if (options.contact.compliant) {
+  if (options.contact.uses_compliant(floor)) {
     return simulate_compliant(plant, controller, environment_parameters, options, floor, progress,
                               interrupt);
   }

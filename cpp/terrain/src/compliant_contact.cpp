@@ -1,8 +1,8 @@
 #include "twowheel/terrain/compliant_contact.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "twowheel/core/errors.hpp"
@@ -11,11 +11,11 @@ namespace twowheel {
 
 namespace {
 
-double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 void require_stiffness(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be a finite number > 0 N/m, got " +
+    throw std::invalid_argument(std::string(name) +
+                                " must be a finite number > 0 N/m² (per metre of contact "
+                                "length), got " +
                                 format_value(value));
   }
 }
@@ -34,6 +34,14 @@ void in_series(double tyre_k, double tyre_a, double surface_k, double surface_a,
   k = tyre_k * surface_k / (tyre_k + surface_k);
   a = (tyre_a / tyre_k + surface_a / surface_k) / (1.0 / tyre_k + 1.0 / surface_k);
 }
+
+// Gauss–Legendre, 8 nodes on [−1, 1]: exact to degree 15; the integrands are analytic on each
+// stretch (its ends are where the rim crosses the floor), so the error is far below round-off
+// of the sums at the contact's scales (tested against the closed form of a flat patch).
+constexpr std::array<double, 4> kNodes = {0.1834346424956498, 0.5255324099163290,
+                                          0.7966664774136267, 0.9602898564975363};
+constexpr std::array<double, 4> kWeights = {0.3626837833783620, 0.3137066458778873,
+                                            0.2223810344533745, 0.1012285362903763};
 
 }  // namespace
 
@@ -60,7 +68,7 @@ CompliantContact::CompliantContact(const FloorProfile& floor, const ContactParam
   const std::vector<FloorFeature>& features = floor.features();
   stiffness_.resize(pieces_.size());
   damping_.resize(pieces_.size());
-  convex_start_.assign(pieces_.size(), false);
+  highest_ = 0.0;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
     const ProfilePiece& p = pieces_[i];
     const double middle = 0.5 * (p.start.x() + p.end.x());
@@ -72,12 +80,8 @@ CompliantContact::CompliantContact(const FloorProfile& floor, const ContactParam
       }
     }
     in_series(params_.tyre_stiffness, params_.tyre_damping, k_s, a_s, stiffness_[i], damping_[i]);
-    if (i > 0 && !p.is_arc && !pieces_[i - 1].is_arc) {
-      const ProfilePiece& before = pieces_[i - 1];
-      const Vector2 d1 = (before.end - before.start).normalized();
-      const Vector2 d2 = (p.end - p.start).normalized();
-      convex_start_[i] = cross(d1, d2) < -1e-12;  // a right (clockwise) turn: the floor bends down
-    }
+    highest_ = std::max({highest_, p.start.y(), p.end.y(),
+                         p.is_arc && !p.concave ? p.centre.y() + p.radius : p.start.y()});
   }
 }
 
@@ -92,99 +96,173 @@ double CompliantContact::damping(int piece) const {
 double CompliantContact::max_stiffness() const {
   double k = flat_stiffness_;
   for (double s : stiffness_) k = std::max(k, s);
-  return k;
+  return k * 2.0 * radius_;
 }
 
-void CompliantContact::add_touch(const Touch& touch, const Vector2& velocity, double wheel_rate,
-                                 ContactForces& out) const {
-  const double penetration = radius_ - touch.distance;
-  if (!(penetration > 0.0)) return;
-  const double rate = -velocity.dot(touch.normal);
-  const double k = stiffness(touch.piece), alpha = damping(touch.piece);
-  const double normal = std::max(0.0, k * penetration * (1.0 + alpha * rate));
-  const Vector2 tangent(touch.normal.y(), -touch.normal.x());
-  // The tread runs at R φ̇ however far the tyre is pressed in (its circumference does not
-  // shorten): slip and friction torque on the free radius R, so that rolling without slip is
-  // x = R φ as in the rigid model (a lever d = R − δ would make odometry drift by δ/R).
-  const double slip = velocity.dot(tangent) - radius_ * wheel_rate;
-  const double v_s = params_.slip_velocity;
-  const double friction =
-      -params_.friction_coefficient * normal * slip / std::sqrt(slip * slip + v_s * v_s);
-  out.force += normal * touch.normal + friction * tangent;
-  out.axle_torque -= radius_ * friction;
-  out.normal_force += normal;
-  out.elastic_energy += 0.5 * k * penetration * penetration;
-  out.tangential_force += friction;
-  if (out.contacts == 0 || penetration > out.penetration) {
-    out.point = touch.point;
-    out.normal = touch.normal;
-    out.penetration = penetration;
-    out.penetration_rate = rate;
-    out.slip_velocity = slip;
+double CompliantContact::piece_height(int piece, double x) const {
+  if (piece < 0) return 0.0;
+  const ProfilePiece& p = pieces_[static_cast<std::size_t>(piece)];
+  if (!p.is_arc) {
+    const double run = p.end.x() - p.start.x();
+    return p.start.y() + (p.end.y() - p.start.y()) * (x - p.start.x()) / run;
   }
-  ++out.contacts;
+  const double dx = x - p.centre.x();
+  const double rise = std::sqrt(std::max(0.0, p.radius * p.radius - dx * dx));
+  return p.concave ? p.centre.y() - rise : p.centre.y() + rise;
+}
+
+void CompliantContact::integrate(int piece, double from, double to, const Vector2& centre,
+                                 const Vector2& velocity, double wheel_rate,
+                                 ContactForces& out) const {
+  const double r = radius_, half = 0.5 * (to - from), middle = 0.5 * (to + from);
+  const double k = stiffness(piece), alpha = damping(piece);
+  const double mu = params_.friction_coefficient, v_s = params_.slip_velocity;
+  // On an arc, the nodes are spread in its angle β (x = x_arc + ρ sin β): its height is then
+  // smooth up to a vertical end (a rounded edge meeting its face), where it is not in x.
+  const ProfilePiece* arc = piece >= 0 && pieces_[static_cast<std::size_t>(piece)].is_arc
+                                ? &pieces_[static_cast<std::size_t>(piece)]
+                                : nullptr;
+  double angle_half = 0.0, angle_middle = 0.0;
+  if (arc) {
+    const auto angle = [&](double x) {
+      return std::asin(std::clamp((x - arc->centre.x()) / arc->radius, -1.0, 1.0));
+    };
+    angle_half = 0.5 * (angle(to) - angle(from));
+    angle_middle = 0.5 * (angle(to) + angle(from));
+  }
+  bool touched = false;
+  for (int node = 0; node < 8; ++node) {
+    const double offset = (node % 2 == 0 ? -1.0 : 1.0) * kNodes[node / 2];
+    double weight = half * kWeights[node / 2], xi = middle + half * offset;
+    if (arc) {
+      const double beta = angle_middle + angle_half * offset;
+      xi = arc->centre.x() + arc->radius * std::sin(beta);
+      weight = angle_half * kWeights[node / 2] * arc->radius * std::cos(beta);
+    }
+    const double u = xi - centre.x();
+    const double r2 = r * r - u * u;
+    if (!(r2 > 0.0)) continue;
+    const double root = std::sqrt(r2);
+    const double floor_z = piece_height(piece, xi);
+    const double deflection = floor_z - (centre.y() - root);
+    if (!(deflection > 0.0)) continue;
+    touched = true;
+    const double slope = u / root;  // tan ψ, ψ the rim point's angle from the bottom
+    const double rate = -velocity.y() + slope * velocity.x();
+    // The vertical load per metre; along the rim's normal it is p / cos ψ = p R / √(R² − u²).
+    const double load = std::max(0.0, k * deflection * (1.0 + alpha * rate));
+    const double normal = load * r / root;
+    const Vector2 n(-u / r, root / r), t(root / r, u / r);
+    // The tread runs at R φ̇ however far the tyre is pressed in (its circumference does not
+    // shorten), so that rolling without slip is x = R φ as in the rigid model.
+    const double slip = velocity.dot(t) - r * wheel_rate;
+    const double friction = -mu * normal * slip / std::sqrt(slip * slip + v_s * v_s);
+    out.force += weight * (normal * n + friction * t);
+    out.axle_torque -= weight * r * friction;
+    out.normal_force += weight * normal;
+    out.tangential_force += weight * friction;
+    out.elastic_energy += weight * 0.5 * k * deflection * deflection;
+    if (deflection > out.penetration) {
+      out.point = Vector2(xi, floor_z);
+      out.normal = n;
+      out.penetration = deflection;
+      out.penetration_rate = rate;
+      out.slip_velocity = slip;
+    }
+  }
+  if (touched) ++out.contacts;
+}
+
+void CompliantContact::add_piece(int piece, const Vector2& centre, const Vector2& velocity,
+                                 double wheel_rate, ContactForces& out) const {
+  const double r = radius_;
+  double from = centre.x() - r, to = centre.x() + r;
+  // Where the rim crosses the piece's graph (at most two points): the stretches between them
+  // are each wholly in contact or wholly clear.
+  std::array<double, 4> cuts{};
+  int n = 0;
+  if (piece < 0 || !pieces_[static_cast<std::size_t>(piece)].is_arc) {
+    double slope = 0.0, height = 0.0;  // the line z = height + slope (x − x_c)
+    if (piece >= 0) {
+      const ProfilePiece& p = pieces_[static_cast<std::size_t>(piece)];
+      const bool first = piece == 0, last = piece + 1 == static_cast<int>(pieces_.size());
+      const double lo = std::min(p.start.x(), p.end.x()), hi = std::max(p.start.x(), p.end.x());
+      if (!(hi > lo)) return;  // a vertical face: no length along the floor
+      if (!first) from = std::max(from, lo);
+      if (!last) to = std::min(to, hi);
+      slope = (p.end.y() - p.start.y()) / (p.end.x() - p.start.x());
+      height = p.start.y() + slope * (centre.x() - p.start.x());
+    }
+    // u² + (slope u + e)² = R², u = x − x_c, e = the line's height above the axle at x_c.
+    const double e = height - centre.y();
+    const double a = 1.0 + slope * slope, disc = r * r * a - e * e;
+    if (disc > 0.0) {
+      const double s = std::sqrt(disc);
+      cuts[n++] = centre.x() + (-slope * e - s) / a;
+      cuts[n++] = centre.x() + (-slope * e + s) / a;
+    }
+  } else {
+    const ProfilePiece& p = pieces_[static_cast<std::size_t>(piece)];
+    from = std::max(from, std::min(p.start.x(), p.end.x()));
+    to = std::min(to, std::max(p.start.x(), p.end.x()));
+    // The arc's circle against the rim's.
+    const Vector2 between = centre - p.centre;
+    const double d = between.norm();
+    if (d > 0.0 && d < p.radius + r && d > std::abs(p.radius - r)) {
+      const double along = (p.radius * p.radius - r * r + d * d) / (2.0 * d);
+      const double across = std::sqrt(std::max(0.0, p.radius * p.radius - along * along));
+      const Vector2 e = between / d, perpendicular(-e.y(), e.x());
+      cuts[n++] = (p.centre + along * e + across * perpendicular).x();
+      cuts[n++] = (p.centre + along * e - across * perpendicular).x();
+    }
+  }
+  if (!(to > from)) return;
+  std::sort(cuts.begin(), cuts.begin() + n);
+  double left = from;
+  for (int i = 0; i <= n; ++i) {
+    const double right = i < n ? std::min(std::max(cuts[i], from), to) : to;
+    if (right > left) {
+      const double middle = 0.5 * (left + right), u = middle - centre.x();
+      const double r2 = r * r - u * u;
+      if (r2 > 0.0 && piece_height(piece, middle) > centre.y() - std::sqrt(r2)) {
+        integrate(piece, left, right, centre, velocity, wheel_rate, out);
+      }
+      left = right;
+    }
+  }
 }
 
 ContactForces CompliantContact::forces(const Vector2& centre, const Vector2& velocity,
                                        double wheel_rate) const {
   ContactForces out;
-  const double r = radius_;
   if (pieces_.empty()) {
-    add_touch({Vector2(centre.x(), 0.0), Vector2(0.0, 1.0), centre.y(), -1}, velocity,
-              wheel_rate, out);
+    add_piece(-1, centre, velocity, wheel_rate, out);
     return out;
   }
   // The pieces run left to right in x (FloorProfile's chain); those within R of the axle in x.
-  const double left = centre.x() - r, right = centre.x() + r;
-  auto it = std::lower_bound(pieces_.begin(), pieces_.end(), left,
-                             [](const ProfilePiece& p, double value) {
-                               return std::max(p.start.x(), p.end.x()) < value;
-                             });
+  const double left = centre.x() - radius_, right = centre.x() + radius_;
+  auto it = std::lower_bound(
+      pieces_.begin(), pieces_.end(), left,
+      [](const ProfilePiece& p, double value) { return std::max(p.start.x(), p.end.x()) < value; });
   if (it == pieces_.end()) --it;  // beyond the chain: its last piece, the level floor, extended
   for (; it != pieces_.end(); ++it) {
-    const ProfilePiece& p = *it;
     const std::size_t i = static_cast<std::size_t>(it - pieces_.begin());
-    if (std::min(p.start.x(), p.end.x()) > right && i > 0) break;
-    const bool first = i == 0, last = i + 1 == pieces_.size();
-    const int index = static_cast<int>(i);
-    if (!p.is_arc) {
-      const Vector2 along = p.end - p.start;
-      const double length = along.norm();
-      const Vector2 d = along / length;
-      const Vector2 n(-d.y(), d.x());  // out of the floor: the solid is to the right
-      const Vector2 rel = centre - p.start;
-      const double u = rel.dot(d), distance = rel.dot(n);
-      if ((u >= 0.0 || first) && (u <= length || last)) {
-        if (distance > 0.0 && distance < r) {
-          add_touch({p.start + u * d, n, distance, index}, velocity, wheel_rate, out);
-        }
-      } else if (u < 0.0 && convex_start_[i]) {
-        // Beyond both pieces that meet at a sharp convex corner: the corner itself.
-        const ProfilePiece& before = pieces_[i - 1];
-        const Vector2 d1 = (before.end - before.start).normalized();
-        if ((centre - p.start).dot(d1) > 0.0) {
-          const double to_corner = rel.norm();
-          if (to_corner > 0.0 && to_corner < r) {
-            add_touch({p.start, rel / to_corner, to_corner, index - 1}, velocity, wheel_rate, out);
-          }
-        }
-      }
-    } else {
-      const Vector2 rel = centre - p.centre;
-      const double from_centre = rel.norm();
-      if (!(from_centre > 0.0)) continue;
-      const Vector2 radial = rel / from_centre;
-      const Vector2 point = p.centre + p.radius * radial;
-      // Within the arc's span: the point between its ends, seen from the arc's centre.
-      const Vector2 a = p.start - p.centre, b = p.end - p.centre, c = point - p.centre;
-      const double span = cross(a, b);
-      if (cross(a, c) * span < 0.0 || cross(c, b) * span < 0.0 || c.dot(a + b) < 0.0) continue;
-      const double distance = p.concave ? p.radius - from_centre : from_centre - p.radius;
-      const Vector2 n = p.concave ? Vector2(-radial) : radial;
-      if (distance > 0.0 && distance < r) add_touch({point, n, distance, index}, velocity, wheel_rate, out);
-    }
+    if (std::min(it->start.x(), it->end.x()) > right && i > 0) break;
+    add_piece(static_cast<int>(i), centre, velocity, wheel_rate, out);
   }
   return out;
+}
+
+double CompliantContact::resting_height(double x, double load) const {
+  require_finite(x, "x");
+  require_positive(load, "load");
+  // Clear of every piece at the top; deeper than any load at the bottom.
+  double high = highest_ + radius_ + 1e-9, low = high - radius_;
+  for (int i = 0; i < 200 && high - low > 1e-13; ++i) {
+    const double z = 0.5 * (high + low);
+    (forces(Vector2(x, z), Vector2::Zero(), 0.0).force.y() > load ? low : high) = z;
+  }
+  return 0.5 * (high + low);
 }
 
 }  // namespace twowheel

@@ -62,7 +62,7 @@ FloorProfile& FloorProfile::add_roughness(double start, double length, double am
 void FloorProfile::validate_material(const FloorFeature& f) {
   const std::string name = std::string(to_string(f.kind)) + " ";
   if (f.has_material() && !(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
-    throw std::invalid_argument(name + "stiffness must be a finite number > 0 N/m, got " +
+    throw std::invalid_argument(name + "stiffness must be a finite number > 0 N/m² (per metre of contact length), got " +
                                 format_value(f.stiffness));
   }
   if (f.has_material() != (f.damping == f.damping)) {

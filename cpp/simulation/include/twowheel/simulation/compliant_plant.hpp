@@ -22,7 +22,8 @@ class CompliantPlant {
   CompliantPlant(RobotModel&&, const FloorProfile&, const ContactParams&) = delete;
 
   /// The state of the rigid model's (q, q̇) on this floor: x = R (θw + θ0), the axle at rest on
-  /// the floor under it pressed in by the static deflection m g / k, ẋ = R (θ̇w + θ̇0), ż = 0.
+  /// the floor under it pressed in by the static deflection under the weight m g
+  /// (CompliantContact::resting_height), ẋ = R (θ̇w + θ̇0), ż = 0.
   State initial_state(const Vector5& q, const Vector5& dq) const;
 
   /// The contact at state `x` (14,).

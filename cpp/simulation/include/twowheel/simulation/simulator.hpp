@@ -55,9 +55,10 @@ struct SimulationOptions {
   Vector5 initial_dq = Vector5::Zero();  ///< rad/s
   SensorNoise noise;
   std::vector<SensorFault> sensor_faults;  ///< applied after the noise, in order
-  /// The wheel's contact with the floor: rigid rolling (the default, FloorContact) or, with
-  /// `contact.compliant`, the axle free in the plane on a compliant tyre and floor
-  /// (CompliantContact; docs/terrain.md).
+  /// The wheel's contact with the floor: the axle free in the plane on a compliant tyre and
+  /// floor (CompliantContact; docs/terrain.md) on a floor with features, rigid rolling
+  /// (FloorContact) on the level floor, unless `contact.compliant` chooses one for every floor
+  /// (ContactParams::uses_compliant).
   ContactParams contact;
   /// Quantization, biases, rates from counts and delay (default: ideal, the paper
   /// reproduction; SensorModel::realistic() a real robot's).

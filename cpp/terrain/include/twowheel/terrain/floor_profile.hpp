@@ -23,7 +23,8 @@ struct FloorFeature {
   double cell = 0.0;    ///< m: roughness only, the spacing of its random heights
   std::uint64_t seed = 0;  ///< roughness only
   /// The surface's material for the compliant contact (CompliantContact), from this feature's
-  /// start to the next feature's: normal stiffness N/m and Hunt–Crossley damping s/m. NaN (the
+  /// start to the next feature's: normal stiffness per metre of contact length N/m² and
+  /// Hunt–Crossley damping s/m. NaN (the
   /// default): the floor's, ContactParams::floor_stiffness / floor_damping. A carpet is a step
   /// up with the carpet's material and a step down with none (back to the floor's).
   double stiffness = std::numeric_limits<double>::quiet_NaN();
