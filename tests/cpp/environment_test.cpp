@@ -88,6 +88,8 @@ struct PaperRun {
   }
 };
 
+// Rigid rolling by name: the claim is about FloorContact's axle on its centre path (a floor with
+// features defaults to the compliant contact).
 TEST(Simulator, GivesTheEnvironmentTheFloorContactsAxleOnAProfile) {
   PaperRun run;
   // The design before issue 15 drives forward at 0.1 m/s from 2 s onto the ramp; the default's
@@ -96,6 +98,7 @@ TEST(Simulator, GivesTheEnvironmentTheFloorContactsAxleOnAProfile) {
   run.config = PaperControllerConfig::cart_model_design();
   run.config.model = run.plant.robot;
   run.options.duration = 6.0;
+  run.options.contact.compliant = false;
   FloorProfile ramp;
   ramp.add_ramp(0.1, 1.0, 0.05);
   const Recorder recorder;

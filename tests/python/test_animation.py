@@ -29,8 +29,11 @@ def flat_run():
 @pytest.fixture(scope="module")
 def carpet_run():
     """The compliant wheel driving over the two 1 cm carpets, the whole run, with the design
-    before issue 15, which gets over them (the default stops at the first edge)."""
-    scenario = experiment.crossing_scenario("compliant", design="cart_model")
+    before issue 15, which gets over them (the default stops at the first edge), on rigid rolling
+    by name (the frames are checked against its geometry: the wheel on the floor's surface; the
+    default compliant contact presses it 2.25 mm in)."""
+    scenario = experiment.crossing_scenario("compliant", design="cart_model",
+                                            contact=tw.ContactParams(compliant=False))
     return scenario, tw.simulate(scenario)
 
 

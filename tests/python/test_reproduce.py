@@ -86,20 +86,22 @@ def test_cog_stays_within_its_command_band(reproduced):
 
 def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
     # The paper: the conventional PD failed to get over the carpets, the compliant wheel
-    # passed. This model with the default controller (docs/reproduce.md, issue 15): neither
-    # gets over any carpet of the sweep, both stop at the first edge upright, the wheel against
-    # it: arriving at about the commanded 0.1 m/s it cannot climb 2 mm, and pushing over
-    # quasi-statically takes more than the motion loop's 0.3 m/s². (The design before issue 15
-    # passed 1 cm only because its reference wound up: test_the_cart_model_design_passes_the_
-    # carpets_by_winding_up.)
+    # passed. This model with the default controller (issue 15) on the default tyre contact
+    # (issue 14; docs/reproduce.md): neither gets over any carpet of the sweep, both stop at the
+    # first edge upright, pressed against it without an impact (the tyre envelops the edge):
+    # while its reference waits the motion loop pushes with at most k_x·b = 0.3 m/s², too little
+    # to climb even 2 mm, and it has no integral action. (The design before issue 15 passed 1 cm
+    # only because its reference wound up: test_the_cart_model_design_passes_the_carpets_by_
+    # winding_up.)
     summary = reproduced[1]
     for controller in ("pd", "compliant"):
         outcome = summary["experiment"][controller]
         assert not outcome["passed"] and outcome["outcome"] == "completed", outcome
-        # The axle where the wheel touches the 1 cm edge at 0.5 m: 0.5 − sqrt(R² − (R − h)²).
+        # The axle where the rigid wheel would touch the 1 cm edge at 0.5 m: 0.5 − sqrt(R² − (R − h)²);
+        # the tyre, pressed into the carpet, stops short of it.
         touching = 0.5 - math.sqrt(0.2**2 - 0.19**2)
-        assert touching - 0.03 < outcome["final_x_m"] < touching + 1e-3, outcome
-        assert outcome["impacts"] >= 1
+        assert touching - 0.03 < outcome["final_x_m"] < touching, outcome
+        assert outcome["impacts"] == 0
     sweep = summary["step_height_sweep"]
     assert sweep["pd_first_failing_height_m"] == pytest.approx(0.002)
     assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.002)
@@ -108,10 +110,12 @@ def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
 
 def test_the_cart_model_design_passes_the_carpets_by_winding_up():
     # The claim of the defaults before issue 15: both wheel controllers got over 1 cm carpets
-    # after several attempts at the first edge, as their reference ran on (docs/controller.md).
+    # after several attempts at the first edge, as their reference ran on (docs/controller.md);
+    # on rigid rolling by name, whose impacts count the attempts.
     from twowheel.experiment import carpet_floor, crossing_outcome, crossing_scenario
     for controller in ("pd", "compliant"):
-        scenario = crossing_scenario(controller, carpet_floor(0.01), design="cart_model")
+        scenario = crossing_scenario(controller, carpet_floor(0.01), design="cart_model",
+                                     contact=tw.ContactParams(compliant=False))
         result = tw.simulate(scenario)
         outcome = crossing_outcome(result, scenario.floor)
         assert outcome.passed, outcome
