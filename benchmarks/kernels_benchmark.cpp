@@ -13,10 +13,14 @@
 
 #include "twowheel/control/paper_controller.hpp"
 #include "twowheel/simulation/environment.hpp"
+#include "twowheel/model/free_plane_dynamics.hpp"
 #include "twowheel/model/integrators.hpp"
 #include "twowheel/model/robot_model.hpp"
 #include "twowheel/simulation/simulator.hpp"
+#include "twowheel/terrain/compliant_contact.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
+
+#include <Eigen/Cholesky>
 
 namespace {
 
@@ -198,6 +202,108 @@ void BM_FloorHeight(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FloorHeight);
+
+
+// ---- The compliant contact mode (issue 14): its kernels and its whole 10 s paper scenario. ----
+
+/// The free-plane state of the posture above: the axle at rest 2.3 mm into the level floor.
+twowheel::Vector7 free_posture() {
+  twowheel::Vector7 s;
+  s << 0.01, 0.2 - 2.3e-3, posture();
+  return s;
+}
+twowheel::Vector7 free_velocity() {
+  twowheel::Vector7 ds;
+  ds << 0.3, -0.01, velocity();
+  return ds;
+}
+
+/// One free-plane acceleration (7,) as the compliant plant takes it: the 4×4 Schur solve, with
+/// the sines and cosines of a nearby configuration (an RK4 stage's).
+void BM_FreePlaneAcceleration(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  const twowheel::Vector7 ds = free_velocity();
+  twowheel::Vector7 force;
+  force << 5.0, 230.0, 4.0, 4.0, 1.0, -0.5, 0.2;
+  const twowheel::LinkKinematics anchor = model.kinematics(posture());
+  Vector5 q = posture();
+  q[twowheel::kBody] += 1e-3;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    const twowheel::LinkKinematics k = model.kinematics(q, anchor);
+    twowheel::Vector7 dds = twowheel::free_plane_acceleration(model, k, ds, force);
+    benchmark::DoNotOptimize(dds);
+  }
+}
+BENCHMARK(BM_FreePlaneAcceleration);
+
+/// The same acceleration the way the plant took it before: the 7×7 M, bias and gravity of
+/// free_plane_terms (sin and cos at every call) and Eigen's 7×7 Cholesky solve.
+void BM_FreePlaneCholeskyReference(benchmark::State& state) {
+  const twowheel::RobotModel model(twowheel::PlantParams::paper().robot);
+  twowheel::Vector7 s = free_posture();
+  const twowheel::Vector7 ds = free_velocity();
+  twowheel::Vector7 force;
+  force << 5.0, 230.0, 4.0, 4.0, 1.0, -0.5, 0.2;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    const twowheel::FreePlaneTerms terms = twowheel::free_plane_terms(model, s, ds);
+    twowheel::Vector7 dds = terms.mass_matrix.llt().solve(force - terms.bias - terms.gravity);
+    benchmark::DoNotOptimize(dds);
+  }
+}
+BENCHMARK(BM_FreePlaneCholeskyReference);
+
+/// The contact forces on the level floor, and on the carpet crossing's floor (two 1 cm carpets,
+/// the wheel on the first one's edge).
+void BM_CompliantContactLevel(benchmark::State& state) {
+  const twowheel::FloorProfile floor;
+  const twowheel::CompliantContact contact(floor, twowheel::ContactParams{}, 0.2);
+  twowheel::Vector2 centre(0.01, 0.2 - 2.3e-3);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(centre);
+    twowheel::ContactForces f = contact.forces(centre, twowheel::Vector2(0.1, 0.0), 0.45);
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_CompliantContactLevel);
+
+void BM_CompliantContactCarpetEdge(benchmark::State& state) {
+  twowheel::FloorProfile floor;
+  floor.add_step(0.5, 0.01).add_step(0.9, -0.01).add_step(1.3, 0.01).add_step(1.7, -0.01);
+  const twowheel::CompliantContact contact(floor, twowheel::ContactParams{}, 0.2);
+  twowheel::Vector2 centre(0.44, 0.2 - 2.3e-3);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(centre);
+    twowheel::ContactForces f = contact.forces(centre, twowheel::Vector2(0.1, 0.0), 0.45);
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_CompliantContactCarpetEdge);
+
+/// BM_PaperScenario10s with the compliant contact at its defaults (level floor), and its
+/// RK4 steps per second of simulated time as a counter.
+void BM_CompliantPaperScenario10s(benchmark::State& state) {
+  const twowheel::PlantParams plant = twowheel::PlantParams::paper();
+  twowheel::PaperControllerConfig config;
+  config.model = plant.robot;
+  twowheel::SimulationOptions options;
+  options.duration = 10.0;
+  options.contact.compliant = true;
+  double plant_step = 0.0;
+  for (auto _ : state) {
+    twowheel::PaperController controller(config);
+    twowheel::SpringDamperContact contact = twowheel::SpringDamperContact::paper_injection();
+    twowheel::SimulationLog log = twowheel::simulate(plant, controller, contact, options);
+    benchmark::DoNotOptimize(log.q.data());
+    plant_step = log.plant_step;
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(options.duration * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.counters["rk4_steps_per_s"] = 1.0 / plant_step;
+}
+BENCHMARK(BM_CompliantPaperScenario10s)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "test_support.hpp"
@@ -111,6 +115,39 @@ TEST(FreePlaneDynamics, GravityAndBiasFollowFromTheEnergies) {
     }
     EXPECT_LT((christoffel - terms.bias).norm(), 1e-6 * (1.0 + terms.bias.norm()));
   }
+}
+
+// free_plane_acceleration eliminates x, z and θw and factors a 4×4 Schur complement; the
+// reference here is the plain 7×7 Cholesky solve of free_plane_terms' M. Over random states,
+// rates and forces (also with the rotor inertias zero and the sines by angle addition from a
+// nearby configuration) the two agree to round-off: the measured worst is printed.
+TEST(FreePlaneDynamics, TheSchurSolveEqualsTheFullCholeskySolve) {
+  RobotParams no_rotors = params_with_inertias();
+  no_rotors.rotor_inertias = {0.0, 0.0, 0.0, 0.0};
+  double worst = 0.0;
+  for (const RobotParams& p : {RobotParams{}, params_with_inertias(), no_rotors}) {
+    const RobotModel model(p);
+    std::mt19937_64 engine(21);
+    for (int trial = 0; trial < 1000; ++trial) {
+      const Vector7 s = random7(engine, 3.0), ds = random7(engine, 4.0);
+      const Vector7 q_force = 50.0 * random7(engine, 1.0);
+      const FreePlaneTerms terms = free_plane_terms(model, s, ds);
+      const Vector7 reference =
+          terms.mass_matrix.llt().solve(q_force - terms.bias - terms.gravity);
+      const Vector5 q = s.tail<kNumCoordinates>();
+      const Vector7 direct = free_plane_acceleration(model, s, ds, q_force);
+      Vector5 offset = 0.0025 * random7(engine, 1.0).head<kNumCoordinates>();
+      const LinkKinematics nearby = model.kinematics(q, model.kinematics(q - offset));
+      ASSERT_TRUE(nearby.by_angle_addition);
+      const Vector7 stage = free_plane_acceleration(model, nearby, ds, q_force);
+      const double scale = 1.0 + reference.norm();
+      worst = std::max({worst, (direct - reference).norm() / scale,
+                        (stage - reference).norm() / scale});
+      ASSERT_LT((direct - reference).norm(), 1e-13 * scale) << "trial " << trial;
+      ASSERT_LT((stage - reference).norm(), 1e-13 * scale) << "trial " << trial;
+    }
+  }
+  std::printf("worst |Schur - Cholesky| / (1 + |s''|): %.3g\n", worst);
 }
 
 // In the air (no contact, no input) the total energy is conserved and the centre of mass

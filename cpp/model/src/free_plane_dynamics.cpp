@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -133,9 +134,123 @@ FreePlaneTerms free_plane_terms(const RobotModel& model, const Vector7& s, const
 Vector7 free_plane_acceleration(const RobotModel& model, const Vector7& s, const Vector7& ds,
                                 const Vector7& generalized_force) {
   require_finite(generalized_force, "generalized_force");
-  const FreePlaneTerms terms = free_plane_terms(model, s, ds);
-  const Vector7 acceleration =
-      terms.mass_matrix.llt().solve(generalized_force - terms.bias - terms.gravity);
+  require_finite(s, "s");
+  require_finite(ds, "ds");
+  return free_plane_acceleration(model, model.kinematics(s.tail<kNumCoordinates>()), ds,
+                                 generalized_force);
+}
+
+[[gnu::flatten]] Vector7 free_plane_acceleration(const RobotModel& model,
+                                                 const LinkKinematics& angles, const Vector7& ds,
+                                                 const Vector7& generalized_force) {
+  require_finite(generalized_force, "generalized_force");
+  require_finite(ds, "ds");
+  const RobotParams& p = model.params();
+  const Chain c(p);
+  const double* sa = angles.sin_alpha;
+  const double* ca = angles.cos_alpha;
+  const Vector7& force = generalized_force;
+  double rate_sq[4];
+  {
+    double r = 0.0;
+    for (int j = 0; j < 4; ++j) {
+      r += ds[kFreeBody + j];
+      rate_sq[j] = r * r;
+    }
+  }
+  // In absolute coordinates P = (x, z, φ, α0..α3): the x and z couplings μ_j L_j (cos α_j,
+  // −sin α_j), the α block, and the velocity and gravity forces (φ has none of either).
+  double moment[4], links[4][4], link_force[4];
+  double h_x = 0.0, h_z = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    moment[j] = c.outboard[j] * c.length[j];
+    h_x -= moment[j] * sa[j] * rate_sq[j];
+    h_z -= moment[j] * ca[j] * rate_sq[j];
+    link_force[j] = -c.gravity * moment[j] * sa[j];  // g_αj, then plus h_αj
+    links[j][j] = c.outboard[j] * c.length[j] * c.length[j] + c.inertia[j];
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i + 1; j < 4; ++j) {
+      const double coupling = c.outboard[j] * c.length[i] * c.length[j];  // μ_max(i,j) L_i L_j
+      links[i][j] = links[j][i] = coupling * (ca[i] * ca[j] + sa[i] * sa[j]);
+      const double sine = coupling * (sa[i] * ca[j] - ca[i] * sa[j]);  // sin(α_i − α_j)
+      link_force[i] += sine * rate_sq[j];
+      link_force[j] -= sine * rate_sq[i];
+    }
+  }
+  // To s = (x, z, θw, θ0..θ3): θk (k = 0..3) moves α_k..α3 (θ0 also φ), so each column is a
+  // tail sum over the absolute angles: C_x[k], C_z[k], the force tails and
+  // corner[k][l] = Σ_{a>=k, b>=l} Ma(α_a, α_b).
+  double coupling_x[4], coupling_z[4], force_tail[4], row_tail[4][4], corner[4][4];
+  {
+    double sx = 0.0, sz = 0.0, sf = 0.0;
+    for (int k = 3; k >= 0; --k) {
+      coupling_x[k] = sx += moment[k] * ca[k];
+      coupling_z[k] = sz -= moment[k] * sa[k];
+      force_tail[k] = sf += link_force[k];
+    }
+  }
+  for (int a = 0; a < 4; ++a) {
+    double sum = 0.0;
+    for (int l = 3; l >= 0; --l) row_tail[a][l] = sum += links[a][l];
+  }
+  for (int l = 0; l < 4; ++l) {
+    double sum = 0.0;
+    for (int k = 3; k >= 0; --k) corner[k][l] = sum += row_tail[k][l];
+  }
+  // The right-hand side Q − bias − gravity in s.
+  const double m = c.total_mass;
+  const double b_x = force[kFreeX] - h_x;
+  const double b_z = force[kFreeZ] - h_z - m * c.gravity;
+  const double b_w = force[kFreeWheel];
+  const double wheel = c.wheel_inertia;                        // M(θw, θ0)
+  const double wheel_diagonal = wheel + p.rotor_inertias[0];  // M(θw, θw)
+  // The Schur complement of the x, z and θw rows in the θ0..θ3 block, and its right-hand side.
+  double schur[4][4], rhs[4];
+  const double inverse_mass = 1.0 / m;
+  const double wheel_share = wheel / wheel_diagonal;
+  for (int k = 0; k < 4; ++k) {
+    rhs[k] = force[kFreeBody + k] - force_tail[k] -
+             inverse_mass * (coupling_x[k] * b_x + coupling_z[k] * b_z);
+    for (int l = 0; l <= k; ++l) {
+      schur[k][l] = corner[k][l] -
+                    inverse_mass * (coupling_x[k] * coupling_x[l] + coupling_z[k] * coupling_z[l]);
+    }
+  }
+  schur[0][0] += wheel - wheel_share * wheel;
+  rhs[0] -= wheel_share * b_w;
+  for (int k = 1; k < 4; ++k) schur[k][k] += p.rotor_inertias[k];
+  // LDLᵀ of the 4×4 (lower triangle), written out; a pivot not > 0 gives NaN, which the
+  // result check reports.
+  double unit[4][4], scaled[4][4], inverse_pivot[4];
+  for (int j = 0; j < 4; ++j) {
+    double d = schur[j][j];
+    for (int k = 0; k < j; ++k) d -= scaled[j][k] * unit[j][k];
+    inverse_pivot[j] = d > 0.0 ? 1.0 / d : std::numeric_limits<double>::quiet_NaN();
+    for (int i = j + 1; i < 4; ++i) {
+      double v = schur[i][j];
+      for (int k = 0; k < j; ++k) v -= scaled[i][k] * unit[j][k];
+      scaled[i][j] = v;
+      unit[i][j] = v * inverse_pivot[j];
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int k = 0; k < i; ++k) rhs[i] -= unit[i][k] * rhs[k];
+  }
+  for (int i = 3; i >= 0; --i) {
+    rhs[i] *= inverse_pivot[i];
+    for (int k = i + 1; k < 4; ++k) rhs[i] -= unit[k][i] * rhs[k];
+  }
+  Vector7 acceleration;
+  double along_x = 0.0, along_z = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    acceleration[kFreeBody + k] = rhs[k];
+    along_x += coupling_x[k] * rhs[k];
+    along_z += coupling_z[k] * rhs[k];
+  }
+  acceleration[kFreeX] = inverse_mass * (b_x - along_x);
+  acceleration[kFreeZ] = inverse_mass * (b_z - along_z);
+  acceleration[kFreeWheel] = (b_w - wheel * rhs[0]) / wheel_diagonal;
   return require_finite_result(acceleration, "free-plane acceleration");
 }
 

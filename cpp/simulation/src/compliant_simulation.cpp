@@ -174,17 +174,25 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     if (force_out) *force_out = force;
     return q;
   };
-  // ẋ at (t, x): the contact first (the environment reads where the wheel touches).
-  const auto derivative = [&](double t, const State& xs, ContactForces* contact_out,
-                              double* force_out, Vector7* applied_out) {
+  // ẋ at (t, x) with `angles` the kinematics of x's angles: the contact first (the
+  // environment reads where the wheel touches).
+  const auto derivative = [&](double t, const State& xs, const LinkKinematics& angles,
+                              ContactForces* contact_out, double* force_out, Vector7* applied_out) {
     const ContactForces contact = compliant.contact_forces(xs);
     const Vector7 forces = applied(t, xs, contact, force_out);
     if (contact_out) *contact_out = contact;
     if (applied_out) *applied_out = forces;
-    const Vector7 s = xs.head<kN>(), ds = xs.tail<kN>();
+    const Vector7 ds = xs.tail<kN>();
     State out;
-    out << ds, free_plane_acceleration(model, s, ds, forces + CompliantPlant::generalized_force(contact));
+    out << ds, free_plane_acceleration(model, angles, ds,
+                                       forces + CompliantPlant::generalized_force(contact));
     return out;
+  };
+  // A stage's kinematics from the step start's (`anchor`, from sin and cos) by angle addition,
+  // as the rigid loop's stages take theirs.
+  const auto stage = [&](double t, const State& xs, const LinkKinematics& anchor) {
+    return derivative(t, xs, model.kinematics(xs.segment<5>(kFreeWheel), anchor), nullptr,
+                      nullptr, nullptr);
   };
 
   HopTracker hops;
@@ -204,7 +212,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     environment.sample(t, q, dq, contact_state_of(x, contact, radius, reference));
     double force = 0.0;
     Vector7 forces;
-    State rate = derivative(t, x, &contact, &force, &forces);
+    const LinkKinematics kinematics = model.kinematics(q);
+    State rate = derivative(t, x, kinematics, &contact, &force, &forces);
     LogSample sample;
     sample.time = t;
     sample.q = q;
@@ -219,7 +228,6 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     sample.floor.normal = contact.normal_force;
     sample.floor.tangential = contact.tangential_force;
     sample.floor.axle_torque = contact.axle_torque;
-    const LinkKinematics kinematics = model.kinematics(q);
     sample.cog = model.cog(kinematics);
     sample.arm_cog = model.arm_cog(kinematics);
     const Vector5 ddq = rate.segment<5>(kN + kFreeWheel);
@@ -241,14 +249,18 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     if (k + 1 == samples) break;
     if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
     double deepest = 0.0;
+    LinkKinematics anchor = kinematics;
     for (long i = 0; i < substeps; ++i) {
       const double t0 = t + static_cast<double>(i) * hc;
-      if (i > 0) rate = derivative(t0, x, &contact, nullptr, nullptr);
+      if (i > 0) {
+        anchor = model.kinematics(x.segment<5>(kFreeWheel));
+        rate = derivative(t0, x, anchor, &contact, nullptr, nullptr);
+      }
       hops.update(t0, contact, hc, log.hops);
       deepest = std::max(deepest, contact.penetration);
-      const State k2 = derivative(t0 + 0.5 * hc, x + 0.5 * hc * rate, nullptr, nullptr, nullptr);
-      const State k3 = derivative(t0 + 0.5 * hc, x + 0.5 * hc * k2, nullptr, nullptr, nullptr);
-      const State k4 = derivative(t0 + hc, x + hc * k3, nullptr, nullptr, nullptr);
+      const State k2 = stage(t0 + 0.5 * hc, x + 0.5 * hc * rate, anchor);
+      const State k3 = stage(t0 + 0.5 * hc, x + 0.5 * hc * k2, anchor);
+      const State k4 = stage(t0 + hc, x + hc * k3, anchor);
       x += (hc / 6.0) * (rate + 2.0 * k2 + 2.0 * k3 + k4);
       if (interrupt && ++steps_unchecked >= kInterruptInterval) {
         steps_unchecked = 0;

@@ -56,9 +56,23 @@ RollingJacobian rolling_constraint_jacobian(double wheel_radius);
 FreePlaneTerms free_plane_terms(const RobotModel& model, const Vector7& s, const Vector7& ds);
 
 /// s̈ = M⁻¹ (Q − bias − gravity), (7,). \param generalized_force Q (7,) N (x, z), N·m (angles).
-/// SimulationError if the result is not finite.
+/// SimulationError if the result is not finite. The overload below at RobotModel::kinematics
+/// of s's angles.
 Vector7 free_plane_acceleration(const RobotModel& model, const Vector7& s, const Vector7& ds,
                                 const Vector7& generalized_force);
+/// The same from the kinematics `angles` of the angles q = s[2..6] (5,) rad (RobotModel::
+/// kinematics(q), or kinematics(q, nearby) for an integrator's stage near its step's start):
+/// M, bias and gravity depend on the angles alone (x and z are translations). M is never formed
+/// as a 7×7: its x and z rows are the total mass m on the diagonal and the tail sums
+/// C_x = (0, Σ_{j>=k} μ_j L_j cos α_j), C_z = (0, −Σ_{j>=k} μ_j L_j sin α_j) (k = 0..3 the
+/// θ0..θ3 columns), and the θw row couples with θ0 alone (I_w + I_r0 on the diagonal, I_w
+/// beside it). Eliminating x, z and θw leaves a 4×4 Schur complement of the θ0..θ3 block,
+/// A − (C_x C_xᵀ + C_z C_zᵀ)/m − e₀ e₀ᵀ I_w²/(I_w + I_r0), factored by LDLᵀ; the three
+/// eliminated accelerations follow by back-substitution. Equal to the 7×7 Cholesky solve of
+/// free_plane_terms to round-off (tests/cpp/free_plane_dynamics_test.cpp); allocation-free.
+/// \param ds (7,) m/s, rad/s  \param generalized_force Q (7,) N (x, z), N·m (angles)
+Vector7 free_plane_acceleration(const RobotModel& model, const LinkKinematics& angles,
+                                const Vector7& ds, const Vector7& generalized_force);
 
 /// ½ ṡᵀ M ṡ, J.
 double free_plane_kinetic_energy(const RobotModel& model, const Vector7& s, const Vector7& ds);
