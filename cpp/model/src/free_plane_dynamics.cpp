@@ -223,22 +223,30 @@ Vector7 free_plane_acceleration(const RobotModel& model, const Vector7& s, const
   // LDLᵀ of the 4×4 (lower triangle), written out; a pivot not > 0 gives NaN, which the
   // result check reports.
   double unit[4][4], scaled[4][4], inverse_pivot[4];
+#pragma GCC unroll 4
   for (int j = 0; j < 4; ++j) {
     double d = schur[j][j];
+#pragma GCC unroll 4
     for (int k = 0; k < j; ++k) d -= scaled[j][k] * unit[j][k];
     inverse_pivot[j] = d > 0.0 ? 1.0 / d : std::numeric_limits<double>::quiet_NaN();
+#pragma GCC unroll 4
     for (int i = j + 1; i < 4; ++i) {
       double v = schur[i][j];
+#pragma GCC unroll 4
       for (int k = 0; k < j; ++k) v -= scaled[i][k] * unit[j][k];
       scaled[i][j] = v;
       unit[i][j] = v * inverse_pivot[j];
     }
   }
+#pragma GCC unroll 4
   for (int i = 0; i < 4; ++i) {
+#pragma GCC unroll 4
     for (int k = 0; k < i; ++k) rhs[i] -= unit[i][k] * rhs[k];
   }
+#pragma GCC unroll 4
   for (int i = 3; i >= 0; --i) {
     rhs[i] *= inverse_pivot[i];
+#pragma GCC unroll 4
     for (int k = i + 1; k < 4; ++k) rhs[i] -= unit[k][i] * rhs[k];
   }
   Vector7 acceleration;

@@ -1,0 +1,66 @@
+// The compliant plant's stepping: the RK4 substeps its contact needs, and the closed loop's
+// accuracy at the default plant step against runs at finer steps.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "twowheel/control/paper_controller.hpp"
+#include "twowheel/simulation/compliant_plant.hpp"
+#include "twowheel/simulation/environment.hpp"
+#include "twowheel/simulation/simulator.hpp"
+
+namespace twowheel {
+namespace {
+
+SimulationLog compliant_paper_run(double plant_step, double duration) {
+  const PlantParams plant = PlantParams::paper();
+  PaperControllerConfig config;
+  config.model = plant.robot;
+  PaperController controller(config);
+  SimulationOptions options;
+  options.duration = duration;
+  options.plant_step = plant_step;
+  options.contact.compliant = true;
+  ReferenceSpringDamperContact contact = ReferenceSpringDamperContact::paper_injection();
+  return simulate(plant, controller, contact, options);
+}
+
+// The paper scenario with the compliant contact at its defaults (10 s, the (53) contact from
+// 4.5 s) at the default plant step, which the friction rule takes in two RK4 steps of 0.5 ms
+// (λh = 2.36 at 1 ms under twice the weight, more than the rule's 2), against the same run at
+// RK4 steps of 0.25, 0.125 and 0.0625 ms. Measured: the body angle within 6.3e-6 rad of the
+// finest run (a seventh of a 17-bit encoder count); one RK4 step of 1 ms (λh = 2.36, inside
+// RK4's stability interval, which ends at 2.785) was 28 times further off (1.8e-4 rad), so the
+// rule stays: the stiff regularized friction sets the step, not stability alone.
+TEST(CompliantSimulation, TheDefaultStepIsWithinAQuarterEncoderCountOfConverged) {
+  const double h = SimulationOptions{}.plant_step;
+  std::vector<SimulationLog> logs;
+  for (double step : {h, h / 4, h / 8, h / 16}) {
+    logs.push_back(compliant_paper_run(step, 10.0));
+    ASSERT_FALSE(logs.back().fell);
+    ASSERT_EQ(logs.back().time.size(), logs.front().time.size());
+  }
+  EXPECT_EQ(logs.front().plant_step, h / 2);  // two substeps
+  std::vector<double> change;
+  for (std::size_t i = 0; i + 1 < logs.size(); ++i) {
+    const SimulationLog &a = logs[i], &b = logs[i + 1];
+    change.push_back((a.q.col(kBody) - b.q.col(kBody)).cwiseAbs().maxCoeff());
+    std::printf("RK4 step %.4g s → %.4g s: max |Δq| %.3g rad, |Δθ0| %.3g rad, |Δx| %.3g m\n",
+                a.plant_step, b.plant_step, (a.q - b.q).cwiseAbs().maxCoeff(), change.back(),
+                (a.wheel_centre.col(0) - b.wheel_centre.col(0)).cwiseAbs().maxCoeff());
+  }
+  // Halving the step shrinks the change more than 4 times (fourth order in the step, less the
+  // controller's zero-order hold): the finest run stands for the converged one.
+  EXPECT_GT(change[1] / change[2], 4.0);
+  const double encoder_count = 2 * 3.14159265358979323846 / (1 << 17);
+  const double default_error = change[0] + change[1] + change[2];  // to the finest run, bound
+  std::printf("default step's |Δθ0| to the finest run <= %.3g rad (encoder count %.3g)\n",
+              default_error, encoder_count);
+  EXPECT_LT(default_error, encoder_count / 4.0);
+}
+
+}  // namespace
+}  // namespace twowheel
