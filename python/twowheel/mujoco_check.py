@@ -10,10 +10,10 @@ same case runs
   integrator and the soft contact of :class:`MujocoContact` (a sphere of radius R on the floor's
   boxes: a contact that penetrates, with an elliptic friction cone), and
 - in twowheel (:func:`run_twowheel`): ``twowheel.simulate`` with a controller that sends no
-  current, in the contact mode named by ``mode`` (``TWOWHEEL_MODES``: today only ``"rigid"``,
-  the rolling wheel with plastic impacts at kinks of docs/terrain.md; a new contact mode is one
-  more entry there, which changes the scenario the simulator is given, and every function here
-  takes it as its ``mode`` argument).
+  current, in the contact mode named by ``mode`` (``TWOWHEEL_MODES``: ``"rigid"``, the rolling
+  wheel with plastic impacts at kinks of docs/terrain.md, and ``"compliant"``, the compliant
+  contact with the axle free in the plane; a contact mode is one entry there, which changes the
+  scenario the simulator is given, and every function here takes it as its ``mode`` argument).
 
 :func:`compare` reports the differences of the trajectories (θ0, the axle's x and z) sample by
 sample. This is a module of the package rather than a test helper so that the command above,
@@ -34,6 +34,7 @@ import numpy as np
 
 from ._core import (
     ActuatorParams,
+    ContactParams,
     Controller,
     FloorProfile,
     FreeFloor,
@@ -172,9 +173,28 @@ class _NoCurrent(Controller):
         return _NoCurrent(self._sample_time)
 
 
+def with_contact(scenario: Any, contact: ContactParams) -> Any:
+    """``scenario`` with ``options.contact = contact`` (the scenario is changed and returned)."""
+    if not isinstance(contact, ContactParams):
+        raise TypeError(f"contact must be a ContactParams, got {type(contact).__name__}")
+    options = scenario.options.replace()
+    options.contact = contact
+    scenario.options = options
+    return scenario
+
+
 #: twowheel's contact modes by name: each takes the scenario the harness built and returns the
-#: one to simulate. "rigid": the rolling wheel of docs/terrain.md as the simulator runs it today.
-TWOWHEEL_MODES: dict[str, Callable[[Any], Any]] = {"rigid": lambda scenario: scenario}
+#: one to simulate. "rigid": the rolling wheel of docs/terrain.md (the simulator's default);
+#: "compliant": the compliant contact at its defaults (a rubber tyre on carpet, 5e4 N/m in
+#: series, the axle free in the plane; docs/terrain.md, "The compliant contact");
+#: "compliant_stiff": the same with the tyre and the floor 100 times stiffer, the compliant
+#: contact near its rigid limit.
+TWOWHEEL_MODES: dict[str, Callable[[Any], Any]] = {
+    "rigid": lambda scenario: scenario,
+    "compliant": lambda scenario: with_contact(scenario, ContactParams(compliant=True)),
+    "compliant_stiff": lambda scenario: with_contact(
+        scenario, ContactParams(compliant=True, tyre_stiffness=1e7, floor_stiffness=1e7)),
+}
 
 
 def default_robot() -> RobotParams:
@@ -188,7 +208,8 @@ def run_twowheel(case: Case, params: RobotParams | None = None, mode: str = "rig
     on ``params`` (:func:`default_robot` if None).
 
     The run may end early: when the body passes the horizontal (the fall angle is π/2) or the
-    wheel would leave the floor (the rigid mode has no flight); the trajectory is then shorter.
+    wheel would leave the floor (the rigid mode has no flight; the compliant mode's ends after
+    its ``air_time_limit``); the trajectory is then shorter.
     """
     from .simulation import Scenario, simulate
 

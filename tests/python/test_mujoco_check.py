@@ -1,5 +1,6 @@
-"""twowheel's rigid rolling contact against MuJoCo's soft contact on the exported robot
-(twowheel.mujoco_check; the numbers are in docs/terrain.md, "MuJoCo cross-check").
+"""twowheel's rigid rolling contact and its compliant contact against MuJoCo's soft contact on
+the exported robot (twowheel.mujoco_check; the numbers are in docs/terrain.md, "MuJoCo
+cross-check" and "MuJoCo cross-check of the compliant contact").
 
 The robot is unactuated in both. twowheel's own integration error is negligible here (θ0 at
 plant steps 1e-3 s and 1e-4 s agree to 3.4e-11 rad over the tilt release), so what separates the
@@ -15,6 +16,7 @@ platforms; a model error (a 1 % heavier body, checked below) is far outside them
 import numpy as np
 import pytest
 
+import twowheel as tw
 from twowheel import mujoco_check as mc
 
 from conftest import import_or_skip
@@ -86,5 +88,58 @@ def test_a_case_refuses_a_bad_state():
 
 
 def test_an_unknown_contact_mode_is_refused():
-    with pytest.raises(ValueError, match="mode must be one of \\['rigid'\\], got 'spongy'"):
+    with pytest.raises(ValueError, match="mode must be one of \\['compliant', 'compliant_stiff', 'rigid'\\], got 'spongy'"):
         mc.run_twowheel(mc.tilt_release(duration=0.01), mode="spongy")
+
+
+# The compliant contact mode (docs/terrain.md, "MuJoCo cross-check of the compliant contact"):
+# twowheel's compliant contact at its defaults (rubber tyre on carpet, 5e4 N/m in series,
+# Hunt–Crossley damping, friction regularized over v_s = 0.05 m/s) against the same MuJoCo run
+# as above. Tolerances are about twice the values measured with MuJoCo 4.0.1.
+
+WEIGHT = 234.0  # N, m g of the paper's robot (23.9 kg)
+
+
+@pytest.fixture(scope="module")
+def compliant_tilt():
+    return mc.compare(mc.tilt_release(), mode="compliant", contact=CONTACT)
+
+
+def test_compliant_tilt_release_agrees_with_mujoco_to_its_sinkage_and_creep(compliant_tilt):
+    comparison, ours, theirs = compliant_tilt
+    # The body reaches the horizontal at 0.856 s (MuJoCo's and the rigid mode's: 0.861 s): the
+    # regularized friction lets the wheel creep while the falling body pulls on it.
+    assert 0.85 < comparison.duration < 0.87
+    assert comparison.max_theta0_difference <= 0.07, comparison  # measured 0.0357 rad
+    assert comparison.max_axle_x_difference <= 1.3e-3, comparison  # measured 6.5e-4 m
+    # Δz is the tyre's and carpet's static deflection m g / k (4.69 mm at 5e4 N/m) against
+    # MuJoCo's 3.9 µm.
+    sinkage = WEIGHT / 5e4
+    assert abs(comparison.max_axle_z_difference - sinkage) < 0.05 * sinkage, comparison
+
+
+def test_the_compliant_difference_is_first_order_in_the_friction_regularization(compliant_tilt, monkeypatch):
+    # Halving the slip velocity v_s halves the difference (measured 0.0357 -> 0.0189 rad): the
+    # creep of the regularized friction, not the normal compliance, is what separates the runs,
+    # as MuJoCo's soft friction constraint separates it from the rigid mode.
+    contact = tw.ContactParams(compliant=True, slip_velocity=0.025)
+    monkeypatch.setitem(mc.TWOWHEEL_MODES, "half_slip", lambda scenario: mc.with_contact(scenario, contact))
+    ours = mc.run_twowheel(mc.tilt_release(), mode="half_slip")
+    theirs = compliant_tilt[2]
+    n = min(ours.time.size, theirs.time.size)
+    difference = float(np.max(np.abs(ours.theta0[:n] - theirs.theta0[:n])))
+    ratio = compliant_tilt[0].max_theta0_difference / difference
+    assert 1.7 < ratio < 2.1, ratio  # measured 1.89
+
+
+def test_compliant_step_push_crosses_the_edge_as_mujoco_does():
+    # Rolling upright at 0.5 m/s into the 1 cm step: the axle is over the edge at 0.636 s
+    # (MuJoCo 0.641 s: the sunk wheel meets the edge 4.7 mm lower, so a little sooner) and ends
+    # on the step, pressed into it by its static deflection.
+    comparison, ours, theirs = mc.compare(mc.step_push(), mode="compliant", contact=CONTACT)
+    assert comparison.duration == pytest.approx(1.0)
+    over = [run.time[np.argmax(run.axle_x >= 0.3)] for run in (ours, theirs)]
+    assert abs(over[0] - over[1]) <= 1e-2, over
+    assert ours.axle_z[-1] == pytest.approx(0.2 + 0.01 - WEIGHT / 5e4, abs=1e-3)
+    assert comparison.max_theta0_difference <= 0.03, comparison  # measured 0.0144 rad
+    assert comparison.max_axle_x_difference <= 0.014, comparison  # measured 7.0e-3 m
