@@ -15,6 +15,38 @@
 
 namespace twowheel::bindings {
 
+namespace {
+
+// A level-floor method's overload on a floor profile: the quantity of the kinematics at q
+// (5,) rad with the axle on `path`, a CentrePathPoint (and of the rates dq (5,) rad/s where
+// it takes them, converted first, as the level floor's method does).
+template <class Result>
+void def_on_path(py::class_<RobotModel>& cls, const char* name,
+                 Result (RobotModel::*quantity)(const LinkKinematics&) const, const char* doc) {
+  cls.def(
+      name,
+      [quantity](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
+        return (self.*quantity)(self.kinematics(to_vector5(q, "q"), path));
+      },
+      py::arg("q"), py::arg("path"), doc);
+}
+
+template <class Result>
+void def_on_path(py::class_<RobotModel>& cls, const char* name,
+                 Result (RobotModel::*quantity)(const LinkKinematics&, const Vector5&) const,
+                 const char* doc) {
+  cls.def(
+      name,
+      [quantity](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq,
+                 const CentrePathPoint& path) {
+        const Vector5 rates = to_vector5(dq, "dq");
+        return (self.*quantity)(self.kinematics(to_vector5(q, "q"), path), rates);
+      },
+      py::arg("q"), py::arg("dq"), py::arg("path"), doc);
+}
+
+}  // namespace
+
 void bind_model(py::module_& m) {
   py::class_<CentrePathPoint>(m, "CentrePathPoint", R"doc(
 The wheel centre's path at one wheel angle φ = θw + θ0: ``position`` c (m), ``tangent`` dc/dφ
@@ -401,27 +433,16 @@ numpy.ndarray, shape (5, 2)
                      }));
 
   // On a floor profile: the level floor's methods with the axle on a CentrePathPoint.
+  def_on_path(cls, "mass_matrix", &RobotModel::mass_matrix, "M(q) with the axle on `path`, (5, 5).");
+  def_on_path(cls, "coriolis_centrifugal", &RobotModel::coriolis_centrifugal,
+              "H(q, dq) on `path`, (5,) N·m.");
+  def_on_path(cls, "gravity", &RobotModel::gravity, "G(q) on `path`, (5,) N·m; G[0] = g m c'_z.");
+  def_on_path(cls, "potential_energy", &RobotModel::potential_energy,
+              "J, the axle at path.position.");
+  def_on_path(cls, "kinetic_energy", &RobotModel::kinetic_energy, "J.");
+  def_on_path(cls, "mass_positions", &RobotModel::mass_positions,
+              "(5, 2) m, the axle at path.position.");
   cls
-      .def(
-          "mass_matrix",
-          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
-            return self.mass_matrix(self.kinematics(to_vector5(q, "q"), path));
-          },
-          py::arg("q"), py::arg("path"), "M(q) with the axle on `path`, (5, 5).")
-      .def(
-          "coriolis_centrifugal",
-          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq,
-             const CentrePathPoint& path) {
-            const Vector5 rates = to_vector5(dq, "dq");
-            return self.coriolis_centrifugal(self.kinematics(to_vector5(q, "q"), path), rates);
-          },
-          py::arg("q"), py::arg("dq"), py::arg("path"), "H(q, dq) on `path`, (5,) N·m.")
-      .def(
-          "gravity",
-          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
-            return self.gravity(self.kinematics(to_vector5(q, "q"), path));
-          },
-          py::arg("q"), py::arg("path"), "G(q) on `path`, (5,) N·m; G[0] = g m c'_z.")
       .def(
           "forward_dynamics",
           [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& tau,
@@ -436,26 +457,6 @@ numpy.ndarray, shape (5, 2)
           },
           py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("wheel_force"), py::arg("path"),
           "ddq on `path`, (5,) rad/s².")
-      .def(
-          "potential_energy",
-          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
-            return self.potential_energy(self.kinematics(to_vector5(q, "q"), path));
-          },
-          py::arg("q"), py::arg("path"), "J, the axle at path.position.")
-      .def(
-          "kinetic_energy",
-          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq,
-             const CentrePathPoint& path) {
-            const Vector5 rates = to_vector5(dq, "dq");
-            return self.kinetic_energy(self.kinematics(to_vector5(q, "q"), path), rates);
-          },
-          py::arg("q"), py::arg("dq"), py::arg("path"), "J.")
-      .def(
-          "mass_positions",
-          [](const RobotModel& self, const ArrayLike& q, const CentrePathPoint& path) {
-            return self.mass_positions(self.kinematics(to_vector5(q, "q"), path));
-          },
-          py::arg("q"), py::arg("path"), "(5, 2) m, the axle at path.position.")
       .def(
           "floor_reaction",
           [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& ddq,

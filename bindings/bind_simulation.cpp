@@ -48,6 +48,7 @@ py::array_t<double> log_view(const py::object& owner, const SimulationLog::Table
 // without it), so a Python controller costs a GIL round trip per sample.
 class PyController : public Controller, public py::trampoline_self_life_support {
  public:
+  std::unique_ptr<Controller> clone() const override;
   double sample_time() const override {
     py::gil_scoped_acquire gil;
     py::object value = required("sample_time", "sample_time()")();
@@ -116,6 +117,31 @@ class PyController : public Controller, public py::trampoline_self_life_support 
     values = to_vector(override(), "the values returned by signals()", values.size());
   }
 };
+
+// A run's handle on a Python controller: forwards to the object (kept alive by the caller of
+// simulate) rather than copying it. twowheel.simulate has already given the run its own copy,
+// made under the GIL by the Python rules (simulation._copy_for_run: the class's __deepcopy__,
+// or a fresh instance with a deep copy of its attributes), which clone(), called by simulate()
+// without the GIL, cannot apply; copying again here would copy every run twice.
+class ForwardToPythonController : public Controller {
+ public:
+  explicit ForwardToPythonController(Controller& target) : target_(&target) {}
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<ForwardToPythonController>(*this);
+  }
+  double sample_time() const override { return target_->sample_time(); }
+  void reset(const Measurement& measurement) override { target_->reset(measurement); }
+  Vector4 update(const Measurement& measurement) override { return target_->update(measurement); }
+  std::vector<std::string> signal_names() const override { return target_->signal_names(); }
+  void write_signals(SignalValues values) const override { target_->write_signals(values); }
+
+ private:
+  Controller* target_;
+};
+
+std::unique_ptr<Controller> PyController::clone() const {
+  return std::make_unique<ForwardToPythonController>(const_cast<PyController&>(*this));
+}
 
 py::object copy_of_paper_controller(const py::object& self) {
   const py::handle exact = py::type::of<PaperController>();
@@ -520,7 +546,7 @@ process cannot see it.
       // The plant, the options and the floor arrive as copies (by value), the environment is
       // cloned and a PaperController copied here, under the GIL: the run reads only what it
       // owns, so another thread may change or run the same objects meanwhile.
-      [](const PlantParams plant_params, Controller& controller, const Environment& environment,
+      [](const PlantParams plant_params, const Controller& controller, const Environment& environment,
          const SimulationOptions run_options, const FloorProfile floor, const py::object& progress,
          std::optional<CancelToken> cancel) {
         ProgressCallback report;
@@ -531,12 +557,10 @@ process cannot see it.
             progress(done, total);
           };
         }
+        // Cloned under the GIL, as simulate() clones them again without it: a PaperController
+        // is copied here, a Python controller or environment forwarded to (see above).
         const std::unique_ptr<Environment> run_environment = environment.clone();
-        std::optional<PaperController> own_controller;
-        if (const auto* paper = dynamic_cast<const PaperController*>(&controller)) {
-          own_controller.emplace(*paper);
-        }
-        Controller& run_controller = own_controller ? *own_controller : controller;
+        const std::unique_ptr<Controller> run_controller = controller.clone();
         // Python runs its signal handlers only in the main thread, and only when asked while the
         // GIL is held: a run there takes the GIL at each interrupt check to ask (about a
         // microsecond per kInterruptInterval plant steps), so Ctrl-C stops it within about a
@@ -555,7 +579,7 @@ process cannot see it.
           };
         }
         py::gil_scoped_release release;
-        return simulate(plant_params, run_controller, *run_environment, run_options, floor, report,
+        return simulate(plant_params, *run_controller, *run_environment, run_options, floor, report,
                         interrupt);
       },
       py::arg("plant"), py::arg("controller"), py::arg("environment"), py::arg("options"),

@@ -7,10 +7,15 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bindings.hpp"
 #include "conversions.hpp"
+#include "struct_binder.hpp"
 #include "twowheel/terrain/centre_path.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
@@ -19,106 +24,120 @@ namespace twowheel::bindings {
 
 namespace {
 
-py::dict feature_to_dict(const FloorFeature& f) {
-  py::dict d;
-  d["kind"] = to_string(f.kind);
-  d["start"] = f.start;
-  switch (f.kind) {
-    case FloorFeature::Kind::kStep: d["height"] = f.height; break;
-    case FloorFeature::Kind::kRamp: d["length"] = f.length, d["rise"] = f.height; break;
-    case FloorFeature::Kind::kBump: d["width"] = f.length, d["height"] = f.height; break;
-    case FloorFeature::Kind::kRoughness:
-      d["length"] = f.length, d["amplitude"] = f.height, d["cell"] = f.cell, d["seed"] = f.seed;
-      break;
+// The docs of the fields every kind shares (the geometry's are given per kind).
+constexpr const char* kStiffnessDoc =
+    "N/m: the surface's normal stiffness for the compliant contact from this feature's start to "
+    "the next feature's (NaN, the default: the floor's, ContactParams.floor_stiffness); with "
+    "damping, both or neither.";
+constexpr const char* kDampingDoc =
+    "s/m: the surface's Hunt-Crossley damping (NaN: the floor's, ContactParams.floor_damping).";
+
+// One kind of floor feature as a Python class, from its field list (FloorFeatureOf::
+// visit_fields): the geometry required, the material (and a step's edge) optional. `example`
+// is a feature of the kind that fits on a flat floor at x = 0: the base _invalid_field copies
+// the fields over (the required fields are always given, so the constructor never takes its
+// values).
+template <class F>
+void bind_feature(py::module_& m, const char* name, const char* doc, const F& example,
+                  const std::vector<std::pair<const char*, const char*>>& geometry_docs) {
+  StructBinder<F> binder(m, name, doc, example);
+  for (const auto& [field, text] : geometry_docs) binder.doc(field, text);
+  binder.doc("stiffness", kStiffnessDoc).doc("damping", kDampingDoc);
+  if constexpr (F::kKind == FloorFeature::Kind::kStep) {
+    binder.doc("edge_radius", "m: the top edge rounded to this radius (0: sharp), at most |height|.");
   }
-  // The compliant contact's material and a step's rounded edge, only where set.
-  if (f.has_material()) d["stiffness"] = f.stiffness, d["damping"] = f.damping;
-  if (f.edge_radius != 0.0) d["edge_radius"] = f.edge_radius;
+  std::vector<std::string> required;
+  F::visit_fields([&](const char* field, auto) {
+    if (required.size() < F::kRequiredFields) required.emplace_back(field);
+  });
+  binder.required(required);
+  binder.cls().attr("kind") = to_string(F::kKind);
+  binder.cls().def_static(
+      "example", [example](double start) {
+        F feature = example;
+        feature.start = start;
+        return feature;
+      },
+      py::arg("start") = 0.0, R"doc(
+A feature of this kind that fits on a level floor: a start for building one key by key, and
+what a field's value is tried against to find the key an error is reported under.
+
+Parameters
+----------
+start : float, optional
+    x where it begins, m (0 by default).
+)doc");
+  binder.cls().def(
+      "validate", [](const F& self) { self.validate(); },
+      "Raise ValueError if the feature is invalid on its own (FloorProfile.add also checks "
+      "where it goes), naming the kind, the field and the value.");
+  binder.finish();
+}
+
+// The feature as a dict, the form scenario files and pickles use: "kind", the geometry, and the
+// optional fields that differ from their defaults (NaN material, a sharp edge).
+template <class F>
+py::dict dict_of(const FloorFeature& feature) {
+  const F f(feature), defaults;
+  py::dict d;
+  d["kind"] = to_string(F::kKind);
+  std::size_t index = 0;
+  F::visit_fields([&](const char* field, auto member) {
+    const auto value = f.*member, unset = defaults.*member;
+    const bool is_default = value == unset || (value != value && unset != unset);
+    if (index++ < F::kRequiredFields || !is_default) d[field] = value;
+  });
   return d;
 }
 
-// The keys each kind takes, in the order add_<kind> takes them.
-void add_feature_from_dict(FloorProfile& profile, const py::dict& d) {
-  py::dict rest = d.attr("copy")();
-  const auto take = [&](const char* key) -> py::object {
-    if (!rest.contains(key)) {
-      throw py::value_error(std::string("floor feature is missing '") + key + "': " +
-                            py::repr(d).cast<std::string>());
-    }
-    py::object value = rest[key];
-    PyDict_DelItemString(rest.ptr(), key);
-    return value;
-  };
-  const std::string kind = py::str(take("kind"));
-  const auto number = [&](const char* key) {
-    const py::object value = take(key);
-    if (py::isinstance<py::bool_>(value) ||
-        !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value))) {
-      throw py::type_error("floor feature '" + kind + "' key '" + key + "' must be a number, got " +
-                           py::repr(value).cast<std::string>());
-    }
-    return value.cast<double>();
-  };
-  // Optional keys of every kind: the surface's material (both or neither) and a step's edge.
-  FloorFeature f;
-  const bool has_stiffness = rest.contains("stiffness"), has_damping = rest.contains("damping");
-  if (has_stiffness != has_damping) {
-    throw py::value_error("floor feature '" + kind + "' must give stiffness and damping together, "
-                          "got only " + (has_stiffness ? "stiffness" : "damping"));
+// The kinds, each a FloorFeatureOf<K>: a new kind is one more here (and its bind_feature()).
+template <class... Kinds>
+struct FeatureKinds {
+  static py::dict to_dict(const FloorFeature& feature) {
+    py::dict out;
+    static_cast<void>(((feature.kind == Kinds::kKind && (out = dict_of<Kinds>(feature), true)) || ...));
+    return out;
   }
-  if (has_stiffness) {
-    f.stiffness = number("stiffness");
-    f.damping = number("damping");
-    if (!(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
-      throw py::value_error(kind + " stiffness must be a finite number > 0 N/m, got " +
-                            format_value(f.stiffness));
-    }
-    if (!(std::isfinite(f.damping) && f.damping >= 0.0)) {
-      throw py::value_error(kind + " damping must be a finite number >= 0 s/m, got " +
-                            format_value(f.damping));
-    }
+  // The classes by kind name, in the order of FloorFeature::Kind.
+  static py::dict types() {
+    py::dict types;
+    ((types[to_string(Kinds::kKind)] = py::type::of<Kinds>()), ...);
+    return types;
   }
-  if (rest.contains("edge_radius")) f.edge_radius = number("edge_radius");
-  if (kind == "step") {
-    f.kind = FloorFeature::Kind::kStep;
-    f.start = number("start");
-    f.height = number("height");
-    profile.add(f);
-  } else if (kind == "ramp") {
-    f.kind = FloorFeature::Kind::kRamp;
-    f.start = number("start");
-    f.length = number("length");
-    f.height = number("rise");
-    profile.add(f);
-  } else if (kind == "bump") {
-    f.kind = FloorFeature::Kind::kBump;
-    f.start = number("start");
-    f.length = number("width");
-    f.height = number("height");
-    profile.add(f);
-  } else if (kind == "roughness") {
-    const double start = number("start"), length = number("length");
-    const double amplitude = number("amplitude"), cell = number("cell");
-    const py::object seed = take("seed");
-    const bool in_range = py::isinstance<py::int_>(seed) && !py::isinstance<py::bool_>(seed) &&
-                          seed.attr("__ge__")(0).cast<bool>() &&
-                          seed.attr("__le__")(py::int_(UINT64_MAX)).cast<bool>();
-    if (!in_range) {
-      throw py::value_error("roughness seed must be an integer in 0..2**64-1, got " +
-                            py::repr(seed).cast<std::string>());
-    }
-    f.kind = FloorFeature::Kind::kRoughness;
-    f.start = start, f.length = length, f.height = amplitude, f.cell = cell;
-    f.seed = seed.cast<std::uint64_t>();
-    profile.add(f);
-  } else {
-    throw py::value_error("floor feature kind must be 'step', 'ramp', 'bump' or 'roughness', got '" +
-                          kind + "'");
+  // `item` as a feature when it is an object of one of the kinds.
+  static std::optional<FloorFeature> cast(py::handle item) {
+    std::optional<FloorFeature> out;
+    static_cast<void>(((py::isinstance<Kinds>(item) && (out = item.cast<const Kinds&>(), true)) || ...));
+    return out;
   }
-  if (!rest.empty()) {
-    throw py::value_error("floor feature '" + kind + "' has unknown keys: " +
-                          py::repr(rest.attr("keys")()).cast<std::string>());
+};
+using AllKinds = FeatureKinds<FloorStep, FloorRamp, FloorBump, FloorRoughness>;
+
+py::dict feature_to_dict(const FloorFeature& f) { return AllKinds::to_dict(f); }
+
+py::dict feature_types() { return AllKinds::types(); }
+
+// A feature object (FloorStep, ...) or a dict {"kind": ..., its fields} as the feature it is:
+// the dict through its kind's keyword constructor, so unknown, missing and mistyped keys are
+// TypeErrors naming the key, as for every struct.
+FloorFeature feature_of(py::handle item) {
+  if (const std::optional<FloorFeature> feature = AllKinds::cast(item)) return *feature;
+  if (!py::isinstance<py::dict>(item)) {
+    throw py::type_error("each floor feature must be a dict or a FloorStep, FloorRamp, FloorBump "
+                         "or FloorRoughness, got " +
+                         std::string(py::str(py::type::of(item).attr("__name__"))));
   }
+  py::dict fields = py::reinterpret_borrow<py::dict>(item).attr("copy")();
+  if (!fields.contains("kind")) {
+    throw py::value_error("floor feature is missing 'kind': " + py::repr(item).cast<std::string>());
+  }
+  const py::object kind = fields.attr("pop")("kind");
+  const py::dict types = feature_types();
+  if (!py::isinstance<py::str>(kind) || !types.contains(kind)) {
+    throw py::value_error("floor feature kind must be 'step', 'ramp', 'bump' or 'roughness', got " +
+                          py::repr(kind).cast<std::string>());
+  }
+  return feature_of(types[kind](**fields));
 }
 
 py::list features(const FloorProfile& profile) {
@@ -129,19 +148,49 @@ py::list features(const FloorProfile& profile) {
 
 FloorProfile from_features(const py::iterable& items) {
   FloorProfile profile;
-  for (py::handle item : items) {
-    if (!py::isinstance<py::dict>(item)) {
-      throw py::type_error("each floor feature must be a dict, got " +
-                           std::string(py::str(py::type::of(item).attr("__name__"))));
-    }
-    add_feature_from_dict(profile, py::reinterpret_borrow<py::dict>(item));
-  }
+  for (py::handle item : items) profile.add(feature_of(item));
   return profile;
 }
 
 }  // namespace
 
 void bind_terrain(py::module_& m) {
+  bind_feature<FloorStep>(m, "FloorStep", R"doc(
+A vertical step of a FloorProfile, ``[[floor]]`` ``kind = "step"`` in a scenario file.
+
+Keyword arguments: ``start`` and ``height`` (required), ``stiffness`` and ``damping`` (both or
+neither), ``edge_radius``.
+)doc", FloorStep(FloorFeature{FloorFeature::Kind::kStep, 0.0, 0.0, 0.01, 0.0, 0}),
+                          {{"start", "m: x of the edge."},
+                           {"height", "m: the rise (negative: a step down)."}});
+  bind_feature<FloorRamp>(m, "FloorRamp", R"doc(
+A straight ramp of a FloorProfile with sharp corners, ``kind = "ramp"`` in a scenario file.
+
+Keyword arguments: ``start``, ``length`` and ``rise`` (required), ``stiffness`` and ``damping``.
+)doc", FloorRamp(FloorFeature{FloorFeature::Kind::kRamp, 0.0, 1.0, 0.05, 0.0, 0}),
+                          {{"start", "m: x of its foot."},
+                           {"length", "m: its extent along x (> 0)."},
+                           {"rise", "m (negative: down)."}});
+  bind_feature<FloorBump>(m, "FloorBump", R"doc(
+A smooth bump of a FloorProfile (four tangent arcs), ``kind = "bump"`` in a scenario file.
+
+Keyword arguments: ``start``, ``width`` and ``height`` (required), ``stiffness`` and ``damping``.
+)doc", FloorBump(FloorFeature{FloorFeature::Kind::kBump, 0.0, 0.6, 0.02, 0.0, 0}),
+                          {{"start", "m: x where it begins."},
+                           {"width", "m: its extent along x (> 0)."},
+                           {"height", "m: its peak (negative: a dip), |height| < width/2."}});
+  bind_feature<FloorRoughness>(m, "FloorRoughness", R"doc(
+Seeded random roughness of a FloorProfile, ``kind = "roughness"`` in a scenario file.
+
+Keyword arguments: ``start``, ``length``, ``amplitude``, ``cell`` and ``seed`` (required),
+``stiffness`` and ``damping``.
+)doc", FloorRoughness(FloorFeature{FloorFeature::Kind::kRoughness, 0.0, 1.0, 0.003, 0.05, 1}),
+                          {{"start", "m: x where it begins."},
+                           {"length", "m: its extent along x (> 0)."},
+                           {"amplitude", "m: heights uniform in [-amplitude, amplitude] (>= 0)."},
+                           {"cell", "m: the spacing of the random heights (> 0)."},
+                           {"seed", "The generator's seed, 0..2**64-1."}});
+
   py::class_<FloorProfile> floor(m, "FloorProfile", R"doc(
 The floor under the wheel, z(x) in m: flat (z = 0) by default, or a chain of features laid out
 left to right: steps, ramps, smooth bumps and seeded random roughness. Each ``add_*`` returns the
@@ -150,11 +199,25 @@ profile, so calls chain::
     floor = FloorProfile().add_step(1.0, 0.02).add_step(1.6, -0.02)
 
 A profile pickles, compares by its features and round-trips through :attr:`features` (a list of
-dicts, the form scenario files use).
+dicts, the form scenario files use). A feature is also an object of its kind's class
+(:class:`FloorStep`, :class:`FloorRamp`, :class:`FloorBump`, :class:`FloorRoughness`, by kind
+in :attr:`feature_types`), built from the same field list.
 )doc");
+  floor.attr("feature_types") = feature_types();
   floor.def(py::init<>())
       .def(py::init(&from_features), py::arg("features"),
-           "A profile from a list of feature dicts (see :attr:`features`).")
+           "A profile from a list of features: dicts (see :attr:`features`) or feature objects.")
+      .def(
+          "add", [](FloorProfile& self, const py::handle& feature) -> FloorProfile& {
+            return self.add(feature_of(feature));
+          },
+          py::arg("feature"), py::return_value_policy::reference_internal, R"doc(
+Add a feature after the last one.
+
+Parameters
+----------
+feature : FloorStep, FloorRamp, FloorBump, FloorRoughness or dict
+)doc")
       .def("add_step", &FloorProfile::add_step, py::arg("position"), py::arg("height"),
            py::return_value_policy::reference_internal, R"doc(
 A vertical step.

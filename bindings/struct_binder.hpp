@@ -1,8 +1,9 @@
 #pragma once
 // Binds a C++ parameter struct as a Python class from its one field list, the struct's
 // `visit_fields` (docs/architecture.md, "One field list"): one property per field, a keyword
-// constructor that rejects unknown names, replace(), to_dict(), repr, ==, copy, pickle and
-// `_fields`, the names in order.
+// constructor that rejects unknown names (and requires the fields marked required()),
+// replace(), to_dict(), repr, == (NaN equal to NaN), copy, pickle, `_fields`, the names in
+// order, and `_required`.
 //
 // What a getter returns is either a live view or an immutable value, never a silent copy:
 //   - a nested bound struct: a view of the owner's member (writes reach the owner);
@@ -20,9 +21,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -172,6 +175,14 @@ class StructBinder {
     return *this;
   }
 
+  /// Fields the keyword constructor must be given (a TypeError names the first one missing, as
+  /// Python's for a missing argument): the ones with no default worth having, a floor step's
+  /// height. `_required` lists them. replace() and the setters are unaffected.
+  StructBinder& required(std::vector<std::string> fields) {
+    required_ = std::move(fields);
+    return *this;
+  }
+
   /// A field the constructor computes from the others when it is not given (or given None).
   StructBinder& derived_default(const char* field, std::function<void(T&)> compute) {
     derived_[field] = std::move(compute);
@@ -198,10 +209,18 @@ class StructBinder {
     py::tuple field_names(names_.size());
     for (std::size_t i = 0; i < names_.size(); ++i) field_names[i] = names_[i];
     cls_.attr("_fields") = field_names;
+    for (const std::string& field : required_) {
+      if (std::find(names_.begin(), names_.end(), field) == names_.end()) {
+        throw std::logic_error(name_ + ": '" + field + "' is required but no field");
+      }
+    }
+    py::tuple required_names(required_.size());
+    for (std::size_t i = 0; i < required_.size(); ++i) required_names[i] = required_[i];
+    cls_.attr("_required") = required_names;
 
     // One shared state: the lambdas below outlive this binder.
-    auto state = std::make_shared<State>(State{name_, prototype_, names_, fields_, validate_,
-                                                derived_});
+    auto state = std::make_shared<State>(State{name_, prototype_, names_, required_, fields_,
+                                                validate_, derived_});
     cls_.def(py::init([state](const py::args& args, const py::kwargs& kwargs) {
                if (!args.empty()) {
                  throw py::type_error(state->name + "() takes keyword arguments only, got " +
@@ -236,15 +255,18 @@ class StructBinder {
       for (const auto& item : a) {
         py::object x = py::reinterpret_borrow<py::object>(item.second);
         py::object y = b[item.first];
+        // A number compares by value, NaN (a field left unset) equal to NaN.
+        const bool both_nan = py::isinstance<py::float_>(x) && py::isinstance<py::float_>(y) &&
+                              std::isnan(x.cast<double>()) && std::isnan(y.cast<double>());
         const bool same = py::isinstance<py::array>(x) ? array_equal(x, y).cast<bool>()
-                                                        : x.equal(y);
+                                                        : both_nan || x.equal(y);
         if (!same) return false;
       }
       return true;
     });
     cls_.def(
         "_invalid_field",
-        [state](const T& self, const py::function& check) -> py::object {
+        [state](const T& self, const py::function& check, const std::optional<T>& base) -> py::object {
           const std::function<bool(const T&)> fails = [&check](const T& candidate) {
             try {
               check(py::cast(candidate));
@@ -254,13 +276,15 @@ class StructBinder {
               throw;
             }
           };
-          const std::string field = detail::first_failing_field<T>(self, state->prototype, fails);
+          const std::string field =
+              detail::first_failing_field<T>(self, base ? *base : state->prototype, fails);
           return field.empty() ? py::object(py::none()) : py::object(py::str(field));
         },
-        py::arg("check"),
+        py::arg("check"), py::arg("base") = py::none(),
         "The dotted name of the first field that makes ``check(obj)`` raise ValueError, the "
-        "fields taken one at a time in order over the defaults (None if none does): the key an "
-        "error is reported under, e.g. ``'balance.kpd'``.");
+        "fields taken one at a time in order over the defaults (or over ``base``, which must "
+        "pass; None if none does): the key an error is reported under, e.g. "
+        "``'balance.kpd'``.");
     cls_.attr("__hash__") = py::none();
     cls_.def("__copy__", [](const T& self) { return T(self); });
     cls_.def("__deepcopy__", [](const T& self, py::dict) { return T(self); }, py::arg("memo"));
@@ -283,6 +307,7 @@ class StructBinder {
     std::string name;
     T prototype;
     std::vector<std::string> names;
+    std::vector<std::string> required;
     std::map<std::string, Field> fields;
     std::function<void(const T&)> validate;
     std::map<std::string, std::function<void(T&)>> derived;
@@ -298,6 +323,13 @@ class StructBinder {
   static T build(const State& state, const py::dict& kwargs, const std::string& caller,
                  const T* base = nullptr) {
     T object = base ? *base : state.prototype;
+    if (!base) {
+      for (const std::string& field : state.required) {
+        if (!kwargs.contains(py::str(field))) {
+          throw py::type_error(caller + " missing required keyword argument '" + field + "'");
+        }
+      }
+    }
     for (const auto& item : kwargs) {
       const std::string key = py::str(item.first);
       const auto field = state.fields.find(key);
@@ -526,6 +558,7 @@ class StructBinder {
   T prototype_;
   bool read_only_ = false;
   std::vector<std::string> names_;
+  std::vector<std::string> required_;
   std::map<std::string, std::string> docs_;
   std::map<std::string, Field> fields_;
   std::map<std::string, Custom> custom_;

@@ -49,8 +49,8 @@ twowheel_add_layer(control DEPENDS observers SOURCES
   acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp
   motion_command.cpp paper_controller.cpp wheel_controller.cpp)
 twowheel_add_layer(simulation DEPENDS control terrain SOURCES
-  compliant_plant.cpp compliant_simulation.cpp environment.cpp sensors.cpp simulation_log.cpp
-  simulator.cpp)
+  closed_loop_step.cpp compliant_plant.cpp compliant_simulation.cpp environment.cpp sensors.cpp
+  simulation_log.cpp simulator.cpp)
 
 # Everything: what the Python extension, the tests and the benchmarks link.
 add_library(twowheel INTERFACE)

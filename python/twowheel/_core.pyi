@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorProfile', 'FloorReaction', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorBump', 'FloorProfile', 'FloorRamp', 'FloorReaction', 'FloorRoughness', 'FloorStep', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -57,6 +57,7 @@ class RobotParams:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('wheel_mass', 'body_mass', 'link_masses', 'wheel_radius', 'body_length', 'link_lengths', 'gravity', 'wheel_inertia', 'body_inertia', 'link_inertias', 'rotor_inertias')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def paper() -> RobotParams:
         """
@@ -80,9 +81,9 @@ class RobotParams:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: RobotParams | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> RobotParams:
         """
@@ -609,6 +610,404 @@ class RobotModel:
         """
         Total mass, kg.
         """
+class FloorStep:
+    """
+    A vertical step of a FloorProfile, ``[[floor]]`` ``kind = "step"`` in a scenario file.
+    
+    Keyword arguments: ``start`` and ``height`` (required), ``stiffness`` and ``damping`` (both or
+    neither), ``edge_radius``.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('start', 'height', 'stiffness', 'damping', 'edge_radius')
+    _required: typing.ClassVar[tuple] = ('start', 'height')
+    kind: typing.ClassVar[str] = 'step'
+    @staticmethod
+    def example(start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> FloorStep:
+        """
+        A feature of this kind that fits on a level floor: a start for building one key by key, and
+        what a field's value is tried against to find the key an error is reported under.
+        
+        Parameters
+        ----------
+        start : float, optional
+            x where it begins, m (0 by default).
+        """
+    def __copy__(self) -> FloorStep:
+        ...
+    def __deepcopy__(self, memo: dict) -> FloorStep:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of start, height, stiffness, damping, edge_radius.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable, base: FloorStep | None = None) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> FloorStep:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError if the feature is invalid on its own (FloorProfile.add also checks where it goes), naming the kind, the field and the value.
+        """
+    @property
+    def damping(self) -> typing.Any:
+        """
+        s/m: the surface's Hunt-Crossley damping (NaN: the floor's, ContactParams.floor_damping).
+        """
+    @damping.setter
+    def damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def edge_radius(self) -> typing.Any:
+        """
+        m: the top edge rounded to this radius (0: sharp), at most |height|.
+        """
+    @edge_radius.setter
+    def edge_radius(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def height(self) -> typing.Any:
+        """
+        m: the rise (negative: a step down).
+        """
+    @height.setter
+    def height(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def start(self) -> typing.Any:
+        """
+        m: x of the edge.
+        """
+    @start.setter
+    def start(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def stiffness(self) -> typing.Any:
+        """
+        N/m: the surface's normal stiffness for the compliant contact from this feature's start to the next feature's (NaN, the default: the floor's, ContactParams.floor_stiffness); with damping, both or neither.
+        """
+    @stiffness.setter
+    def stiffness(self, arg0: typing.Any) -> None:
+        ...
+class FloorRamp:
+    """
+    A straight ramp of a FloorProfile with sharp corners, ``kind = "ramp"`` in a scenario file.
+    
+    Keyword arguments: ``start``, ``length`` and ``rise`` (required), ``stiffness`` and ``damping``.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('start', 'length', 'rise', 'stiffness', 'damping')
+    _required: typing.ClassVar[tuple] = ('start', 'length', 'rise')
+    kind: typing.ClassVar[str] = 'ramp'
+    @staticmethod
+    def example(start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> FloorRamp:
+        """
+        A feature of this kind that fits on a level floor: a start for building one key by key, and
+        what a field's value is tried against to find the key an error is reported under.
+        
+        Parameters
+        ----------
+        start : float, optional
+            x where it begins, m (0 by default).
+        """
+    def __copy__(self) -> FloorRamp:
+        ...
+    def __deepcopy__(self, memo: dict) -> FloorRamp:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of start, length, rise, stiffness, damping.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable, base: FloorRamp | None = None) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> FloorRamp:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError if the feature is invalid on its own (FloorProfile.add also checks where it goes), naming the kind, the field and the value.
+        """
+    @property
+    def damping(self) -> typing.Any:
+        """
+        s/m: the surface's Hunt-Crossley damping (NaN: the floor's, ContactParams.floor_damping).
+        """
+    @damping.setter
+    def damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def length(self) -> typing.Any:
+        """
+        m: its extent along x (> 0).
+        """
+    @length.setter
+    def length(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def rise(self) -> typing.Any:
+        """
+        m (negative: down).
+        """
+    @rise.setter
+    def rise(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def start(self) -> typing.Any:
+        """
+        m: x of its foot.
+        """
+    @start.setter
+    def start(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def stiffness(self) -> typing.Any:
+        """
+        N/m: the surface's normal stiffness for the compliant contact from this feature's start to the next feature's (NaN, the default: the floor's, ContactParams.floor_stiffness); with damping, both or neither.
+        """
+    @stiffness.setter
+    def stiffness(self, arg0: typing.Any) -> None:
+        ...
+class FloorBump:
+    """
+    A smooth bump of a FloorProfile (four tangent arcs), ``kind = "bump"`` in a scenario file.
+    
+    Keyword arguments: ``start``, ``width`` and ``height`` (required), ``stiffness`` and ``damping``.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('start', 'width', 'height', 'stiffness', 'damping')
+    _required: typing.ClassVar[tuple] = ('start', 'width', 'height')
+    kind: typing.ClassVar[str] = 'bump'
+    @staticmethod
+    def example(start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> FloorBump:
+        """
+        A feature of this kind that fits on a level floor: a start for building one key by key, and
+        what a field's value is tried against to find the key an error is reported under.
+        
+        Parameters
+        ----------
+        start : float, optional
+            x where it begins, m (0 by default).
+        """
+    def __copy__(self) -> FloorBump:
+        ...
+    def __deepcopy__(self, memo: dict) -> FloorBump:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of start, width, height, stiffness, damping.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable, base: FloorBump | None = None) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> FloorBump:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError if the feature is invalid on its own (FloorProfile.add also checks where it goes), naming the kind, the field and the value.
+        """
+    @property
+    def damping(self) -> typing.Any:
+        """
+        s/m: the surface's Hunt-Crossley damping (NaN: the floor's, ContactParams.floor_damping).
+        """
+    @damping.setter
+    def damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def height(self) -> typing.Any:
+        """
+        m: its peak (negative: a dip), |height| < width/2.
+        """
+    @height.setter
+    def height(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def start(self) -> typing.Any:
+        """
+        m: x where it begins.
+        """
+    @start.setter
+    def start(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def stiffness(self) -> typing.Any:
+        """
+        N/m: the surface's normal stiffness for the compliant contact from this feature's start to the next feature's (NaN, the default: the floor's, ContactParams.floor_stiffness); with damping, both or neither.
+        """
+    @stiffness.setter
+    def stiffness(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def width(self) -> typing.Any:
+        """
+        m: its extent along x (> 0).
+        """
+    @width.setter
+    def width(self, arg0: typing.Any) -> None:
+        ...
+class FloorRoughness:
+    """
+    Seeded random roughness of a FloorProfile, ``kind = "roughness"`` in a scenario file.
+    
+    Keyword arguments: ``start``, ``length``, ``amplitude``, ``cell`` and ``seed`` (required),
+    ``stiffness`` and ``damping``.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('start', 'length', 'amplitude', 'cell', 'seed', 'stiffness', 'damping')
+    _required: typing.ClassVar[tuple] = ('start', 'length', 'amplitude', 'cell', 'seed')
+    kind: typing.ClassVar[str] = 'roughness'
+    @staticmethod
+    def example(start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> FloorRoughness:
+        """
+        A feature of this kind that fits on a level floor: a start for building one key by key, and
+        what a field's value is tried against to find the key an error is reported under.
+        
+        Parameters
+        ----------
+        start : float, optional
+            x where it begins, m (0 by default).
+        """
+    def __copy__(self) -> FloorRoughness:
+        ...
+    def __deepcopy__(self, memo: dict) -> FloorRoughness:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of start, length, amplitude, cell, seed, stiffness, damping.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable, base: FloorRoughness | None = None) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> FloorRoughness:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError if the feature is invalid on its own (FloorProfile.add also checks where it goes), naming the kind, the field and the value.
+        """
+    @property
+    def amplitude(self) -> typing.Any:
+        """
+        m: heights uniform in [-amplitude, amplitude] (>= 0).
+        """
+    @amplitude.setter
+    def amplitude(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def cell(self) -> typing.Any:
+        """
+        m: the spacing of the random heights (> 0).
+        """
+    @cell.setter
+    def cell(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> typing.Any:
+        """
+        s/m: the surface's Hunt-Crossley damping (NaN: the floor's, ContactParams.floor_damping).
+        """
+    @damping.setter
+    def damping(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def length(self) -> typing.Any:
+        """
+        m: its extent along x (> 0).
+        """
+    @length.setter
+    def length(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def seed(self) -> typing.Any:
+        """
+        The generator's seed, 0..2**64-1.
+        """
+    @seed.setter
+    def seed(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def start(self) -> typing.Any:
+        """
+        m: x where it begins.
+        """
+    @start.setter
+    def start(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def stiffness(self) -> typing.Any:
+        """
+        N/m: the surface's normal stiffness for the compliant contact from this feature's start to the next feature's (NaN, the default: the floor's, ContactParams.floor_stiffness); with damping, both or neither.
+        """
+    @stiffness.setter
+    def stiffness(self, arg0: typing.Any) -> None:
+        ...
 class FloorProfile:
     """
     The floor under the wheel, z(x) in m: flat (z = 0) by default, or a chain of features laid out
@@ -618,9 +1017,12 @@ class FloorProfile:
         floor = FloorProfile().add_step(1.0, 0.02).add_step(1.6, -0.02)
     
     A profile pickles, compares by its features and round-trips through :attr:`features` (a list of
-    dicts, the form scenario files use).
+    dicts, the form scenario files use). A feature is also an object of its kind's class
+    (:class:`FloorStep`, :class:`FloorRamp`, :class:`FloorBump`, :class:`FloorRoughness`, by kind
+    in :attr:`feature_types`), built from the same field list.
     """
     __hash__: typing.ClassVar[None] = None
+    feature_types: typing.ClassVar[dict] = {'step': FloorStep, 'ramp': FloorRamp, 'bump': FloorBump, 'roughness': FloorRoughness}
     @staticmethod
     def bump_radius(width: typing.SupportsFloat | typing.SupportsIndex, height: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -643,7 +1045,7 @@ class FloorProfile:
     @typing.overload
     def __init__(self, features: collections.abc.Iterable) -> None:
         """
-        A profile from a list of feature dicts (see :attr:`features`).
+        A profile from a list of features: dicts (see :attr:`features`) or feature objects.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -651,6 +1053,14 @@ class FloorProfile:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def add(self, feature: typing.Any) -> FloorProfile:
+        """
+        Add a feature after the last one.
+        
+        Parameters
+        ----------
+        feature : FloorStep, FloorRamp, FloorBump, FloorRoughness or dict
+        """
     def add_bump(self, start: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, height: typing.SupportsFloat | typing.SupportsIndex) -> FloorProfile:
         """
         A smooth bump: four tangent arcs of radius ``bump_radius(width, height) = (w² + 4h²)/(16|h|)``.
@@ -799,6 +1209,7 @@ class ContactParams:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('compliant', 'friction_coefficient', 'tyre_stiffness', 'tyre_damping', 'floor_stiffness', 'floor_damping', 'slip_velocity', 'air_time_limit')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> ContactParams:
         ...
     def __deepcopy__(self, memo: dict) -> ContactParams:
@@ -817,9 +1228,9 @@ class ContactParams:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: ContactParams | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> ContactParams:
         """
@@ -1027,6 +1438,7 @@ class JointFriction:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('coulomb_pos', 'coulomb_neg', 'viscous_pos', 'viscous_neg', 'velocity_band')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def symmetric(coulomb: typing.SupportsFloat | typing.SupportsIndex, viscous: typing.SupportsFloat | typing.SupportsIndex, velocity_band: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> JointFriction:
         """
@@ -1059,9 +1471,9 @@ class JointFriction:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: JointFriction | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> JointFriction:
         """
@@ -1127,6 +1539,7 @@ class ActuatorParams:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('torque_constant', 'current_limit', 'friction')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> ActuatorParams:
         ...
     def __deepcopy__(self, memo: dict) -> ActuatorParams:
@@ -1145,9 +1558,9 @@ class ActuatorParams:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: ActuatorParams | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def joint_torque(self, current_reference: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -1611,6 +2024,7 @@ class BalanceGains:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('kpd', 'kvd')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def default_design(wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> BalanceGains:
         """
@@ -1706,9 +2120,9 @@ class BalanceGains:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: BalanceGains | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def damping_ratio(self, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.2, body_length: typing.SupportsFloat | typing.SupportsIndex = 0.125, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> float:
         """
@@ -1841,6 +2255,7 @@ class WheelGains:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('kp', 'kv', 'acceleration_feedforward')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> WheelGains:
         ...
     def __deepcopy__(self, memo: dict) -> WheelGains:
@@ -1859,9 +2274,9 @@ class WheelGains:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: WheelGains | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> WheelGains:
         """
@@ -1902,6 +2317,7 @@ class ComplianceParams:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('enabled', 'mass', 'damping', 'stiffness', 'force_gain')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def from_response(natural_frequency: typing.SupportsFloat | typing.SupportsIndex, damping_ratio: typing.SupportsFloat | typing.SupportsIndex, compliance: typing.SupportsFloat | typing.SupportsIndex) -> ComplianceParams:
         """
@@ -1949,9 +2365,9 @@ class ComplianceParams:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: ComplianceParams | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> ComplianceParams:
         """
@@ -2089,6 +2505,7 @@ class ArmCogGains:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('khp', 'khv', 'null_damping', 'null_stiffness', 'project_null_space', 'use_workspace_observer', 'workspace_gain')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> ArmCogGains:
         ...
     def __deepcopy__(self, memo: dict) -> ArmCogGains:
@@ -2107,9 +2524,9 @@ class ArmCogGains:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: ArmCogGains | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> ArmCogGains:
         """
@@ -2251,6 +2668,7 @@ class MotionProfile:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('start_time', 'speed', 'acceleration', 'distance')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> MotionProfile:
         ...
     def __deepcopy__(self, memo: dict) -> MotionProfile:
@@ -2269,9 +2687,9 @@ class MotionProfile:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: MotionProfile | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float]:
         """
@@ -2333,6 +2751,7 @@ class MotionGains:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('position_gain', 'velocity_gain', 'hold_velocity_gain', 'max_acceleration', 'tracking_error_bound')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def cart_model_default() -> MotionGains:
         """
@@ -2363,9 +2782,9 @@ class MotionGains:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: MotionGains | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> MotionGains:
         """
@@ -2849,6 +3268,7 @@ class PaperControllerConfig:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('sample_time', 'model', 'balance', 'wheel', 'compliance', 'arm', 'motion', 'motion_gains', 'dob_gain', 'rtob_gain', 'nominal_inertias', 'nominal_torque_constants', 'current_limits', 'disturbance_compensation', 'rtob_friction', 'rtob_interactive_torque', 'pendulum_interaction', 'arm_cog_control', 'pseudo_differentiation', 'differentiator_cutoff', 'wheel_reaction_lean')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def robot_design() -> PaperControllerConfig:
         """
@@ -2874,9 +3294,9 @@ class PaperControllerConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: PaperControllerConfig | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> PaperControllerConfig:
         """
@@ -3150,6 +3570,7 @@ class PlantParams:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('robot', 'actuators')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def paper() -> PlantParams:
         """
@@ -3173,9 +3594,9 @@ class PlantParams:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: PlantParams | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> PlantParams:
         """
@@ -3208,6 +3629,7 @@ class SensorNoise:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('angle_std', 'rate_std', 'seed')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def realistic(seed: typing.SupportsInt | typing.SupportsIndex = 0) -> SensorNoise:
         """
@@ -3238,9 +3660,9 @@ class SensorNoise:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: SensorNoise | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> SensorNoise:
         """
@@ -3285,6 +3707,7 @@ class SensorModel:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('encoder_counts', 'rates_from_counts', 'rate_cutoff', 'angle_bias', 'rate_bias', 'delay')
+    _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def realistic() -> SensorModel:
         """
@@ -3310,9 +3733,9 @@ class SensorModel:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: SensorModel | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> SensorModel:
         """
@@ -3389,6 +3812,7 @@ class SensorFault:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('coordinate', 'start_time', 'end_time', 'mode')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> SensorFault:
         ...
     def __deepcopy__(self, memo: dict) -> SensorFault:
@@ -3407,9 +3831,9 @@ class SensorFault:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: SensorFault | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> SensorFault:
         """
@@ -3462,6 +3886,7 @@ class SimulationOptions:
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('duration', 'plant_step', 'fall_angle', 'initial_q', 'initial_dq', 'noise', 'sensor_faults', 'contact', 'sensors')
+    _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> SimulationOptions:
         ...
     def __deepcopy__(self, memo: dict) -> SimulationOptions:
@@ -3480,9 +3905,9 @@ class SimulationOptions:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def _invalid_field(self, check: collections.abc.Callable) -> typing.Any:
+    def _invalid_field(self, check: collections.abc.Callable, base: SimulationOptions | None = None) -> typing.Any:
         """
-        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
         """
     def replace(self, **kwargs) -> SimulationOptions:
         """

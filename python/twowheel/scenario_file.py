@@ -83,6 +83,10 @@ class ScenarioFileError(ValueError):
 # written out is about 10 MB.
 MAX_FILE_BYTES = 64 << 20
 
+#: The classes of the [[floor]] tables by their ``kind``: FloorStep, FloorRamp, FloorBump,
+#: FloorRoughness, each with its field list.
+FLOOR_KINDS = dict(_core.FloorProfile.feature_types)
+
 #: The top-level keys of a scenario file, one loader function each.
 SECTIONS = ("name", "robot", "actuators", "controller", "environment", "floor", "contact", "simulation",
             "noise", "sensors", "sensor_fault")
@@ -428,82 +432,76 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
 
 
 def _floor(reader: _Reader, value: Any) -> _core.FloorProfile:
+    """[[floor]]: one feature a table, each read through its kind's field list, then the profile
+    built once from them all."""
     if not isinstance(value, list):
         raise reader.error("floor", "must be an array of tables ([[floor]]), one per feature")
-    for index, feature in enumerate(value):
-        if not isinstance(feature, dict):
-            line = reader.line_of("floor")
-            where = f"{reader.path}, line {line}" if line else str(reader.path)
-            raise ScenarioFileError(f"{where}: floor[{index}]: must be a table, got {type(feature).__name__}")
-    features = [dict(feature) for feature in value]
+    features = [_floor_feature(reader, index, table) for index, table in enumerate(value)]
     try:
         return _core.FloorProfile(features)  # one build, O(n) in the features
-    except (TypeError, ValueError):
+    except ValueError:
         pass
-    # Which feature is bad: a profile of the first k features fails exactly when one of them
-    # does (each is checked against those before it only), so bisect for the first failing
-    # prefix: O(n log n) on this error path, instead of a rebuild per feature.
+    # Each feature is valid on its own, so one does not fit where it goes (it overlaps the one
+    # before, a corner does not fit). A profile of the first k features fails exactly when one
+    # of them does (each is checked against those before it only), so bisect for the first
+    # failing prefix: O(n log n) on this error path, instead of a rebuild per feature.
     good, bad = 0, len(features)
     while bad - good > 1:
         middle = (good + bad) // 2
         try:
             _core.FloorProfile(features[:middle])
             good = middle
-        except (TypeError, ValueError):
+        except ValueError:
             bad = middle
     index = bad - 1
-    floor = _core.FloorProfile(features[:index])
+    floor, feature = _core.FloorProfile(features[:index]), features[index]
+
+    def fits(candidate) -> None:
+        _core.FloorProfile(features[:index]).add(candidate)
+
+    message = "does not fit after the features before it"
     try:
-        _core.FloorProfile(features[:bad])
-    except (TypeError, ValueError) as error:
+        fits(feature)
+    except ValueError as error:
         message = error.args[0] if error.args else str(error)
-    key = _offending_floor_key(floor, features[index])
-    line = _line_in_array_table(reader, "floor", index, key)
-    where = f"{reader.path}, line {line}" if line else str(reader.path)
-    raise ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}") from None
-
-
-def _good_feature(kind: str, start: float) -> dict | None:
-    """A feature of `kind` that fits at `start` (m), as the profile itself writes it (its keys
-    come from the C++ side), or None for an unknown kind."""
-    build = {
-        "step": lambda f: f.add_step(start, 0.01),
-        "ramp": lambda f: f.add_ramp(start, 1.0, 0.05),
-        "bump": lambda f: f.add_bump(start, 0.6, 0.02),
-        "roughness": lambda f: f.add_roughness(start, 1.0, 0.003, 0.05, 1),
-    }.get(kind)
-    return None if build is None else dict(build(_core.FloorProfile()).features[0])
-
-
-def _offending_floor_key(floor: _core.FloorProfile, feature: dict) -> str | None:
-    """The key of `feature` that the profile rejected, found without reading the message: a
-    missing or unknown key, else the one key whose value, replaced by a good one, makes the
-    feature fit after `floor`. None where no single key is to blame."""
+    # The key: the first field that stops the feature fitting, each tried over an example of
+    # its kind placed after the floor's end.
     start = floor.end + 1.0 if math.isfinite(floor.end) else 0.0
-    good = _good_feature(feature.get("kind"), start) if isinstance(feature.get("kind"), str) else None
-    if good is None:
-        return "kind"
-    missing = [key for key in good if key not in feature]
-    if missing:
-        return missing[0]
-    # Keys every kind may add (the compliant contact's material, a step's edge), with values
-    # that fit any feature.
-    optional = {"stiffness": 1.0e5, "damping": 1.0, "edge_radius": 0.0}
-    unknown = [key for key in feature if key not in good and key not in optional]
-    if unknown:
-        return unknown[0]
-    if ("stiffness" in feature) != ("damping" in feature):
-        return "damping" if "stiffness" in feature else "stiffness"
-    good = {**good, **{key: value for key, value in optional.items() if key in feature}}
-    for key in good:
-        if key == "kind":
-            continue
-        try:
-            _core.FloorProfile(list(floor.features) + [{**feature, key: good[key]}])
-        except (TypeError, ValueError):
-            continue
-        return key
-    return None
+    key = feature._invalid_field(fits, base=type(feature).example(start))
+    raise _floor_error(reader, index, key, message)
+
+
+def _floor_error(reader: _Reader, index: int, key: str | None, message: str) -> ScenarioFileError:
+    # The key's line in its [[floor]] table, or the line of `floor = [...]` written inline.
+    line = _line_in_array_table(reader, "floor", index, key) or reader.line_of("floor")
+    where = f"{reader.path}, line {line}" if line else str(reader.path)
+    return ScenarioFileError(f"{where}: floor[{index}]{'.' + key if key else ''}: {message}")
+
+
+def _floor_feature(reader: _Reader, index: int, table: Any):
+    """The index-th [[floor]] table as a feature of its kind (FloorStep, ...), by its field list:
+    unknown, missing and mistyped keys, and a feature invalid on its own, named by their key."""
+    if not isinstance(table, dict):
+        raise _floor_error(reader, index, None, f"must be a table, got {type(table).__name__}")
+    values = dict(table)
+    kinds = FLOOR_KINDS
+    kind = values.pop("kind", None)
+    if not isinstance(kind, str) or kind not in kinds:
+        raise _floor_error(reader, index, "kind", f"must be one of {sorted(kinds)}, got {kind!r}")
+    cls = kinds[kind]
+    for key in values:
+        if key not in cls._fields:
+            raise _floor_error(reader, index, key, f"unknown key for kind {kind!r} (expected {', '.join(cls._fields)})")
+    for key in cls._required:
+        if key not in values:
+            raise _floor_error(reader, index, key, f"missing '{key}' (a {kind} needs {', '.join(cls._required)})")
+    feature = cls.example()
+    reader.assign(feature, values, f"floor[{index}]", error=lambda key, message: _floor_error(reader, index, key, message))
+    try:
+        feature.validate()
+    except ValueError as failure:
+        raise _floor_error(reader, index, feature._invalid_field(lambda f: f.validate()), str(failure)) from None
+    return feature
 
 
 def _sensor_faults(reader: _Reader, value: Any) -> list:

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "twowheel/control/paper_controller.hpp"
@@ -290,6 +293,65 @@ TEST(Simulator, SameScenarioAndSeedGiveBitwiseTheSameLog) {
   run.options.noise.seed = 43;
   const SimulationLog c = run();
   EXPECT_FALSE((a.measured_dq.array() == c.measured_dq.array()).all());
+}
+
+// Bitwise equality of two logs' channels (NaN is a value too: the signals not written).
+bool bitwise_equal(const SimulationLog::Table& a, const SimulationLog::Table& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      if (std::memcmp(&a(i, j), &b(i, j), sizeof(double)) != 0) return false;
+    }
+  }
+  return true;
+}
+
+// A controller whose state is the calls it has had, logged as its one signal: updates.
+class CountingController : public Controller {
+ public:
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<CountingController>(*this);
+  }
+  double sample_time() const override { return 1e-3; }
+  void reset(const Measurement&) override { ++resets; }
+  Vector4 update(const Measurement&) override {
+    ++updates;
+    return Vector4::Zero();
+  }
+  std::vector<std::string> signal_names() const override { return {"updates"}; }
+  void write_signals(SignalValues values) const override { values[0] = static_cast<double>(updates); }
+  long resets = 0, updates = 0;
+};
+
+// The run owns its controller as it owns its environment: it runs a clone, so one controller
+// object gives the same run twice and is, after both, as it was before (never reset or updated).
+TEST(Simulator, RunsItsOwnCloneOfTheControllerAndLeavesTheCallersUntouched) {
+  ClosedLoopRun run;
+  run.options.duration = 1.0;
+  run.options.noise.angle_std = Vector5::Constant(1e-4);
+  run.options.noise.seed = 7;
+  const PaperController controller(run.config);
+  const SimulationLog first = simulate(run.plant, controller, FreeFloor(), run.options);
+  const SimulationLog second = simulate(run.plant, controller, FreeFloor(), run.options);
+  ASSERT_EQ(first.samples(), 1001);
+  EXPECT_TRUE(bitwise_equal(first.states(), second.states()));
+  EXPECT_TRUE(bitwise_equal(first.inputs(), second.inputs()));
+  EXPECT_TRUE(bitwise_equal(first.outputs(), second.outputs()));
+  // The caller's PaperController never ran an update: its signals are still all NaN, as before
+  // the first update (paper_controller.hpp), where the run's copy logged numbers.
+  Eigen::VectorXd signals = Eigen::VectorXd::Zero(first.signal_count());
+  controller.write_signals(signals);
+  EXPECT_TRUE(signals.array().isNaN().all()) << signals.transpose();
+  EXPECT_FALSE(std::isnan(first.signal("body_angle_command")[first.samples() - 1]));
+
+  CountingController counting;
+  run.options.duration = 0.1;
+  const SimulationLog counted = simulate(run.plant, counting, FreeFloor(), run.options);
+  EXPECT_EQ(counted.signal("updates")[counted.samples() - 1], 101.0);  // the clone's count
+  EXPECT_EQ(counting.resets, 0);
+  EXPECT_EQ(counting.updates, 0);
+  const SimulationLog again = simulate(run.plant, counting, FreeFloor(), run.options);
+  EXPECT_EQ(again.signal("updates")[again.samples() - 1], 101.0);  // a clone of an unrun one
 }
 
 // plant_step is the largest step: an interval of Ts = 1 ms takes ⌈Ts / plant_step⌉ equal steps.

@@ -268,6 +268,7 @@ TEST(CompliantPlant, ASpunWheelSlipsOnALowFrictionFloorAndRollsOnAHighOne) {
 
 class ZeroCurrents : public Controller {
  public:
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<ZeroCurrents>(*this); }
   double sample_time() const override { return 1e-3; }
   void reset(const Measurement&) override {}
   Vector4 update(const Measurement&) override { return Vector4::Zero(); }

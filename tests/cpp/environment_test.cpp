@@ -172,6 +172,7 @@ TEST(ReferenceSpringDamperContact, PlacesTheSurfaceAtTheReferencesFrontAtStart) 
 // A controller that balances nothing and publishes no reference.
 class Silent : public Controller {
  public:
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<Silent>(*this); }
   double sample_time() const override { return 1e-3; }
   void reset(const Measurement&) override {}
   Vector4 update(const Measurement&) override { return Vector4::Zero(); }

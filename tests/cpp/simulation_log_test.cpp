@@ -18,6 +18,9 @@ namespace {
 // Zero currents, and two signals: the sample's time doubled (s), and one it never writes.
 class TwoSignalController : public Controller {
  public:
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<TwoSignalController>(*this);
+  }
   double sample_time() const override { return 1e-3; }
   void reset(const Measurement&) override {}
   Vector4 update(const Measurement& m) override {
@@ -34,6 +37,9 @@ class TwoSignalController : public Controller {
 class NamedController : public TwoSignalController {
  public:
   explicit NamedController(std::vector<std::string> names) : names_(std::move(names)) {}
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<NamedController>(*this);
+  }
   std::vector<std::string> signal_names() const override { return names_; }
 
  private:

@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -75,6 +79,73 @@ TEST(FloorProfile, RejectsOverlapsAndBadValues) {
   }
 }
 
+// The field list of each kind: its keys in order, each written through its member pointer
+// onto the FloorFeature member it stands for (a ramp's rise is its height, a bump's width its
+// length), and no key for a member the kind does not have.
+template <class F>
+std::vector<std::string> write_fields(F& feature) {
+  std::vector<std::string> names;
+  double value = 1.0;
+  F::visit_fields([&](const char* name, auto member) {
+    names.emplace_back(name);
+    feature.*member = static_cast<std::remove_reference_t<decltype(feature.*member)>>(value);
+    value += 1.0;
+  });
+  return names;
+}
+
+TEST(FloorFeature, EachKindsFieldListNamesItsKeysAndWritesTheMembersTheyStandFor) {
+  using Names = std::vector<std::string>;
+  FloorStep step;
+  EXPECT_EQ(write_fields(step), (Names{"start", "height", "stiffness", "damping", "edge_radius"}));
+  EXPECT_EQ(step.kind, FloorFeature::Kind::kStep);
+  EXPECT_EQ(step.start, 1.0);
+  EXPECT_EQ(step.height, 2.0);
+  EXPECT_EQ(step.edge_radius, 5.0);
+  EXPECT_EQ(FloorStep::kRequiredFields, 2u);
+
+  FloorRamp ramp;
+  EXPECT_EQ(write_fields(ramp), (Names{"start", "length", "rise", "stiffness", "damping"}));
+  EXPECT_EQ(ramp.kind, FloorFeature::Kind::kRamp);
+  EXPECT_EQ(ramp.length, 2.0);
+  EXPECT_EQ(ramp.height, 3.0);  // the rise
+  EXPECT_EQ(ramp.stiffness, 4.0);
+  EXPECT_EQ(ramp.damping, 5.0);
+  EXPECT_EQ(ramp.edge_radius, 0.0);  // no key: a ramp has no edge
+
+  FloorBump bump;
+  EXPECT_EQ(write_fields(bump), (Names{"start", "width", "height", "stiffness", "damping"}));
+  EXPECT_EQ(bump.length, 2.0);  // the width
+  EXPECT_EQ(bump.height, 3.0);
+
+  FloorRoughness rough;
+  EXPECT_EQ(write_fields(rough),
+            (Names{"start", "length", "amplitude", "cell", "seed", "stiffness", "damping"}));
+  EXPECT_EQ(rough.height, 3.0);  // the amplitude
+  EXPECT_EQ(rough.cell, 4.0);
+  EXPECT_EQ(rough.seed, 5u);
+  EXPECT_EQ(FloorRoughness::kRequiredFields, 5u);
+}
+
+// A feature's own checks are the profile's: validate() refuses what add() refuses on its own,
+// and leaves to add() only where the feature goes.
+TEST(FloorFeature, ValidateRefusesWhatTheProfileRefusesOfTheFeatureAlone) {
+  FloorRamp ramp;
+  ramp.start = 1.0, ramp.length = 0.0, ramp.height = 0.1;
+  EXPECT_THROW(ramp.validate(), std::invalid_argument);
+  EXPECT_THROW(FloorProfile().add(ramp), std::invalid_argument);
+  ramp.length = 1.0;
+  EXPECT_NO_THROW(ramp.validate());
+  FloorProfile floor;
+  floor.add_step(3.0, 0.01);
+  EXPECT_THROW(floor.add(ramp), std::invalid_argument);  // valid alone, but before the step
+  FloorStep step;
+  step.start = 1.0, step.height = 0.01, step.stiffness = 1e5;  // damping unset
+  EXPECT_THROW(step.validate(), std::invalid_argument);
+  step.damping = 1.0;
+  EXPECT_NO_THROW(step.validate());
+}
+
 TEST(FloorProfile, RoughnessIsSeeded) {
   FloorProfile a, b, c;
   a.add_roughness(1.0, 2.0, 0.01, 0.05, 7);
@@ -108,7 +179,11 @@ FloorProfile mixed_profile(int n, unsigned seed) {
   return floor;
 }
 
-// The profile's height as the highest piece over x, every piece looked at (the definition).
+// The profile's height as the highest piece over x, every piece looked at (the definition),
+// each piece's height computed another way than FloorProfile::height's: a segment's as the
+// weighted mean of its ends' heights, an arc's from the angle of x seen from its centre. The
+// two agree to round-off (1e-12 m here) where the bisection finds the same pieces; a piece it
+// misses or adds costs the difference of two pieces' heights, millimetres on this floor.
 double height_of_every_piece(const FloorProfile& floor, double x) {
   const auto& pieces = floor.pieces();
   if (pieces.empty() || x < pieces.front().start.x()) return 0.0;
@@ -118,14 +193,14 @@ double height_of_every_piece(const FloorProfile& floor, double x) {
     const double x0 = std::min(p.start.x(), p.end.x()), x1 = std::max(p.start.x(), p.end.x());
     if (x < x0 || x > x1) continue;
     double z;
-    if (!p.is_arc) {
-      z = x1 - x0 < 1e-15 ? std::max(p.start.y(), p.end.y())
-                          : p.start.y() + (p.end.y() - p.start.y()) * (x - p.start.x()) /
-                                              (p.end.x() - p.start.x());
+    if (!p.is_arc && x1 - x0 < 1e-15) {
+      z = std::max(p.start.y(), p.end.y());  // vertical: its top
+    } else if (!p.is_arc) {
+      const double a = p.start.x(), b = p.end.x();
+      z = ((b - x) * p.start.y() + (x - a) * p.end.y()) / (b - a);
     } else {
-      const double dx = x - p.centre.x();
-      const double root = std::sqrt(std::max(0.0, p.radius * p.radius - dx * dx));
-      z = p.concave ? p.centre.y() - root : p.centre.y() + root;
+      const double angle = std::acos(std::clamp((x - p.centre.x()) / p.radius, -1.0, 1.0));
+      z = p.centre.y() + (p.concave ? -1.0 : 1.0) * p.radius * std::sin(angle);
     }
     best = std::max(best, z);
   }
@@ -138,12 +213,12 @@ TEST(FloorProfile, BisectedHeightEqualsTheHighestPieceEverywhere) {
   std::uniform_real_distribution<double> where(-1.0, floor.end() + 1.0);
   for (int i = 0; i < 5000; ++i) {
     const double x = where(engine);
-    ASSERT_EQ(floor.height(x), height_of_every_piece(floor, x)) << "x = " << x;
+    ASSERT_NEAR(floor.height(x), height_of_every_piece(floor, x), 1e-12) << "x = " << x;
   }
   // On the vertices themselves, where a vertical step has two pieces at one x.
   for (const ProfilePiece& p : floor.pieces()) {
     for (const double x : {p.start.x(), p.end.x()}) {
-      ASSERT_EQ(floor.height(x), height_of_every_piece(floor, x)) << "x = " << x;
+      ASSERT_NEAR(floor.height(x), height_of_every_piece(floor, x), 1e-12) << "x = " << x;
     }
   }
 }

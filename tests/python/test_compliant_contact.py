@@ -173,22 +173,23 @@ def test_bad_contact_parameters_are_value_errors_naming_the_field(field, value, 
 
 
 @pytest.mark.parametrize(
-    "feature, match",
+    "feature, error, match",
     [
         ({"kind": "step", "start": 1.0, "height": 0.01, "edge_radius": 0.02},
-         r"step edge_radius must be <= \|height\| = 0.01 m"),
+         ValueError, r"step edge_radius must be <= \|height\| = 0.01 m"),
         ({"kind": "step", "start": 1.0, "height": 0.01, "stiffness": -1.0, "damping": 1.0},
-         "step stiffness must be a finite number > 0 N/m, got -1"),
+         ValueError, "step stiffness must be a finite number > 0 N/m, got -1"),
         ({"kind": "step", "start": 1.0, "height": 0.01, "stiffness": 1e5, "damping": -2.0},
-         "step damping must be a finite number >= 0 s/m, got -2"),
+         ValueError, "step damping must be a finite number >= 0 s/m, got -2"),
         ({"kind": "step", "start": 1.0, "height": 0.01, "stiffness": 1e5},
-         "must give stiffness and damping together"),
+         ValueError, r"step stiffness and damping go together \(both set or neither\), got stiffness = 1e\+05, damping = nan"),
+        # A ramp has no edge: its field list has no edge_radius.
         ({"kind": "ramp", "start": 1.0, "length": 1.0, "rise": 0.1, "edge_radius": 0.01},
-         "edge_radius is for steps"),
+         TypeError, r"FloorRamp\(\) got an unexpected keyword argument 'edge_radius'"),
     ],
 )
-def test_bad_floor_materials_are_value_errors_naming_the_key(feature, match):
-    with pytest.raises(ValueError, match=match):
+def test_bad_floor_materials_are_errors_naming_the_key(feature, error, match):
+    with pytest.raises(error, match=match):
         tw.FloorProfile([feature])
 
 

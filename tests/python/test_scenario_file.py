@@ -192,12 +192,25 @@ def test_a_long_floor_is_built_once_and_a_bad_feature_found_by_bisection(tmp_pat
     assert len(tw.load_scenario(path).floor.features) == n
     assert (counting.builds, counting.features) == (1, n)
 
+    # A feature that does not fit where it goes (it starts inside the one before): found by
+    # the bisection.
     lines = good.splitlines(keepends=True)
-    bad_line = 5 * 1500 + 4  # floor[1500]'s height (5 lines a feature)
-    lines[bad_line - 1] = "height = -1e9\n"  # deeper than the floor: refused by the profile
+    bad_line = 5 * 1500 + 3  # floor[1500]'s start (5 lines a feature)
+    lines[bad_line - 1] = "start = 0.10\n"
+    path.write_text("".join(lines))
+    counting = CountingProfile(monkeypatch)
+    with pytest.raises(tw.ScenarioFileError, match=rf"long.toml, line {bad_line}: floor\[1500\]\.start: .*overlaps"):
+        tw.load_scenario(path)
+    assert counting.builds <= 3 + 2 * 12  # the whole, the bisection, the good prefix and the key's search
+    assert counting.features < 40 * n
+
+    # A feature invalid on its own (deeper than the floor's bounds) is found by its own check,
+    # before any profile is built.
+    lines = good.splitlines(keepends=True)
+    bad_line = 5 * 1500 + 4  # floor[1500]'s height
+    lines[bad_line - 1] = "height = -1e9\n"
     path.write_text("".join(lines))
     counting = CountingProfile(monkeypatch)
     with pytest.raises(tw.ScenarioFileError, match=rf"long.toml, line {bad_line}: floor\[1500\]\.height: "):
         tw.load_scenario(path)
-    assert counting.builds <= 3 + 2 * 12  # the whole, the bisection, the good prefix and the key's search
-    assert counting.features < 40 * n
+    assert counting.builds == 0

@@ -54,13 +54,47 @@ def test_a_rejected_feature_leaves_the_profile_as_it_was():
 def test_roughness_seeds_cover_the_whole_unsigned_range():
     big = tw.FloorProfile().add_roughness(0.0, 0.5, 0.001, 0.05, 2**64 - 1)
     assert tw.FloorProfile(big.features) == big
-    with pytest.raises(ValueError, match="seed"):
+    with pytest.raises(TypeError, match=r"FloorRoughness.seed must be an integer >= 0, got int -1"):
         tw.FloorProfile([{"kind": "roughness", "start": 0.0, "length": 0.5, "amplitude": 0.001, "cell": 0.05, "seed": -1}])
 
 
 def test_unknown_feature_keys_are_rejected():
-    with pytest.raises(ValueError, match="unknown keys"):
+    with pytest.raises(TypeError, match=r"FloorStep\(\) got an unexpected keyword argument 'width'"):
         tw.FloorProfile([{"kind": "step", "start": 1.0, "height": 0.01, "width": 2.0}])
+
+
+def test_features_are_objects_of_their_kind_built_from_one_field_list():
+    # The field list names each kind's keys (a ramp's rise, a bump's width, a roughness's
+    # amplitude), the geometry first and required, then the optional material and edge.
+    assert tw.FloorStep._fields == ("start", "height", "stiffness", "damping", "edge_radius")
+    assert tw.FloorRamp._fields == ("start", "length", "rise", "stiffness", "damping")
+    assert tw.FloorBump._fields == ("start", "width", "height", "stiffness", "damping")
+    assert tw.FloorRoughness._fields == ("start", "length", "amplitude", "cell", "seed", "stiffness", "damping")
+    assert tw.FloorRoughness._required == ("start", "length", "amplitude", "cell", "seed")
+    assert tw.FloorProfile.feature_types == {
+        "step": tw.FloorStep, "ramp": tw.FloorRamp, "bump": tw.FloorBump, "roughness": tw.FloorRoughness}
+    carpet = tw.FloorStep(start=1.0, height=0.005, stiffness=2e4, damping=2.0, edge_radius=0.002)
+    assert repr(carpet) == "FloorStep(start=1.0, height=0.005, stiffness=20000.0, damping=2.0, edge_radius=0.002)"
+    assert carpet.to_dict() == {"start": 1.0, "height": 0.005, "stiffness": 2e4, "damping": 2.0, "edge_radius": 0.002}
+    assert pickle.loads(pickle.dumps(carpet)) == carpet
+    assert carpet.replace(height=0.01) != carpet
+    # The material unset is NaN, and an unset feature equals another (NaN equal to NaN).
+    plain = tw.FloorRamp(start=2.0, length=1.0, rise=0.05)
+    assert math.isnan(plain.stiffness) and plain == tw.FloorRamp(start=2.0, length=1.0, rise=0.05)
+    # The objects and the dicts build the same profile; the dicts leave unset options out.
+    floor = tw.FloorProfile().add(carpet).add(plain).add(tw.FloorBump(start=3.5, width=0.6, height=0.02))
+    floor.add(tw.FloorRoughness(start=4.5, length=1.0, amplitude=0.003, cell=0.05, seed=2**64 - 1))
+    same_geometry = tw.FloorProfile().add_step(1.0, 0.005).add_ramp(2.0, 1.0, 0.05).add_bump(3.5, 0.6, 0.02)
+    same_geometry.add_roughness(4.5, 1.0, 0.003, 0.05, 2**64 - 1)
+    assert floor != same_geometry  # the carpet's material and edge
+    assert tw.FloorProfile(floor.features[1:]) == tw.FloorProfile(same_geometry.features[1:])
+    assert floor.features[1] == {"kind": "ramp", "start": 2.0, "length": 1.0, "rise": 0.05}
+    assert floor.features[0]["stiffness"] == 2e4 and floor.features[0]["edge_radius"] == 0.002
+    assert tw.FloorProfile(floor.features) == floor
+    assert tw.FloorProfile([carpet, plain]).features == floor.features[:2]
+    assert floor.features[3]["seed"] == 2**64 - 1
+    with pytest.raises(TypeError, match=r"FloorBump\(\) missing required keyword argument 'width'"):
+        tw.FloorBump(start=1.0, height=0.01)
 
 
 def test_step_path_kink_is_where_the_wheel_touches_the_edge():

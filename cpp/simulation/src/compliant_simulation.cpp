@@ -1,7 +1,8 @@
-// The closed loop on the compliant contact (SimulationOptions::contact.compliant): the same
-// sampling, sensors, controller and log as simulate()'s rigid rolling loop (simulator.cpp),
-// with the plant the free-plane robot on a CompliantContact, sub-stepped as the contact's
-// stiffness requires (CompliantPlant::substeps), and the wheel's flights logged as hops.
+// The closed loop on the compliant contact (SimulationOptions::contact.compliant): the
+// sampling, sensors, controller and log of simulate()'s rigid rolling loop (simulator.cpp),
+// shared with it in closed_loop_step.hpp, with the plant the free-plane robot on a
+// CompliantContact, sub-stepped as the contact's stiffness requires (CompliantPlant::substeps),
+// and the wheel's flights logged as hops.
 
 #include "compliant_simulation.hpp"
 
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "closed_loop_step.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/simulation/compliant_plant.hpp"
 
@@ -22,40 +24,10 @@ namespace {
 using State = CompliantPlant::State;
 constexpr int kN = kFreeCoordinates;
 
-// One controller sample, with simulate()'s messages (simulator.cpp's controller_step).
-Vector4 compliant_controller_step(Controller& controller, const Measurement& m, bool first, long k,
-                                  const Sensors& sensors) {
-  Vector4 currents;
-  bool resetting = first;
-  try {
-    if (resetting) controller.reset(m);
-    resetting = false;
-    currents = controller.update(m);
-  } catch (const std::invalid_argument& error) {
-    const std::string note = sensors.non_finite_note(m);
-    if (resetting && note.empty()) throw;
-    throw SimulationError((note.empty() ? "controller failed at step "
-                                        : "controller rejected the measurement at step ") +
-                          std::to_string(k) + " (t = " + format_value(m.time) + " s)" + note +
-                          ": " + error.what());
-  }
-  for (int j = 0; j < 4; ++j) {
-    if (!std::isfinite(currents[j])) {
-      throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
-                            format_value(currents[j]) + " at step " + std::to_string(k) +
-                            " (t = " + format_value(m.time) + " s)" + sensors.non_finite_note(m));
-    }
-  }
-  return currents;
-}
-
-// The environment's view of the wheel at x, with the controller's published position reference
-// (53) (NaN where it publishes none), held over the sample interval as in the rigid loop.
-ContactState contact_state_of(const State& x, const ContactForces& contact, double radius,
-                              const Vector2& reference) {
+// The environment's view of the wheel at x (the controller's reference added by
+// ClosedLoopStep::with_reference, as in the rigid loop).
+ContactState contact_state_of(const State& x, const ContactForces& contact, double radius) {
   ContactState state;
-  state.reference_position = reference[0];
-  state.reference_velocity = reference[1];
   state.axle_position = Vector2(x[kFreeX], x[kFreeZ]);
   state.axle_velocity = Vector2(x[kN + kFreeX], x[kN + kFreeZ]);
   state.wheel_radius = radius;
@@ -115,8 +87,8 @@ struct HopTracker {
 }  // namespace
 
 SimulationLog simulate_compliant(const PlantParams& plant, Controller& controller,
-                                 const Environment& environment_parameters,
-                                 const SimulationOptions& options, const FloorProfile& floor,
+                                 Environment& environment, const SimulationOptions& options,
+                                 const FloorProfile& floor, std::vector<std::string> signal_names,
                                  const ProgressCallback& progress, const InterruptCheck& interrupt) {
   const double ts = controller.sample_time();
   const RobotModel model(plant.robot);
@@ -138,38 +110,23 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   const double radius = plant.robot.wheel_radius;
   const constexpr int motor_row[4] = {kFreeWheel, kFreeBody + 1, kFreeBody + 2, kFreeBody + 3};
 
-  const std::vector<std::string> signal_names = controller.signal_names();
-  const auto signal_index = [&](const char* name) {
-    const auto found = std::find(signal_names.begin(), signal_names.end(), name);
-    return found == signal_names.end() ? Eigen::Index{-1} : Eigen::Index(found - signal_names.begin());
-  };
-  const Eigen::Index reference_signals[2] = {signal_index(kReferencePositionSignal),
-                                             signal_index(kReferenceVelocitySignal)};
-  Vector2 reference = Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
-  SimulationLog log(samples, signal_names);
+  SimulationLog log(samples, std::move(signal_names));
   log.sample_time = ts;
   log.plant_step = hc;
-  Sensors sensors(options.noise, options.sensor_faults, options.sensors, ts);
-  const std::unique_ptr<Environment> run_environment = environment_parameters.clone();
-  Environment& environment = *run_environment;
-  environment.reset();
+  ClosedLoopStep loop(plant, controller, options, ts, log, progress);
 
-  Vector4 currents = Vector4::Zero();
   // The generalized forces besides the contact's at (t, x): the motors through their
   // actuators (current held, friction at the joint's rate) and the environment's force on x.
   const auto applied = [&](double t, const State& xs, const ContactForces& contact,
                            double* force_out) {
     Vector7 q = Vector7::Zero();
+    const Vector4& currents = loop.currents();
     for (int j = 0; j < 4; ++j) {
       q[motor_row[j]] = plant.actuators[j].joint_torque(currents[j], xs[kN + motor_row[j]]);
     }
     const Vector5 qs = xs.segment<5>(kFreeWheel), dqs = xs.segment<5>(kN + kFreeWheel);
-    const double force =
-        environment.wheel_force(t, qs, dqs, contact_state_of(xs, contact, radius, reference));
-    if (!std::isfinite(force)) {
-      throw SimulationError("environment returned wheel_force = " + format_value(force) +
-                            " at t = " + format_value(t) + " s");
-    }
+    const double force = checked_wheel_force(
+        environment, t, qs, dqs, loop.with_reference(contact_state_of(xs, contact, radius)));
     q[kFreeX] += force;
     if (force_out) *force_out = force;
     return q;
@@ -188,30 +145,17 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   };
 
   HopTracker hops;
-  long logged = 0;
   long steps_unchecked = 0;  // plant steps since the last interrupt check
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.segment<5>(kFreeWheel), dq = x.segment<5>(kN + kFreeWheel);
     ContactForces contact = compliant.contact_forces(x);
-    const Measurement m = sensors.measure(t, q, dq);
-    currents = compliant_controller_step(controller, m, k == 0, k, sensors);
-    log.write_signals(k, controller);
-    // The environment samples after the controller, with the reference it just published.
-    for (int i = 0; i < 2; ++i) {
-      if (reference_signals[i] >= 0) reference[i] = log.controller_signals(k, reference_signals[i]);
-    }
-    environment.sample(t, q, dq, contact_state_of(x, contact, radius, reference));
+    loop.control(k, t, q, dq);
+    environment.sample(t, q, dq, loop.with_reference(contact_state_of(x, contact, radius)));
     double force = 0.0;
     Vector7 forces;
     State rate = derivative(t, x, &contact, &force, &forces);
-    LogSample sample;
-    sample.time = t;
-    sample.q = q;
-    sample.dq = dq;
-    sample.measurement = m;
-    sample.currents = currents;
-    for (int j = 0; j < 4; ++j) sample.motor_torques[j] = plant.actuators[j].motor_torque(currents[j]);
+    LogSample sample = loop.sample(t, q, dq);
     sample.wheel_position = x[kFreeX];
     sample.wheel_force = force;
     sample.wheel_centre = Vector2(x[kFreeX], x[kFreeZ]);
@@ -225,21 +169,15 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     const Vector5 ddq = rate.segment<5>(kN + kFreeWheel);
     sample.wheel_load_force =
         (model.interactive_torque(kinematics, dq, ddq, kWheel, 0.0) - forces[kFreeWheel]) / radius;
-    log.write(k, sample);
-    logged = k + 1;
+    loop.write(k, sample);
 
-    if (std::abs(q[kBody]) > options.fall_angle) {
-      log.fell = true;
-      log.fall_time = t;
-      break;
-    }
+    if (loop.fell(t, q)) break;
     if (hops.airborne && t - hops.air_start > options.contact.air_time_limit) {
       log.left_floor = true;
       log.left_floor_time = t;
       break;
     }
-    if (k + 1 == samples) break;
-    if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
+    if (!loop.more(k)) break;
     double deepest = 0.0;
     for (long i = 0; i < substeps; ++i) {
       const double t0 = t + static_cast<double>(i) * hc;
@@ -257,8 +195,7 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     }
     check_state(x, k, t, ts, hc, radius, deepest);
   }
-  if (progress) progress(logged, samples);
-  if (logged < samples) log.truncate(logged);
+  loop.finish();
   return log;
 }
 

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "closed_loop_step.hpp"
 #include "compliant_simulation.hpp"
 #include "twowheel/core/errors.hpp"
 #include "twowheel/terrain/floor_contact.hpp"
@@ -106,41 +108,6 @@ ContactState contact_state(const FloorContact& contact, double wheel_radius, con
   return state;
 }
 
-// One sample of the controller: reset() first at step 0, then update(). A rejected
-// measurement or a non-finite current is a SimulationError naming step k, the time and, where
-// a sensor fault made the measurement non-finite, the fault.
-Vector4 controller_step(Controller& controller, const Measurement& m, bool first, long k,
-                        const Sensors& sensors) {
-  const double t = m.time;
-  Vector4 currents;
-  bool resetting = first;
-  try {
-    if (resetting) controller.reset(m);
-    resetting = false;
-    currents = controller.update(m);
-  } catch (const std::invalid_argument& error) {
-    // A controller that rejects a non-finite measurement (a sensor fault), or whose own
-    // signals went non-finite inside update(), is a failure of the run, not a bad argument
-    // of the caller's; reset() with a finite measurement is where a bad configuration shows.
-    const std::string note = sensors.non_finite_note(m);
-    if (resetting && note.empty()) throw;
-    if (!note.empty()) {
-      throw SimulationError("controller rejected the measurement at step " + std::to_string(k) +
-                            " (t = " + format_value(t) + " s)" + note + ": " + error.what());
-    }
-    throw SimulationError("controller failed at step " + std::to_string(k) + " (t = " +
-                          format_value(t) + " s): " + error.what());
-  }
-  for (int j = 0; j < 4; ++j) {
-    if (!std::isfinite(currents[j])) {
-      throw SimulationError("controller returned current[" + std::to_string(j) + "] = " +
-                            format_value(currents[j]) + " at step " + std::to_string(k) +
-                            " (t = " + format_value(t) + " s)" + sensors.non_finite_note(m));
-    }
-  }
-  return currents;
-}
-
 // The plant over controller interval k, [t, t + ts] (s), in `substeps` RK4 steps, the first
 // from `start` (what sample k computed at t). A non-finite state is a SimulationError naming
 // the entry, the step and the interval.
@@ -194,12 +161,12 @@ void advance_interval(FloorContact& contact, FloorContact::State& x, double t, d
 
 }  // namespace
 
-SimulationLog simulate(const PlantParams& plant, Controller& controller,
+SimulationLog simulate(const PlantParams& plant, const Controller& controller_parameters,
                        const Environment& environment_parameters,
                        const SimulationOptions& options, const FloorProfile& floor,
                        const ProgressCallback& progress, const InterruptCheck& interrupt) {
   plant.validate();
-  const double ts = controller.sample_time();
+  const double ts = controller_parameters.sample_time();
   options.validate(ts);
   const RobotModel model(plant.robot);
   const long substeps = static_cast<long>(options.steps_per_sample(ts));
@@ -207,84 +174,55 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
   const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
   const constexpr int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
 
-  std::vector<std::string> signal_names = controller.signal_names();
-  // The controller's published position reference (53), by its signals' names (-1: none).
-  const auto signal_index = [&](const char* name) {
-    const auto found = std::find(signal_names.begin(), signal_names.end(), name);
-    return found == signal_names.end() ? Eigen::Index{-1} : Eigen::Index(found - signal_names.begin());
-  };
-  const Eigen::Index reference_signals[2] = {signal_index(kReferencePositionSignal),
-                                             signal_index(kReferenceVelocitySignal)};
-  Vector2 reference = Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::string> signal_names = controller_parameters.signal_names();
   check_run_size(options, ts, samples, substeps,
                  SimulationLog::kFixedChannels + static_cast<long>(signal_names.size()));
+  // The run's own controller and environment: their resets, updates, switches and placements
+  // never reach the caller's instances.
+  const std::unique_ptr<Controller> run_controller = controller_parameters.clone();
+  Controller& controller = *run_controller;
+  const std::unique_ptr<Environment> run_environment = environment_parameters.clone();
+  Environment& environment = *run_environment;
+  environment.reset();
   if (options.contact.compliant) {
-    return simulate_compliant(plant, controller, environment_parameters, options, floor, progress,
-                              interrupt);
+    return simulate_compliant(plant, controller, environment, options, floor,
+                              std::move(signal_names), progress, interrupt);
   }
   SimulationLog log(samples, std::move(signal_names));
   log.sample_time = ts;
   log.plant_step = h;
+  ClosedLoopStep loop(plant, controller, options, ts, log, progress);
 
   using State = FloorContact::State;
   State x;
   x << options.initial_q, options.initial_dq;
-  Sensors sensors(options.noise, options.sensor_faults, options.sensors, ts);
-
-  // The run's own environment: its switches and placements never reach the caller's instance.
-  const std::unique_ptr<Environment> run_environment = environment_parameters.clone();
-  Environment& environment = *run_environment;
-  environment.reset();
   const double wheel_radius = plant.robot.wheel_radius;
   FloorContact contact(model, floor);
   contact.reset(options.initial_q);
-  Vector4 currents = Vector4::Zero();
   const FloorContact::Forces forces = [&](double t, const Vector5& q, const Vector5& dq,
                                           Vector5& tau, double& force) {
     tau.setZero();
+    const Vector4& currents = loop.currents();
     for (int j = 0; j < 4; ++j) {
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
-    ContactState stage = contact_state(contact, wheel_radius, q, dq);
-    stage.reference_position = reference[0];
-    stage.reference_velocity = reference[1];
-    force = environment.wheel_force(t, q, dq, stage);
-    if (!std::isfinite(force)) {
-      // The environment failed, at the first sample as at any other: a failure of the run.
-      throw SimulationError("environment returned wheel_force = " + format_value(force) +
-                            " at t = " + format_value(t) + " s");
-    }
+    force = checked_wheel_force(environment, t, q, dq,
+                                loop.with_reference(contact_state(contact, wheel_radius, q, dq)));
   };
 
   // The last sample's kinematics computed by sin and cos: later samples within a series step
   // of it take theirs by angle addition (as accurate, RobotModel::kinematics).
   LinkKinematics anchor = contact.kinematics(x.head<5>());
-  long logged = 0;
   long steps_unchecked = 0;
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
-    const Measurement m = sensors.measure(t, q, dq);
-    currents = controller_step(controller, m, k == 0, k, sensors);
-    log.write_signals(k, controller);
-    // The environment samples after the controller, with the reference it just published.
-    for (int i = 0; i < 2; ++i) {
-      if (reference_signals[i] >= 0) reference[i] = log.controller_signals(k, reference_signals[i]);
-    }
-    ContactState now = contact_state(contact, wheel_radius, q, dq);
-    now.reference_position = reference[0];
-    now.reference_velocity = reference[1];
-    environment.sample(t, q, dq, now);
+    loop.control(k, t, q, dq);
+    environment.sample(t, q, dq, loop.with_reference(contact_state(contact, wheel_radius, q, dq)));
     // Log sample k. The forces and q̈ at t_k give the floor's reaction and are also the
     // first RK4 stage of the step from t_k; one set of sines and cosines serves them and the
     // COGs.
-    LogSample sample;
-    sample.time = t;
-    sample.q = q;
-    sample.dq = dq;
-    sample.measurement = m;
-    sample.currents = currents;
-    for (int j = 0; j < 4; ++j) sample.motor_torques[j] = plant.actuators[j].motor_torque(currents[j]);
+    LogSample sample = loop.sample(t, q, dq);
     sample.wheel_position = plant.robot.wheel_radius * (q[kWheel] + q[kBody]);
     Vector5 tau;
     double force = 0.0;
@@ -307,28 +245,21 @@ SimulationLog simulate(const PlantParams& plant, Controller& controller,
     sample.wheel_load_force =
         (model.interactive_torque(level, dq, start.rate.tail<5>(), kWheel, 0.0) - tau[kWheel]) /
         wheel_radius;
-    log.write(k, sample);
-    logged = k + 1;
+    loop.write(k, sample);
 
-    if (std::abs(q[kBody]) > options.fall_angle) {
-      log.fell = true;
-      log.fall_time = t;
-      break;
-    }
+    if (loop.fell(t, q)) break;
     if ((contact.wedged() ? reaction.force.y() : reaction.normal) < 0.0) {
       log.left_floor = true;
       log.left_floor_time = t;
       break;
     }
-    if (k + 1 == samples) break;
-    if (progress && (k + 1) % kProgressInterval == 0) progress(k + 1, samples);
+    if (!loop.more(k)) break;
     advance_interval(contact, x, t, ts, substeps, forces, start, k, wheel_radius, interrupt,
                      steps_unchecked);
   }
-  if (progress) progress(logged, samples);
   log.impact_count = contact.impact_count();
   log.impact_energy_loss = contact.impact_energy_loss();
-  if (logged < samples) log.truncate(logged);  // a fall: keep the samples taken
+  loop.finish();
   return log;
 }
 

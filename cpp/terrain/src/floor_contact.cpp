@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "twowheel/core/errors.hpp"
 
 namespace twowheel {
 
@@ -116,10 +115,6 @@ FloorContact::State FloorContact::derivative(double t, const State& x, const For
   Vector5 tau = Vector5::Zero();
   double wheel_force = 0.0;
   forces(t, q, dq, tau, wheel_force);
-  if (!std::isfinite(wheel_force)) {
-    throw SimulationError("environment returned wheel_force = " + format_value(wheel_force) +
-                          " at t = " + format_value(t) + " s");
-  }
   State dx;
   dx << dq, acceleration(kinematics(q, nearby), dq, tau, wheel_force);
   return dx;

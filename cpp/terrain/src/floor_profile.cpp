@@ -59,8 +59,21 @@ FloorProfile& FloorProfile::add_roughness(double start, double length, double am
   return add(FloorFeature{FloorFeature::Kind::kRoughness, start, length, amplitude, cell, seed});
 }
 
-void FloorProfile::validate_material(const FloorFeature& f) {
+void FloorFeature::validate() const {
+  const FloorFeature& f = *this;
   const std::string name = std::string(to_string(f.kind)) + " ";
+  require_finite(f.start, (name + "start").c_str());
+  require_finite(f.height, (name + "height").c_str());
+  require_finite(f.length, (name + "length").c_str());
+  // A centre path is built over the whole profile at <= 1 mm: bound its extent and detail.
+  const double extent = FloorProfile::kMaxExtent;
+  if (std::abs(f.start) > extent || std::abs(f.start + f.length) > extent ||
+      std::abs(f.height) > 1e3) {
+    throw std::invalid_argument(name + "must lie within |x| <= " + format_value(extent) +
+                                " m and |height| <= 1e3 m, got start = " + format_value(f.start) +
+                                " m, length = " + format_value(f.length) + " m, height = " +
+                                format_value(f.height) + " m");
+  }
   if (f.has_material() && !(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
     throw std::invalid_argument(name + "stiffness must be a finite number > 0 N/m, got " +
                                 format_value(f.stiffness));
@@ -82,30 +95,6 @@ void FloorProfile::validate_material(const FloorFeature& f) {
     throw std::invalid_argument(name + "has no edge to round: edge_radius is for steps, got " +
                                 format_value(f.edge_radius));
   }
-}
-
-FloorProfile& FloorProfile::add(const FloorFeature& f) {
-  const std::string name = std::string(to_string(f.kind)) + " ";
-  require_finite(f.start, (name + "start").c_str());
-  require_finite(f.height, (name + "height").c_str());
-  require_finite(f.length, (name + "length").c_str());
-  // A centre path is built over the whole profile at <= 1 mm: bound its extent and detail.
-  if (std::abs(f.start) > kMaxExtent || std::abs(f.start + f.length) > kMaxExtent ||
-      std::abs(f.height) > 1e3) {
-    throw std::invalid_argument(name + "must lie within |x| <= " + format_value(kMaxExtent) +
-                                " m and |height| <= 1e3 m, got start = " + format_value(f.start) +
-                                " m, length = " + format_value(f.length) + " m, height = " +
-                                format_value(f.height) + " m");
-  }
-  if (f.start < end_) {
-    throw std::invalid_argument(name + "at x = " + format_value(f.start) +
-                                " m overlaps the previous feature, which ends at x = " +
-                                format_value(end_) + " m (features go left to right)");
-  }
-  validate_material(f);
-  const double z = level_;
-  std::vector<Vertex> added;
-  double end = f.start, level = z;
   switch (f.kind) {
     case FloorFeature::Kind::kStep:
       if (f.height == 0.0) throw std::invalid_argument("step height must be nonzero, got 0");
@@ -114,6 +103,39 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
                                     format_value(std::abs(f.height)) + " m (the face it rounds), got " +
                                     format_value(f.edge_radius) + " m");
       }
+      break;
+    case FloorFeature::Kind::kRamp:
+      require_positive(f.length, "ramp length");
+      break;
+    case FloorFeature::Kind::kBump:
+      FloorProfile::bump_radius(f.length, f.height);  // checks the width and the height
+      break;
+    case FloorFeature::Kind::kRoughness:
+      require_positive(f.length, "roughness length");
+      require_positive(f.cell, "roughness cell");
+      require_non_negative(f.height, "roughness amplitude");
+      if (std::ceil(f.length / f.cell - 1e-9) > FloorProfile::kMaxRoughnessCells) {
+        throw std::invalid_argument("roughness length / cell must be <= " +
+                                    format_value(FloorProfile::kMaxRoughnessCells) + ", got " +
+                                    format_value(f.length / f.cell));
+      }
+      break;
+  }
+}
+
+FloorProfile& FloorProfile::add(const FloorFeature& f) {
+  f.validate();
+  if (f.start < end_) {
+    throw std::invalid_argument(std::string(to_string(f.kind)) + " at x = " +
+                                format_value(f.start) +
+                                " m overlaps the previous feature, which ends at x = " +
+                                format_value(end_) + " m (features go left to right)");
+  }
+  const double z = level_;
+  std::vector<Vertex> added;
+  double end = f.start, level = z;
+  switch (f.kind) {
+    case FloorFeature::Kind::kStep:
       // The top edge is the convex corner: up, the face's top; down, the edge it falls from.
       if (f.height > 0.0) {
         added = {{Vector2(f.start, z)}, {Vector2(f.start, z + f.height), f.edge_radius}};
@@ -123,7 +145,6 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
       level = z + f.height;
       break;
     case FloorFeature::Kind::kRamp:
-      require_positive(f.length, "ramp length");
       added = {{Vector2(f.start, z)}, {Vector2(f.start + f.length, z + f.height)}};
       end = f.start + f.length;
       level = z + f.height;
@@ -143,15 +164,7 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
       break;
     }
     case FloorFeature::Kind::kRoughness: {
-      require_positive(f.length, "roughness length");
-      require_positive(f.cell, "roughness cell");
-      require_non_negative(f.height, "roughness amplitude");
       const double cells = std::ceil(f.length / f.cell - 1e-9);
-      if (cells > kMaxRoughnessCells) {
-        throw std::invalid_argument("roughness length / cell must be <= " +
-                                    format_value(kMaxRoughnessCells) + ", got " +
-                                    format_value(f.length / f.cell));
-      }
       const int n = std::max(1, static_cast<int>(cells));
       std::mt19937_64 engine(f.seed);
       added.push_back({Vector2(f.start, z)});

@@ -138,7 +138,7 @@ case("floor.height_many_points", "floor",
 case("floor.pickled_feature_missing_key", "floor",
      "f = tw.FloorProfile().add_step(1.0, 0.01)\nfn, args = f.__reduce_ex__(2)[:2]\n"
      "state = f.__getstate__()\nbad = ([{'kind': 'step', 'start': 1.0}],)\ng = tw.FloorProfile.__new__(tw.FloorProfile)\n"
-     "g.__setstate__(bad)", "ValueError", r"missing 'height'")
+     "g.__setstate__(bad)", "TypeError", r"missing required keyword argument 'height'")
 
 # --- Simulation options -------------------------------------------------------------------
 _SIM = "s = tw.paper_scenario()\n"

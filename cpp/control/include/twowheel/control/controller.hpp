@@ -3,6 +3,7 @@
 /// The controller interface the simulator runs: what a controller sees, what it returns and
 /// the signals it declares and logs.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,19 @@ using SignalValues = Eigen::Ref<Eigen::VectorXd>;
 
 /// A sampled controller: reset once with the first measurement, then update once per sample.
 ///
+/// Parameters and run state: simulate() runs its own clone() (made at the start, reset with the
+/// first measurement), as it runs its own clone of the environment, so the caller's controller
+/// is never written and one controller can serve many runs, serial or concurrent.
+///
 /// Named signals: a controller that logs internal signals declares them in signal_names()
 /// and writes their values in write_signals(); the simulator logs them as labelled output
 /// channels (SimulationLog::controller_signals).
 class Controller {
  public:
   virtual ~Controller() = default;
+  /// A copy with everything it holds, run state included (a copy constructor suffices for a
+  /// controller whose members are values: `return std::make_unique<Mine>(*this);`).
+  virtual std::unique_ptr<Controller> clone() const = 0;
   /// Sample time Ts, s: the simulator holds each output for this long.
   virtual double sample_time() const = 0;
   virtual void reset(const Measurement& measurement) = 0;

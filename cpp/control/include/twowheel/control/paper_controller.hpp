@@ -5,6 +5,7 @@
 
 #include <array>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -103,6 +104,9 @@ class PaperController : public Controller {
  public:
   explicit PaperController(const PaperControllerConfig& config = PaperControllerConfig{});
 
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<PaperController>(*this);
+  }
   double sample_time() const override { return config_.sample_time; }
   void reset(const Measurement& measurement) override;
   Vector4 update(const Measurement& measurement) override;

@@ -92,9 +92,9 @@ struct SimulationOptions {
 };
 
 /// Runs `controller` against the plant in `environment`, the wheel rolling on `floor`.
-/// The run reads its own clone of `environment` (its state starts afresh, the caller's instance
-/// is never written); `controller` is the run's: reset at the start and updated every sample,
-/// so concurrent runs each need their own (PaperController copies).
+/// The run owns its state: it runs its own clone() of `controller` (reset with the first
+/// measurement, then updated every sample) and of `environment` (its state starts afresh), so
+/// the caller's instances are never written and one of each can serve concurrent runs.
 /// Deterministic: the same inputs give bitwise the same log. The log's outputs end with the
 /// controller's signals, under the names its signal_names() gives (read once, before
 /// reset()). Throws std::invalid_argument for
@@ -112,7 +112,8 @@ using ProgressCallback = std::function<void(long done, long total)>;
 using InterruptCheck = std::function<void()>;
 inline constexpr long kProgressInterval = 1000;
 inline constexpr long kInterruptInterval = 256;
-SimulationLog simulate(const PlantParams& plant, Controller& controller, const Environment& environment,
+SimulationLog simulate(const PlantParams& plant, const Controller& controller,
+                       const Environment& environment,
                        const SimulationOptions& options, const FloorProfile& floor = FloorProfile(),
                        const ProgressCallback& progress = nullptr,
                        const InterruptCheck& interrupt = nullptr);

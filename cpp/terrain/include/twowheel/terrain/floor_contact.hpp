@@ -20,7 +20,8 @@ class FloorContact {
  public:
   using State = Eigen::Matrix<double, 2 * kNumCoordinates, 1>;  ///< (q, q̇), rad and rad/s
   /// Generalized forces (5,) N·m and the environment's horizontal force on the axle (N, +X)
-  /// at time t (s) and state (q, q̇).
+  /// at time t (s) and state (q, q̇). The callback refuses a non-finite force itself (the
+  /// simulator's names the environment, closed_loop_step.hpp): the contact uses what it gets.
   using Forces = std::function<void(double t, const Vector5& q, const Vector5& dq, Vector5& tau,
                                     double& wheel_force)>;
 

@@ -4,6 +4,7 @@
 /// seeded random roughness, laid out left to right. The profile is a chain of straight pieces
 /// and circular arcs (rounded corners); `CentrePath` turns it into the path of a wheel's centre.
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -31,7 +32,66 @@ struct FloorFeature {
   /// m: a step's top edge rounded to this radius (0: sharp), at most |height|; other kinds 0.
   double edge_radius = 0.0;
   bool has_material() const { return stiffness == stiffness; }  ///< stiffness is set
+  /// The checks of this feature on its own: finite values within the profile's bounds, the
+  /// kind's geometry (a step's nonzero rise and the edge that fits its face, a ramp's or a
+  /// roughness's positive length, a bump's height below half its width, ...), the material.
+  /// std::invalid_argument naming the kind, the field and the value. FloorProfile::add()
+  /// checks these and then where the feature goes in the profile.
+  void validate() const;
 };
+
+/// One kind of feature with its field list, as the parameter structs have theirs
+/// (`visit_fields`, docs/architecture.md "One field list"): the keys a scenario file's
+/// [[floor]] table and the profile's feature dicts use, each mapped onto FloorFeature's member
+/// (a ramp's `rise` and a roughness's `amplitude` are its `height`, a bump's `width` its
+/// `length`). The first kRequiredFields are the kind's geometry, which a feature must give; the
+/// rest (the surface's material, a step's edge) are optional.
+template <FloorFeature::Kind K>
+struct FloorFeatureOf : FloorFeature {
+  static constexpr Kind kKind = K;
+  static constexpr std::size_t kRequiredFields =
+      K == Kind::kStep ? 2 : K == Kind::kRoughness ? 5 : 3;
+
+  FloorFeatureOf() { kind = K; }
+  /// `feature`, which must be of kind K, as this type.
+  explicit FloorFeatureOf(const FloorFeature& feature) : FloorFeature(feature) {}
+
+  /// Every field once, as `visit("name", &member)`: the geometry in the order add_<kind>()
+  /// takes it, then `stiffness`, `damping` (both or neither) and, for a step, `edge_radius`.
+  template <class Visitor>
+  static void visit_fields(Visitor&& visit) {
+    visit("start", field(&FloorFeature::start));
+    if constexpr (K == Kind::kStep) {
+      visit("height", field(&FloorFeature::height));
+    } else if constexpr (K == Kind::kRamp) {
+      visit("length", field(&FloorFeature::length));
+      visit("rise", field(&FloorFeature::height));
+    } else if constexpr (K == Kind::kBump) {
+      visit("width", field(&FloorFeature::length));
+      visit("height", field(&FloorFeature::height));
+    } else {
+      visit("length", field(&FloorFeature::length));
+      visit("amplitude", field(&FloorFeature::height));
+      visit("cell", field(&FloorFeature::cell));
+      visit("seed", field(&FloorFeature::seed));
+    }
+    visit("stiffness", field(&FloorFeature::stiffness));
+    visit("damping", field(&FloorFeature::damping));
+    if constexpr (K == Kind::kStep) visit("edge_radius", field(&FloorFeature::edge_radius));
+  }
+
+ private:
+  // A member of the base as one of this type (what a visitor of this type's fields takes).
+  template <class M>
+  static constexpr M FloorFeatureOf::*field(M FloorFeature::*member) {
+    return member;
+  }
+};
+
+using FloorStep = FloorFeatureOf<FloorFeature::Kind::kStep>;
+using FloorRamp = FloorFeatureOf<FloorFeature::Kind::kRamp>;
+using FloorBump = FloorFeatureOf<FloorFeature::Kind::kBump>;
+using FloorRoughness = FloorFeatureOf<FloorFeature::Kind::kRoughness>;
 
 /// "step", "ramp", "bump" or "roughness": the kind's name in messages and scenario files.
 const char* to_string(FloorFeature::Kind kind);
@@ -99,7 +159,6 @@ class FloorProfile {
     Vector2 point;
     double fillet = 0.0;  // radius of the arc rounding this corner, m; 0 = sharp
   };
-  static void validate_material(const FloorFeature& feature);
   void append(const FloorFeature& feature, const std::vector<Vertex>& vertices, double end,
               double level);
   // Vertex i of the chain the pieces are built on: 5 m of level floor, the vertices, 5 m of
