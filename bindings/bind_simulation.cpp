@@ -543,9 +543,9 @@ process cannot see it.
 
   m.def(
       "_simulate",
-      // The plant, the options and the floor arrive as copies (by value), the environment is
-      // cloned and a PaperController copied here, under the GIL: the run reads only what it
-      // owns, so another thread may change or run the same objects meanwhile.
+      // The plant, the options and the floor arrive as copies (by value), the environment and
+      // the controller are cloned here, under the GIL: the run reads only what it owns, so
+      // another thread may change or run the same objects meanwhile.
       [](const PlantParams plant_params, const Controller& controller, const Environment& environment,
          const SimulationOptions run_options, const FloorProfile floor, const py::object& progress,
          std::optional<CancelToken> cancel) {
