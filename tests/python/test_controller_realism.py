@@ -86,14 +86,16 @@ def test_over_carpets_the_motion_loop_does_not_wind_up_and_race(controller, heig
     axle_speed = np.gradient(result.wheel_centre[:, 0], result.time)[moving]
     assert np.max(axle_speed) <= 0.25
     # The error never winds up (it reached 1.28 m before): the reference waits at b (its clock
-    # stopped wherever the lag passes b, 1 cm allowed for the axle's x against the travel the
-    # reference is measured on over an edge), so the lag exceeds b only by how far an edge
-    # throws the wheel back after the reference stopped (13 cm at 20 mm with the 0.3 m/s² clip).
-    lag = result.reference_position - result.wheel_centre[:, 0]
+    # stopped wherever the lag passes b), so the lag exceeds b only by how far an edge throws
+    # the wheel back after the reference stopped (13 cm at 20 mm with the 0.3 m/s² clip). The
+    # lag as the controller measures it, from the encoders' travel R(θw + θ0): on the tyre the
+    # axle's x differs from that travel by the wheel's slip against the edge (measured up to
+    # 4 cm), which the motion loop cannot see.
+    travel = scenario.plant.robot.wheel_radius * (result.measured_theta_w + result.measured_theta_0)
+    lag = result.reference_position - travel
     bound = scenario.controller.motion_gains.tracking_error_bound
-    assert np.all(result.reference_clock_rate[lag > bound + 0.01] == 0.0)
-    x = result.wheel_centre[:, 0]
-    thrown_back = np.max(np.maximum.accumulate(x) - x)
+    assert np.all(result.reference_clock_rate[lag > bound] == 0.0)
+    thrown_back = np.max(np.maximum.accumulate(travel) - travel)
     assert np.nanmax(lag) <= bound + thrown_back + 0.01
 
 
