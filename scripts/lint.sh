@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The static checks: ruff over the Python (pyproject.toml's [tool.ruff]), mypy over the public API
-# with the extension's stub ([tool.mypy]), clang-format over the C++ files listed below.
+# The static checks: ruff over the Python (pyproject.toml's [tool.ruff]), mypy over the whole
+# package with the extension's stub ([tool.mypy]), clang-format over the C++ files listed below.
 # Usage: bash scripts/lint.sh [PYTHON]  (a Python with the `lint` extra; scripts/test.sh runs it).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -11,7 +11,7 @@ bin="$(dirname "$python")"
 echo "-- ruff"
 "$bin/ruff" check .
 
-echo "-- mypy (the public API and its stub)"
+echo "-- mypy (the whole package, with the extension's stub)"
 "$python" -m mypy
 
 # The files already in the style of .clang-format; a file is added here once reformatted

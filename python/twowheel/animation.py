@@ -62,10 +62,10 @@ class _Geometry:
         """``k`` as a sample index in [0, n) (negative counts from the end, as numpy does)."""
         if isinstance(k, bool) or not isinstance(k, numbers.Integral):
             raise TypeError(f"k must be an integer sample index, got {type(k).__name__}")
-        n = self.samples
-        if not -n <= k < n:
+        n, index = self.samples, int(k)
+        if not -n <= index < n:
             raise ValueError(f"k must be a sample index in [{-n}, {n}), got {k}")
-        return int(k) % n
+        return index % n
 
     def at(self, k: int) -> dict[str, Any]:
         result = self.result
@@ -123,9 +123,10 @@ def _positive_finite(name: str, value: Any, upper: float = math.inf) -> float:
     bound = f"in (0, {upper:g}]" if math.isfinite(upper) else "> 0"
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a finite number {bound}, got {type(value).__name__} {value!r}")
-    if not (math.isfinite(value) and 0 < value <= upper):
+    number = float(value)
+    if not (math.isfinite(number) and 0 < number <= upper):
         raise ValueError(f"{name} must be a finite number {bound}, got {value!r}")
-    return float(value)
+    return number
 
 
 def frame_indices(result: SimulationResult, *, fps: float = 25, speed: float = 1.0, max_frames: int | None = None) -> np.ndarray:
@@ -192,7 +193,8 @@ def _make_writer(fps: float):
                 duration=int(round(1000 / self.fps)), loop=0,
             )
 
-    return _GifWriter(fps=fps)
+    # matplotlib's stubs say int; the rate is only divided, and a float rate is documented here.
+    return _GifWriter(fps=fps)  # type: ignore[arg-type]
 
 
 def animate(

@@ -554,8 +554,8 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
         say(f"the experiment: both controllers over two {CARPET_HEIGHT * 1e3:g} mm carpets ...")
         runs = run_experiment(progress=progress)
         summary["experiment"] = experiment_summary(runs)
-        for name, figure in EXPERIMENT_FIGURES.items():
-            files.append(_save(figure(runs), out / f"{name}.{format}", format).name)
+        for name, experiment_figure in EXPERIMENT_FIGURES.items():
+            files.append(_save(experiment_figure(runs), out / f"{name}.{format}", format).name)
         if sweep_heights is not None and len(sweep_heights):
             say(f"the step-height sweep ({len(sweep_heights)} heights x 2 controllers) ...")
             table = step_height_sweep(sweep_heights, progress=progress)

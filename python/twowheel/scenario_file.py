@@ -60,6 +60,7 @@ from __future__ import annotations
 import math
 import re
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -391,7 +392,8 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
     kind = values.pop("type", "paper_injection")
     if not isinstance(kind, str):
         raise reader.error("environment.type", f"must be a string, got {type(kind).__name__} {kind!r}")
-    builders = {
+    # kind: (its keys, a builder taking them as keyword arguments)
+    builders: dict[str, tuple[tuple[str, ...], Callable[..., Any]]] = {
         "free": ((), lambda: _core.FreeFloor()),
         # The paper's obstacle, (53) as printed: Δx from the controller's position reference.
         "paper_injection": ((), lambda: _core.ReferenceSpringDamperContact.paper_injection()),
@@ -480,7 +482,8 @@ def _offending_floor_key(floor: _core.FloorProfile, feature: dict) -> str | None
     missing or unknown key, else the one key whose value, replaced by a good one, makes the
     feature fit after `floor`. None where no single key is to blame."""
     start = floor.end + 1.0 if math.isfinite(floor.end) else 0.0
-    good = _good_feature(feature.get("kind"), start) if isinstance(feature.get("kind"), str) else None
+    kind = feature.get("kind")
+    good = _good_feature(kind, start) if isinstance(kind, str) else None
     if good is None:
         return "kind"
     missing = [key for key in good if key not in feature]

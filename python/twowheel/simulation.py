@@ -140,7 +140,7 @@ def _copy_for_run(value: Any, field: str) -> Any:
     """A run's own copy of a Python subclass of Controller or Environment: a fresh instance of
     its class with a deep copy of its attributes (or the class's own ``__deepcopy__``). The
     built-in C++ ones are copied by the run itself, before it releases the GIL."""
-    cls = type(value)
+    cls: Any = type(value)  # Any: mypy would read cls.__new__ below as type.__new__
     if cls.__module__ == _core.__name__:
         return value
     base = Controller if isinstance(value, Controller) else Environment
@@ -227,13 +227,14 @@ def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False,
     if progress is True:
         from tqdm.auto import tqdm
 
-        bar = tqdm(total=round(scenario.options.duration, 3), unit="s", desc=scenario.name, delay=1.0,
+        total = round(scenario.options.duration, 3)
+        bar = tqdm(total=total, unit="s", desc=scenario.name, delay=1.0,
                    bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}]")
         sample_time = controller.sample_time()
 
         def report(done: int, total: int) -> None:
             # The last sample is at the duration, one past the samples' count × Ts: clamp.
-            bar.update(min(bar.total, round(done * sample_time, 3)) - bar.n)  # honours the delay
+            bar.update(min(total, round(done * sample_time, 3)) - bar.n)  # honours the delay
 
         callback = report
     elif progress is False or progress is None:

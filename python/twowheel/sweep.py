@@ -139,7 +139,7 @@ def set_path(scenario: Scenario, path: str, value: Any) -> None:
     """
     tokens = _parse_path(path)
     try:
-        target = scenario
+        target: Any = scenario  # then a field of it: any of the scenario's types
         for token in tokens[:-1]:
             target = _get(target, token, path)
         last = tokens[-1]
@@ -371,16 +371,16 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
         raise ValueError(f"workers must be >= 1, got {workers}")
 
     owned = executor is None
-    if owned:
-        executor = concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+    pool = (concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+            if executor is None else executor)
     # Runs in this process's threads see the token; one in another process could not.
-    in_process = isinstance(executor, concurrent.futures.ThreadPoolExecutor)
+    in_process = isinstance(pool, concurrent.futures.ThreadPoolExecutor)
     cancel = CancelToken() if in_process else None
     outcomes: list[Any] = [None] * len(scenarios)
     futures: dict[concurrent.futures.Future, int] = {}
     try:
         for i, s in enumerate(scenarios):
-            futures[executor.submit(run_one, s, keep_results, cancel)] = i
+            futures[pool.submit(run_one, s, keep_results, cancel)] = i
         with tqdm(total=len(scenarios), disable=not progress, desc="sweep", unit="run") as bar:
             for future in concurrent.futures.as_completed(futures):
                 outcomes[futures[future]] = future.result()
@@ -397,7 +397,7 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
         raise
     finally:
         if owned:
-            executor.shutdown(wait=True, cancel_futures=True)
+            pool.shutdown(wait=True, cancel_futures=True)
 
     rows = []
     for i, (scenario, (summary, _)) in enumerate(zip(scenarios, outcomes)):

@@ -184,16 +184,16 @@ def load_friction_data(path: str | Path, **segment_options) -> FrictionData:
             rows = list(csv.reader(handle))
     except (OSError, UnicodeDecodeError) as error:
         raise FrictionDataError(f"{path}: cannot read: {error}") from None
-    rows = [(i + 1, r) for i, r in enumerate(rows) if any(cell.strip() for cell in r)]
-    if not rows:
+    numbered = [(i + 1, r) for i, r in enumerate(rows) if any(cell.strip() for cell in r)]
+    if not numbered:
         raise FrictionDataError(f"{path}: empty file")
-    header_line, header = rows[0]
+    header_line, header = numbered[0]
     names = _columns(header, path)
-    if len(rows) == 1:
+    if len(numbered) == 1:
         raise FrictionDataError(f"{path}: empty (a header but no samples)")
     wanted = [c for c in ("time", "velocity", "torque") if c in names]
-    values = {c: [] for c in wanted}
-    for line, row in rows[1:]:
+    values: dict[str, list[float]] = {c: [] for c in wanted}
+    for line, row in numbered[1:]:
         if len(row) != len(names):
             raise FrictionDataError(f"{path}, line {line}: {len(row)} values for {len(names)} columns")
         for c in wanted:

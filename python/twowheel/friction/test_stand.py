@@ -98,13 +98,14 @@ def constant_velocity_test(
     )
     control.reset(velocity=omega)
     for target in velocities:
-        readings, speeds = [], []
+        readings: list[float] = []
+        measured_speeds: list[float] = []
         for k in range(settle + measure):
             measured = omega + velocity_noise * rng.standard_normal()
             current = control.update(velocity_gain * (target - measured), measured)
             if k >= settle:
                 readings.append(control.observer.estimate)
-                speeds.append(measured)
+                measured_speeds.append(measured)
             if return_log:
                 log_t.append(t)
                 log_v.append(measured)
@@ -116,7 +117,7 @@ def constant_velocity_test(
                 k4 = acceleration(omega + h * k3, current)
                 omega += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
             t += sample_time
-        averaged_v.append(float(np.mean(speeds)))
+        averaged_v.append(float(np.mean(measured_speeds)))
         averaged_t.append(float(np.mean(readings)))
     data = FrictionData(np.array(averaged_v), np.array(averaged_t), "constant-velocity test")
     if return_log:
