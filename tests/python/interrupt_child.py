@@ -3,10 +3,12 @@ waits for its "ready" line, sends SIGINT and reads what it answers.
 
     python interrupt_child.py MODE
 
-MODE is one of ``MODES``. The script prints "ready", starts a run that would take minutes
-(300 s simulated at a 1 µs plant step: 3e8 RK4 steps, over two minutes on an idle machine),
-and on KeyboardInterrupt prints "interrupted started=N" (N: runs that started, for the sweep
-on a user's pool) and exits 0. A run that finishes prints "finished" and exits 1.
+MODE is one of ``MODES``. The script starts a run that would take minutes (300 s simulated
+at a 1 µs plant step: 3e8 RK4 steps, over two minutes on an idle machine) and prints "ready"
+as it starts it (for the sweep on a user's pool, once both of the pool's workers have started
+a run: what that test counts must not depend on how fast the sweep got going), and on
+KeyboardInterrupt prints "interrupted started=N" (N: runs that started, for the sweep on a
+user's pool) and exits 0. A run that finishes prints "finished" and exits 1.
 :func:`measure` is the parent's side, used by the test and by benchmarks/compare.py.
 """
 
@@ -62,12 +64,16 @@ class CountingPool(concurrent.futures.ThreadPoolExecutor):
     def __init__(self, workers: int):
         super().__init__(max_workers=workers)
         self.started = 0
+        self.all_workers_busy = threading.Event()  # set when `workers` runs have started
+        self._workers = workers
         self._lock = threading.Lock()
 
     def submit(self, fn, /, *args, **kwargs):
         def counted():
             with self._lock:
                 self.started += 1
+                if self.started == self._workers:
+                    self.all_workers_busy.set()
             return fn(*args, **kwargs)
 
         return super().submit(counted)
@@ -76,7 +82,14 @@ class CountingPool(concurrent.futures.ThreadPoolExecutor):
 def main(mode: str) -> int:
     scenario = long_scenario()
     pool = CountingPool(2)
-    print("ready", flush=True)
+    if mode == "sweep_thread_pool":
+        def say_ready_when_both_workers_run():
+            pool.all_workers_busy.wait()
+            print("ready", flush=True)
+
+        threading.Thread(target=say_ready_when_both_workers_run, daemon=True).start()
+    else:
+        print("ready", flush=True)
     try:
         if mode == "cpp":
             tw.simulate(scenario)
