@@ -213,14 +213,15 @@ def _failing_writer(monkeypatch, where):
 def test_a_failed_render_leaves_no_file_and_no_temporary(short_carpet_run, tmp_path, monkeypatch, where, error):
     scenario, result = short_carpet_run
     _failing_writer(monkeypatch, where)
+    # Five frames: the grab fails at the fourth, the finish after all of them.
     with pytest.raises(error):
-        animation.animate(result, scenario, tmp_path / "run.gif", fps=10)
+        animation.animate(result, scenario, tmp_path / "run.gif", fps=10, max_frames=5)
     assert list(tmp_path.iterdir()) == []
     # An existing GIF is left as it was.
     existing = tmp_path / "old.gif"
     existing.write_bytes(b"old")
     with pytest.raises(error):
-        animation.animate(result, scenario, existing, fps=10)
+        animation.animate(result, scenario, existing, fps=10, max_frames=5)
     assert existing.read_bytes() == b"old"
     assert [p.name for p in tmp_path.iterdir()] == ["old.gif"]
 
