@@ -1,10 +1,18 @@
 import importlib
 import os
+import signal
 
 import numpy as np
 import pytest
 
 import twowheel as tw
+
+# A suite started with SIGINT ignored (`pytest &` from a script without job control) would
+# hand that to every child process, whose Python then never raises KeyboardInterrupt, and the
+# interrupt tests (test_interrupt.py) would fail for how pytest was started. A handled signal
+# is reset to its default in a child at exec: handle it here, so the children get Ctrl-C.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 # scripts/test.sh sets TWOWHEEL_STRICT=1 so that a missing test dependency fails the run
 # instead of silently skipping the tests that need it.
