@@ -63,8 +63,10 @@ asan_lib="$asan_lib:$stdcxx_lib"
 # Pinocchio and MuJoCo cross-checks (and the export's) load other big uninstrumented C++
 # libraries; the interrupt tests time runs of minutes in subprocesses, and the docs and
 # packaging tests build the site's examples and the sdist: all are covered by the normal run.
+# Two pytest-xdist workers, a test file to each (as in scripts/test.sh); they inherit
+# LD_PRELOAD, PYTHONPATH and the sanitizer options.
 LD_PRELOAD="$asan_lib" PYTHONPATH="$stage" TWOWHEEL_SANITIZED=1 PATH="$(dirname "$python"):$PATH" \
-  "$python" -m pytest tests/python -q -p no:cacheprovider -m "not slow" \
+  "$python" -m pytest tests/python -q -p no:cacheprovider -m "not slow" -n 2 --dist loadfile \
   --ignore tests/python/test_stub.py --ignore tests/python/test_pinocchio_crosscheck.py \
   --ignore tests/python/test_free_plane_pinocchio.py --ignore tests/python/test_export.py \
   --ignore tests/python/test_mujoco_check.py --ignore tests/python/test_interrupt.py \

@@ -50,7 +50,10 @@ if [ -f pyproject.toml ]; then
   # The full suite's extra (Pinocchio, Dask, the notebooks), the docs' and the linters'.
   "$python" -m pip install -q ".[test-full,docs,lint]"
   # The venv's bin first, so the tests find the installed `twowheel` console script.
-  PATH="$(dirname "$python"):$PATH" TWOWHEEL_STRICT=1 "$python" -m pytest tests/python -q
+  # On the machine's 2 cores (pytest-xdist, the `test` extra), a test file to a worker: the
+  # tests of a file share its module fixtures (a compare.py run, the sdist, `twowheel
+  # reproduce`), which each worker would otherwise build again.
+  PATH="$(dirname "$python"):$PATH" TWOWHEEL_STRICT=1 "$python" -m pytest tests/python -q -n 2 --dist loadfile
 
   echo "== Static checks: ruff, mypy, clang-format (scripts/lint.sh) =="
   bash scripts/lint.sh "$python"
@@ -66,9 +69,9 @@ if [ -f pyproject.toml ]; then
   [ -x build/venv-numpy1/bin/python ] || python3 -m venv build/venv-numpy1
   old="$root/build/venv-numpy1/bin/python"
   "$old" -m pip install -q --upgrade pip
-  "$old" -m pip install -q "numpy>=1.26,<2" scipy pandas pytest hypothesis
+  "$old" -m pip install -q "numpy>=1.26,<2" scipy pandas pytest pytest-xdist hypothesis
   "$old" -m pip install -q .
-  PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q \
+  PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q -n 2 --dist loadfile \
     --ignore tests/python/test_pinocchio_crosscheck.py --ignore tests/python/test_stub.py
 fi
 
