@@ -66,7 +66,7 @@ asan_lib="$asan_lib:$stdcxx_lib"
 # Two pytest-xdist workers, a test file to each (as in scripts/test.sh); they inherit
 # LD_PRELOAD, PYTHONPATH and the sanitizer options.
 LD_PRELOAD="$asan_lib" PYTHONPATH="$stage" TWOWHEEL_SANITIZED=1 PATH="$(dirname "$python"):$PATH" \
-  "$python" -m pytest tests/python -q -p no:cacheprovider -m "not slow" -n 2 --dist loadfile \
+  "$python" -m pytest tests/python -q -p no:cacheprovider -m "not slow" -n 2 --dist loadfile --no-loadscope-reorder \
   --ignore tests/python/test_stub.py --ignore tests/python/test_pinocchio_crosscheck.py \
   --ignore tests/python/test_free_plane_pinocchio.py --ignore tests/python/test_export.py \
   --ignore tests/python/test_mujoco_check.py --ignore tests/python/test_interrupt.py \

@@ -52,8 +52,10 @@ if [ -f pyproject.toml ]; then
   # The venv's bin first, so the tests find the installed `twowheel` console script.
   # On the machine's 2 cores (pytest-xdist, the `test` extra), a test file to a worker: the
   # tests of a file share its module fixtures (a compare.py run, the sdist, `twowheel
-  # reproduce`), which each worker would otherwise build again.
-  PATH="$(dirname "$python"):$PATH" TWOWHEEL_STRICT=1 "$python" -m pytest tests/python -q -n 2 --dist loadfile
+  # reproduce`), which each worker would otherwise build again. The files in their own order:
+  # xdist's default puts the files of many tests first, which leaves the slow files of few
+  # tests (compare.py, the notebooks) to one worker at the end (173 s against 95 s here).
+  PATH="$(dirname "$python"):$PATH" TWOWHEEL_STRICT=1 "$python" -m pytest tests/python -q -n 2 --dist loadfile --no-loadscope-reorder
 
   echo "== Static checks: ruff, mypy, clang-format (scripts/lint.sh) =="
   bash scripts/lint.sh "$python"
@@ -71,7 +73,7 @@ if [ -f pyproject.toml ]; then
   "$old" -m pip install -q --upgrade pip
   "$old" -m pip install -q "numpy>=1.26,<2" scipy pandas pytest pytest-xdist hypothesis
   "$old" -m pip install -q .
-  PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q -n 2 --dist loadfile \
+  PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q -n 2 --dist loadfile --no-loadscope-reorder \
     --ignore tests/python/test_pinocchio_crosscheck.py --ignore tests/python/test_stub.py
 fi
 
