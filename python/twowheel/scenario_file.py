@@ -63,6 +63,7 @@ from __future__ import annotations
 import math
 import re
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -413,7 +414,8 @@ def _environment(reader: _Reader, values: dict, robot) -> _core.Environment:
     kind = values.pop("type", "paper_injection")
     if not isinstance(kind, str):
         raise reader.error("environment.type", f"must be a string, got {type(kind).__name__} {kind!r}")
-    builders = {
+    # kind: (its keys, a builder taking them as keyword arguments)
+    builders: dict[str, tuple[tuple[str, ...], Callable[..., Any]]] = {
         "free": ((), lambda: _core.FreeFloor()),
         # The paper's obstacle, (53) as printed: Δx from the controller's position reference.
         "paper_injection": ((), lambda: _core.ReferenceSpringDamperContact.paper_injection()),
