@@ -78,6 +78,8 @@ from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, realistic_sensors, simulate
 from . import sweep  # the module (callable as before, with a DeprecationWarning)
 from .sweep import run_sweep
+from .crossing_study import StudyResult, WheelController, study, wilson_interval
+from .tuning import tune
 
 __all__ = [
     "AccelerationController",
@@ -125,6 +127,8 @@ __all__ = [
     "SimulationOptions",
     "SimulationResult",
     "SpringDamperContact",
+    "StudyResult",
+    "WheelController",
     "WheelGains",
     "WorkspaceObserver",
     "__version__",
@@ -141,9 +145,12 @@ __all__ = [
     "rolling_constraint_jacobian",
     "run_sweep",
     "simulate",
+    "study",
     "sweep",
     "to_mjcf",
     "to_urdf",
+    "tune",
     "virtual_pendulum",
     "weighted_pseudo_inverse",
+    "wilson_interval",
 ]

@@ -179,6 +179,80 @@ def _reproduce(args: argparse.Namespace) -> int:
             height = sweep[f"{controller}_first_failing_height_m"]
             print(f"Step-height sweep, {controller}: "
                   + (f"first fails at {height * 1e3:g} mm" if height is not None else "got over every height swept"))
+    for key in ("study", "study_ideal_sensors"):
+        for row in summary.get(key, {}).get("table", []):
+            print(f"Study ({summary[key]['sensors']} sensors), {row['controller']} at {row['height_m'] * 1e3:g} mm: "
+                  f"{row['passed']}/{row['runs']} passed (95 % Wilson [{row['wilson_low']:.2f}, {row['wilson_high']:.2f}])")
+    return 0
+
+
+def _numbers(text: str, name: str) -> list[float]:
+    """``"0.004,0.008"`` as floats; ValueError naming the option otherwise."""
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise ValueError(f"{name} must be comma-separated numbers, got {text!r}") from None
+    if not values:
+        raise ValueError(f"{name} must list at least one number, got {text!r}")
+    return values
+
+
+def _study(args: argparse.Namespace) -> int:
+    import json
+
+    from ._files import atomic_path
+    from .crossing_study import PASS_DEFINITION, default_controllers, study
+
+    heights = [h * 1e-3 for h in _numbers(args.heights, "--heights")]
+    compliances = _numbers(args.compliances, "--compliances") if args.compliances else []
+    controllers = default_controllers(compliances)
+    out = _output_folder(args.out)
+    result = study(heights, args.runs, controllers, seed=args.seed, sensors=args.sensors, design=args.design,
+                   workers=args.workers, progress=True)
+    fig = result.plot().figure
+    with atomic_path(out / "study.png") as tmp:
+        fig.savefig(tmp, format="png", dpi=100)
+    with atomic_path(out / "study.json") as tmp:
+        tmp.write_text(json.dumps(result.to_dict(), indent=2) + "\n", encoding="utf-8")
+    with atomic_path(out / "study_runs.csv") as tmp:
+        result.runs.to_csv(tmp, index=False)
+    print(f"{PASS_DEFINITION}; {args.runs} runs per cell, seed {args.seed}, {args.sensors} sensors, "
+          f"{args.design} controller design")
+    for row in result.table.itertuples(index=False):
+        print(f"  {row.controller:<24} h = {row.height_m * 1e3:5.1f} mm: {row.passed:3d}/{row.runs:<3d} passed "
+              f"({row.pass_rate:6.1%}, 95 % Wilson [{row.wilson_low:.1%}, {row.wilson_high:.1%}])")
+    print(f"Figure: {out / 'study.png'}; table: {out / 'study.json'}; runs: {out / 'study_runs.csv'}")
+    return 0
+
+
+def _tune(args: argparse.Namespace) -> int:
+    import json
+
+    from ._files import atomic_path
+    from .scenario_file import load_scenario
+    from .tuning import tune, tuned_scenario_toml
+
+    scenario = load_scenario(args.scenario)
+    out = _output_file(args.out)
+    params = args.params.split(",") if args.params else None
+    result = tune(scenario, height=args.height * 1e-3, runs=args.runs, trials=args.trials, params=params,
+                  tracking_bound=args.tracking_bound, seed=args.seed, storage=args.storage,
+                  study_name=args.study_name, workers=args.workers, progress=True)
+    if not result.best_gains:
+        raise ValueError(f"no trial of {len(result.trials)} met the level-floor constraints "
+                         f"(best score {result.best_value:.3g}); nothing written")
+    lines = [f"Tuned by `twowheel tune {args.scenario}` for {args.height:g} mm carpets "
+             f"({args.trials} trials, {args.runs} runs each, seed {args.seed})."]
+    if result.comparison is not None:
+        for row in result.comparison.table.itertuples(index=False):
+            lines.append(f"Held-out study ({row.runs} runs): {row.controller} passed {row.passed}/{row.runs}, "
+                         f"95 % Wilson [{row.wilson_low:.2f}, {row.wilson_high:.2f}]")
+    text = tuned_scenario_toml(result.best_gains, args.scenario, scenario, comment="\n".join(lines))
+    with atomic_path(out) as tmp:
+        Path(tmp).write_text(text, encoding="utf-8")
+    print("\n".join(lines))
+    print(json.dumps(result.best_gains, indent=2))
+    print(f"wrote {out}")
     return 0
 
 
@@ -278,6 +352,32 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--format", choices=("png", "pdf"), default="png", help="figure format (default: %(default)s)")
     rep.add_argument("--no-experiment", action="store_true", help="only the paper's simulation (Fig. 12-16)")
     rep.set_defaults(handler=_reproduce)
+    stu = commands.add_parser("study", help="the carpet experiment as a study: pass rates with 95 % intervals")
+    stu.add_argument("--heights", default="4,8,12,16", help="carpet heights, mm, comma-separated (default: %(default)s)")
+    stu.add_argument("--runs", type=int, default=20, help="runs per controller and height (default: %(default)s)")
+    stu.add_argument("--compliances", default="5e-5,2.5e-4,7.5e-4",
+                     help="C_env of the compliant rows, m/N, comma-separated; the PD is always a row (default: %(default)s)")
+    stu.add_argument("--seed", type=int, default=0, help="seed of the draws (default: %(default)s)")
+    stu.add_argument("--sensors", choices=("realistic", "ideal"), default="realistic",
+                     help="the realistic preset with each run's noise seed, or ideal (default: %(default)s)")
+    stu.add_argument("--design", choices=("paper", "robot"), default="paper",
+                     help="the default controller or PaperControllerConfig.robot_design() (default: %(default)s)")
+    stu.add_argument("--workers", type=int, help="threads (default: the machine's cores)")
+    stu.add_argument("--out", default="twowheel-study", help="folder for study.png, study.json, study_runs.csv (default: %(default)s)")
+    stu.set_defaults(handler=_study)
+    tun = commands.add_parser("tune", help="tune the gains of a TOML scenario for carpets (needs twowheel[tune])")
+    tun.add_argument("scenario", help="the TOML scenario whose gains to tune")
+    tun.add_argument("--height", type=float, default=12.0, help="carpet height, mm (default: %(default)s)")
+    tun.add_argument("--runs", type=int, default=8, help="study runs per trial (default: %(default)s)")
+    tun.add_argument("--trials", type=int, default=40, help="the budget of trials (default: %(default)s)")
+    tun.add_argument("--params", help="comma-separated gain names (default: all of twowheel.tuning.SEARCH_SPACE)")
+    tun.add_argument("--tracking-bound", type=float, default=0.3, help="level-floor tracking error bound, m (default: %(default)s)")
+    tun.add_argument("--seed", type=int, default=0, help="seed of the sampler and the draws (default: %(default)s)")
+    tun.add_argument("--storage", help="optuna storage to keep and resume the trials, e.g. sqlite:///tune.db")
+    tun.add_argument("--study-name", default="twowheel-tune", help="the study's name in the storage (default: %(default)s)")
+    tun.add_argument("--workers", type=int, help="threads (default: the machine's cores)")
+    tun.add_argument("--out", default="tuned.toml", help="the scenario file to write with the best gains (default: %(default)s)")
+    tun.set_defaults(handler=_tune)
     anim = commands.add_parser("animate", help="a GIF of a run: the robot over the floor, the floor's force")
     anim.add_argument("scenario", nargs="?", help="a TOML scenario file (default: the compliant wheel over two carpets)")
     anim.add_argument("--out", help="the GIF to write (default: <scenario>.gif)")

@@ -186,3 +186,9 @@ def run_crossing(controller: str = "compliant", floor: FloorProfile | None = Non
     scenario = crossing_scenario(controller, floor, **kwargs)
     result = simulate(scenario)
     return result, crossing_outcome(result, scenario.floor)
+
+
+# The §6B claim as a designed study (many runs, pass rates with intervals) has its own module,
+# crossing_study, named so that no module hides this function; it is reachable from here, with
+# the single crossing it repeats.
+from .crossing_study import StudyResult, WheelController, study, wilson_interval  # noqa: E402, F401

@@ -19,6 +19,7 @@ docscrape = import_or_skip("numpydoc.docscrape")
 
 MODULES = [
     "twowheel.animation",
+    "twowheel.crossing_study",
     "twowheel.demo",
     "twowheel.experiment",
     "twowheel.friction.data",
@@ -30,6 +31,7 @@ MODULES = [
     "twowheel.scenarios",
     "twowheel.simulation",
     "twowheel.sweep",
+    "twowheel.tuning",
 ]
 
 

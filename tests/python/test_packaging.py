@@ -69,7 +69,7 @@ def test_every_import_of_the_package_is_a_declared_dependency():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     declared = {re.split(r"[<>=!;\[ ]", d, maxsplit=1)[0].lower() for d in project["dependencies"]}
     optional = {re.split(r"[<>=!;\[ ]", d, maxsplit=1)[0].lower()
-                for extra in ("stribeck", "mujoco") for d in project["optional-dependencies"][extra]}
+                for extra in ("stribeck", "mujoco", "tune") for d in project["optional-dependencies"][extra]}
     imported = set()
     for source in (ROOT / "python" / "twowheel").rglob("*.py"):
         for match in re.finditer(r"^\s*(?:from|import) ([a-zA-Z_]\w*)", source.read_text(), re.M):
