@@ -27,6 +27,13 @@ FORMATS = ("png", "pdf")
 CONTACT_START, CONTACT_END = 4.5, 5.0  # s, the paper's force injection (Table 5)
 CARPET_HEIGHT = 0.01  # m, the experiment's carpets
 SWEEP_HEIGHTS = tuple(np.round(np.arange(0.002, 0.0161, 0.002), 4))  # m
+# The §6B study as `twowheel reproduce` runs it, once with the realistic sensors and once with
+# ideal ones: 2 x 4 controllers x 4 heights x 12 runs, sized to finish within a minute on 2 cores.
+STUDY_RUNS = 12
+STUDY_HEIGHTS = (0.008, 0.012, 0.014, 0.016)  # m
+STUDY_COMPLIANCES = (5e-5, 2.5e-4, 7.5e-4)  # m/N: Table 7's as printed, 5 and 15 times it
+STUDY_SEED = 0
+STUDY_SENSORS = {"study": "realistic", "study_ideal_sensors": "ideal"}  # summary key: sensors
 
 
 # --- the paper's simulation (§6A) -------------------------------------------------------------
@@ -158,18 +165,29 @@ def _shade_contact(ax) -> None:
     ax.axvspan(CONTACT_START, CONTACT_END, color="0.9", zorder=0, label="contact 4.5-5.0 s")
 
 
-def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None):
-    """One time plot of the paper's run: ``curves`` are (signal (n,), line style, label)."""
+def _paper_figure(run: PaperRun, curves, ylabel: str, title: str, xlim=None, zoom=None):
+    """One time plot of the paper's run: ``curves`` are (signal (n,), line style, label);
+    ``zoom`` (t0, t1) s adds an inset over that window with its own y range (where the start-up
+    transient sets the main scale)."""
     fig, ax = _new_axes()
     _shade_contact(ax)
-    for signal, style, label in curves:
-        ax.plot(run.result.time, signal, style, label=label)
+    for i, (signal, style, label) in enumerate(curves):
+        ax.plot(run.result.time, signal, style, label=label, color="k" if "--" in style else f"C{i}")
     if xlim is not None:
         ax.set_xlim(*xlim)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
     ax.set_title(title, wrap=True)  # long titles wrap instead of running off the figure
-    ax.legend(loc="best")
+    if zoom is not None:
+        # The deviation of the first curve from the second (its command) in mm, where the
+        # start-up transient sets the main scale.
+        time = run.result.time
+        deviation = [(time, (curves[0][0] - curves[1][0]) * 1e3, {"color": "C0", "linewidth": 1.0})]
+        inset = _inset(ax, zoom, deviation, "deviation (mm)", note="deviation from the command")
+        inset.axvspan(CONTACT_START, CONTACT_END, color="0.9", zorder=0)
+        ax.legend(loc="lower left", fontsize="small")
+    else:
+        ax.legend(loc="best")
     return fig
 
 
@@ -219,7 +237,7 @@ def _cog_figure(run: PaperRun, axis: int, title: str):
     name = "xz"[axis]
     return _paper_figure(run, [(run.result.arm_cog[:, axis], "-", f"{name} of the pendulum's COG"),
                                (run.result.arm_cog_command[:, axis], "--", "command")],
-                         f"COG {name} relative to the shoulder (m)", title)
+                         f"COG {name} relative to the shoulder (m)", title, zoom=(CONTACT_START - 0.5, CONTACT_END + 1.5))
 
 
 def fig15_cog_x(run: PaperRun):
@@ -296,10 +314,38 @@ def run_experiment(height: float = CARPET_HEIGHT, progress: bool = False) -> dic
 
 
 _LABELS = {"pd": "conventional PD", "compliant": "compliant wheel"}
+_EDGE_STYLE = {"color": "0.35", "linestyle": ":", "linewidth": 0.9}
+
+
+def carpet_edge_times(run: ExperimentRun) -> list[tuple[float, str]]:
+    """When the wheel first touches each step edge of the floor: (time s, ``"up"`` or
+    ``"down"``), in order; an edge the run never reached is left out. A wheel of radius R meets
+    a step up of height h with its axle sqrt(2Rh − h²) before the edge; it starts down a step
+    down when its axle passes over the edge.
+
+    Parameters
+    ----------
+    run : ExperimentRun
+        One controller's run over the carpets.
+    """
+    x = run.result.wheel_centre[:, 0]
+    t = run.result.time
+    radius = float(run.scenario.plant.robot.wheel_radius)
+    out = []
+    for feature in run.scenario.floor.features:
+        if feature.get("kind") != "step":
+            continue
+        start, height = float(feature["start"]), float(feature["height"])
+        reach = math.sqrt(max(0.0, 2 * radius * height - height * height)) if height > 0 else 0.0
+        reached = np.flatnonzero(x >= start - reach)
+        if reached.size:
+            out.append((float(t[reached[0]]), "up" if height > 0 else "down"))
+    return out
 
 
 def _shade_carpets(ax, floor, run: ExperimentRun) -> None:
-    """Shade the times the axle is over a carpet."""
+    """Shade the times the axle is over a carpet, and mark when the wheel's front first reaches
+    each edge (dotted lines)."""
     x = run.result.wheel_centre[:, 0]
     over = floor.height(x) > 1e-9
     edges = np.flatnonzero(np.diff(over.astype(int)))
@@ -308,23 +354,113 @@ def _shade_carpets(ax, floor, run: ExperimentRun) -> None:
     starts += [t[i + 1] for i in edges if not over[i]]
     ends = [t[i] for i in edges if over[i]] + ([t[-1]] if over[-1] else [])
     for a, b in zip(starts, ends):
-        ax.axvspan(a, b, color=f"C{CONTROLLERS.index(run.controller)}", alpha=0.08, zorder=0)
+        ax.axvspan(a, b, color="0.85", alpha=0.6, zorder=0, linewidth=0)
+    for time, _ in carpet_edge_times(run):
+        ax.axvline(time, **_EDGE_STYLE, zorder=1)
+
+
+def _carpet_extents(floor) -> list[tuple[float, float]]:
+    """(start, end) in x, m, of each raised stretch of a floor of steps (a carpet)."""
+    out, level, begin = [], 0.0, None
+    for feature in floor.features:
+        if feature.get("kind") != "step":
+            continue
+        new_level = level + float(feature["height"])
+        if level <= 1e-12 < new_level:
+            begin = float(feature["start"])
+        elif new_level <= 1e-12 < level and begin is not None:
+            out.append((begin, float(feature["start"])))
+        level = new_level
+    return out
+
+
+def _zoom_window(runs: dict[str, ExperimentRun]) -> tuple[float, float]:
+    """The time window of the first carpet edge (s): from 1 s before the first run meets it to
+    4 s after."""
+    firsts = [times[0][0] for times in (carpet_edge_times(r) for r in runs.values()) if times]
+    first = min(firsts) if firsts else min(float(r.result.time[-1]) for r in runs.values()) / 2
+    return first - 1.0, first + 4.0
+
+
+def _inset(ax, window, series, ylabel: str, edges=(), note: str = ""):
+    """A zoomed inset of ``series`` [(time, signal, style kwargs)] over ``window`` (s), its y
+    range from the data in the window, placed in the upper right, with the zoom marked and the
+    ``edges`` (times, s) dotted."""
+    lo, hi = window
+    inset = ax.inset_axes([0.60, 0.55, 0.38, 0.40])
+    for time in edges:
+        if lo <= time <= hi:
+            inset.axvline(time, **_EDGE_STYLE)
+    ymin, ymax = np.inf, -np.inf
+    for time, signal, style in series:
+        inside = (time >= lo) & (time <= hi)
+        if inside.any():
+            inset.plot(time[inside], signal[inside], **style)
+            finite = signal[inside][np.isfinite(signal[inside])]
+            if finite.size:
+                ymin, ymax = min(ymin, finite.min()), max(ymax, finite.max())
+    if np.isfinite(ymin):
+        pad = 0.1 * (ymax - ymin) or 1e-6
+        inset.set_ylim(ymin - pad, ymax + pad)
+    inset.set_xlim(lo, hi)
+    inset.set_xlabel("time (s)", fontsize="x-small", labelpad=1)
+    inset.set_ylabel(ylabel, fontsize="x-small", labelpad=1)
+    inset.tick_params(labelsize="xx-small")
+    if note:  # another quantity than the main axes': the window is named, not drawn
+        inset.set_title(f"{lo:.1f}-{hi:.1f} s, {note}", fontsize="x-small", pad=2)
+    else:
+        inset.set_title("zoom", fontsize="x-small", pad=2)
+        ax.indicate_inset_zoom(inset, edgecolor="0.3")
+    return inset
+
+
+def _unit(label: str) -> str:
+    """``"incline angle θ0 (rad)"`` -> ``"(rad)"``: an inset's short axis label."""
+    return "(" + label.rsplit("(", 1)[-1] if "(" in label else label
 
 
 def _experiment_figure(runs: dict[str, ExperimentRun], signal: Callable[[ExperimentRun], np.ndarray],
-                       ylabel: str, title: str, reference: Callable[[ExperimentRun], np.ndarray] | None = None):
-    fig, ax = _new_axes((6.4, 4.0))
-    for controller, run in runs.items():
+                       ylabel: str, title: str, reference: Callable[[ExperimentRun], np.ndarray] | None = None,
+                       reference_label: str = "command", zoom: bool = False, zoom_ylabel: str | None = None,
+                       carpets_in_x: bool = False):
+    """One panel per controller (the traces would hide each other on one axes), the same
+    scales, the carpets shaded (axle over a carpet) and the edges dotted (the wheel's front
+    reaching them); ``reference`` dashed black; ``zoom``: an inset at the first edge."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 2.3 + 2.2 * len(runs)), layout="constrained")
+    axes = fig.subplots(len(runs), 1, sharex=True, sharey=True, squeeze=False)[:, 0]
+    window = _zoom_window(runs) if zoom else None
+    for ax, (controller, run) in zip(axes, runs.items()):
         color = f"C{CONTROLLERS.index(controller)}"
-        ax.plot(run.result.time, signal(run), color=color,
-                label=f"{_LABELS[controller]}: {run.outcome.describe()}")
-        if reference is not None:
-            ax.plot(run.result.time, reference(run), "--", color=color, linewidth=0.8)
+        t = run.result.time
         _shade_carpets(ax, run.scenario.floor, run)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, wrap=True)  # long titles wrap instead of running off the figure
-    ax.legend(loc="best", fontsize="small")
+        ax.plot(t, signal(run), color=color, linewidth=1.2, label=_LABELS[controller])
+        series = [(t, signal(run), {"color": color, "linewidth": 1.0})]
+        if reference is not None:
+            ax.plot(t, reference(run), "--", color="k", linewidth=0.9, label=reference_label)
+            series.append((t, reference(run), {"color": "k", "linestyle": "--", "linewidth": 0.8}))
+        ax.plot([], [], color="0.85", linewidth=6, label="axle over a carpet")
+        ax.plot([], [], **_EDGE_STYLE, label="wheel reaches an edge")
+        if carpets_in_x:
+            ax.plot([], [], color="tan", alpha=0.5, linewidth=6, label="carpets' x extent")
+        ax.set_title(f"{_LABELS[controller]}: {run.outcome.describe()}", fontsize="medium")
+        ax.set_ylabel(ylabel)
+        ax.legend(loc="upper left", fontsize="x-small")
+        if window is not None:
+            edges = [time for time, _ in carpet_edge_times(run)]
+            if reference is not None:  # the deviation from the command is the event: in mm
+                deviation = [(t, (signal(run) - reference(run)) * 1e3, {"color": color, "linewidth": 1.0})]
+                _inset(ax, window, deviation, "deviation (mm)", edges, "deviation from the command")
+            else:
+                _inset(ax, window, series, zoom_ylabel or _unit(ylabel), edges)
+        if carpets_in_x:  # the carpets where the signal is a position along the floor
+            for start, end in _carpet_extents(run.scenario.floor):
+                ax.axhspan(start, end, color="tan", alpha=0.25, zorder=0, linewidth=0)
+    for ax in axes:  # every panel labelled, though they share the axis
+        ax.set_xlabel("time (s)")
+        ax.tick_params(labelbottom=True)
+    fig.suptitle(title, wrap=True)
     return fig
 
 
@@ -355,7 +491,8 @@ def fig19_reaction_torque(runs):
     """
     return _experiment_figure(runs, lambda r: r.result.reaction_torque_estimate, "reaction torque (N·m)",
                               "Fig. 19 (simulated): RTOB estimate (solid), −floor torque on the wheel (dashed)",
-                              reference=lambda r: -r.result.floor_axle_torque)
+                              reference=lambda r: -r.result.floor_axle_torque,
+                              reference_label="−floor torque on the wheel")
 
 
 def fig20_position(runs):
@@ -369,7 +506,8 @@ def fig20_position(runs):
     """
     return _experiment_figure(runs, lambda r: r.result.wheel_centre[:, 0], "wheel position x (m)",
                               "Fig. 20 (simulated): position, reference dashed",
-                              reference=lambda r: r.result.reference_position)
+                              reference=lambda r: r.result.reference_position, reference_label="reference x_ref",
+                              carpets_in_x=True)
 
 
 def fig21_cog_x(runs):
@@ -382,7 +520,7 @@ def fig21_cog_x(runs):
     """
     return _experiment_figure(runs, lambda r: r.result.arm_cog[:, 0], "COG x relative to the shoulder (m)",
                               "Fig. 21 (simulated): COG x, command dashed",
-                              reference=lambda r: r.result.arm_cog_command[:, 0])
+                              reference=lambda r: r.result.arm_cog_command[:, 0], zoom=True)
 
 
 def fig22_cog_z(runs):
@@ -395,7 +533,7 @@ def fig22_cog_z(runs):
     """
     return _experiment_figure(runs, lambda r: r.result.arm_cog[:, 1], "COG z relative to the shoulder (m)",
                               "Fig. 22 (simulated): COG z, command dashed",
-                              reference=lambda r: r.result.arm_cog_command[:, 1])
+                              reference=lambda r: r.result.arm_cog_command[:, 1], zoom=True)
 
 
 EXPERIMENT_FIGURES: dict[str, Callable[[dict], Any]] = {
@@ -517,9 +655,57 @@ def _save(fig, path: Path, fmt: str) -> Path:
     return path
 
 
+def run_reproduce_study(runs: int = STUDY_RUNS, heights: Sequence[float] = STUDY_HEIGHTS,
+                        compliances: Sequence[float] = STUDY_COMPLIANCES, seed: int = STUDY_SEED,
+                        sensors: str = "realistic", executor=None, progress: bool = False):
+    """The §6B study at the size ``twowheel reproduce`` runs it (docs/reproduce.md, "The claim
+    as a study"): the PD and the compliant wheel at each C (m/N) over each height (m), ``runs``
+    draws each, the default controller, with ``sensors`` (``"realistic"`` or ``"ideal"``).
+    Returns the :class:`twowheel.StudyResult`.
+
+    Parameters
+    ----------
+    runs : int
+        Runs per controller and height.
+    heights : sequence of float
+        Carpet heights, m.
+    compliances : sequence of float
+        C_env of the compliant rows, m/N (the PD is always a row).
+    seed : int
+        Seed of the draws.
+    sensors : {"realistic", "ideal"}
+        The sensors.
+    executor : concurrent.futures.Executor, optional
+        Where the runs go, as for :func:`twowheel.run_sweep`.
+    progress : bool
+        Show a progress bar.
+    """
+    from .crossing_study import default_controllers, study
+
+    return study(heights, runs, default_controllers(compliances), seed=seed, sensors=sensors, executor=executor,
+                 progress=progress)
+
+
+def fig_study(result):
+    """The study's pass rate (%) against carpet height (mm), one line per controller, the 95 %
+    Wilson intervals as bands.
+
+    Parameters
+    ----------
+    result : StudyResult
+        The result of :func:`run_reproduce_study` (or :func:`twowheel.study`).
+    """
+    runs = int(result.table.runs.iloc[0])
+    sensors = result.settings.get("sensors", "realistic")
+    varied = "shifted carpets, start times, noise seeds" if sensors == "realistic" else "shifted carpets, start times"
+    ax = result.plot()
+    ax.set_title(f"§6B as a study, {sensors} sensors: {runs} runs per point ({varied})", wrap=True)
+    return ax.figure
+
+
 def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", experiment: bool = True,
               sweep_heights: Sequence[float] | None = SWEEP_HEIGHTS, progress: bool = False,
-              log: Callable[[str], None] | None = None) -> dict[str, Any]:
+              log: Callable[[str], None] | None = None, study_runs: int = STUDY_RUNS) -> dict[str, Any]:
     """Run the paper's simulation (and, by default, the experiment and the step-height sweep),
     write every figure as ``<out>/figNN_<name>.<format>`` and ``<out>/summary.json``, and return
     the summary.
@@ -537,6 +723,9 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
         Progress bars for the runs.
     log : callable, optional
         Called with one line of text per step (the CLI prints them).
+    study_runs : int
+        Runs per controller and height of the §6B study (:func:`run_reproduce_study`, with the
+        realistic and with ideal sensors); 0 skips it (it runs only with ``experiment``).
     """
     if format not in FORMATS:
         raise ValueError(f"format must be one of {FORMATS}, got {format!r}")
@@ -565,6 +754,13 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
                 **{f"{c}_first_failing_height_m": first_failing_height(table, c) for c in CONTROLLERS},
             }
             files.append(_save(fig_step_height_sweep(table), out / f"step_height_sweep.{format}", format).name)
+        for key, sensors in STUDY_SENSORS.items() if study_runs else ():
+            say(f"the §6B study ({study_runs} runs x {len(STUDY_HEIGHTS)} heights x {len(STUDY_COMPLIANCES) + 1} "
+                f"controllers, {sensors} sensors) ...")
+            result = run_reproduce_study(study_runs, sensors=sensors, progress=progress)
+            summary[key] = result.to_dict()
+            name = "study_pass_rate" if sensors == "realistic" else f"study_pass_rate_{sensors}_sensors"
+            files.append(_save(fig_study(result), out / f"{name}.{format}", format).name)
     summary["files"] = files
     with atomic_path(out / "summary.json") as tmp:
         tmp.write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")

@@ -35,7 +35,8 @@ def reproduced(tmp_path_factory):
 
 def test_every_figure_is_written_with_its_number_in_the_name(reproduced):
     out, summary, _ = reproduced
-    expected = [f"{name}.png" for name in PAPER_FIGURES + EXPERIMENT_FIGURES] + ["step_height_sweep.png"]
+    expected = [f"{name}.png" for name in PAPER_FIGURES + EXPERIMENT_FIGURES] + [
+        "step_height_sweep.png", "study_pass_rate.png", "study_pass_rate_ideal_sensors.png"]
     assert summary["files"] == expected
     for name in expected:
         data = (out / name).read_bytes()
@@ -118,3 +119,25 @@ def test_every_figure_has_labelled_axes_with_units():
         for ax in fig.axes:
             assert re.search(r"\(.+\)", ax.get_xlabel()), ax.get_title()
             assert re.search(r"\(.+\)", ax.get_ylabel()), ax.get_title()
+
+
+@pytest.mark.parametrize(("key", "sensors"), [("study", "realistic"), ("study_ideal_sensors", "ideal")])
+def test_the_summary_holds_the_study_table_with_its_intervals(reproduced, key, sensors):
+    from twowheel import crossing_study as cs
+
+    study = reproduced[1][key]
+    assert study["sensors"] == sensors and study["runs"] == rp.STUDY_RUNS and study["pass_definition"] == cs.PASS_DEFINITION
+    rows = {(row["controller"], row["height_m"]): row for row in study["table"]}
+    labels = [c.label for c in cs.default_controllers(rp.STUDY_COMPLIANCES)]
+    assert set(rows) == {(c, h) for c in labels for h in rp.STUDY_HEIGHTS}
+    for row in rows.values():
+        assert row["runs"] == rp.STUDY_RUNS and row["pass_rate"] == row["passed"] / row["runs"]
+        assert (row["wilson_low"], row["wilson_high"]) == pytest.approx(cs.wilson_interval(row["passed"], row["runs"]))
+    # The mechanism docs/reproduce.md gives: at Table 7's C = 5e-5 m/N the compliance moves the
+    # position command by C·F, about 2 mm at the edge's force, too little to change an outcome,
+    # so that row and the PD's lie within each other's intervals at every height.
+    for height in rp.STUDY_HEIGHTS:
+        pd_row, table7 = rows[("pd", height)], rows[(labels[1], height)]
+        assert table7["wilson_low"] <= pd_row["pass_rate"] <= table7["wilson_high"], height
+    stdout = reproduced[2]
+    assert f"Study ({sensors} sensors), pd at 8 mm: " in stdout
