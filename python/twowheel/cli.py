@@ -240,7 +240,7 @@ def _tune(args: argparse.Namespace) -> int:
                   study_name=args.study_name, workers=args.workers, progress=True)
     if not result.best_gains:
         raise ValueError(f"no trial of {len(result.trials)} met the level-floor constraints "
-                         f"(best score {result.best_value:.3g}); nothing written")
+                         f"(best score {result.best_value:.4g}: see twowheel.tuning.constraint_violation); nothing written")
     lines = [f"Tuned by `twowheel tune {args.scenario}` for {args.height:g} mm carpets "
              f"({args.trials} trials, {args.runs} runs each, seed {args.seed})."]
     if result.comparison is not None:

@@ -31,7 +31,7 @@ SWEEP_HEIGHTS = tuple(np.round(np.arange(0.002, 0.0161, 0.002), 4))  # m
 # ideal ones: 2 x 4 controllers x 4 heights x 12 runs, sized to finish within a minute on 2 cores.
 STUDY_RUNS = 12
 STUDY_HEIGHTS = (0.008, 0.012, 0.014, 0.016)  # m
-STUDY_COMPLIANCES = (5e-5, 2.5e-4, 7.5e-4)  # m/N: Table 7's as printed, 5 and 15 times it
+STUDY_COMPLIANCES = (5e-5, 5e-4, 7.5e-4)  # m/N: Table 7's as printed, 10 times it (a misprinted exponent), 15 times
 STUDY_SEED = 0
 STUDY_SENSORS = {"study": "realistic", "study_ideal_sensors": "ideal"}  # summary key: sensors
 
@@ -703,6 +703,96 @@ def fig_study(result):
     return ax.figure
 
 
+MECHANISM_HEIGHT = 0.014  # m: where the study's rows part (docs/reproduce.md)
+
+
+def run_study_mechanism(height: float = MECHANISM_HEIGHT, compliances: Sequence[float] = (5e-5, 7.5e-4),
+                        seed: int = STUDY_SEED, sensors: str = "ideal") -> dict[str, ExperimentRun]:
+    """One run of each controller on the study's first draw at ``height`` (the same carpets,
+    start time and noise for all), kept whole to show why the rows differ: the compliance's
+    offset x_e of the position command (``compliance_position``) against the axle's x.
+
+    Parameters
+    ----------
+    height : float
+        Carpet height, m.
+    compliances : sequence of float
+        C_env of the compliant runs, m/N (the PD is always run).
+    seed : int
+        Seed of the study's draws.
+    sensors : {"ideal", "realistic"}
+        The sensors (ideal by default: the mechanism without the noise).
+    """
+    from .crossing_study import default_controllers, study_scenarios
+
+    controllers = default_controllers(compliances)
+    scenarios, keys = study_scenarios([height], 1, controllers, seed, sensors=sensors)
+    runs = {}
+    for controller, scenario in zip(controllers, scenarios):
+        result = simulate(scenario)
+        runs[controller.label] = ExperimentRun(controller.label, scenario, result, crossing_outcome(result, scenario.floor))
+    return runs
+
+
+def study_mechanism_summary(runs: dict[str, ExperimentRun]) -> dict[str, Any]:
+    """Per run of :func:`run_study_mechanism`: passed, the outcome's description, the largest
+    compliance offset |x_e| (m) and the largest RTOB force estimate |F_env| (N).
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_study_mechanism`.
+    """
+    out = {}
+    for label, run in runs.items():
+        offset = run.result.compliance_position
+        force = run.result.environment_force_estimate
+        out[label] = {"passed": bool(run.outcome.passed), "description": run.outcome.describe(),
+                      "max_compliance_offset_m": float(np.nanmax(np.abs(offset))) if np.isfinite(offset).any() else 0.0,
+                      "max_environment_force_estimate_N": float(np.nanmax(np.abs(force))),
+                      "carpet_height_m": float(run.scenario.floor.features[0]["height"]),
+                      "start_time_s": float(run.scenario.controller.motion.start_time),
+                      "first_carpet_start_m": float(run.scenario.floor.features[0]["start"])}
+    return out
+
+
+def fig_study_mechanism(runs: dict[str, ExperimentRun]):
+    """The mechanism behind the study's rows: one run per controller on the same draw, the
+    axle's x (m, the carpets' x extent shaded) and the compliance's offset of the position
+    command x_e (mm).
+
+    Parameters
+    ----------
+    runs : dict of str to ExperimentRun
+        The result of :func:`run_study_mechanism`.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 6.0), layout="constrained")
+    top, bottom = fig.subplots(2, 1, sharex=True)
+    first = next(iter(runs.values()))
+    for start, end in _carpet_extents(first.scenario.floor):
+        top.axhspan(start, end, color="tan", alpha=0.25, linewidth=0)
+    top.plot([], [], color="tan", alpha=0.5, linewidth=6, label="carpets' x extent")
+    styles = ("-", "--", "-.", ":")
+    for i, (label, run) in enumerate(runs.items()):
+        name = "conventional PD" if label == "pd" else label.replace("compliant C=", "compliant, C = ") + " m/N"
+        t = run.result.time
+        top.plot(t, run.result.wheel_centre[:, 0], styles[i % 4], color=f"C{i}", label=f"{name}: {run.outcome.describe()}")
+        offset = run.result.compliance_position
+        bottom.plot(t, np.nan_to_num(offset) * 1e3, styles[i % 4], color=f"C{i}", label=name)
+    top.set_ylabel("axle x (m)")
+    bottom.set_ylabel("compliance offset x_e (mm)")
+    for ax in (top, bottom):
+        ax.set_xlabel("time (s)")
+        ax.tick_params(labelbottom=True)
+        ax.legend(loc="best", fontsize="x-small")
+    height = float(first.scenario.floor.features[0]["height"]) * 1e3
+    fig.suptitle(f"Why the rows differ: one draw over {height:g} mm carpets, the compliance backing "
+                 "the position command off by x_e = C·F", wrap=True)
+    return fig
+
+
 def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", experiment: bool = True,
               sweep_heights: Sequence[float] | None = SWEEP_HEIGHTS, progress: bool = False,
               log: Callable[[str], None] | None = None, study_runs: int = STUDY_RUNS) -> dict[str, Any]:
@@ -761,6 +851,11 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
             summary[key] = result.to_dict()
             name = "study_pass_rate" if sensors == "realistic" else f"study_pass_rate_{sensors}_sensors"
             files.append(_save(fig_study(result), out / f"{name}.{format}", format).name)
+        if study_runs:
+            say(f"the study's mechanism: one draw over {MECHANISM_HEIGHT * 1e3:g} mm carpets per controller ...")
+            mechanism = run_study_mechanism()
+            summary["study_mechanism"] = study_mechanism_summary(mechanism)
+            files.append(_save(fig_study_mechanism(mechanism), out / f"study_mechanism.{format}", format).name)
     summary["files"] = files
     with atomic_path(out / "summary.json") as tmp:
         tmp.write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")

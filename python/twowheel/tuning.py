@@ -204,7 +204,7 @@ class TuningResult:
     scenario : Scenario or None
         The base scenario with the best gains (None if no trial was feasible).
     comparison : StudyResult or None
-        The study at the tuned height on held-out draws, two rows: ``"paper gains"`` and
+        The study at the tuned height on held-out draws, two rows: ``"base gains"`` (the scenario's own, the paper's for a paper scenario) and
         ``"tuned gains"`` (None if no trial was feasible or ``compare_runs=0``).
     """
 
@@ -368,7 +368,7 @@ def tune(scenario: Scenario, *, height: float = 0.012, runs: int = 8, trials: in
                           seed=seed + 1, base=scenario, executor=executor, progress=False, **extra)
             mine = study([height], compare_runs, [WheelController.from_params(tuned.controller.compliance)],
                          seed=seed + 1, base=tuned, executor=executor, progress=False, **extra)
-            paper.runs["controller"] = "paper gains"
+            paper.runs["controller"] = "base gains"
             mine.runs["controller"] = "tuned gains"
             from .crossing_study import summarize_study
 

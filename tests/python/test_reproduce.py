@@ -36,7 +36,7 @@ def reproduced(tmp_path_factory):
 def test_every_figure_is_written_with_its_number_in_the_name(reproduced):
     out, summary, _ = reproduced
     expected = [f"{name}.png" for name in PAPER_FIGURES + EXPERIMENT_FIGURES] + [
-        "step_height_sweep.png", "study_pass_rate.png", "study_pass_rate_ideal_sensors.png"]
+        "step_height_sweep.png", "study_pass_rate.png", "study_pass_rate_ideal_sensors.png", "study_mechanism.png"]
     assert summary["files"] == expected
     for name in expected:
         data = (out / name).read_bytes()

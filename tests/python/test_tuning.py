@@ -44,7 +44,7 @@ def test_a_small_budget_run_reports_trials_best_gains_and_the_held_out_study(tun
     assert best["violation"] == 0.0 and best["pass_rate"] == result.best_value
     # The gains' worth is the study's on draws the tuner did not see, both rows with intervals.
     table = result.comparison.table
-    assert list(table.controller) == ["paper gains", "tuned gains"] and (table.runs == 2).all()
+    assert list(table.controller) == ["base gains", "tuned gains"] and (table.runs == 2).all()
     assert result.comparison.settings["seed"] == 2
     for row in table.itertuples():
         assert (row.wilson_low, row.wilson_high) == tw.wilson_interval(int(row.passed), 2)
