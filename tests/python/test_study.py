@@ -205,6 +205,16 @@ def test_the_study_command_writes_its_files_and_refuses_bad_input(tmp_path):
                          capture_output=True, text=True, env=env)
     assert bad.returncode == 2 and "--heights must be comma-separated numbers, got '4,x'" in bad.stderr
     assert not list(tmp_path.iterdir())
+    ran = subprocess.run([sys.executable, "-m", "twowheel.cli", "study", "--heights", "4", "--runs", "1",
+                          "--compliances", "7.5e-4", "--design", "robot", "--sensors", "ideal", "--out", str(tmp_path)],
+                         capture_output=True, text=True, env=env)
+    assert ran.returncode == 0, ran.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study.json", "study.png", "study_runs.csv"]
+    record = json.loads((tmp_path / "study.json").read_text())
+    assert [row["controller"] for row in record["table"]] == ["pd", "compliant C=0.00075"]
+    assert record["sensors"] == "ideal" and record["design"] == "robot"
+    assert len(pd.read_csv(tmp_path / "study_runs.csv")) == 2
+    assert "pd                       h =   4.0 mm:" in ran.stdout
 
 
 def test_the_study_is_exported_from_experiment_and_the_package():

@@ -4,6 +4,8 @@ the storage, the constraints, the tuned scenario file, and bad input."""
 from __future__ import annotations
 
 import math
+import os
+import subprocess
 import sys
 
 import numpy as np
@@ -119,3 +121,44 @@ def test_without_optuna_the_error_names_the_extra(monkeypatch):
     monkeypatch.setitem(sys.modules, "optuna", None)
     with pytest.raises(ImportError, match=r"twowheel\[tune\]"):
         tw.tune(base(), trials=1, runs=1, progress=False)
+
+
+ROBOT_DESIGN_TOML = """name = "carpet steps, robot design"
+[controller]
+pseudo_differentiation = true
+wheel_reaction_lean = true
+[controller.balance]
+kpd = 82.45527163898419
+kvd = 13.745857021488261
+[controller.motion_gains]
+position_gain = 1.0
+velocity_gain = 2.0
+hold_velocity_gain = 0.03
+tracking_error_bound = 0.3
+[controller.compliance]
+preset = "paper_experiment"
+[environment]
+type = "free"
+"""
+
+
+def test_the_tune_command_writes_a_loadable_scenario_and_refuses_bad_input(tmp_path):
+    import_or_skip("optuna")
+    source = tmp_path / "robot.toml"
+    source.write_text(ROBOT_DESIGN_TOML, encoding="utf-8")
+    command = [sys.executable, "-m", "twowheel.cli", "tune", str(source)]
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    bad = subprocess.run([*command, "--params", "wheel.kq", "--out", str(tmp_path / "x.toml")],
+                         capture_output=True, text=True, env=env)
+    assert bad.returncode == 2 and "unknown gain name 'wheel.kq' in params" in bad.stderr
+    assert not (tmp_path / "x.toml").exists()
+    out = tmp_path / "tuned.toml"
+    ran = subprocess.run([*command, "--trials", "1", "--runs", "1", "--params", "wheel.kp", "--out", str(out)],
+                         capture_output=True, text=True, env=env)
+    assert ran.returncode == 0, ran.stderr
+    loaded = tw.load_scenario(out)
+    # One trial is the base's own gains: the file holds them, with the held-out study's rows.
+    assert loaded.controller.wheel.kp == tw.load_scenario(source).controller.wheel.kp
+    assert loaded.controller.pseudo_differentiation and loaded.name == "carpet steps, robot design"
+    text = out.read_text(encoding="utf-8")
+    assert "# Held-out study (1 runs): base gains passed" in text and "tuned gains passed" in text
