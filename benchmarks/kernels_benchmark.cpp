@@ -12,10 +12,10 @@
 #include <benchmark/benchmark.h>
 
 #include "twowheel/control/paper_controller.hpp"
-#include "twowheel/simulation/environment.hpp"
 #include "twowheel/model/free_plane_dynamics.hpp"
 #include "twowheel/model/integrators.hpp"
 #include "twowheel/model/robot_model.hpp"
+#include "twowheel/simulation/environment.hpp"
 #include "twowheel/simulation/simulator.hpp"
 #include "twowheel/terrain/compliant_contact.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
@@ -159,16 +159,14 @@ void BM_PaperScenario10s(benchmark::State& state) {
   options.duration = 10.0;
   for (auto _ : state) {
     twowheel::PaperController controller(config);
-    twowheel::SpringDamperContact contact =
-        twowheel::SpringDamperContact::paper_injection();
+    twowheel::SpringDamperContact contact = twowheel::SpringDamperContact::paper_injection();
     twowheel::SimulationLog log = twowheel::simulate(plant, controller, contact, options);
     benchmark::DoNotOptimize(log.q.data());
     if (log.fell) state.SkipWithError("the robot fell in the paper scenario");
   }
   // Simulated seconds per wall second: kIsRate divides by the measured time.
-  state.counters["real_time_factor"] =
-      benchmark::Counter(options.duration * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(
+      options.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PaperScenario10s)->Unit(benchmark::kMillisecond);
 
@@ -189,7 +187,10 @@ void BM_FloorProfileBuild(benchmark::State& state) {
   }
   state.SetComplexityN(n);
 }
-BENCHMARK(BM_FloorProfileBuild)->RangeMultiplier(10)->Range(1000, 100000)->Complexity()
+BENCHMARK(BM_FloorProfileBuild)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Complexity()
     ->Unit(benchmark::kMillisecond);
 
 /// One height query on a profile of 1e5 features (a bisection over its pieces).
@@ -202,7 +203,6 @@ void BM_FloorHeight(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FloorHeight);
-
 
 // ---- The compliant contact mode (issue 14): its kernels and its whole 10 s paper scenario. ----
 
@@ -298,9 +298,8 @@ void BM_CompliantPaperScenario10s(benchmark::State& state) {
     benchmark::DoNotOptimize(log.q.data());
     plant_step = log.plant_step;
   }
-  state.counters["real_time_factor"] =
-      benchmark::Counter(options.duration * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(
+      options.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rk4_steps_per_s"] = 1.0 / plant_step;
 }
 BENCHMARK(BM_CompliantPaperScenario10s)->Unit(benchmark::kMillisecond);

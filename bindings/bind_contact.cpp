@@ -62,7 +62,8 @@ the value).
       .doc("tyre_stiffness", "N/m², the tyre's radial stiffness per metre of contact length (> 0).")
       .doc("tyre_damping", "s/m, the tyre's Hunt–Crossley damping α (>= 0; 0 is elastic).")
       .doc("floor_stiffness",
-           "N/m² per metre of contact length, the floor's (where no [[floor]] feature sets its own).")
+           "N/m² per metre of contact length, the floor's (where no [[floor]] feature sets its "
+           "own).")
       .doc("floor_damping", "s/m, the floor's Hunt–Crossley damping α (>= 0).")
       .doc("slip_velocity",
            "m/s, the friction's regularization: F_t = -μ F_n v / sqrt(v² + slip_velocity²).")
@@ -75,13 +76,17 @@ the value).
       .def_readonly("axle_torque", &ContactForces::axle_torque, "N·m, positive as φ.")
       .def_readonly("normal_force", &ContactForces::normal_force, "N, summed over the points.")
       .def_readonly("tangential_force", &ContactForces::tangential_force, "N, summed.")
-      .def_readonly("contacts", &ContactForces::contacts, "Stretches of floor in contact (0: in the air).")
+      .def_readonly("contacts", &ContactForces::contacts,
+                    "Stretches of floor in contact (0: in the air).")
       .def_readonly("point", &ContactForces::point, "(2,) m, the deepest point.")
-      .def_readonly("normal", &ContactForces::normal, "(2,) unit, radial at the deepest point, towards the axle.")
-      .def_readonly("penetration", &ContactForces::penetration, "m, the deepest local deflection (floor above the undeformed rim).")
+      .def_readonly("normal", &ContactForces::normal,
+                    "(2,) unit, radial at the deepest point, towards the axle.")
+      .def_readonly("penetration", &ContactForces::penetration,
+                    "m, the deepest local deflection (floor above the undeformed rim).")
       .def_readonly("penetration_rate", &ContactForces::penetration_rate, "m/s.")
       .def_readonly("slip_velocity", &ContactForces::slip_velocity, "m/s.")
-      .def_readonly("elastic_energy", &ContactForces::elastic_energy, "J, ∫ ½ k δ² dξ over the contact length.");
+      .def_readonly("elastic_energy", &ContactForces::elastic_energy,
+                    "J, ∫ ½ k δ² dξ over the contact length.");
 
   py::class_<CompliantContact>(m, "CompliantContact", R"doc(
 A wheel of radius R against a floor profile: a tyre that envelops the floor, springs over
@@ -118,9 +123,10 @@ velocity : array_like, shape (2,)
 wheel_rate : float
     φ̇, rad/s (positive rolling towards +X).
 )doc")
-      .def_property_readonly("max_stiffness", &CompliantContact::max_stiffness,
-                             "N/m, a bound on the normal stiffness: the stiffest tyre-and-surface pair "
-                             "per metre over the disc's width 2R.")
+      .def_property_readonly(
+          "max_stiffness", &CompliantContact::max_stiffness,
+          "N/m, a bound on the normal stiffness: the stiffest tyre-and-surface pair "
+          "per metre over the disc's width 2R.")
       .def("stiffness", &CompliantContact::stiffness, py::arg("piece"), R"doc(
 The tyre in series with a piece of the floor, N/m² (per metre of contact length).
 
@@ -137,7 +143,8 @@ Parameters
 piece : int
     Index into the floor's pieces (-1: the level floor of a flat profile).
 )doc")
-      .def("resting_height", &CompliantContact::resting_height, py::arg("x"), py::arg("load"), R"doc(
+      .def("resting_height", &CompliantContact::resting_height, py::arg("x"), py::arg("load"),
+           R"doc(
 The axle's height at which a wheel at rest at ``x`` carries ``load`` vertically, m.
 
 Parameters

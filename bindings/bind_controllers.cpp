@@ -35,7 +35,7 @@ std::string repr_of(const T& bound) {
 }
 
 // The parameters shared by the BalanceGains design functions, appended to their docstrings.
-#define TWOWHEEL_GEOMETRY_DOC \
+#define TWOWHEEL_GEOMETRY_DOC                                                              \
   "wheel_radius : float, optional\n    R, m.\nbody_length : float, optional\n    l0, m.\n" \
   "gravity : float, optional\n    g, m/s².\n"
 
@@ -53,9 +53,7 @@ kpd : float
 kvd : float
     (rad/s²)/(rad/s).
 )doc");
-  balance.doc("kpd", "Kpd, (rad/s²)/rad.")
-      .doc("kvd", "Kvd, (rad/s²)/(rad/s).")
-      .finish();
+  balance.doc("kpd", "Kpd, (rad/s²)/rad.").doc("kvd", "Kvd, (rad/s²)/(rad/s).").finish();
   balance.cls()
       .def_static("from_response", &BalanceGains::from_response, py::arg("natural_frequency"),
                   py::arg("damping_ratio"), py::arg("wheel_radius") = 0.2,
@@ -97,8 +95,8 @@ Parameters
           "for_robot",
           [](const RobotModel& model, const ArrayLike& posture, double natural_frequency,
              double damping_ratio) {
-            return BalanceGains::for_robot(model, to_vector5(posture, "posture"),
-                                           natural_frequency, damping_ratio);
+            return BalanceGains::for_robot(model, to_vector5(posture, "posture"), natural_frequency,
+                                           damping_ratio);
           },
           py::arg("model"), py::arg("posture"), py::arg("natural_frequency"),
           py::arg("damping_ratio"), R"doc(
@@ -117,8 +115,8 @@ damping_ratio : float
     ζ.
 )doc")
       .def("natural_frequency_squared", &BalanceGains::natural_frequency_squared,
-           py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125,
-           py::arg("gravity") = 9.81, R"doc(
+           py::arg("wheel_radius") = 0.2, py::arg("body_length") = 0.125, py::arg("gravity") = 9.81,
+           R"doc(
 ωn² of the corrected closed loop, rad²/s² (negative: unstable).
 
 Parameters
@@ -132,7 +130,6 @@ Parameters
 ----------
 )doc" TWOWHEEL_GEOMETRY_DOC);
 
-
   py::class_<BalanceController>(m, "BalanceController", R"doc(
 The balance law (15) and the command integration (18)-(19), one sample per update.
 
@@ -143,9 +140,8 @@ sample_time : float
     Ts, s.
 )doc")
       .def(py::init<const BalanceGains&, double>(), py::arg("gains"), py::arg("sample_time"))
-      .def("update", &BalanceController::update,
-           py::arg("body_angle"), py::arg("body_rate"), py::arg("angle_command"),
-           py::arg("rate_command"), py::arg("interaction") = 0.0, R"doc(
+      .def("update", &BalanceController::update, py::arg("body_angle"), py::arg("body_rate"),
+           py::arg("angle_command"), py::arg("rate_command"), py::arg("interaction") = 0.0, R"doc(
 One sample of (15).
 
 Parameters
@@ -166,8 +162,7 @@ Returns
 float
     θ̈w_cmd (absolute wheel angle), rad/s².
 )doc")
-      .def("reset", &BalanceController::reset,
-           py::arg("wheel_angle"), py::arg("wheel_rate"), R"doc(
+      .def("reset", &BalanceController::reset, py::arg("wheel_angle"), py::arg("wheel_rate"), R"doc(
 Start the integrated command at the wheel's measured angle and rate.
 
 Parameters
@@ -213,8 +208,8 @@ experiment's conventional PD. Build it from (27) with :meth:`from_response`.
       .doc("force_gain", "A_env.")
       .finish();
   compliance.cls()
-      .def_static("from_response", &ComplianceParams::from_response,
-                  py::arg("natural_frequency"), py::arg("damping_ratio"), py::arg("compliance"),
+      .def_static("from_response", &ComplianceParams::from_response, py::arg("natural_frequency"),
+                  py::arg("damping_ratio"), py::arg("compliance"),
                   R"doc(
 From (27): ω_env² = K/M, 2 ζ_env ω_env = D/M, C_env = A/K, with M = 1.
 
@@ -248,10 +243,9 @@ sample_time : float
 )doc")
       .def(py::init<const WheelGains&, const ComplianceParams&, double>(), py::arg("gains"),
            py::arg("compliance"), py::arg("sample_time"))
-      .def("update", &CompliantWheelController::update,
-           py::arg("position_command"), py::arg("velocity_command"),
-           py::arg("acceleration_command"), py::arg("position"), py::arg("velocity"),
-           py::arg("environment_force"), R"doc(
+      .def("update", &CompliantWheelController::update, py::arg("position_command"),
+           py::arg("velocity_command"), py::arg("acceleration_command"), py::arg("position"),
+           py::arg("velocity"), py::arg("environment_force"), R"doc(
 One sample of (25).
 
 Parameters
@@ -275,10 +269,10 @@ float
     ẍ_ref, m/s².
 )doc")
       .def("reset", &CompliantWheelController::reset, "Zero the compliance filter.")
-      .def_property_readonly("compliance_position",
-                             &CompliantWheelController::compliance_position, "x_e, m.")
-      .def_property_readonly("compliance_velocity",
-                             &CompliantWheelController::compliance_velocity, "ẋ_e, m/s.")
+      .def_property_readonly("compliance_position", &CompliantWheelController::compliance_position,
+                             "x_e, m.")
+      .def_property_readonly("compliance_velocity", &CompliantWheelController::compliance_velocity,
+                             "ẋ_e, m/s.")
       .def_property_readonly("compliance_acceleration",
                              &CompliantWheelController::compliance_acceleration, "ẍ_e, m/s².")
       .def_property_readonly("sample_time", &CompliantWheelController::sample_time, "Ts, s.")
@@ -322,8 +316,7 @@ posture_command : array_like, shape (3,)
              return ArmCogController(gains, to_vector(weights, "weights", 3), sample_time,
                                      to_vector(posture, "posture_command", 3));
            }),
-           py::arg("gains"), py::arg("weights"), py::arg("sample_time"),
-           py::arg("posture_command"))
+           py::arg("gains"), py::arg("weights"), py::arg("sample_time"), py::arg("posture_command"))
       .def(
           "update",
           [](ArmCogController& self, const RobotModel& model, const ArrayLike& q,
@@ -387,8 +380,9 @@ dq : array_like, shape (5,)
         py::array_t<double, py::array::c_style | py::array::forcecast> j =
             py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(jacobian.object);
         if (!j) {
-          throw py::type_error("jacobian must be an array-like of numbers of shape (2, 3), got " +
-                               std::string(py::str(py::type::handle_of(jacobian.object).attr("__name__"))));
+          throw py::type_error(
+              "jacobian must be an array-like of numbers of shape (2, 3), got " +
+              std::string(py::str(py::type::handle_of(jacobian.object).attr("__name__"))));
         }
         if (j.ndim() != 2 || j.shape(0) != 2 || j.shape(1) != 3) {
           std::string shape = "(";
@@ -521,8 +515,7 @@ tuple of float
       .def_property_readonly("profile_time", &MotionReference::profile_time, "τ, s.")
       .def_property_readonly("waiting", &MotionReference::waiting,
                              "Whether the last update slowed the clock.")
-      .def_property_readonly("clock_rate", &MotionReference::clock_rate,
-                             "σ of the last update.");
+      .def_property_readonly("clock_rate", &MotionReference::clock_rate, "σ of the last update.");
 }
 
 void bind_virtual_pendulum(py::module_& m) {
@@ -562,8 +555,8 @@ dict
          double arm_mass) {
         const Eigen::Vector3d a = to_vector(qd, "qd", 3), b = to_vector(dqd, "dqd", 3);
         const ReducedPendulumModel r = reduced_pendulum_model(params, a, b, length, arm_mass);
-        return py::make_tuple(Eigen::Matrix3d(r.mass_matrix), Eigen::Vector3d(r.coriolis_centrifugal),
-                              Eigen::Vector3d(r.gravity));
+        return py::make_tuple(Eigen::Matrix3d(r.mass_matrix),
+                              Eigen::Vector3d(r.coriolis_centrifugal), Eigen::Vector3d(r.gravity));
       },
       py::arg("params"), py::arg("qd"), py::arg("dqd"), py::arg("length"), py::arg("arm_mass"),
       R"doc(

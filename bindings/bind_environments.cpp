@@ -197,9 +197,9 @@ wheel_angle_rate : float
                float_text(c.axle_velocity.x()) + ", " + float_text(c.axle_velocity.y()) +
                "), floor_point=(" + float_text(c.floor_point.x()) + ", " +
                float_text(c.floor_point.y()) + "), wheel_radius=" + float_text(c.wheel_radius) +
-               ", wedged=" + (c.wedged ? "True" : "False") + ", reference_position=" +
-               float_text(c.reference_position) + ", reference_velocity=" +
-               float_text(c.reference_velocity) + ")";
+               ", wedged=" + (c.wedged ? "True" : "False") +
+               ", reference_position=" + float_text(c.reference_position) +
+               ", reference_velocity=" + float_text(c.reference_velocity) + ")";
       });
 }
 
@@ -258,8 +258,9 @@ end_time : float, optional
       .def_property_readonly("end_time", &ConstantWheelForce::end_time, "s.")
       .def("__repr__",
            [](const ConstantWheelForce& e) {
-             return "ConstantWheelForce(force=" + float_text(e.force()) + ", start_time=" +
-                    float_text(e.start_time()) + ", end_time=" + float_text(e.end_time()) + ")";
+             return "ConstantWheelForce(force=" + float_text(e.force()) +
+                    ", start_time=" + float_text(e.start_time()) +
+                    ", end_time=" + float_text(e.end_time()) + ")";
            })
       .def(py::pickle(
           [](const ConstantWheelForce& e) {
@@ -379,7 +380,8 @@ radius : float, optional
                                        t[4 + shift].cast<double>());
           }));
 
-  py::classh<ReferenceSpringDamperContact, SpringDamperObstacle>(m, "ReferenceSpringDamperContact", R"doc(
+  py::classh<ReferenceSpringDamperContact, SpringDamperObstacle>(m, "ReferenceSpringDamperContact",
+                                                                 R"doc(
 The paper's obstacle as (52)-(53) print it: ``Δx = x_env − x^ref`` is measured from the
 controller's position reference x^ref (``contact.reference_position``: the controller's signal
 ``wheel_reference_position``, m, and ``wheel_reference_velocity``, m/s), not from the wheel. With
@@ -436,7 +438,9 @@ float
     N, +X (≤ 0: it pushes, never pulls).
 )doc")
       .def("__repr__",
-           [](const ReferenceSpringDamperContact& e) { return obstacle_repr("ReferenceSpringDamperContact", e); })
+           [](const ReferenceSpringDamperContact& e) {
+             return obstacle_repr("ReferenceSpringDamperContact", e);
+           })
       .def(py::pickle(
           [](const ReferenceSpringDamperContact& e) { return obstacle_state(e); },
           [](const py::tuple& t) {

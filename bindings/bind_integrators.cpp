@@ -4,8 +4,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 
-#include <string>
 #include <deque>
+#include <string>
 
 #include "bindings.hpp"
 #include "conversions.hpp"
@@ -71,8 +71,8 @@ numpy.ndarray, shape (n,)
 }  // namespace
 
 void bind_integrators(py::module_& m) {
-  m.def("integrate", &integrate_py, py::arg("f"), py::arg("x0"), py::arg("dt"),
-        py::arg("n_steps"), py::kw_only(), py::arg("t0") = 0.0, py::arg("method") = "rk4",
+  m.def("integrate", &integrate_py, py::arg("f"), py::arg("x0"), py::arg("dt"), py::arg("n_steps"),
+        py::kw_only(), py::arg("t0") = 0.0, py::arg("method") = "rk4",
         R"doc(
 Integrate ``dx/dt = f(t, x)`` with a fixed step.
 

@@ -66,7 +66,7 @@ a zero tangent holds the axle still (the wheel spins in place, as on a test stan
             return CentrePathPoint::flat(radius, wheel_angle);
           },
           py::arg("radius"), py::arg("wheel_angle"),
-                  R"doc(
+          R"doc(
 The level floor's point: c = (R φ, R), dc/dφ = (R, 0), d²c/dφ² = 0.
 
 Parameters
@@ -124,7 +124,9 @@ params : RobotParams, optional
 
   cls.def(
       "mass_matrix",
-      [](const RobotModel& model, const ArrayLike& q) { return model.mass_matrix(to_vector5(q, "q")); },
+      [](const RobotModel& model, const ArrayLike& q) {
+        return model.mass_matrix(to_vector5(q, "q"));
+      },
       py::arg("q"), R"doc(
 Inertia matrix M(q).
 
@@ -286,7 +288,8 @@ float
     N·m.
 )doc");
 
-  cls.def("wheel_jacobian", static_cast<Vector5 (RobotModel::*)() const>(&RobotModel::wheel_jacobian), R"doc(
+  cls.def("wheel_jacobian",
+          static_cast<Vector5 (RobotModel::*)() const>(&RobotModel::wheel_jacobian), R"doc(
 Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
 
 Returns
@@ -352,7 +355,9 @@ numpy.ndarray, shape (2,)
 
   cls.def(
       "cog_jacobian",
-      [](const RobotModel& model, const ArrayLike& q) { return model.cog_jacobian(to_vector5(q, "q")); },
+      [](const RobotModel& model, const ArrayLike& q) {
+        return model.cog_jacobian(to_vector5(q, "q"));
+      },
       py::arg("q"), R"doc(
 Jacobian of :meth:`cog` (include_wheel=False) with respect to q.
 
@@ -427,13 +432,13 @@ numpy.ndarray, shape (5, 2)
   cls.def("__repr__", [](const RobotModel& model) {
     return "RobotModel(params=" + py::repr(py::cast(model.params())).cast<std::string>() + ")";
   });
-  cls.def(py::pickle([](const RobotModel& model) { return py::make_tuple(model.params()); },
-                     [](const py::tuple& state) {
-                       return RobotModel(state[0].cast<RobotParams>());
-                     }));
+  cls.def(
+      py::pickle([](const RobotModel& model) { return py::make_tuple(model.params()); },
+                 [](const py::tuple& state) { return RobotModel(state[0].cast<RobotParams>()); }));
 
   // On a floor profile: the level floor's methods with the axle on a CentrePathPoint.
-  def_on_path(cls, "mass_matrix", &RobotModel::mass_matrix, "M(q) with the axle on `path`, (5, 5).");
+  def_on_path(cls, "mass_matrix", &RobotModel::mass_matrix,
+              "M(q) with the axle on `path`, (5, 5).");
   def_on_path(cls, "coriolis_centrifugal", &RobotModel::coriolis_centrifugal,
               "H(q, dq) on `path`, (5,) N·m.");
   def_on_path(cls, "gravity", &RobotModel::gravity, "G(q) on `path`, (5,) N·m; G[0] = g m c'_z.");
@@ -442,29 +447,28 @@ numpy.ndarray, shape (5, 2)
   def_on_path(cls, "kinetic_energy", &RobotModel::kinetic_energy, "J.");
   def_on_path(cls, "mass_positions", &RobotModel::mass_positions,
               "(5, 2) m, the axle at path.position.");
-  cls
-      .def(
-          "forward_dynamics",
-          [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& tau,
-             double wheel_force, const CentrePathPoint& path) {
-            const Vector5 configuration = to_vector5(q, "q"), rates = to_vector5(dq, "dq"),
-                          torques = to_vector5(tau, "tau");
-            // The forces are checked before q, as the level floor's shorthand does.
-            require_finite(torques, "tau");
-            require_finite(wheel_force, "wheel_force");
-            return self.forward_dynamics(self.kinematics(configuration, path), rates, torques,
-                                         wheel_force);
-          },
-          py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("wheel_force"), py::arg("path"),
-          "ddq on `path`, (5,) rad/s².")
+  cls.def(
+         "forward_dynamics",
+         [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& tau,
+            double wheel_force, const CentrePathPoint& path) {
+           const Vector5 configuration = to_vector5(q, "q"), rates = to_vector5(dq, "dq"),
+                         torques = to_vector5(tau, "tau");
+           // The forces are checked before q, as the level floor's shorthand does.
+           require_finite(torques, "tau");
+           require_finite(wheel_force, "wheel_force");
+           return self.forward_dynamics(self.kinematics(configuration, path), rates, torques,
+                                        wheel_force);
+         },
+         py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("wheel_force"), py::arg("path"),
+         "ddq on `path`, (5,) rad/s².")
       .def(
           "floor_reaction",
           [](const RobotModel& self, const ArrayLike& q, const ArrayLike& dq, const ArrayLike& ddq,
              double wheel_force, const CentrePathPoint& path) {
             const Vector5 configuration = to_vector5(q, "q"), rates = to_vector5(dq, "dq"),
                           accelerations = to_vector5(ddq, "ddq");
-            return self.floor_reaction(self.kinematics(configuration, path), rates,
-                                       accelerations, wheel_force);
+            return self.floor_reaction(self.kinematics(configuration, path), rates, accelerations,
+                                       wheel_force);
           },
           py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("wheel_force"), py::arg("path"),
           R"doc(
@@ -487,7 +491,8 @@ path : CentrePathPoint
           "impact_momentum_map",
           [](const RobotModel& self, const ArrayLike& q, const ArrayLike& before,
              const ArrayLike& after) {
-            return self.impact_momentum_map(to_vector5(q, "q"), to_vector(before, "tangent_before", 2),
+            return self.impact_momentum_map(to_vector5(q, "q"),
+                                            to_vector(before, "tangent_before", 2),
                                             to_vector(after, "tangent_after", 2));
           },
           py::arg("q"), py::arg("tangent_before"), py::arg("tangent_after"), R"doc(

@@ -15,9 +15,9 @@
 #include "conversions.hpp"
 #include "struct_binder.hpp"
 #include "twowheel/control/acceleration_controller.hpp"
+#include "twowheel/core/errors.hpp"
 #include "twowheel/model/actuator.hpp"
 #include "twowheel/observers/disturbance_observer.hpp"
-#include "twowheel/core/errors.hpp"
 #include "twowheel/observers/pseudo_differentiator.hpp"
 #include "twowheel/observers/reaction_torque_observer.hpp"
 #include "twowheel/observers/workspace_observer.hpp"
@@ -88,7 +88,8 @@ velocity_band : float, optional
   cls.def(
       "torque",
       [](const JointFriction& self,
-         const py::array_t<double, py::array::c_style | py::array::forcecast>& velocity) -> py::object {
+         const py::array_t<double, py::array::c_style | py::array::forcecast>& velocity)
+          -> py::object {
         const double* v = velocity.data();
         for (py::ssize_t i = 0; i < velocity.size(); ++i) {
           if (!std::isfinite(v[i])) {
@@ -129,7 +130,8 @@ friction : JointFriction, optional
     The joint's true friction (none by default).
 
 Every field is validated when set (``ValueError`` names the field and the value).
-)doc", defaults);
+)doc",
+                                      defaults);
   binder.doc("torque_constant", "Kt, N·m/A.")
       .doc("current_limit", "A.")
       .doc("friction", "The true JointFriction (immutable; assign a new one).")
@@ -190,8 +192,8 @@ nominal_torque_constant : float
 sample_time : float
     Ts, s.
 )doc");
-  cls.def(py::init<double, double, double, double>(), py::arg("gain"),
-          py::arg("nominal_inertia"), py::arg("nominal_torque_constant"), py::arg("sample_time"));
+  cls.def(py::init<double, double, double, double>(), py::arg("gain"), py::arg("nominal_inertia"),
+          py::arg("nominal_torque_constant"), py::arg("sample_time"));
   cls.def("update", &DisturbanceObserver::update, py::arg("current"), py::arg("velocity"), R"doc(
 Advance one sample.
 
@@ -276,8 +278,9 @@ float
     τ̂_reac, N·m.
 )doc");
   cls.def_property_readonly("estimate", &ReactionTorqueObserver::estimate, "τ̂_reac, N·m.");
-  cls.def_property_readonly("raw_estimate", [](const ReactionTorqueObserver& self) { return self.raw_estimate(); },
-                            "The unfiltered estimate of the last update, N·m.");
+  cls.def_property_readonly(
+      "raw_estimate", [](const ReactionTorqueObserver& self) { return self.raw_estimate(); },
+      "The unfiltered estimate of the last update, N·m.");
   cls.def("environment_force", &ReactionTorqueObserver::environment_force, py::arg("lever_arm"),
           R"doc(
 ``F_env = τ̂_reac / lever_arm`` (eq. (23)), N.
@@ -297,12 +300,16 @@ velocity : float, optional
 )doc");
   cls.def_property_readonly("friction", &ReactionTorqueObserver::friction,
                             "The JointFriction it removes.");
-  cls.def_property_readonly("gain", [](const ReactionTorqueObserver& self) { return self.gain(); }, "rad/s.");
-  cls.def_property_readonly("nominal_inertia", [](const ReactionTorqueObserver& self) { return self.nominal_inertia(); },
-                            "kg·m².");
-  cls.def_property_readonly("nominal_torque_constant",
-                            [](const ReactionTorqueObserver& self) { return self.nominal_torque_constant(); }, "N·m/A.");
-  cls.def_property_readonly("sample_time", [](const ReactionTorqueObserver& self) { return self.sample_time(); }, "s.");
+  cls.def_property_readonly(
+      "gain", [](const ReactionTorqueObserver& self) { return self.gain(); }, "rad/s.");
+  cls.def_property_readonly(
+      "nominal_inertia", [](const ReactionTorqueObserver& self) { return self.nominal_inertia(); },
+      "kg·m².");
+  cls.def_property_readonly(
+      "nominal_torque_constant",
+      [](const ReactionTorqueObserver& self) { return self.nominal_torque_constant(); }, "N·m/A.");
+  cls.def_property_readonly(
+      "sample_time", [](const ReactionTorqueObserver& self) { return self.sample_time(); }, "s.");
   def_copy(cls);
 }
 

@@ -111,8 +111,9 @@ class PyController : public Controller, public py::trampoline_self_life_support 
     py::gil_scoped_acquire gil;
     py::function override = py::get_override(static_cast<const Controller*>(this), "signals");
     if (!override) {
-      throw py::type_error("a Controller subclass that declares signal_names() must define "
-                           "signals() returning one value per name");
+      throw py::type_error(
+          "a Controller subclass that declares signal_names() must define "
+          "signals() returning one value per name");
     }
     values = to_vector(override(), "the values returned by signals()", values.size());
   }
@@ -192,21 +193,14 @@ gives a value and the documented choices elsewhere (docs/controller.md).
       .doc("motion_gains", "MotionGains.")
       .doc("dob_gain", "g_ob, rad/s.")
       .doc("rtob_gain", "g_reac, rad/s.")
-      .doc("nominal_inertias",
-             "Mn per motor (wheel, arm 1-3), kg·m²; 0: automatic.")
-      .doc("nominal_torque_constants",
-             "Ktn per motor, N·m/A.")
+      .doc("nominal_inertias", "Mn per motor (wheel, arm 1-3), kg·m²; 0: automatic.")
+      .doc("nominal_torque_constants", "Ktn per motor, N·m/A.")
       .doc("current_limits", "A per motor.")
-      .doc("disturbance_compensation",
-             "Feed the DOB estimates back.")
-      .doc("rtob_friction",
-             "The identified wheel friction the RTOB removes.")
-      .doc("rtob_interactive_torque",
-             "Remove τ_int (from the model) in the RTOB.")
-      .doc("pendulum_interaction",
-             "The θ̈_d term of (15).")
-      .doc("arm_cog_control",
-             "The arm's COG task (False: hold the joints).")
+      .doc("disturbance_compensation", "Feed the DOB estimates back.")
+      .doc("rtob_friction", "The identified wheel friction the RTOB removes.")
+      .doc("rtob_interactive_torque", "Remove τ_int (from the model) in the RTOB.")
+      .doc("pendulum_interaction", "The θ̈_d term of (15).")
+      .doc("arm_cog_control", "The arm's COG task (False: hold the joints).")
       .doc("pseudo_differentiation",
            "Derivatives of measured signals (joint accelerations, θ̇_d and θ̈_d of (15)) through "
            "pseudo-differentiators s·g/(s + g); False: raw backward differences (before issue 15).")
@@ -326,9 +320,10 @@ config : PaperControllerConfig, optional
       // Python controller may hold one and still be copied for each run. A Python subclass has
       // state of its own, which only it knows how to copy.
       .def("__copy__", [](const py::object& self) { return copy_of_paper_controller(self); })
-      .def("__deepcopy__", [](const py::object& self, const py::dict&) {
-        return copy_of_paper_controller(self);
-      }, py::arg("memo"))
+      .def(
+          "__deepcopy__",
+          [](const py::object& self, const py::dict&) { return copy_of_paper_controller(self); },
+          py::arg("memo"))
       .def_property_readonly(
           "nominal_inertias",
           [](const PaperController& self) {
@@ -362,8 +357,7 @@ The plant: the robot's rigid-body parameters and one ActuatorParams per motor (w
            "Tuple of 4 ActuatorParams (wheel, arm 1-3), views of the plant's; assign a whole "
            "sequence to replace them.")
       .finish();
-  plant.cls()
-      .def_static("paper", &PlantParams::paper, "The paper scenario's plant.");
+  plant.cls().def_static("paper", &PlantParams::paper, "The paper scenario's plant.");
 
   StructBinder<SensorNoise> noise(m, "SensorNoise", R"doc(
 Gaussian sensor noise per coordinate, from its own seeded generator (the same sequence on every
@@ -392,7 +386,8 @@ plus ``rate_bias`` and the noise or, with ``rates_from_counts``, the pseudo-deri
 quantized angle; everything ``delay`` old; then the SensorFaults. ``SensorModel.realistic()``
 is a real robot's (docs/controller.md, "Sensors").
 )doc");
-  sensors.doc("encoder_counts",
+  sensors
+      .doc("encoder_counts",
            "(5,) counts per revolution, whole numbers > 0, or inf (not quantized).")
       .doc("rates_from_counts",
            "The quantized coordinates' rates from their counts through a pseudo-differentiator.")
@@ -438,8 +433,7 @@ coordinate), ``mode="nan"`` feeds NaN to the controller. The paper's controller 
 measurement and the run ends with a SimulationError naming the step, the time, the signal and
 the fault.
 )doc");
-  fault.doc("coordinate",
-              "Index into q, 0..4 (1: the body's inclination sensor and gyro).")
+  fault.doc("coordinate", "Index into q, 0..4 (1: the body's inclination sensor and gyro).")
       .doc("start_time", "s.")
       .doc("end_time", "s (inf: until the end of the run).")
       .doc("mode", "'freeze' or 'nan'.")
@@ -447,8 +441,9 @@ the fault.
           "mode", [](const SensorFault& self) { return py::object(py::str(to_string(self.mode))); },
           [](SensorFault& self, py::handle value) {
             if (!py::isinstance<py::str>(value)) {
-              throw py::type_error("mode must be a str, 'freeze' or 'nan', got " +
-                                   std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+              throw py::type_error(
+                  "mode must be a str, 'freeze' or 'nan', got " +
+                  std::string(py::str(py::type::handle_of(value).attr("__name__"))));
             }
             const std::string mode = value.cast<std::string>();
             if (mode == "freeze") {
@@ -468,11 +463,10 @@ the fault.
 Duration, largest RK4 plant step (each sample interval takes ceil(Ts / plant_step) equal steps),
 fall limit, initial state, sensor noise and sensor faults of a run.
 )doc");
-  options
-      .doc("duration", "s.")
+  options.doc("duration", "s.")
       .doc("plant_step",
-             "The largest RK4 step, s: each sample interval Ts takes ceil(Ts / plant_step) equal "
-             "steps (1e-3: one step per 1 ms sample).")
+           "The largest RK4 step, s: each sample interval Ts takes ceil(Ts / plant_step) equal "
+           "steps (1e-3: one step per 1 ms sample).")
       .doc("fall_angle", "|θ0| beyond this ends the run, rad.")
       .doc("initial_q", "(5,) rad.")
       .doc("initial_dq", "(5,) rad/s.")
@@ -507,12 +501,15 @@ log alive). :func:`twowheel.simulate` wraps it in a SimulationResult.
         doc);
   };
   view("time", [](const SimulationLog& l) { return l.time; }, "(n,) s.");
-  view("states", [](const SimulationLog& l) { return l.states(); },
-       "(10, n) the true q (rad) then dq (rad/s), labelled by state_labels.");
-  view("inputs", [](const SimulationLog& l) { return l.inputs(); },
-       "(4, n) the current references, A, labelled by input_labels.");
-  view("outputs", [](const SimulationLog& l) { return l.outputs(); },
-       "(m, n) the plant's outputs then the controller's signals, labelled by output_labels.");
+  view(
+      "states", [](const SimulationLog& l) { return l.states(); },
+      "(10, n) the true q (rad) then dq (rad/s), labelled by state_labels.");
+  view(
+      "inputs", [](const SimulationLog& l) { return l.inputs(); },
+      "(4, n) the current references, A, labelled by input_labels.");
+  view(
+      "outputs", [](const SimulationLog& l) { return l.outputs(); },
+      "(m, n) the plant's outputs then the controller's signals, labelled by output_labels.");
   log.def_property_readonly_static(
       "state_labels", [](const py::object&) { return SimulationLog::state_labels(); },
       "list of str, one per row of states.");
@@ -562,12 +559,16 @@ process cannot see it.
 )doc")
       .def(py::init<>())
       .def("cancel", &CancelToken::cancel, "Ask every run holding this token to stop.")
-      .def_property_readonly("cancelled", &CancelToken::cancelled, "bool, whether cancel() was called.")
-      .def("__repr__", [](const CancelToken& self) {
-        return std::string("CancelToken(cancelled=") + (self.cancelled() ? "True" : "False") + ")";
-      })
+      .def_property_readonly("cancelled", &CancelToken::cancelled,
+                             "bool, whether cancel() was called.")
+      .def("__repr__",
+           [](const CancelToken& self) {
+             return std::string("CancelToken(cancelled=") + (self.cancelled() ? "True" : "False") +
+                    ")";
+           })
       .def("__getstate__", [](const CancelToken&) -> py::object {
-        throw py::type_error("a CancelToken stops runs in its own process only and cannot be pickled");
+        throw py::type_error(
+            "a CancelToken stops runs in its own process only and cannot be pickled");
       });
 
   m.def(
@@ -575,9 +576,9 @@ process cannot see it.
       // The plant, the options and the floor arrive as copies (by value), the environment and
       // the controller are cloned here, under the GIL: the run reads only what it owns, so
       // another thread may change or run the same objects meanwhile.
-      [](const PlantParams plant_params, const Controller& controller, const Environment& environment,
-         const SimulationOptions run_options, const FloorProfile floor, const py::object& progress,
-         std::optional<CancelToken> cancel) {
+      [](const PlantParams plant_params, const Controller& controller,
+         const Environment& environment, const SimulationOptions run_options,
+         const FloorProfile floor, const py::object& progress, std::optional<CancelToken> cancel) {
         ProgressCallback report;
         if (!progress.is_none()) {
           // Called without the GIL (the run releases it); take it for the Python call.

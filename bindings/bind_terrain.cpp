@@ -16,8 +16,8 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "struct_binder.hpp"
-#include "twowheel/terrain/centre_path.hpp"
 #include "twowheel/core/errors.hpp"
+#include "twowheel/terrain/centre_path.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
 
 namespace twowheel::bindings {
@@ -44,7 +44,8 @@ void bind_feature(py::module_& m, const char* name, const char* doc, const F& ex
   for (const auto& [field, text] : geometry_docs) binder.doc(field, text);
   binder.doc("stiffness", kStiffnessDoc).doc("damping", kDampingDoc);
   if constexpr (F::kKind == FloorFeature::Kind::kStep) {
-    binder.doc("edge_radius", "m: the top edge rounded to this radius (0: sharp), at most |height|.");
+    binder.doc("edge_radius",
+               "m: the top edge rounded to this radius (0: sharp), at most |height|.");
   }
   std::vector<std::string> required;
   F::visit_fields([&](const char* field, auto) {
@@ -53,7 +54,8 @@ void bind_feature(py::module_& m, const char* name, const char* doc, const F& ex
   binder.required(required);
   binder.cls().attr("kind") = to_string(F::kKind);
   binder.cls().def_static(
-      "example", [example](double start) {
+      "example",
+      [example](double start) {
         F feature = example;
         feature.start = start;
         return feature;
@@ -95,7 +97,8 @@ template <class... Kinds>
 struct FeatureKinds {
   static py::dict to_dict(const FloorFeature& feature) {
     py::dict out;
-    static_cast<void>(((feature.kind == Kinds::kKind && (out = dict_of<Kinds>(feature), true)) || ...));
+    static_cast<void>(
+        ((feature.kind == Kinds::kKind && (out = dict_of<Kinds>(feature), true)) || ...));
     return out;
   }
   // The classes by kind name, in the order of FloorFeature::Kind.
@@ -107,7 +110,8 @@ struct FeatureKinds {
   // `item` as a feature when it is an object of one of the kinds.
   static std::optional<FloorFeature> cast(py::handle item) {
     std::optional<FloorFeature> out;
-    static_cast<void>(((py::isinstance<Kinds>(item) && (out = item.cast<const Kinds&>(), true)) || ...));
+    static_cast<void>(
+        ((py::isinstance<Kinds>(item) && (out = item.cast<const Kinds&>(), true)) || ...));
     return out;
   }
 };
@@ -123,9 +127,10 @@ py::dict feature_types() { return AllKinds::types(); }
 FloorFeature feature_of(py::handle item) {
   if (const std::optional<FloorFeature> feature = AllKinds::cast(item)) return *feature;
   if (!py::isinstance<py::dict>(item)) {
-    throw py::type_error("each floor feature must be a dict or a FloorStep, FloorRamp, FloorBump "
-                         "or FloorRoughness, got " +
-                         std::string(py::str(py::type::of(item).attr("__name__"))));
+    throw py::type_error(
+        "each floor feature must be a dict or a FloorStep, FloorRamp, FloorBump "
+        "or FloorRoughness, got " +
+        std::string(py::str(py::type::of(item).attr("__name__"))));
   }
   py::dict fields = py::reinterpret_borrow<py::dict>(item).attr("copy")();
   if (!fields.contains("kind")) {
@@ -155,41 +160,48 @@ FloorProfile from_features(const py::iterable& items) {
 }  // namespace
 
 void bind_terrain(py::module_& m) {
-  bind_feature<FloorStep>(m, "FloorStep", R"doc(
+  bind_feature<FloorStep>(
+      m, "FloorStep", R"doc(
 A vertical step of a FloorProfile, ``[[floor]]`` ``kind = "step"`` in a scenario file.
 
 Keyword arguments: ``start`` and ``height`` (required), ``stiffness`` and ``damping`` (both or
 neither), ``edge_radius``.
-)doc", FloorStep(FloorFeature{FloorFeature::Kind::kStep, 0.0, 0.0, 0.01, 0.0, 0}),
-                          {{"start", "m: x of the edge."},
-                           {"height", "m: the rise (negative: a step down)."}});
-  bind_feature<FloorRamp>(m, "FloorRamp", R"doc(
+)doc",
+      FloorStep(FloorFeature{FloorFeature::Kind::kStep, 0.0, 0.0, 0.01, 0.0, 0}),
+      {{"start", "m: x of the edge."}, {"height", "m: the rise (negative: a step down)."}});
+  bind_feature<FloorRamp>(
+      m, "FloorRamp", R"doc(
 A straight ramp of a FloorProfile with sharp corners, ``kind = "ramp"`` in a scenario file.
 
 Keyword arguments: ``start``, ``length`` and ``rise`` (required), ``stiffness`` and ``damping``.
-)doc", FloorRamp(FloorFeature{FloorFeature::Kind::kRamp, 0.0, 1.0, 0.05, 0.0, 0}),
-                          {{"start", "m: x of its foot."},
-                           {"length", "m: its extent along x (> 0)."},
-                           {"rise", "m (negative: down)."}});
-  bind_feature<FloorBump>(m, "FloorBump", R"doc(
+)doc",
+      FloorRamp(FloorFeature{FloorFeature::Kind::kRamp, 0.0, 1.0, 0.05, 0.0, 0}),
+      {{"start", "m: x of its foot."},
+       {"length", "m: its extent along x (> 0)."},
+       {"rise", "m (negative: down)."}});
+  bind_feature<FloorBump>(
+      m, "FloorBump", R"doc(
 A smooth bump of a FloorProfile (four tangent arcs), ``kind = "bump"`` in a scenario file.
 
 Keyword arguments: ``start``, ``width`` and ``height`` (required), ``stiffness`` and ``damping``.
-)doc", FloorBump(FloorFeature{FloorFeature::Kind::kBump, 0.0, 0.6, 0.02, 0.0, 0}),
-                          {{"start", "m: x where it begins."},
-                           {"width", "m: its extent along x (> 0)."},
-                           {"height", "m: its peak (negative: a dip), |height| < width/2."}});
-  bind_feature<FloorRoughness>(m, "FloorRoughness", R"doc(
+)doc",
+      FloorBump(FloorFeature{FloorFeature::Kind::kBump, 0.0, 0.6, 0.02, 0.0, 0}),
+      {{"start", "m: x where it begins."},
+       {"width", "m: its extent along x (> 0)."},
+       {"height", "m: its peak (negative: a dip), |height| < width/2."}});
+  bind_feature<FloorRoughness>(
+      m, "FloorRoughness", R"doc(
 Seeded random roughness of a FloorProfile, ``kind = "roughness"`` in a scenario file.
 
 Keyword arguments: ``start``, ``length``, ``amplitude``, ``cell`` and ``seed`` (required),
 ``stiffness`` and ``damping``.
-)doc", FloorRoughness(FloorFeature{FloorFeature::Kind::kRoughness, 0.0, 1.0, 0.003, 0.05, 1}),
-                          {{"start", "m: x where it begins."},
-                           {"length", "m: its extent along x (> 0)."},
-                           {"amplitude", "m: heights uniform in [-amplitude, amplitude] (>= 0)."},
-                           {"cell", "m: the spacing of the random heights (> 0)."},
-                           {"seed", "The generator's seed, 0..2**64-1."}});
+)doc",
+      FloorRoughness(FloorFeature{FloorFeature::Kind::kRoughness, 0.0, 1.0, 0.003, 0.05, 1}),
+      {{"start", "m: x where it begins."},
+       {"length", "m: its extent along x (> 0)."},
+       {"amplitude", "m: heights uniform in [-amplitude, amplitude] (>= 0)."},
+       {"cell", "m: the spacing of the random heights (> 0)."},
+       {"seed", "The generator's seed, 0..2**64-1."}});
 
   py::class_<FloorProfile> floor(m, "FloorProfile", R"doc(
 The floor under the wheel, z(x) in m: flat (z = 0) by default, or a chain of features laid out
@@ -208,7 +220,8 @@ in :attr:`feature_types`), built from the same field list.
       .def(py::init(&from_features), py::arg("features"),
            "A profile from a list of features: dicts (see :attr:`features`) or feature objects.")
       .def(
-          "add", [](FloorProfile& self, const py::handle& feature) -> FloorProfile& {
+          "add",
+          [](FloorProfile& self, const py::handle& feature) -> FloorProfile& {
             return self.add(feature_of(feature));
           },
           py::arg("feature"), py::return_value_policy::reference_internal, R"doc(
@@ -315,12 +328,12 @@ x : float or array_like
                              "z after the last feature, m.")
       .def_property_readonly("end", &FloorProfile::end,
                              "x where the last feature ends, m (-inf when flat).")
-      .def("__eq__", [](const FloorProfile& a, const FloorProfile& b) {
-        return features(a).equal(features(b));
-      })
-      .def("__repr__", [](const FloorProfile& self) {
-        return "FloorProfile(" + py::repr(features(self)).cast<std::string>() + ")";
-      })
+      .def("__eq__", [](const FloorProfile& a,
+                        const FloorProfile& b) { return features(a).equal(features(b)); })
+      .def("__repr__",
+           [](const FloorProfile& self) {
+             return "FloorProfile(" + py::repr(features(self)).cast<std::string>() + ")";
+           })
       .def(py::pickle([](const FloorProfile& self) { return py::make_tuple(features(self)); },
                       [](const py::tuple& state) { return from_features(state[0]); }));
 
@@ -386,7 +399,6 @@ Parameters
 arc_length : array_like
     σ = R φ, m.
 )doc");
-
 }
 
 }  // namespace twowheel::bindings

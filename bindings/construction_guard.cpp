@@ -49,8 +49,7 @@ PyObject* guarded_getattro(PyObject* obj, PyObject* name) {
       PyErr_Format(PyExc_TypeError,
                    "this %s was made without calling its constructor (%s.__new__ alone); "
                    "create it with %s(...) before using .%s",
-                   Py_TYPE(obj)->tp_name, Py_TYPE(obj)->tp_name, Py_TYPE(obj)->tp_name,
-                   attribute);
+                   Py_TYPE(obj)->tp_name, Py_TYPE(obj)->tp_name, Py_TYPE(obj)->tp_name, attribute);
       return nullptr;
     }
   }
@@ -61,13 +60,10 @@ PyObject* guarded_getattro(PyObject* obj, PyObject* name) {
 // aborted the interpreter); protocol 2 and up use __newobj__ and the class's own state.
 py::object reduce_ex(const py::object& self, int protocol) {
   if (protocol < 2) {
-    throw py::type_error(std::string(Py_TYPE(self.ptr())->tp_name) +
-                         " cannot be pickled with protocol " + std::to_string(protocol) +
-                         "; use protocol 2 or higher (the default is " +
-                         std::to_string(py::module_::import("pickle")
-                                            .attr("DEFAULT_PROTOCOL")
-                                            .cast<int>()) +
-                         ")");
+    throw py::type_error(
+        std::string(Py_TYPE(self.ptr())->tp_name) + " cannot be pickled with protocol " +
+        std::to_string(protocol) + "; use protocol 2 or higher (the default is " +
+        std::to_string(py::module_::import("pickle").attr("DEFAULT_PROTOCOL").cast<int>()) + ")");
   }
   return py::module_::import("builtins").attr("object").attr("__reduce_ex__")(self, protocol);
 }

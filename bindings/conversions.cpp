@@ -16,7 +16,8 @@ DoubleArray as_double_array(py::handle obj, const char* name, const char* expect
   const auto error = [&] {
     return py::type_error(std::string(name) + " must be " + expected + ", got " + type_name(obj));
   };
-  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) throw error();
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+    throw error();
   // Complex or object arrays would be silently truncated or fail obscurely by forcecast.
   py::array probe = py::isinstance<py::array>(obj)
                         ? py::reinterpret_borrow<py::array>(obj)

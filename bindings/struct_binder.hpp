@@ -45,7 +45,8 @@ struct ProbeVisitor {
 template <class S, class = void>
 struct is_bound_struct : std::false_type {};
 template <class S>
-struct is_bound_struct<S, std::void_t<decltype(S::visit_fields(ProbeVisitor{}))>> : std::true_type {};
+struct is_bound_struct<S, std::void_t<decltype(S::visit_fields(ProbeVisitor{}))>> : std::true_type {
+};
 
 template <class Pointer>
 struct member_type;
@@ -75,10 +76,14 @@ inline std::string type_name(py::handle obj) {
 
 template <class M>
 const char* expected_scalar() {
-  if constexpr (std::is_same_v<M, bool>) return "a bool";
-  else if constexpr (std::is_floating_point_v<M>) return "a number";
-  else if constexpr (std::is_unsigned_v<M>) return "an integer >= 0";
-  else return "an integer";
+  if constexpr (std::is_same_v<M, bool>)
+    return "a bool";
+  else if constexpr (std::is_floating_point_v<M>)
+    return "a number";
+  else if constexpr (std::is_unsigned_v<M>)
+    return "an integer >= 0";
+  else
+    return "an integer";
 }
 
 template <class S>
@@ -219,8 +224,8 @@ class StructBinder {
     cls_.attr("_required") = required_names;
 
     // One shared state: the lambdas below outlive this binder.
-    auto state = std::make_shared<State>(State{name_, prototype_, names_, required_, fields_,
-                                                validate_, derived_});
+    auto state = std::make_shared<State>(
+        State{name_, prototype_, names_, required_, fields_, validate_, derived_});
     cls_.def(py::init([state](const py::args& args, const py::kwargs& kwargs) {
                if (!args.empty()) {
                  throw py::type_error(state->name + "() takes keyword arguments only, got " +
@@ -235,8 +240,9 @@ class StructBinder {
           return build(*state, changes, "replace()", &self);
         },
         "A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.");
-    cls_.def("to_dict", [state](const T& self) { return to_dict(*state, self); },
-             "The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.");
+    cls_.def(
+        "to_dict", [state](const T& self) { return to_dict(*state, self); },
+        "The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.");
     cls_.def("__repr__", [state](const T& self) {
       std::string s = state->name + "(";
       bool first = true;
@@ -258,15 +264,16 @@ class StructBinder {
         // A number compares by value, NaN (a field left unset) equal to NaN.
         const bool both_nan = py::isinstance<py::float_>(x) && py::isinstance<py::float_>(y) &&
                               std::isnan(x.cast<double>()) && std::isnan(y.cast<double>());
-        const bool same = py::isinstance<py::array>(x) ? array_equal(x, y).cast<bool>()
-                                                        : both_nan || x.equal(y);
+        const bool same =
+            py::isinstance<py::array>(x) ? array_equal(x, y).cast<bool>() : both_nan || x.equal(y);
         if (!same) return false;
       }
       return true;
     });
     cls_.def(
         "_invalid_field",
-        [state](const T& self, const py::function& check, const std::optional<T>& base) -> py::object {
+        [state](const T& self, const py::function& check,
+                const std::optional<T>& base) -> py::object {
           const std::function<bool(const T&)> fails = [&check](const T& candidate) {
             try {
               check(py::cast(candidate));
@@ -288,16 +295,15 @@ class StructBinder {
     cls_.attr("__hash__") = py::none();
     cls_.def("__copy__", [](const T& self) { return T(self); });
     cls_.def("__deepcopy__", [](const T& self, py::dict) { return T(self); }, py::arg("memo"));
-    cls_.def(py::pickle([state](const T& self) { return to_dict(*state, self); },
-                        [state](const py::dict& d) {
-                          return build(*state, d, state->name + " (unpickling)");
-                        }));
+    cls_.def(py::pickle(
+        [state](const T& self) { return to_dict(*state, self); },
+        [state](const py::dict& d) { return build(*state, d, state->name + " (unpickling)"); }));
   }
 
  private:
   struct Field {
-    std::function<void(T&, py::handle)> set;       // converts and stores, no validation
-    std::function<py::object(const T&)> value;     // an owned value (to_dict, repr, pickle)
+    std::function<void(T&, py::handle)> set;    // converts and stores, no validation
+    std::function<py::object(const T&)> value;  // an owned value (to_dict, repr, pickle)
   };
   struct Custom {
     std::function<py::object(const T&)> get;
@@ -334,8 +340,8 @@ class StructBinder {
       const std::string key = py::str(item.first);
       const auto field = state.fields.find(key);
       if (field == state.fields.end()) {
-        throw py::type_error(caller + " got an unexpected keyword argument '" + key + "' (" +
-                             key + "=" + std::string(py::repr(item.second)) + ")");
+        throw py::type_error(caller + " got an unexpected keyword argument '" + key + "' (" + key +
+                             "=" + std::string(py::repr(item.second)) + ")");
       }
       if (item.second.is_none() && state.derived.count(key)) continue;
       field->second.set(object, item.second);
@@ -391,15 +397,15 @@ class StructBinder {
   }
 
   template <class M>
-  void add_field(const char* name, M T::*member) {
+  void add_field(const char* name, M T::* member) {
     names_.push_back(name);
     Field field;
     const auto custom = custom_.find(name);
     if (custom != custom_.end()) {
       field = Field{custom->second.set, custom->second.get};
       const auto get = custom->second.get;
-      def_field(name, [get](const py::object& self) { return get(self.cast<const T&>()); },
-                field.set);
+      def_field(
+          name, [get](const py::object& self) { return get(self.cast<const T&>()); }, field.set);
       fields_[name] = field;
       return;
     }
@@ -410,8 +416,10 @@ class StructBinder {
         t.*member = convert_scalar<M>(value, qualified);
       };
       field.value = [member](const T& t) { return py::cast(t.*member); };
-      def_field(name, [member](const py::object& self) { return py::cast(self.cast<const T&>().*member); },
-                field.set);
+      def_field(
+          name,
+          [member](const py::object& self) { return py::cast(self.cast<const T&>().*member); },
+          field.set);
     } else if constexpr (detail::is_fixed_vector<M>::value) {
       constexpr int N = M::RowsAtCompileTime;
       field.set = [member, field_name](T& t, py::handle value) {
@@ -443,8 +451,9 @@ class StructBinder {
           return py::object(out);
         };
         const auto value = field.value;
-        def_field(name, [value](const py::object& self) { return value(self.cast<const T&>()); },
-                  field.set);
+        def_field(
+            name, [value](const py::object& self) { return value(self.cast<const T&>()); },
+            field.set);
       } else {
         static_assert(detail::is_bound_struct<E>::value, "an array of structs with fields");
         field.set = [member, field_name](T& t, py::handle value) {

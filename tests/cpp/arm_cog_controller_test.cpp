@@ -53,13 +53,12 @@ TEST(ArmCogController, WithoutTheObserverTheTaskEquationHolds) {
   const Vector3 ddq = arm.update(model, q, dq, command, velocity_command);
 
   const Eigen::Matrix<double, 2, 5> jacobian = model.arm_cog_jacobian(q);
-  const Vector2 task = 400.0 * (command - model.arm_cog(q)) +
-                       40.0 * (velocity_command - jacobian * dq);
-  const Vector2 achieved = jacobian.rightCols<3>() * ddq +
-                           model.arm_cog_acceleration_bias(q, dq) +
+  const Vector2 task =
+      400.0 * (command - model.arm_cog(q)) + 40.0 * (velocity_command - jacobian * dq);
+  const Vector2 achieved = jacobian.rightCols<3>() * ddq + model.arm_cog_acceleration_bias(q, dq) +
                            jacobian.col(kBody) * (0.002 / kTs);
-  EXPECT_LT((achieved - task).norm(), 1e-10 * task.norm()) << achieved.transpose() << " vs "
-                                                           << task.transpose();
+  EXPECT_LT((achieved - task).norm(), 1e-10 * task.norm())
+      << achieved.transpose() << " vs " << task.transpose();
   EXPECT_LT((arm.cog() - model.arm_cog(q)).norm(), 1e-15);
   EXPECT_LT((arm.cog_velocity() - jacobian * dq).norm(), 1e-14);
 }
@@ -102,8 +101,9 @@ TEST(ArmCogController, NullSpaceTermIsEq36ProjectedOrNot) {
   gains.project_null_space = false;
   ArmCogController unprojected(gains, kWeights, kTs, posture_command);
   unprojected.reset(model, q, dq);
-  EXPECT_LT((unprojected.update(model, q, dq, command, Vector2::Zero()) - (task + null_motion)).norm(),
-            1e-12 * null_motion.norm());
+  EXPECT_LT(
+      (unprojected.update(model, q, dq, command, Vector2::Zero()) - (task + null_motion)).norm(),
+      1e-12 * null_motion.norm());
 
   gains.project_null_space = true;
   ArmCogController projected(gains, kWeights, kTs, posture_command);
@@ -111,7 +111,7 @@ TEST(ArmCogController, NullSpaceTermIsEq36ProjectedOrNot) {
   const Vector3 ddq = projected.update(model, q, dq, command, Vector2::Zero());
   const Eigen::Matrix<double, 2, 3> j = arm_columns(model, q);
   EXPECT_LT((j * (ddq - task)).norm(), 1e-10 * null_motion.norm());  // invisible to the task
-  EXPECT_GT((ddq - task).norm(), 0.1 * null_motion.norm());           // but there
+  EXPECT_GT((ddq - task).norm(), 0.1 * null_motion.norm());          // but there
 }
 
 // With the observer, the reference is ẍ' = ẍ_ref + ẍ_err, ẍ_err = g_w/(s+g_w)(ẍ'_prev − ẍ).
@@ -130,9 +130,11 @@ TEST(ArmCogController, WorkspaceObserverIntegratesAShortfallOfTheReference) {
   const double a = std::exp(-60.0 * kTs);
   const Eigen::Matrix<double, 2, 3> j = arm_columns(model, q);
   for (int k = 1; k <= 50; ++k) {
-    const Vector3 ddq = arm.update(model, q, Vector5::Zero(), model.arm_cog(q) + error, Vector2::Zero());
+    const Vector3 ddq =
+        arm.update(model, q, Vector5::Zero(), model.arm_cog(q) + error, Vector2::Zero());
     const Vector2 expected = 400.0 * error * (1.0 + (k - 1) * (1.0 - a));
-    ASSERT_LT((arm.workspace_reference() - expected).norm(), 1e-12 * expected.norm()) << "sample " << k;
+    ASSERT_LT((arm.workspace_reference() - expected).norm(), 1e-12 * expected.norm())
+        << "sample " << k;
     ASSERT_LT((j * ddq - expected).norm(), 1e-10 * expected.norm()) << "sample " << k;
   }
 }
@@ -160,10 +162,12 @@ TEST(WeightedPseudoInverse, IsTheCorrectedEq33AndRefusesARankDeficientJacobian) 
 
 TEST(ArmCogController, RejectsBadArgumentsNamingThemAndTheirValues) {
   const Vector3 posture_command = posture().tail<3>();
-  EXPECT_INVALID_ARGUMENT(ArmCogController(ArmCogGains{}, Vector3(0.15, -0.1, 0.06), kTs, posture_command),
-                          "weights must all be > 0, got -0.1 at index 1");
-  EXPECT_INVALID_ARGUMENT(ArmCogController(ArmCogGains{}, Vector3(0.15, kNan, 0.06), kTs, posture_command),
-                          "weights must be finite, got nan at index 1");
+  EXPECT_INVALID_ARGUMENT(
+      ArmCogController(ArmCogGains{}, Vector3(0.15, -0.1, 0.06), kTs, posture_command),
+      "weights must all be > 0, got -0.1 at index 1");
+  EXPECT_INVALID_ARGUMENT(
+      ArmCogController(ArmCogGains{}, Vector3(0.15, kNan, 0.06), kTs, posture_command),
+      "weights must be finite, got nan at index 1");
   EXPECT_INVALID_ARGUMENT(ArmCogController(ArmCogGains{}, kWeights, kTs, Vector3(0.8, kInf, 0.6)),
                           "posture_command must be finite, got inf at index 1");
   EXPECT_INVALID_ARGUMENT(ArmCogController(ArmCogGains{}, kWeights, 0.0, posture_command),
@@ -187,10 +191,12 @@ TEST(ArmCogController, RejectsBadArgumentsNamingThemAndTheirValues) {
   arm.reset(model, q, Vector5::Zero());
   EXPECT_INVALID_ARGUMENT(arm.update(model, q, bad, Vector2::Zero(), Vector2::Zero()),
                           "dq must be finite, got nan at index 3");
-  EXPECT_INVALID_ARGUMENT(arm.update(model, q, Vector5::Zero(), Vector2(kInf, 0.0), Vector2::Zero()),
-                          "cog_command must be finite, got inf at index 0");
-  EXPECT_INVALID_ARGUMENT(arm.update(model, q, Vector5::Zero(), Vector2::Zero(), Vector2(0.0, kNan)),
-                          "cog_velocity_command must be finite, got nan at index 1");
+  EXPECT_INVALID_ARGUMENT(
+      arm.update(model, q, Vector5::Zero(), Vector2(kInf, 0.0), Vector2::Zero()),
+      "cog_command must be finite, got inf at index 0");
+  EXPECT_INVALID_ARGUMENT(
+      arm.update(model, q, Vector5::Zero(), Vector2::Zero(), Vector2(0.0, kNan)),
+      "cog_velocity_command must be finite, got nan at index 1");
   EXPECT_INVALID_ARGUMENT(arm.update(model, bad, Vector5::Zero(), Vector2::Zero(), Vector2::Zero()),
                           "q must be finite, got nan at index 3");
 }

@@ -55,7 +55,8 @@ TEST(BalanceController, EachIntervalIntegratesThePreviousAcceleration) {
   balance.reset(0.0, 0.0);
   double angle = 0.0, rate = 0.0, previous = 0.0;
   for (int k = 0; k < 300; ++k) {
-    const double body = 0.05 * std::sin(0.02 * k), body_rate = 0.05 * 0.02 / kTs * std::cos(0.02 * k);
+    const double body = 0.05 * std::sin(0.02 * k),
+                 body_rate = 0.05 * 0.02 / kTs * std::cos(0.02 * k);
     angle += kTs * rate + 0.5 * kTs * kTs * previous;
     rate += kTs * previous;
     previous = balance.update(body, body_rate, 0.0, 0.0, 0.0);
@@ -130,7 +131,7 @@ TEST(BalanceGains, ClosedLoopOnTheCorrectedEq13IsTheDesignedSecondOrderResponse)
   const double finer = worst_deviation_from_the_critically_damped_response(5e-4);
   std::printf("worst |θ0 − closed form| / θ0(0): %.3g (Ts 2 ms), %.3g (1 ms), %.3g (0.5 ms)\n",
               coarse, fine, finer);
-  EXPECT_LT(fine, 0.01);  // ωn Ts ≈ 0.01
+  EXPECT_LT(fine, 0.01);                 // ωn Ts ≈ 0.01
   EXPECT_NEAR(coarse / fine, 2.0, 0.1);  // first order in Ts: the hold, nothing else
   EXPECT_NEAR(fine / finer, 2.0, 0.1);
 }
@@ -153,7 +154,8 @@ TEST(BalanceGains, ForRobotPlacesThePolesOfTheFullModelsBodyEquation) {
   plus[kBody] = h;
   minus[kBody] = -h;
   const double curvature = (model.potential_energy(plus) - 2.0 * model.potential_energy(upright) +
-                            model.potential_energy(minus)) / (h * h);
+                            model.potential_energy(minus)) /
+                           (h * h);
   const double stiffness = -curvature;
   EXPECT_GT(stiffness, 0.0);  // upright is unstable
   const double inertia = m(kBody, kBody) - m(kBody, kWheel), coupling = m(kBody, kWheel);

@@ -35,7 +35,8 @@ struct ClosedLoopRun {
 double max_abs_body_angle(const SimulationLog& log, double from, double to = 1e300) {
   double worst = 0.0;
   for (Eigen::Index k = 0; k < log.time.size(); ++k) {
-    if (log.time[k] >= from && log.time[k] <= to) worst = std::max(worst, std::abs(log.q(k, kBody)));
+    if (log.time[k] >= from && log.time[k] <= to)
+      worst = std::max(worst, std::abs(log.q(k, kBody)));
   }
   return worst;
 }
@@ -64,7 +65,8 @@ TEST(ClosedLoop, ThePrintedGainsCannotBalanceTheCorrectedModel) {
               log.fall_time);
   EXPECT_TRUE(log.fell);
   const BalanceGains response = BalanceGains::paper_response(0.2, 0.125, 9.81);
-  EXPECT_NEAR(response.kpd, (0.2 * 10.5 + 2 * 9.81) / 0.2, 1e-9);  // = 108.6: same ωn, corrected (17)
+  EXPECT_NEAR(response.kpd, (0.2 * 10.5 + 2 * 9.81) / 0.2,
+              1e-9);  // = 108.6: same ωn, corrected (17)
   EXPECT_NEAR(response.kvd, 27.2, 1e-12);
 }
 
@@ -107,11 +109,12 @@ TEST(ReactionTorqueObserver, EstimatesAKnownForceOnTheBalancingRobot) {
   const ObserverRun full = run_with_drag(true, true);
   const ObserverRun no_interactive = run_with_drag(false, true);
   const ObserverRun no_friction = run_with_drag(true, false);
-  std::printf("10 N drag on the cruising robot: steady error %.2e (full), %.3f (no τ_int), %.2f "
-              "(no friction); RMS over 3–10 s %.3f N, %.3f N, %.2f N\n",
-              full.steady_relative_error, no_interactive.steady_relative_error,
-              no_friction.steady_relative_error, full.rms_error, no_interactive.rms_error,
-              no_friction.rms_error);
+  std::printf(
+      "10 N drag on the cruising robot: steady error %.2e (full), %.3f (no τ_int), %.2f "
+      "(no friction); RMS over 3–10 s %.3f N, %.3f N, %.2f N\n",
+      full.steady_relative_error, no_interactive.steady_relative_error,
+      no_friction.steady_relative_error, full.rms_error, no_interactive.rms_error,
+      no_friction.rms_error);
   EXPECT_LT(std::abs(full.steady_relative_error), 0.02);
   // Cruising steadily, the interactive torque on the wheel joint vanishes (no acceleration,
   // G[θw] = 0), so leaving it out shows in the transients after the drag starts, not at the end.
@@ -144,13 +147,14 @@ TEST(ClosedLoop, TheArmHoldsItsCogWhileTheBodyBalances) {
   const double observer_only = steady_cog_error(false, true);
   const double projector_only = steady_cog_error(true, false);
   const double neither = steady_cog_error(false, false);
-  std::printf("steady COG error (4–6 s): %.2e m (projector + observer), %.2e (observer only), "
-              "%.2e (projector only), %.2e (neither)\n",
-              both, observer_only, projector_only, neither);
+  std::printf(
+      "steady COG error (4–6 s): %.2e m (projector + observer), %.2e (observer only), "
+      "%.2e (projector only), %.2e (neither)\n",
+      both, observer_only, projector_only, neither);
   EXPECT_LT(both, 1e-3);
-  EXPECT_LT(observer_only, 1e-3);   // the observer absorbs the un-projected null motion
+  EXPECT_LT(observer_only, 1e-3);  // the observer absorbs the un-projected null motion
   EXPECT_LT(projector_only, 1e-3);
-  EXPECT_GT(neither, 1e-3);         // without both, the posture pull leaks into the task
+  EXPECT_GT(neither, 1e-3);  // without both, the posture pull leaks into the task
 }
 
 TEST(ClosedLoop, FollowsAStraightLineOnceBalanced) {
@@ -166,8 +170,7 @@ TEST(ClosedLoop, FollowsAStraightLineOnceBalanced) {
   const SimulationLog::Vector reference = log.signal("reference_position");
   double worst = 0.0;
   for (Eigen::Index k = start; k <= end; ++k) {
-    worst = std::max(worst, std::abs(reference[k] -
-                                     r * (log.q(k, kWheel) + log.q(k, kBody))));
+    worst = std::max(worst, std::abs(reference[k] - r * (log.q(k, kWheel) + log.q(k, kBody))));
   }
   std::printf("0.5 m line: travelled %.4f m by 15 s, largest tracking error %.4f m\n", travel,
               worst);
@@ -181,7 +184,8 @@ TEST(ClosedLoop, SurvivesThePaperForceInjection) {
   const SimulationLog log = run(contact);
   ASSERT_FALSE(log.fell);
   double peak_force = 0.0;
-  for (Eigen::Index k = 0; k < log.time.size(); ++k) peak_force = std::min(peak_force, log.wheel_force[k]);
+  for (Eigen::Index k = 0; k < log.time.size(); ++k)
+    peak_force = std::min(peak_force, log.wheel_force[k]);
   std::printf("force injection: peak contact force %.1f N, peak |θ0| after 4.5 s %.4f rad\n",
               peak_force, max_abs_body_angle(log, 4.5));
   EXPECT_LT(peak_force, -10.0) << "the wheel never pressed on the obstacle";
@@ -207,7 +211,8 @@ TEST(ClosedLoop, TheCartModelDesignsPassiveAngleReturnsToItsValueBeforeContact) 
   before /= n;
   double last_outside = 5.0;  // the last time after the contact that |θ0 − before| >= 1e-3
   for (Eigen::Index k = 0; k < log.time.size(); ++k) {
-    if (log.time[k] >= 5.0 && std::abs(log.q(k, kBody) - before) >= 1e-3) last_outside = log.time[k];
+    if (log.time[k] >= 5.0 && std::abs(log.q(k, kBody) - before) >= 1e-3)
+      last_outside = log.time[k];
   }
   std::printf("θ0 before contact %.2e rad; within 1e-3 rad of it for good from t = %.2f s\n",
               before, last_outside);
@@ -258,7 +263,8 @@ TEST(Simulator, TheDefaultPlantStepIsWithinAnEncoderCountOfConvergedAndTheErrorS
   }
   for (std::size_t i = 0; i + 1 < change.size(); ++i) {
     std::printf("ratio of successive changes: %.1f\n", change[i] / change[i + 1]);
-    EXPECT_GT(change[i] / change[i + 1], 4.0) << "halving " << i << ": not converging at second order";
+    EXPECT_GT(change[i] / change[i + 1], 4.0)
+        << "halving " << i << ": not converging at second order";
   }
   const double encoder_count = 2 * 3.14159265358979323846 / (1 << 17);
   EXPECT_LT(4.0 / 3.0 * change[0], encoder_count);
@@ -331,7 +337,9 @@ class CountingController : public Controller {
     return Vector4::Zero();
   }
   std::vector<std::string> signal_names() const override { return {"updates"}; }
-  void write_signals(SignalValues values) const override { values[0] = static_cast<double>(updates); }
+  void write_signals(SignalValues values) const override {
+    values[0] = static_cast<double>(updates);
+  }
   long resets = 0, updates = 0;
 };
 
@@ -382,7 +390,8 @@ TEST(Simulator, ThePlantStepIsTheLargestStepThatSplitsTheSampleEvenly) {
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("plant_step must be >= sample_time / 1e+06"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -459,9 +468,13 @@ TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 62 values"),
-              std::string::npos) << message;
-    EXPECT_NE(message.find("49.6 GB, more than the 4 GB a run may log"), std::string::npos) << message;
+    EXPECT_NE(
+        message.find(
+            "duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 62 values"),
+        std::string::npos)
+        << message;
+    EXPECT_NE(message.find("49.6 GB, more than the 4 GB a run may log"), std::string::npos)
+        << message;
   }
   options.duration = 10.0;
   options.plant_step = 1e-9;
@@ -471,7 +484,8 @@ TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("plant_step = 1e-09 s over duration = 10 s takes 1.0001e+10 RK4 steps"),
-              std::string::npos) << message;
+              std::string::npos)
+        << message;
   }
   // Just inside both bounds the check lets the run through (it ends at the first sample: the
   // robot starts past a tiny fall angle).
@@ -485,15 +499,15 @@ TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
 // number of substeps per sample, and an exception it throws ends the run there.
 TEST(Simulator, AsksWhetherToStopOncePerFixedNumberOfPlantStepsAndStopsWhenTold) {
   struct Stop {};
-  for (const auto& [plant_step, steps_per_sample] : {std::pair{5e-4, 2L}, std::pair{1e-3 / 3, 3L},
-                                                     std::pair{1e-5, 100L}}) {
+  for (const auto& [plant_step, steps_per_sample] :
+       {std::pair{5e-4, 2L}, std::pair{1e-3 / 3, 3L}, std::pair{1e-5, 100L}}) {
     ClosedLoopRun run;
     run.options.duration = 1.0;
     run.options.plant_step = plant_step;
     PaperController controller(run.config);
     long calls = 0;
-    const SimulationLog log = simulate(run.plant, controller, FreeFloor(), run.options, FloorProfile(),
-                                       nullptr, [&calls] { ++calls; });
+    const SimulationLog log = simulate(run.plant, controller, FreeFloor(), run.options,
+                                       FloorProfile(), nullptr, [&calls] { ++calls; });
     const long steps = (log.time.size() - 1) * steps_per_sample;  // no step after the last sample
     EXPECT_EQ(calls, steps / kInterruptInterval) << "plant_step " << plant_step;
 

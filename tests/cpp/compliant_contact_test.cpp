@@ -1,5 +1,6 @@
 // The compliant contact: its law (an enveloping tyre: springs over the contact length, their
-// Hunt–Crossley damping, regularized Coulomb friction, springs in series, rounded edges), the plant it drives (energy, slip), hops and bad input.
+// Hunt–Crossley damping, regularized Coulomb friction, springs in series, rounded edges), the plant
+// it drives (energy, slip), hops and bad input.
 
 #include "twowheel/terrain/compliant_contact.hpp"
 
@@ -66,7 +67,8 @@ TEST(CompliantContact, AFlatPatchCarriesTheIntegralOfItsSpringsAndNeverPulls) {
     // The deepest quadrature node, the nearest to u = 0 (at 0.18 of the half-length a).
     EXPECT_LT(at_rest.penetration, depth);
     EXPECT_GT(at_rest.penetration, 0.95 * depth);  // δ (1 − 0.18²) at most below
-    EXPECT_NEAR(at_rest.elastic_energy, flat_patch_energy(k, depth), 1e-6 * flat_patch_energy(k, depth));
+    EXPECT_NEAR(at_rest.elastic_energy, flat_patch_energy(k, depth),
+                1e-6 * flat_patch_energy(k, depth));
   }
   const double depth = 0.003;
   // Pressed down at 0.4 m/s: every spring's rate is 0.4 m/s (without friction, which a rim
@@ -74,10 +76,13 @@ TEST(CompliantContact, AFlatPatchCarriesTheIntegralOfItsSpringsAndNeverPulls) {
   ContactParams frictionless = p;
   frictionless.friction_coefficient = 0.0;
   const CompliantContact contact_without_friction(FloorProfile(), frictionless, kR);
-  const ContactForces pressing = contact_without_friction.forces(Vector2(0.4, kR - depth), Vector2(0.0, -0.4), 0.0);
-  EXPECT_NEAR(pressing.force.y(), flat_patch_load(k, depth) * (1.0 + alpha * 0.4), 1e-9 * pressing.force.y());
+  const ContactForces pressing =
+      contact_without_friction.forces(Vector2(0.4, kR - depth), Vector2(0.0, -0.4), 0.0);
+  EXPECT_NEAR(pressing.force.y(), flat_patch_load(k, depth) * (1.0 + alpha * 0.4),
+              1e-9 * pressing.force.y());
   // Leaving faster than 1/α: the damping term would pull, the force is zero instead.
-  const ContactForces leaving = contact.forces(Vector2(0.4, kR - depth), Vector2(0.0, 2.0 / alpha), 0.0);
+  const ContactForces leaving =
+      contact.forces(Vector2(0.4, kR - depth), Vector2(0.0, 2.0 / alpha), 0.0);
   EXPECT_EQ(leaving.normal_force, 0.0);
   EXPECT_EQ(leaving.force.norm(), 0.0);
   const ContactForces in_air = contact.forces(Vector2(0.4, kR + 1e-6), Vector2::Zero(), 0.0);
@@ -98,11 +103,12 @@ TEST(CompliantContact, TheRestingHeightCarriesTheLoadAtTheClosedFormsDeflection)
     (flat_patch_load(k, mid) < weight ? low : high) = mid;
   }
   const double z = contact.resting_height(0.3, weight);
-  std::printf("static deflection under %.1f N: %.4f mm (closed form %.4f mm), contact length %.1f mm\n",
-              weight, (kR - z) * 1e3, low * 1e3,
-              2e3 * std::sqrt(kR * kR - (kR - low) * (kR - low)));
+  std::printf(
+      "static deflection under %.1f N: %.4f mm (closed form %.4f mm), contact length %.1f mm\n",
+      weight, (kR - z) * 1e3, low * 1e3, 2e3 * std::sqrt(kR * kR - (kR - low) * (kR - low)));
   EXPECT_NEAR(kR - z, low, 1e-10);
-  EXPECT_NEAR(contact.forces(Vector2(0.3, z), Vector2::Zero(), 0.0).force.y(), weight, 1e-6 * weight);
+  EXPECT_NEAR(contact.forces(Vector2(0.3, z), Vector2::Zero(), 0.0).force.y(), weight,
+              1e-6 * weight);
 }
 
 TEST(CompliantContact, FrictionOpposesTheSlipAndIsBoundedByMuTimesTheNormalForce) {
@@ -203,11 +209,13 @@ TEST(CompliantContact, AFeaturesMaterialHoldsFromItsStartToTheNextFeature) {
   p.floor_stiffness = 1e9;
   const CompliantContact contact(floor, p, kR);
   const ContactForces on_floor = contact.forces(Vector2(0.5, kR - 0.001), Vector2::Zero(), 0.0);
-  const ContactForces on_carpet = contact.forces(Vector2(1.5, 0.005 + kR - 0.001), Vector2::Zero(), 0.0);
+  const ContactForces on_carpet =
+      contact.forces(Vector2(1.5, 0.005 + kR - 0.001), Vector2::Zero(), 0.0);
   const ContactForces after = contact.forces(Vector2(2.5, kR - 0.001), Vector2::Zero(), 0.0);
   const double floor_load = flat_patch_load(series(p.tyre_stiffness, 1e9), 0.001);
   EXPECT_NEAR(on_floor.force.y(), floor_load, 1e-9 * floor_load);
-  EXPECT_NEAR(on_carpet.force.y(), flat_patch_load(series(p.tyre_stiffness, 2e5), 0.001), 1e-9 * floor_load);
+  EXPECT_NEAR(on_carpet.force.y(), flat_patch_load(series(p.tyre_stiffness, 2e5), 0.001),
+              1e-9 * floor_load);
   EXPECT_NEAR(after.force.y(), on_floor.force.y(), 1e-9 * floor_load);
 }
 
@@ -221,10 +229,11 @@ State rk4(const CompliantPlant& plant, const State& x, double h, const Vector7& 
   return x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-// No control, friction-free joints, no damping: rolling at 2 m/s for 0.3 s over a 1 cm step (edge rounded
-// to 2 mm), the robot's energy (kinetic + gravity + the contact's elastic) never rises above its
-// start; friction only takes energy. The tolerance is the integration's: measured 2e-7 J at the
-// 0.1 ms step used here (1e-5 J bound, against 67 J of kinetic energy and a 1 J contact store).
+// No control, friction-free joints, no damping: rolling at 2 m/s for 0.3 s over a 1 cm step (edge
+// rounded to 2 mm), the robot's energy (kinetic + gravity + the contact's elastic) never rises
+// above its start; friction only takes energy. The tolerance is the integration's: measured 2e-7 J
+// at the 0.1 ms step used here (1e-5 J bound, against 67 J of kinetic energy and a 1 J contact
+// store).
 TEST(CompliantPlant, APassiveCrossingCreatesNoEnergy) {
   const RobotModel model;
   FloorFeature step;
@@ -241,7 +250,9 @@ TEST(CompliantPlant, APassiveCrossingCreatesNoEnergy) {
   q << 0.0, 0.0, 0.8, -1.4, 0.6;
   dq << 2.0 / kR, 0.0, 0.0, 0.0, 0.0;
   State x = plant.initial_state(q, dq);
-  const auto energy = [&](const State& at) { return plant.mechanical_energy(at) + plant.contact_energy(at); };
+  const auto energy = [&](const State& at) {
+    return plant.mechanical_energy(at) + plant.contact_energy(at);
+  };
   const double e0 = energy(x);
   double rise = -1e300;
   const double h = 1e-4;
@@ -249,8 +260,9 @@ TEST(CompliantPlant, APassiveCrossingCreatesNoEnergy) {
     x = rk4(plant, x, h, Vector7::Zero());
     rise = std::max(rise, energy(x) - e0);
   }
-  std::printf("passive crossing: largest rise of the energy %.3g J, final change %.3g J, x = %.3f m\n",
-              rise, energy(x) - e0, x[kFreeX]);
+  std::printf(
+      "passive crossing: largest rise of the energy %.3g J, final change %.3g J, x = %.3f m\n",
+      rise, energy(x) - e0, x[kFreeX]);
   EXPECT_GT(x[kFreeX], 0.35);  // over the step
   EXPECT_GT(x[kFreeZ], kR);    // on top of it
   EXPECT_LT(rise, 1e-5);
@@ -277,7 +289,9 @@ TEST(CompliantPlant, AFrictionlessElasticCrossingConservesTheEnergy) {
   Vector5 q, dq;
   q << 0.0, 0.0, 0.8, -1.4, 0.6;
   dq << 2.0 / kR, 0.0, 0.0, 0.0, 0.0;
-  const auto energy = [&](const State& at) { return plant.mechanical_energy(at) + plant.contact_energy(at); };
+  const auto energy = [&](const State& at) {
+    return plant.mechanical_energy(at) + plant.contact_energy(at);
+  };
   double drifts[2];
   for (int halving = 0; halving < 2; ++halving) {
     const double h = 1e-4 / (1 << halving);
@@ -288,7 +302,8 @@ TEST(CompliantPlant, AFrictionlessElasticCrossingConservesTheEnergy) {
       x = rk4(plant, x, h, Vector7::Zero());
       drift = std::max(drift, std::abs(energy(x) - e0));
     }
-    std::printf("frictionless crossing at h = %g s: energy %.3f J, largest drift %.3g J\n", h, e0, drift);
+    std::printf("frictionless crossing at h = %g s: energy %.3f J, largest drift %.3g J\n", h, e0,
+                drift);
     EXPECT_GT(x[kFreeX], 0.35);
     drifts[halving] = drift;
   }
@@ -338,7 +353,9 @@ TEST(CompliantPlant, ASpunWheelSlipsOnALowFrictionFloorAndRollsOnAHighOne) {
 
 class ZeroCurrents : public Controller {
  public:
-  std::unique_ptr<Controller> clone() const override { return std::make_unique<ZeroCurrents>(*this); }
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<ZeroCurrents>(*this);
+  }
   double sample_time() const override { return 1e-3; }
   void reset(const Measurement&) override {}
   Vector4 update(const Measurement&) override { return Vector4::Zero(); }
@@ -401,25 +418,46 @@ TEST(CompliantContact, BadParametersAreRejectedNamingTheKeyAndTheValue) {
     change(p);
     return message_of([&] { p.validate(); });
   };
-  EXPECT_NE(with([](ContactParams& p) { p.tyre_stiffness = 0.0; }).find("tyre_stiffness must be a finite number > 0 N/m² (per metre of contact length), got 0"), std::string::npos);
-  EXPECT_NE(with([](ContactParams& p) { p.floor_stiffness = std::nan(""); }).find("floor_stiffness"), std::string::npos);
-  EXPECT_NE(with([](ContactParams& p) { p.tyre_damping = -1.0; }).find("tyre_damping must be a finite number >= 0 s/m, got -1"), std::string::npos);
-  EXPECT_NE(with([](ContactParams& p) { p.friction_coefficient = -0.1; }).find("friction_coefficient must be a finite number >= 0, got -0.1"), std::string::npos);
-  EXPECT_NE(with([](ContactParams& p) { p.slip_velocity = 0.0; }).find("slip_velocity"), std::string::npos);
+  EXPECT_NE(with([](ContactParams& p) { p.tyre_stiffness = 0.0; })
+                .find("tyre_stiffness must be a finite number > 0 N/m² (per metre of contact "
+                      "length), got 0"),
+            std::string::npos);
+  EXPECT_NE(
+      with([](ContactParams& p) { p.floor_stiffness = std::nan(""); }).find("floor_stiffness"),
+      std::string::npos);
+  EXPECT_NE(with([](ContactParams& p) {
+              p.tyre_damping = -1.0;
+            }).find("tyre_damping must be a finite number >= 0 s/m, got -1"),
+            std::string::npos);
+  EXPECT_NE(with([](ContactParams& p) {
+              p.friction_coefficient = -0.1;
+            }).find("friction_coefficient must be a finite number >= 0, got -0.1"),
+            std::string::npos);
+  EXPECT_NE(with([](ContactParams& p) { p.slip_velocity = 0.0; }).find("slip_velocity"),
+            std::string::npos);
 
   FloorFeature step;
   step.kind = FloorFeature::Kind::kStep;
   step.start = 1.0;
   step.height = 0.01;
   step.edge_radius = 0.02;
-  EXPECT_NE(message_of([&] { FloorProfile().add(step); }).find("step edge_radius must be <= |height| = 0.01 m (the face it rounds), got 0.02"), std::string::npos);
+  EXPECT_NE(message_of([&] {
+              FloorProfile().add(step);
+            }).find("step edge_radius must be <= |height| = 0.01 m (the face it rounds), got 0.02"),
+            std::string::npos);
   step.edge_radius = 0.0;
   step.stiffness = -5.0;
   step.damping = 1.0;
-  EXPECT_NE(message_of([&] { FloorProfile().add(step); }).find("step stiffness must be a finite number > 0 N/m² (per metre of contact length), got -5"), std::string::npos);
+  EXPECT_NE(message_of([&] { FloorProfile().add(step); })
+                .find("step stiffness must be a finite number > 0 N/m² (per metre of contact "
+                      "length), got -5"),
+            std::string::npos);
   step.stiffness = 1e5;
   step.damping = -1.0;
-  EXPECT_NE(message_of([&] { FloorProfile().add(step); }).find("step damping must be a finite number >= 0 s/m, got -1"), std::string::npos);
+  EXPECT_NE(message_of([&] {
+              FloorProfile().add(step);
+            }).find("step damping must be a finite number >= 0 s/m, got -1"),
+            std::string::npos);
 
   // Too stiff for the plant step: more than 1000 substeps, named by its key.
   PlantParams plant;

@@ -32,9 +32,10 @@ SimulationLog compliant_paper_run(double plant_step, double duration) {
 // 4.5 s) at the default plant step, which the friction rule takes in two RK4 steps of 0.5 ms
 // (λh = 2.36 at 1 ms under twice the weight, more than the rule's 2), against the same run at
 // RK4 steps of 0.25, 0.125 and 0.0625 ms. Measured: the body angle within 6.3e-6 rad of the
-// finest run (a seventh of a 17-bit encoder count; 9.3e-6 rad with the enveloping tyre); one RK4 step of 1 ms (λh = 2.36, inside
-// RK4's stability interval, which ends at 2.785) was 28 times further off (1.8e-4 rad), so the
-// rule stays: the stiff regularized friction sets the step, not stability alone.
+// finest run (a seventh of a 17-bit encoder count; 9.3e-6 rad with the enveloping tyre); one RK4
+// step of 1 ms (λh = 2.36, inside RK4's stability interval, which ends at 2.785) was 28 times
+// further off (1.8e-4 rad), so the rule stays: the stiff regularized friction sets the step, not
+// stability alone.
 TEST(CompliantSimulation, TheDefaultStepIsWithinAQuarterEncoderCountOfConverged) {
   const double h = SimulationOptions{}.plant_step;
   std::vector<SimulationLog> logs;

@@ -36,8 +36,10 @@ TEST(DisturbanceObserver, StepLoadIsEstimatedWithTimeConstantOneOverGain) {
     if (since == 5 * tau_samples) at_five_tau = estimate / load;
   }
   const double expected_at_tau = 1.0 - std::exp(-kGain * kTs * tau_samples);
-  std::printf("unloaded |estimate| <= %.3g N·m; at 1/g: %.4f of the load (continuous 0.6321), "
-              "at 5/g: %.4f\n", worst_unloaded, at_tau, at_five_tau);
+  std::printf(
+      "unloaded |estimate| <= %.3g N·m; at 1/g: %.4f of the load (continuous 0.6321), "
+      "at 5/g: %.4f\n",
+      worst_unloaded, at_tau, at_five_tau);
   EXPECT_LE(worst_unloaded, 1e-9 * drive_amplitude);
   EXPECT_NEAR(at_tau, 1.0 - std::exp(-1.0), 0.02);
   EXPECT_NEAR(at_tau, expected_at_tau, 1e-12);  // exact at the samples
@@ -78,10 +80,11 @@ TEST(AccelerationController, StepLoadErrorDecaysAtTheObserverRateAndPersistsWith
   const LoopResult with = run_acceleration_loop(true, kInertia, kGain, 400);
   const LoopResult without = run_acceleration_loop(false, kInertia, kGain, 400);
   const double load_acceleration = 2.0 / kInertia;
-  std::printf("acceleration error after the step: with DOB %.4f → %.4f (1/g) → %.5f (5/g) rad/s²;"
-              " without %.4f → %.4f → %.4f\n", with.error_at_step, with.error_at_tau,
-              with.error_at_five_tau, without.error_at_step, without.error_at_tau,
-              without.error_at_five_tau);
+  std::printf(
+      "acceleration error after the step: with DOB %.4f → %.4f (1/g) → %.5f (5/g) rad/s²;"
+      " without %.4f → %.4f → %.4f\n",
+      with.error_at_step, with.error_at_tau, with.error_at_five_tau, without.error_at_step,
+      without.error_at_tau, without.error_at_five_tau);
   EXPECT_NEAR(with.error_at_step, load_acceleration, 1e-9);
   EXPECT_NEAR(with.error_at_tau / with.error_at_step, std::exp(-1.0), 0.02);
   EXPECT_LE(std::abs(with.error_at_five_tau), 0.01 * load_acceleration);

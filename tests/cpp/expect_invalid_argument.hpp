@@ -7,12 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#define EXPECT_INVALID_ARGUMENT(statement, message)                         \
-  do {                                                                      \
-    try {                                                                   \
-      statement;                                                            \
-      ADD_FAILURE() << "no std::invalid_argument from " #statement;         \
-    } catch (const std::invalid_argument& error_) {                        \
+#define EXPECT_INVALID_ARGUMENT(statement, message)                              \
+  do {                                                                           \
+    try {                                                                        \
+      statement;                                                                 \
+      ADD_FAILURE() << "no std::invalid_argument from " #statement;              \
+    } catch (const std::invalid_argument& error_) {                              \
       EXPECT_EQ(std::string(error_.what()), std::string(message)) << #statement; \
-    }                                                                       \
+    }                                                                            \
   } while (false)

@@ -45,7 +45,8 @@ TEST(FreePlaneDynamics, ProjectedOnRollingEqualsTheRigidModel) {
       const FreePlaneTerms free = free_plane_terms(model, s, ds);
       const DynamicsTerms rigid = model.dynamics_terms(q, dq);
       const Matrix5 projected = jc.transpose() * free.mass_matrix * jc;
-      EXPECT_LT((projected - rigid.mass_matrix).cwiseAbs().maxCoeff(), 1e-12 * rigid.mass_matrix.norm());
+      EXPECT_LT((projected - rigid.mass_matrix).cwiseAbs().maxCoeff(),
+                1e-12 * rigid.mass_matrix.norm());
       EXPECT_LT((jc.transpose() * free.bias - rigid.coriolis_centrifugal).norm(),
                 1e-12 * (1.0 + rigid.coriolis_centrifugal.norm()));
       EXPECT_LT((jc.transpose() * free.gravity - rigid.gravity).norm(),
@@ -71,13 +72,16 @@ TEST(FreePlaneDynamics, MassMatrixIsTheKineticEnergyOfTheMovingMasses) {
     const Vector7 s = random7(engine, 2.0), ds = random7(engine, 3.0);
     const double e = 1e-6;
     const MassPositions velocity = (free_plane_mass_positions(model, s + e * ds) -
-                                    free_plane_mass_positions(model, s - e * ds)) / (2.0 * e);
+                                    free_plane_mass_positions(model, s - e * ds)) /
+                                   (2.0 * e);
     double kinetic = 0.0;
     for (int i = 0; i < 5; ++i) kinetic += 0.5 * masses[i] * velocity.row(i).squaredNorm();
     const double phi = ds[kFreeWheel] + ds[kFreeBody];
-    kinetic += 0.5 * p.wheel_inertia * phi * phi + 0.5 * p.rotor_inertias[0] * ds[kFreeWheel] * ds[kFreeWheel];
+    kinetic += 0.5 * p.wheel_inertia * phi * phi +
+               0.5 * p.rotor_inertias[0] * ds[kFreeWheel] * ds[kFreeWheel];
     double alpha = 0.0;
-    const double link_inertia[4] = {p.body_inertia, p.link_inertias[0], p.link_inertias[1], p.link_inertias[2]};
+    const double link_inertia[4] = {p.body_inertia, p.link_inertias[0], p.link_inertias[1],
+                                    p.link_inertias[2]};
     for (int j = 0; j < 4; ++j) {
       alpha += ds[kFreeBody + j];
       kinetic += 0.5 * link_inertia[j] * alpha * alpha;
@@ -100,8 +104,12 @@ TEST(FreePlaneDynamics, GravityAndBiasFollowFromTheEnergies) {
     for (int i = 0; i < kFreeCoordinates; ++i) {
       Vector7 d = Vector7::Zero();
       d[i] = e;
-      gradient[i] = (free_plane_potential_energy(model, s + d) - free_plane_potential_energy(model, s - d)) / (2 * e);
-      dm[i] = (free_plane_terms(model, s + d, ds).mass_matrix - free_plane_terms(model, s - d, ds).mass_matrix) / (2 * e);
+      gradient[i] =
+          (free_plane_potential_energy(model, s + d) - free_plane_potential_energy(model, s - d)) /
+          (2 * e);
+      dm[i] = (free_plane_terms(model, s + d, ds).mass_matrix -
+               free_plane_terms(model, s - d, ds).mass_matrix) /
+              (2 * e);
     }
     EXPECT_LT((gradient - terms.gravity).norm(), 1e-6 * (1.0 + terms.gravity.norm()));
     // h_i = Σ_jk (∂M_ij/∂s_k − ½ ∂M_jk/∂s_i) ṡ_j ṡ_k
@@ -132,8 +140,7 @@ TEST(FreePlaneDynamics, TheSchurSolveEqualsTheFullCholeskySolve) {
       const Vector7 s = random7(engine, 3.0), ds = random7(engine, 4.0);
       const Vector7 q_force = 50.0 * random7(engine, 1.0);
       const FreePlaneTerms terms = free_plane_terms(model, s, ds);
-      const Vector7 reference =
-          terms.mass_matrix.llt().solve(q_force - terms.bias - terms.gravity);
+      const Vector7 reference = terms.mass_matrix.llt().solve(q_force - terms.bias - terms.gravity);
       const Vector5 q = s.tail<kNumCoordinates>();
       const Vector7 direct = free_plane_acceleration(model, s, ds, q_force);
       Vector5 offset = 0.0025 * random7(engine, 1.0).head<kNumCoordinates>();
@@ -141,8 +148,8 @@ TEST(FreePlaneDynamics, TheSchurSolveEqualsTheFullCholeskySolve) {
       ASSERT_TRUE(nearby.by_angle_addition);
       const Vector7 stage = free_plane_acceleration(model, nearby, ds, q_force);
       const double scale = 1.0 + reference.norm();
-      worst = std::max({worst, (direct - reference).norm() / scale,
-                        (stage - reference).norm() / scale});
+      worst = std::max(
+          {worst, (direct - reference).norm() / scale, (stage - reference).norm() / scale});
       ASSERT_LT((direct - reference).norm(), 1e-13 * scale) << "trial " << trial;
       ASSERT_LT((stage - reference).norm(), 1e-13 * scale) << "trial " << trial;
     }
@@ -157,8 +164,11 @@ TEST(FreePlaneDynamics, InTheAirEnergyIsConservedAndTheCentreOfMassFallsFreely) 
   const RobotModel model(p);
   std::mt19937_64 engine(5);
   Vector7 s = random7(engine, 1.0), ds = random7(engine, 2.0);
-  const auto energy = [&] { return free_plane_kinetic_energy(model, s, ds) + free_plane_potential_energy(model, s); };
-  const double masses[5] = {p.wheel_mass, p.body_mass, p.link_masses[0], p.link_masses[1], p.link_masses[2]};
+  const auto energy = [&] {
+    return free_plane_kinetic_energy(model, s, ds) + free_plane_potential_energy(model, s);
+  };
+  const double masses[5] = {p.wheel_mass, p.body_mass, p.link_masses[0], p.link_masses[1],
+                            p.link_masses[2]};
   const auto com_z = [&](const Vector7& at) {
     const MassPositions positions = free_plane_mass_positions(model, at);
     double z = 0.0;

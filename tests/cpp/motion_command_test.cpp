@@ -38,7 +38,8 @@ void expect_sample(const MotionSample& s, double position, double velocity, doub
 TEST(MotionProfile, TrapezoidFollowsItsFormulasInEachPhase) {
   const double start = 2.0, v = 0.1, a = 0.2, d = 0.5;
   const MotionProfile p = profile(start, v, a, d);
-  const double ramp = v / a, ramp_distance = 0.5 * v * v / a, cruise = (d - 2.0 * ramp_distance) / v;
+  const double ramp = v / a, ramp_distance = 0.5 * v * v / a,
+               cruise = (d - 2.0 * ramp_distance) / v;
   EXPECT_NEAR(cruise, 4.5, 1e-12);
   for (const double t : {0.0, 1.0, 2.0}) expect_sample(p.evaluate(t), 0.0, 0.0, 0.0, t);
   for (const double tau : {0.1, 0.25, 0.49}) {
@@ -52,7 +53,8 @@ TEST(MotionProfile, TrapezoidFollowsItsFormulasInEachPhase) {
     const double r = stop - tau;
     expect_sample(p.evaluate(start + tau), d - 0.5 * a * r * r, a * r, -a, start + tau);
   }
-  for (const double tau : {5.51, 10.0, 1e6}) expect_sample(p.evaluate(start + tau), d, 0.0, 0.0, start + tau);
+  for (const double tau : {5.51, 10.0, 1e6})
+    expect_sample(p.evaluate(start + tau), d, 0.0, 0.0, start + tau);
   expect_sample(p.evaluate(kInf), d, 0.0, 0.0, kInf);
 }
 
@@ -73,7 +75,8 @@ TEST(MotionProfile, ShortDistanceGivesATriangleThatPeaksAtTheSquareRootOfADistan
   const MotionProfile p = profile(0.0, 0.1, a, d);
   const double half = std::sqrt(d / a), peak = std::sqrt(a * d);
   EXPECT_LT(peak, 0.1);
-  expect_sample(p.evaluate(0.5 * half), 0.5 * a * 0.25 * half * half, 0.5 * a * half, a, 0.5 * half);
+  expect_sample(p.evaluate(0.5 * half), 0.5 * a * 0.25 * half * half, 0.5 * a * half, a,
+                0.5 * half);
   const MotionSample top = p.evaluate(half * (1.0 - 1e-12));
   EXPECT_NEAR(top.velocity, peak, 1e-12);
   EXPECT_NEAR(top.position, 0.5 * d, 1e-12);
@@ -85,7 +88,8 @@ TEST(MotionProfile, ShortDistanceGivesATriangleThatPeaksAtTheSquareRootOfADistan
 // A negative speed mirrors the profile; an infinite distance never stops; an infinite start
 // never moves; zero speed or distance stays at rest.
 TEST(MotionProfile, SignAndTheLimitingCases) {
-  const MotionProfile forward = profile(0.0, 0.1, 0.2, 0.5), backward = profile(0.0, -0.1, 0.2, 0.5);
+  const MotionProfile forward = profile(0.0, 0.1, 0.2, 0.5),
+                      backward = profile(0.0, -0.1, 0.2, 0.5);
   for (const double t : {0.2, 1.0, 5.3, 9.0}) {
     const MotionSample f = forward.evaluate(t), b = backward.evaluate(t);
     EXPECT_EQ(b.position, -f.position);

@@ -9,11 +9,11 @@
 
 #include "allocation_counter.hpp"
 #include "twowheel/control/paper_controller.hpp"
-#include "twowheel/simulation/environment.hpp"
-#include "twowheel/terrain/floor_contact.hpp"
 #include "twowheel/model/integrators.hpp"
 #include "twowheel/model/robot_model.hpp"
+#include "twowheel/simulation/environment.hpp"
 #include "twowheel/simulation/simulator.hpp"
+#include "twowheel/terrain/floor_contact.hpp"
 
 namespace twowheel {
 namespace {
@@ -58,7 +58,8 @@ TEST(NoAllocation, DynamicsAndRk4StepAllocateNothing) {
 TEST(NoAllocation, KinematicsOverloadsAllocateNothing) {
   if (!AllocationCounter::supported()) GTEST_SKIP() << "malloc cannot be counted here";
   const RobotModel model;
-  const Vector5 q = (Vector5() << 0.1, 0.05, 0.8, -1.4, 0.6).finished(), dq = Vector5::Constant(0.3);
+  const Vector5 q = (Vector5() << 0.1, 0.05, 0.8, -1.4, 0.6).finished(),
+                dq = Vector5::Constant(0.3);
   double sink = 0.0;
   const AllocationCounter counter;
   for (int k = 0; k < 100; ++k) {
@@ -88,11 +89,12 @@ TEST(NoAllocation, ControllerUpdateAndPlantStepAllocateNothing) {
   x << SimulationOptions{}.initial_q, Vector5::Zero();
   contact.reset(x.head<5>());
   Vector4 currents = Vector4::Zero();
-  const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5& dq,
-                                          Vector5& tau, double& force) {
+  const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5& dq, Vector5& tau,
+                                          double& force) {
     tau.setZero();
     tau[kWheel] = plant.actuators[0].joint_torque(currents[0], dq[kWheel]);
-    for (int j = 1; j < 4; ++j) tau[kArm1 + j - 1] = plant.actuators[j].joint_torque(currents[j], dq[kArm1 + j - 1]);
+    for (int j = 1; j < 4; ++j)
+      tau[kArm1 + j - 1] = plant.actuators[j].joint_torque(currents[j], dq[kArm1 + j - 1]);
     force = 40.0;  // a steady push, to cross the step
   };
   controller.reset(Measurement{0.0, x.head<5>(), x.tail<5>()});
@@ -103,8 +105,8 @@ TEST(NoAllocation, ControllerUpdateAndPlantStepAllocateNothing) {
   }
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(x.allFinite());
-  EXPECT_GE(contact.impact_count(), 1) << "the wheel reached x = "
-                                       << contact.path_point(x.head<5>()).position.x() << " m";
+  EXPECT_GE(contact.impact_count(), 1)
+      << "the wheel reached x = " << contact.path_point(x.head<5>()).position.x() << " m";
 }
 
 // simulate() sizes its log before the loop: twice the duration, the same allocations.

@@ -34,7 +34,8 @@ TEST(ReactionTorqueObserver, SeparatesTheExternalTorqueFromKnownLoads) {
     // interval's mean velocity, an O(Ts²) approximation).
     const int substeps = 100;
     for (int i = 0; i < substeps; ++i) {
-      const double load = interactive + friction.torque(motor.velocity) + (t >= 0.2 ? external : 0.0);
+      const double load =
+          interactive + friction.torque(motor.velocity) + (t >= 0.2 ? external : 0.0);
       motor.velocity += (ts / substeps) * (kt * current - load) / inertia;
     }
     rtob.update(current, motor.velocity, interactive);

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -39,7 +39,7 @@ class RobotModelTest : public ::testing::TestWithParam<bool> {
 INSTANTIATE_TEST_SUITE_P(PointMassesAndInertias, RobotModelTest, ::testing::Bool(),
                          [](const auto& param_info) {
                            return param_info.param ? std::string("WithInertias")
-                                             : std::string("PaperPointMasses");
+                                                   : std::string("PaperPointMasses");
                          });
 
 double relative_error(const Vector5& a, const Vector5& b) {
@@ -112,15 +112,16 @@ double kinetic_energy_from_geometry(const RobotModel& model, const Vector5& q, c
   Eigen::Matrix<double, 10, 5> jacobian;  // d(x, z of each of the 5 points)/dq
   for (int i = 0; i < kNumCoordinates; ++i) {
     const Vector5 step = h * Vector5::Unit(i);
-    const MassPositions diff = (model.mass_positions(q + step) - model.mass_positions(q - step)) /
-                               (2 * h);
+    const MassPositions diff =
+        (model.mass_positions(q + step) - model.mass_positions(q - step)) / (2 * h);
     jacobian.col(i) = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(diff.data());
   }
   const Eigen::Matrix<double, 10, 1> v = jacobian * dq;  // row-major: (x0, z0, x1, z1, …)
   const double masses[5] = {p.wheel_mass, p.body_mass, p.link_masses[0], p.link_masses[1],
                             p.link_masses[2]};
   double energy = 0.0;
-  for (int k = 0; k < 5; ++k) energy += 0.5 * masses[k] * (v[2 * k] * v[2 * k] + v[2 * k + 1] * v[2 * k + 1]);
+  for (int k = 0; k < 5; ++k)
+    energy += 0.5 * masses[k] * (v[2 * k] * v[2 * k] + v[2 * k + 1] * v[2 * k + 1]);
   const double wheel_spin = dq[kWheel] + dq[kBody];
   energy += 0.5 * p.wheel_inertia * wheel_spin * wheel_spin;
   const double link_inertia[4] = {p.body_inertia, p.link_inertias[0], p.link_inertias[1],
@@ -131,7 +132,8 @@ double kinetic_energy_from_geometry(const RobotModel& model, const Vector5& q, c
     energy += 0.5 * link_inertia[k] * link_spin * link_spin;
   }
   energy += 0.5 * p.rotor_inertias[0] * dq[kWheel] * dq[kWheel];
-  for (int k = 0; k < 3; ++k) energy += 0.5 * p.rotor_inertias[1 + k] * dq[kArm1 + k] * dq[kArm1 + k];
+  for (int k = 0; k < 3; ++k)
+    energy += 0.5 * p.rotor_inertias[1 + k] * dq[kArm1 + k] * dq[kArm1 + k];
   return energy;
 }
 
@@ -139,14 +141,16 @@ TEST_P(RobotModelTest, MassMatrixIsTheHessianOfTheKineticEnergy) {
   RandomStates rng(6);
   for (int trial = 0; trial < 100; ++trial) {
     const Vector5 q = rng.uniform(kPi);
-    const auto energy = [&](const Vector5& dq) { return kinetic_energy_from_geometry(model, q, dq); };
+    const auto energy = [&](const Vector5& dq) {
+      return kinetic_energy_from_geometry(model, q, dq);
+    };
     Matrix5 hessian;
     const double h = 1.0;  // the energy is exactly quadratic in dq: any step is exact
     for (int i = 0; i < kNumCoordinates; ++i) {
       for (int j = 0; j < kNumCoordinates; ++j) {
         const Vector5 ei = h * Vector5::Unit(i), ej = h * Vector5::Unit(j);
-        hessian(i, j) = (energy(ei + ej) - energy(ei - ej) - energy(-ei + ej) + energy(-ei - ej)) /
-                        (4 * h * h);
+        hessian(i, j) =
+            (energy(ei + ej) - energy(ei - ej) - energy(-ei + ej) + energy(-ei - ej)) / (4 * h * h);
       }
     }
     const Matrix5 m = model.mass_matrix(q);
@@ -197,12 +201,12 @@ TEST_P(RobotModelTest, GravityOnThePassiveJointIsTheWeightTimesTheCogOffset) {
     ASSERT_NEAR(model.gravity(q)[kBody], -p.gravity * carried * model.cog(q)[0], 1e-12);
   }
   const Vector5 upright = Vector5::Zero();
-  const double height = (p.body_mass * p.body_length +
-                         p.link_masses[0] * (p.body_length + p.link_lengths[0]) +
-                         p.link_masses[1] * (p.body_length + p.link_lengths[0] + p.link_lengths[1]) +
-                         p.link_masses[2] * (p.body_length + p.link_lengths[0] + p.link_lengths[1] +
-                                             p.link_lengths[2])) /
-                        carried;
+  const double height =
+      (p.body_mass * p.body_length + p.link_masses[0] * (p.body_length + p.link_lengths[0]) +
+       p.link_masses[1] * (p.body_length + p.link_lengths[0] + p.link_lengths[1]) +
+       p.link_masses[2] *
+           (p.body_length + p.link_lengths[0] + p.link_lengths[1] + p.link_lengths[2])) /
+      carried;
   EXPECT_NEAR(model.cog(upright)[1], height, 1e-15);
   EXPECT_NEAR(model.cog(upright, true)[1], height * carried / p.total_mass(), 1e-15);
 }
@@ -263,8 +267,10 @@ TEST(RobotModel, NearbyKinematicsEqualTheDirectOnes) {
     ASSERT_TRUE((added.q.array() == q.array()).all());
     ASSERT_EQ(added.path.position, direct.path.position);
   }
-  std::printf("worst error against long double: angle addition %.2g, sin/cos %.2g; "
-              "worst excess over the bound %.2g\n", worst_added, worst_direct, worst_excess);
+  std::printf(
+      "worst error against long double: angle addition %.2g, sin/cos %.2g; "
+      "worst excess over the bound %.2g\n",
+      worst_added, worst_direct, worst_excess);
   EXPECT_LE(worst_excess, 0.0);
   // Far away: the direct evaluation, to the bit.
   const Vector5 q = rng.uniform(kPi);

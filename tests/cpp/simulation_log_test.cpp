@@ -115,8 +115,8 @@ TEST(SimulationLog, RefusesSignalNamesThatWouldMakeALabelAmbiguous) {
   EXPECT_EQ(message_of({"a", ""}), "signal_names()[1] must not be empty");
   EXPECT_EQ(message_of({"a", "b", "a"}), "signal_names()[2] = 'a' repeats signal_names()[0]");
   for (const std::string reserved : {"time", "theta_0", "current_wheel", "wheel_force"}) {
-    EXPECT_NE(message_of({reserved}).find("signal_names()[0] = '" + reserved +
-                                          "' is a label of the log's own"),
+    EXPECT_NE(message_of({reserved})
+                  .find("signal_names()[0] = '" + reserved + "' is a label of the log's own"),
               std::string::npos)
         << reserved;
   }
@@ -139,8 +139,9 @@ TEST(SimulationLog, LogsWhatTheControllerWritesAndNaNWhereItWritesNothing) {
     log.signal("missing");
     ADD_FAILURE() << "no error for a missing signal";
   } catch (const std::invalid_argument& error) {
-    EXPECT_STREQ(error.what(),
-                 "the controller logged no signal named 'missing'; it logged: twice_time, unwritten");
+    EXPECT_STREQ(
+        error.what(),
+        "the controller logged no signal named 'missing'; it logged: twice_time, unwritten");
   }
 }
 
@@ -201,7 +202,7 @@ TEST(PaperController, DeclaresItsSignalsAndWritesOneValueForEach) {
   const double radius = config.model.wheel_radius;
   for (Eigen::Index k = 0; k < log.samples(); ++k) {
     EXPECT_EQ(log.signal("environment_force_estimate")[k],
-                     log.signal("reaction_torque_estimate")[k] / radius)
+              log.signal("reaction_torque_estimate")[k] / radius)
         << k;
   }
 }

@@ -15,10 +15,10 @@
 
 #include <Eigen/Cholesky>
 
+#include "twowheel/model/robot_model.hpp"
 #include "twowheel/terrain/centre_path.hpp"
 #include "twowheel/terrain/floor_contact.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
-#include "twowheel/model/robot_model.hpp"
 
 namespace twowheel {
 namespace {
@@ -170,10 +170,21 @@ FloorProfile mixed_profile(int n, unsigned seed) {
     double h = height(engine);
     if (std::abs(h) < 1e-3) h = 1e-3;
     switch (i % 4) {
-      case 0: floor.add_step(x, h); x += gap(engine); break;
-      case 1: floor.add_ramp(x, 0.3, h); x += 0.3 + gap(engine); break;
-      case 2: floor.add_bump(x, 0.4, 0.5 * h); x += 0.4 + gap(engine); break;
-      default: floor.add_roughness(x, 0.5, std::abs(h), 0.05, seed + i); x += 0.5 + gap(engine);
+      case 0:
+        floor.add_step(x, h);
+        x += gap(engine);
+        break;
+      case 1:
+        floor.add_ramp(x, 0.3, h);
+        x += 0.3 + gap(engine);
+        break;
+      case 2:
+        floor.add_bump(x, 0.4, 0.5 * h);
+        x += 0.4 + gap(engine);
+        break;
+      default:
+        floor.add_roughness(x, 0.5, std::abs(h), 0.05, seed + i);
+        x += 0.5 + gap(engine);
     }
   }
   return floor;
@@ -358,11 +369,17 @@ TEST(TerrainDynamics, LevelPathEqualsTheFlatFloorModel) {
     for (int i = 0; i < 5; ++i) q[i] = 2.0 * u(rng), dq[i] = 3.0 * u(rng), tau[i] = 5.0 * u(rng);
     const CentrePathPoint p = path.at(q[0] + q[1]);
     EXPECT_LE((model.mass_matrix(model.kinematics(q, p)) - model.mass_matrix(q)).norm(), 1e-12);
-    EXPECT_LE((model.coriolis_centrifugal(model.kinematics(q, p), dq) - model.coriolis_centrifugal(q, dq)).norm(), 1e-12);
+    EXPECT_LE(
+        (model.coriolis_centrifugal(model.kinematics(q, p), dq) - model.coriolis_centrifugal(q, dq))
+            .norm(),
+        1e-12);
     EXPECT_LE((model.gravity(model.kinematics(q, p)) - model.gravity(q)).norm(), 1e-12);
-    EXPECT_LE((model.forward_dynamics(model.kinematics(q, p), dq, tau, 3.0) - model.forward_dynamics(q, dq, tau, 3.0)).norm(),
+    EXPECT_LE((model.forward_dynamics(model.kinematics(q, p), dq, tau, 3.0) -
+               model.forward_dynamics(q, dq, tau, 3.0))
+                  .norm(),
               1e-12);
-    EXPECT_LE((model.mass_positions(model.kinematics(q, p)) - model.mass_positions(q)).norm(), 1e-12);
+    EXPECT_LE((model.mass_positions(model.kinematics(q, p)) - model.mass_positions(q)).norm(),
+              1e-12);
   }
 }
 
@@ -399,16 +416,19 @@ TEST(TerrainDynamics, MassMatrixIsTheKineticEnergyOfTheMassesOnThePath) {
     }
     energy += 0.5 * params.wheel_inertia * phi_rate * phi_rate;
     energy += 0.5 * params.rotor_inertias[0] * dq[0] * dq[0];
-    for (int j = 0; j < 3; ++j) energy += 0.5 * params.rotor_inertias[1 + j] * dq[2 + j] * dq[2 + j];
+    for (int j = 0; j < 3; ++j)
+      energy += 0.5 * params.rotor_inertias[1 + j] * dq[2 + j] * dq[2 + j];
     const CentrePathPoint p = path.at(q[0] + q[1]);
-    EXPECT_NEAR(model.kinetic_energy(model.kinematics(q, p), dq), energy, 1e-7 * std::max(1.0, energy));
+    EXPECT_NEAR(model.kinetic_energy(model.kinematics(q, p), dq), energy,
+                1e-7 * std::max(1.0, energy));
     // G is the gradient of the potential energy along the path.
     for (int i = 0; i < 5; ++i) {
       Vector5 e = Vector5::Zero();
       e[i] = d;
-      const double numeric = (model.potential_energy(model.kinematics(q + e, path.at(q[0] + q[1] + e[0] + e[1]))) -
-                              model.potential_energy(model.kinematics(q - e, path.at(q[0] + q[1] - e[0] - e[1])))) /
-                             (2.0 * d);
+      const double numeric =
+          (model.potential_energy(model.kinematics(q + e, path.at(q[0] + q[1] + e[0] + e[1]))) -
+           model.potential_energy(model.kinematics(q - e, path.at(q[0] + q[1] - e[0] - e[1])))) /
+          (2.0 * d);
       EXPECT_NEAR(model.gravity(model.kinematics(q, p))[i], numeric, 1e-6);
     }
   }
@@ -471,8 +491,8 @@ TEST(FloorContactTest, EnergyIsConservedOverASmoothBump) {
     worst = std::max(worst, std::abs(energy() - start));
     highest = std::max(highest, contact.path_point(x.head<5>()).position.y());
   }
-  EXPECT_NEAR(highest, r + 0.05, 1e-4);   // it went over the crest
-  EXPECT_GT(r * (x[0] + x[1]), 1.6);      // and beyond the bump
+  EXPECT_NEAR(highest, r + 0.05, 1e-4);  // it went over the crest
+  EXPECT_GT(r * (x[0] + x[1]), 1.6);     // and beyond the bump
   EXPECT_EQ(contact.impact_count(), 0);
   // The bound is 1e-6; the integrator does far better (5e-10) because it keeps one
   // piece of the path per RK4 step (docs/terrain.md): without that it was 1.7e-6.
@@ -491,9 +511,11 @@ TEST(FloorContactTest, ClimbingAStepRaisesThePotentialByMghAndBalancesEnergy) {
   FloorContact contact(model, floor);
   const Vector5 q0 = posture(0.0, kPi);
   // Potential of the same posture below and on top of the step.
-  const double below = model.potential_energy(model.kinematics(q0, contact.path().at(q0[0] + q0[1])));
+  const double below =
+      model.potential_energy(model.kinematics(q0, contact.path().at(q0[0] + q0[1])));
   Vector5 q_top = posture(wheel_angle(1.5, r), kPi);
-  const double above = model.potential_energy(model.kinematics(q_top, contact.path().at(q_top[0] + q_top[1])));
+  const double above =
+      model.potential_energy(model.kinematics(q_top, contact.path().at(q_top[0] + q_top[1])));
   EXPECT_NEAR(above - below, model.total_mass() * params.gravity * h, 1e-10);
 
   FloorContact::State x;
@@ -507,7 +529,8 @@ TEST(FloorContactTest, ClimbingAStepRaisesThePotentialByMghAndBalancesEnergy) {
   const double e0 = energy(), x0 = contact.path_point(x.head<5>()).position.x();
   const double dt = 2.5e-4;
   int k = 0;
-  while (contact.path_point(x.head<5>()).position.x() < 0.9 && k < 40000) contact.step(k++ * dt, x, dt, forces);
+  while (contact.path_point(x.head<5>()).position.x() < 0.9 && k < 40000)
+    contact.step(k++ * dt, x, dt, forces);
   ASSERT_LT(k, 40000) << "the wheel did not get over the step";
   EXPECT_NEAR(contact.path_point(x.head<5>()).position.y(), r + h, 1e-12);
   EXPECT_GE(contact.impact_count(), 1);
@@ -540,13 +563,14 @@ TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
       x << q, Vector5::Zero();
       x[kWheel] -= 1e-9 / r;  // just before the kink
       contact.reset(x.head<5>());
-      const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5&,
-                                              Vector5& tau, double& force) {
+      const FloorContact::Forces forces = [&](double, const Vector5&, const Vector5&, Vector5& tau,
+                                              double& force) {
         tau.setZero();
         force = factor * statics;
       };
       const auto energy = [&]() {
-        return contact.kinetic_energy(x.head<5>(), x.tail<5>()) + contact.potential_energy(x.head<5>());
+        return contact.kinetic_energy(x.head<5>(), x.tail<5>()) +
+               contact.potential_energy(x.head<5>());
       };
       const double e0 = energy(), x0 = contact.path_point(x.head<5>()).position.x();
       for (int k = 0; k < 2000; ++k) contact.step(k * 2.5e-4, x, 2.5e-4, forces);
@@ -560,7 +584,8 @@ TEST(FloorContactTest, HorizontalForceToClimbAStepEdgeMatchesStatics) {
       // Wedged or climbing, the push's work is the energy gained plus what the impacts took.
       const double work = factor * statics * (contact.path_point(x.head<5>()).position.x() - x0);
       EXPECT_GE(contact.impact_energy_loss(), 0.0);
-      EXPECT_NEAR(energy() - e0 + contact.impact_energy_loss(), work, 1e-6 * std::max(1.0, std::abs(work)))
+      EXPECT_NEAR(energy() - e0 + contact.impact_energy_loss(), work,
+                  1e-6 * std::max(1.0, std::abs(work)))
           << "h = " << h << ", factor " << factor;
     }
   }
@@ -664,12 +689,18 @@ TEST(FloorContactTest, ImpactsNeverGainEnergy) {
     const Vector2 before(r * std::cos(a), r * std::sin(a)), after(r * std::cos(b), r * std::sin(b));
     CentrePathPoint p;
     p.tangent = after;
-    const Vector5 post = model.mass_matrix(model.kinematics(q, p)).llt().solve(model.impact_momentum_map(q, before, after) * dq);
+    const Vector5 post = model.mass_matrix(model.kinematics(q, p))
+                             .llt()
+                             .solve(model.impact_momentum_map(q, before, after) * dq);
     CentrePathPoint pre;
     pre.tangent = before;
-    EXPECT_LE(model.kinetic_energy(model.kinematics(q, p), post), model.kinetic_energy(model.kinematics(q, pre), dq) + 1e-12);
+    EXPECT_LE(model.kinetic_energy(model.kinematics(q, p), post),
+              model.kinetic_energy(model.kinematics(q, pre), dq) + 1e-12);
     // Equal tangents: no impact at all.
-    EXPECT_LE((model.impact_momentum_map(q, before, before) - model.mass_matrix(model.kinematics(q, pre))).norm(), 1e-12);
+    EXPECT_LE(
+        (model.impact_momentum_map(q, before, before) - model.mass_matrix(model.kinematics(q, pre)))
+            .norm(),
+        1e-12);
   }
 }
 

@@ -73,7 +73,8 @@ TEST(VirtualPendulum, ReducedModelIsTheLagrangianOfItsOwnEnergies) {
     Eigen::Matrix3d dm[3];
     Eigen::Vector3d gradient;
     const auto potential = [&](const Eigen::Vector3d& x) {
-      return p.gravity * ((p.body_mass + m1) * p.body_length * std::cos(x[1]) + m1 * ld * std::cos(x[2]));
+      return p.gravity *
+             ((p.body_mass + m1) * p.body_length * std::cos(x[1]) + m1 * ld * std::cos(x[2]));
     };
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d step = h * Eigen::Vector3d::Unit(k);
@@ -106,13 +107,17 @@ TEST(CogKinematics, JacobiansAndBiasMatchFiniteDifferences) {
     ASSERT_LE((model.cog_jacobian(q) - cog_fd).norm(), 1e-8);
     ASSERT_LE((model.arm_cog_jacobian(q) - arm_fd).norm(), 1e-8);
     // J̇q̇ = d/dt (J q̇) along q̇ with q̈ = 0.
-    const Vector2 cog_bias = (model.cog_jacobian(q + h * dq) * dq - model.cog_jacobian(q - h * dq) * dq) / (2 * h);
-    const Vector2 arm_bias = (model.arm_cog_jacobian(q + h * dq) * dq - model.arm_cog_jacobian(q - h * dq) * dq) / (2 * h);
+    const Vector2 cog_bias =
+        (model.cog_jacobian(q + h * dq) * dq - model.cog_jacobian(q - h * dq) * dq) / (2 * h);
+    const Vector2 arm_bias =
+        (model.arm_cog_jacobian(q + h * dq) * dq - model.arm_cog_jacobian(q - h * dq) * dq) /
+        (2 * h);
     ASSERT_LE((model.cog_acceleration_bias(q, dq) - cog_bias).norm(), 1e-6);
     ASSERT_LE((model.arm_cog_acceleration_bias(q, dq) - arm_bias).norm(), 1e-6);
     // The second pendulum is the arm COG seen from the shoulder.
     const VirtualPendulumState s = virtual_pendulum(model, q);
-    const Vector2 shoulder = model.params().body_length * Vector2(std::sin(q[kBody]), std::cos(q[kBody]));
+    const Vector2 shoulder =
+        model.params().body_length * Vector2(std::sin(q[kBody]), std::cos(q[kBody]));
     ASSERT_LE((s.arm_cog - shoulder - model.arm_cog(q)).norm(), 1e-14);
     ASSERT_NEAR(s.length, model.arm_cog(q).norm(), 1e-14);
   }

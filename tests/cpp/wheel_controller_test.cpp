@@ -42,8 +42,7 @@ struct FilterResponse {
   double position, velocity;
 };
 
-FilterResponse step_response(double omega, double zeta, double compliance, double force,
-                             double t) {
+FilterResponse step_response(double omega, double zeta, double compliance, double force, double t) {
   const double final_value = compliance * force;
   if (zeta == 1.0) {
     const double e = std::exp(-omega * t);
@@ -51,8 +50,7 @@ FilterResponse step_response(double omega, double zeta, double compliance, doubl
   }
   // Under-damped: ω_d = ω√(1 − ζ²).
   const double wd = omega * std::sqrt(1.0 - zeta * zeta), e = std::exp(-zeta * omega * t);
-  return {final_value *
-              (1.0 - e * (std::cos(wd * t) + zeta * omega / wd * std::sin(wd * t))),
+  return {final_value * (1.0 - e * (std::cos(wd * t) + zeta * omega / wd * std::sin(wd * t))),
           final_value * e * omega * omega / wd * std::sin(wd * t)};
 }
 
@@ -67,9 +65,12 @@ TEST(CompliantWheelController, ComplianceFilterIsExactAtTheSamplesForAHeldForce)
     for (int k = 0; k < 2000; ++k) {
       wheel.update(0.0, 0.0, 0.0, 0.0, 0.0, force);
       const FilterResponse expected = step_response(omega, zeta, compliance, force, k * kTs);
-      worst_position = std::max(worst_position, std::abs(wheel.compliance_position() - expected.position));
-      worst_velocity = std::max(worst_velocity, std::abs(wheel.compliance_velocity() - expected.velocity));
-      const double acceleration = params.force_gain * force - params.damping * wheel.compliance_velocity() -
+      worst_position =
+          std::max(worst_position, std::abs(wheel.compliance_position() - expected.position));
+      worst_velocity =
+          std::max(worst_velocity, std::abs(wheel.compliance_velocity() - expected.velocity));
+      const double acceleration = params.force_gain * force -
+                                  params.damping * wheel.compliance_velocity() -
                                   params.stiffness * wheel.compliance_position();
       ASSERT_NEAR(wheel.compliance_acceleration(), acceleration / params.mass, 1e-12);
     }

@@ -25,13 +25,14 @@ Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 
                                   " at index " + std::to_string(i));
     }
   }
-  const Eigen::Matrix<double, 3, 2> weighted = weights.cwiseInverse().asDiagonal() *
-                                               jacobian.transpose();
+  const Eigen::Matrix<double, 3, 2> weighted =
+      weights.cwiseInverse().asDiagonal() * jacobian.transpose();
   const Eigen::Matrix2d gram = jacobian * weighted;
   const Eigen::Matrix<double, 3, 2> result = weighted * gram.inverse();
   if (!all_finite(result)) {  // a singular Gram matrix inverts to inf/NaN
-    throw std::invalid_argument("jacobian must have rank 2 (J W^-1 J^T invertible), got a "
-                                "singular one: J W^-1 J^T has no finite inverse");
+    throw std::invalid_argument(
+        "jacobian must have rank 2 (J W^-1 J^T invertible), got a "
+        "singular one: J W^-1 J^T has no finite inverse");
   }
   return result;
 }
@@ -47,8 +48,7 @@ ArmCogController::ArmCogController(const ArmCogGains& gains, const Vector3& weig
   weighted_pseudo_inverse(Eigen::Matrix<double, 2, 3>::Identity(), weights_);  // validates
 }
 
-WorkspaceObserver ArmCogController::checked_observer(const ArmCogGains& gains,
-                                                     double sample_time) {
+WorkspaceObserver ArmCogController::checked_observer(const ArmCogGains& gains, double sample_time) {
   // Before the observer is built, so that its range check names the gain as the caller knows it.
   gains.validate();
   validate_observer_timing(gains.workspace_gain, sample_time, "workspace_gain");
@@ -95,8 +95,8 @@ Vector3 ArmCogController::update(const RobotModel& model, const LinkKinematics& 
   previous_body_rate_ = dq[kBody];
   const Eigen::Matrix<double, 3, 2> pinv = weighted_pseudo_inverse(arm_jacobian, weights_);
   const Vector3 arm_q = q.tail<3>(), arm_dq = dq.tail<3>();
-  Vector3 null_motion = gains_.null_damping * (-arm_dq) +
-                        gains_.null_stiffness * (posture_command_ - arm_q);
+  Vector3 null_motion =
+      gains_.null_damping * (-arm_dq) + gains_.null_stiffness * (posture_command_ - arm_q);
   if (gains_.project_null_space) {
     null_motion = (Eigen::Matrix3d::Identity() - pinv * arm_jacobian) * null_motion;
   }

@@ -8,8 +8,7 @@
 namespace twowheel {
 
 BalanceGains BalanceGains::from_response(double natural_frequency, double damping_ratio,
-                                         double wheel_radius, double body_length,
-                                         double gravity) {
+                                         double wheel_radius, double body_length, double gravity) {
   require_positive(natural_frequency, "natural_frequency");
   require_positive(damping_ratio, "damping_ratio");
   require_positive(wheel_radius, "wheel_radius");
@@ -20,18 +19,15 @@ BalanceGains BalanceGains::from_response(double natural_frequency, double dampin
       2.0 * damping_ratio * natural_frequency * body_length / wheel_radius};
 }
 
-BalanceGains BalanceGains::paper_response(double wheel_radius, double body_length,
-                                          double gravity) {
+BalanceGains BalanceGains::paper_response(double wheel_radius, double body_length, double gravity) {
   // The paper's (17), as printed, for Table 7's gains.
   const BalanceGains printed = paper_printed();
-  const double omega =
-      std::sqrt((wheel_radius * printed.kpd + gravity) / body_length);
+  const double omega = std::sqrt((wheel_radius * printed.kpd + gravity) / body_length);
   const double zeta = printed.kvd * wheel_radius / (2.0 * body_length * omega);
   return from_response(omega, zeta, wheel_radius, body_length, gravity);
 }
 
-BalanceGains BalanceGains::default_design(double wheel_radius, double body_length,
-                                          double gravity) {
+BalanceGains BalanceGains::default_design(double wheel_radius, double body_length, double gravity) {
   const BalanceGains printed = paper_printed();
   const double omega = std::sqrt((wheel_radius * printed.kpd + gravity) / body_length);
   return from_response(omega, 1.0, wheel_radius, body_length, gravity);

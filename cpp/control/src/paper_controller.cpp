@@ -29,9 +29,8 @@ ObstacleReference obstacle_reference_from_string(const std::string& text, const 
                                       ObstacleReference::compliance}) {
     if (text == to_string(reference)) return reference;
   }
-  throw std::invalid_argument(std::string(field) +
-                              " must be 'acceleration', 'motion' or 'compliance', got '" + text +
-                              "'");
+  throw std::invalid_argument(
+      std::string(field) + " must be 'acceleration', 'motion' or 'compliance', got '" + text + "'");
 }
 
 void PaperControllerConfig::validate() const {
@@ -96,13 +95,24 @@ namespace {
 constexpr int kMotorJoint[4] = {kWheel, kArm1, kArm2, kArm3};
 
 // In the order write_signals() fills them; units in paper_controller.hpp.
-constexpr const char* kSignalNames[] = {
-    "reference_position",         "body_angle_command",         "wheel_position_command",
-    "reaction_torque_estimate",   "environment_force_estimate", "compliance_position",
-    "disturbance_estimate_wheel", "disturbance_estimate_arm_1", "disturbance_estimate_arm_2",
-    "disturbance_estimate_arm_3", "cog_command_x",              "cog_command_z",
-    "pendulum_length",            "pendulum_angle",             "wheel_reference_position",
-    "wheel_reference_velocity",   "pendulum_acceleration",      "reference_clock_rate"};
+constexpr const char* kSignalNames[] = {"reference_position",
+                                        "body_angle_command",
+                                        "wheel_position_command",
+                                        "reaction_torque_estimate",
+                                        "environment_force_estimate",
+                                        "compliance_position",
+                                        "disturbance_estimate_wheel",
+                                        "disturbance_estimate_arm_1",
+                                        "disturbance_estimate_arm_2",
+                                        "disturbance_estimate_arm_3",
+                                        "cog_command_x",
+                                        "cog_command_z",
+                                        "pendulum_length",
+                                        "pendulum_angle",
+                                        "wheel_reference_position",
+                                        "wheel_reference_velocity",
+                                        "pendulum_acceleration",
+                                        "reference_clock_rate"};
 constexpr Eigen::Index kSignalCount = sizeof(kSignalNames) / sizeof(kSignalNames[0]);
 }  // namespace
 
@@ -145,11 +155,11 @@ void PaperController::reset(const Measurement& m) {
     if (!(std::isfinite(nominal_inertias_[j]) && nominal_inertias_[j] > 0.0)) {
       // An automatic Mn from a mass matrix too ill-conditioned to invert (e.g. a body_mass of
       // 1e308 next to 1 kg links): a numerical failure, not a value the caller passed.
-      throw SimulationError("PaperController.reset: the automatic nominal_inertias[" +
-                            std::to_string(j) + "] = 1 / (M^-1)_jj of the controller's model is " +
-                            format_value(nominal_inertias_[j]) +
-                            " (its mass matrix cannot be inverted accurately at the initial "
-                            "posture); give nominal_inertias explicitly or check the model's masses");
+      throw SimulationError(
+          "PaperController.reset: the automatic nominal_inertias[" + std::to_string(j) +
+          "] = 1 / (M^-1)_jj of the controller's model is " + format_value(nominal_inertias_[j]) +
+          " (its mass matrix cannot be inverted accurately at the initial "
+          "posture); give nominal_inertias explicitly or check the model's masses");
     }
     motors_[j].emplace(DisturbanceObserver(config_.dob_gain, nominal_inertias_[j],
                                            config_.nominal_torque_constants[j], ts),
@@ -256,10 +266,10 @@ double PaperController::motion_step(double time, const Travel& travel) {
     x_ref = ref.position;
     v_ref = ref.velocity;
     motion_reference_ = Vector2(x_ref, v_ref);
-    const double error = std::clamp(x_ref - travel.position, -mg.tracking_error_bound,
-                                    mg.tracking_error_bound);
-    wanted = ref.acceleration + mg.position_gain * error +
-             mg.velocity_gain * (v_ref - travel.velocity);
+    const double error =
+        std::clamp(x_ref - travel.position, -mg.tracking_error_bound, mg.tracking_error_bound);
+    wanted =
+        ref.acceleration + mg.position_gain * error + mg.velocity_gain * (v_ref - travel.velocity);
     signals_.reference_clock_rate = reference_->clock_rate();
   }
   wanted = std::clamp(wanted, -mg.max_acceleration, mg.max_acceleration);
@@ -270,11 +280,10 @@ double PaperController::motion_step(double time, const Travel& travel) {
   // With the arm's joints held, the lean also corrects the COG offset of the arm's posture.
   // With the wheel's reaction: the steady lean for `wanted`, less the lag the balance law (15)
   // needs to ask for that acceleration, θ̈w = Kpd (θ0 − θ0_cmd) = a/R.
-  const double lean =
-      config_.wheel_reaction_lean
-          ? std::asin(std::clamp(lean_gain_ * wanted, -1.0, 1.0)) -
-                wanted / (p.wheel_radius * config_.balance.kpd)
-          : std::atan2(wanted * cog_height_, p.gravity * p.body_length);
+  const double lean = config_.wheel_reaction_lean
+                          ? std::asin(std::clamp(lean_gain_ * wanted, -1.0, 1.0)) -
+                                wanted / (p.wheel_radius * config_.balance.kpd)
+                          : std::atan2(wanted * cog_height_, p.gravity * p.body_length);
   const double body_command = config_.arm_cog_control ? lean : lean - cog_lean_offset_;
   signals_.reference_position = x_ref;
   signals_.body_angle_command = body_command;
@@ -282,9 +291,8 @@ double PaperController::motion_step(double time, const Travel& travel) {
 }
 
 void PaperController::wheel_step(const Measurement& m, const Vector5& raw_acceleration,
-                                 const Vector5& acceleration,
-                                 const LinkKinematics& kinematics, const Travel& travel,
-                                 double body_command) {
+                                 const Vector5& acceleration, const LinkKinematics& kinematics,
+                                 const Travel& travel, double body_command) {
   const RobotParams& p = model_.params();
   const double ts = config_.sample_time, r = p.wheel_radius;
   // Reaction torque observer on the wheel motor (48)-(49), F_env of (23), from the current
@@ -310,11 +318,10 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& raw_accele
   }
   pendulum_angle_ = vdip.angle;
   pendulum_rate_ = pendulum_rate;
-  const double interaction =
-      config_.pendulum_interaction
-          ? vdip.arm_mass * vdip.length * pendulum_acceleration /
-                ((p.body_mass + vdip.arm_mass) * r)
-          : 0.0;
+  const double interaction = config_.pendulum_interaction
+                                 ? vdip.arm_mass * vdip.length * pendulum_acceleration /
+                                       ((p.body_mass + vdip.arm_mass) * r)
+                                 : 0.0;
 
   // Balance (15), command integration (18)-(21), compliant wheel PD (25).
   const double wheel_command =
@@ -333,11 +340,13 @@ void PaperController::wheel_step(const Measurement& m, const Vector5& raw_accele
   if (config_.obstacle_reference == ObstacleReference::motion) {
     published = motion_reference_;
   } else if (config_.obstacle_reference == ObstacleReference::compliance) {
-    published = Vector2(x_cmd - wheel_->compliance_position(), v_cmd - wheel_->compliance_velocity());
+    published =
+        Vector2(x_cmd - wheel_->compliance_position(), v_cmd - wheel_->compliance_velocity());
   }
   signals_.wheel_reference_position = published[0];
   signals_.wheel_reference_velocity = published[1];
-  wheel_reference_ += Vector2(ts * wheel_reference_[1] + 0.5 * ts * ts * x_ddot_ref, ts * x_ddot_ref);
+  wheel_reference_ +=
+      Vector2(ts * wheel_reference_[1] + 0.5 * ts * ts * x_ddot_ref, ts * x_ddot_ref);
 
   signals_.wheel_position_command = x_cmd;
   signals_.reaction_torque_estimate = rtob_->estimate();

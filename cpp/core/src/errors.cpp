@@ -1,7 +1,7 @@
 #include "twowheel/core/errors.hpp"
 
-#include <cmath>
 #include <charconv>
+#include <cmath>
 
 namespace twowheel {
 

@@ -123,7 +123,8 @@ FreePlaneTerms free_plane_terms(const RobotModel& model, const Vector7& s, const
   FreePlaneTerms terms;
   terms.mass_matrix = t.transpose() * ma * t;
   terms.mass_matrix(kFreeWheel, kFreeWheel) += p.rotor_inertias[0];
-  for (int j = 1; j < 4; ++j) terms.mass_matrix(kFreeBody + j, kFreeBody + j) += p.rotor_inertias[j];
+  for (int j = 1; j < 4; ++j)
+    terms.mass_matrix(kFreeBody + j, kFreeBody + j) += p.rotor_inertias[j];
   terms.mass_matrix = (0.5 * (terms.mass_matrix + terms.mass_matrix.transpose())).eval();
   terms.bias = to_free_coordinates(h);
   terms.gravity = to_free_coordinates(g);
@@ -203,7 +204,7 @@ Vector7 free_plane_acceleration(const RobotModel& model, const Vector7& s, const
   const double b_x = force[kFreeX] - h_x;
   const double b_z = force[kFreeZ] - h_z - m * c.gravity;
   const double b_w = force[kFreeWheel];
-  const double wheel = c.wheel_inertia;                        // M(θw, θ0)
+  const double wheel = c.wheel_inertia;                       // M(θw, θ0)
   const double wheel_diagonal = wheel + p.rotor_inertias[0];  // M(θw, θw)
   // The Schur complement of the x, z and θw rows in the θ0..θ3 block, and its right-hand side.
   double schur[4][4], rhs[4];

@@ -51,9 +51,8 @@ Trajectory integrate(const DerivativeFunction& f, const Eigen::VectorXd& x0, dou
                                           : euler_step(checked, t, x, dt);
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!std::isfinite(x[i])) {
-        throw SimulationError("integrate: state component " + std::to_string(i) +
-                              " became " + format_value(x[i]) + " at step " +
-                              std::to_string(k + 1) + " (t = " +
+        throw SimulationError("integrate: state component " + std::to_string(i) + " became " +
+                              format_value(x[i]) + " at step " + std::to_string(k + 1) + " (t = " +
                               format_value(t0 + static_cast<double>(k + 1) * dt) + " s)");
       }
     }

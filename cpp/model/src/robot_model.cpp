@@ -155,8 +155,7 @@ LinkKinematics RobotModel::kinematics(const Vector5& q, const CentrePathPoint& p
   for (int j = 0; j < 4; ++j) {
     const double d2 = delta[j] * delta[j];
     const double sin_delta = delta[j] * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
-    const double cos_delta =
-        1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+    const double cos_delta = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
     k.sin_alpha[j] = nearby.sin_alpha[j] * cos_delta + nearby.cos_alpha[j] * sin_delta;
     k.cos_alpha[j] = nearby.cos_alpha[j] * cos_delta - nearby.sin_alpha[j] * sin_delta;
   }
@@ -209,7 +208,7 @@ Matrix5 RobotModel::assemble_mass_matrix(const LinkKinematics& t) const {
 }
 
 Vector5 RobotModel::assemble_coriolis_centrifugal(const LinkKinematics& t,
-                                                     const Vector5& dq) const {
+                                                  const Vector5& dq) const {
   const double tx = t.path.tangent.x(), tz = t.path.tangent.y();
   const double kx = t.path.curvature.x(), kz = t.path.curvature.y();
   const double* s = t.sin_alpha;
@@ -286,7 +285,8 @@ DynamicsTerms RobotModel::dynamics_terms(const LinkKinematics& k, const Vector5&
 }
 
 [[gnu::flatten]] Vector5 RobotModel::forward_dynamics(const LinkKinematics& k, const Vector5& dq,
-                                     const Vector5& tau, double wheel_force) const {
+                                                      const Vector5& tau,
+                                                      double wheel_force) const {
   require_finite(tau, "tau");
   require_finite(wheel_force, "wheel_force");
   require_finite(dq, "dq");
@@ -314,8 +314,9 @@ Matrix5 RobotModel::impact_momentum_map(const Vector5& q, const Vector2& tangent
   require_finite(tangent_after, "tangent_after");
   if (!(tangent_before.squaredNorm() > 0.0)) {
     // Before the impact the wheel rolls; a zero tangent after it is allowed (the centre stops).
-    throw std::invalid_argument("tangent_before must be nonzero (the wheel rolls before the impact), got (" +
-                                format_value(tangent_before.x()) + ", " + format_value(tangent_before.y()) + ")");
+    throw std::invalid_argument(
+        "tangent_before must be nonzero (the wheel rolls before the impact), got (" +
+        format_value(tangent_before.x()) + ", " + format_value(tangent_before.y()) + ")");
   }
   CentrePathPoint after;
   after.tangent = tangent_after;
@@ -350,7 +351,8 @@ FloorReaction RobotModel::floor_reaction(const LinkKinematics& t, const Vector5&
     omega += dq[kBody + j];
     alpha_acc += ddq[kBody + j];
     momentum_rate += outboard_mass_[j] * length_[j] *
-                     (Vector2(t.cos_alpha[j], -t.sin_alpha[j]) * alpha_acc - Vector2(t.sin_alpha[j], t.cos_alpha[j]) * (omega * omega));
+                     (Vector2(t.cos_alpha[j], -t.sin_alpha[j]) * alpha_acc -
+                      Vector2(t.sin_alpha[j], t.cos_alpha[j]) * (omega * omega));
   }
   FloorReaction r;
   r.force = momentum_rate + Vector2(-wheel_force, total_mass_ * params_.gravity);
@@ -376,8 +378,7 @@ double RobotModel::interactive_torque(const Vector5& q, const Vector5& dq, const
 }
 
 double RobotModel::interactive_torque(const LinkKinematics& k, const Vector5& dq,
-                                      const Vector5& ddq, int joint,
-                                      double nominal_inertia) const {
+                                      const Vector5& ddq, int joint, double nominal_inertia) const {
   if (joint < 0 || joint >= kNumCoordinates) {
     throw std::invalid_argument("joint must be in 0..4, got " + std::to_string(joint));
   }

@@ -38,7 +38,7 @@ ReducedPendulumModel reduced_pendulum_model(const RobotParams& p, const Eigen::V
   const double translating =
       p.wheel_mass + m0 + m1 + p.wheel_inertia / (p.wheel_radius * p.wheel_radius);
   ReducedPendulumModel r;
-  r.mass_matrix << translating, (m0 + m1) * l0 * c0, m1 * ld * cd,  //
+  r.mass_matrix << translating, (m0 + m1) * l0 * c0, m1 * ld * cd,   //
       (m0 + m1) * l0 * c0, (m0 + m1) * l0 * l0, m1 * l0 * ld * c0d,  //
       m1 * ld * cd, m1 * l0 * ld * c0d, m1 * ld * ld;
   r.coriolis_centrifugal << -(m0 + m1) * l0 * s0 * dqd[1] * dqd[1] - m1 * ld * sd * dqd[2] * dqd[2],

@@ -15,8 +15,8 @@ DisturbanceObserver::DisturbanceObserver(double gain, double nominal_inertia,
                                          double nominal_torque_constant, double sample_time)
     : filter_(gain, sample_time),
       nominal_inertia_(checked_positive(nominal_inertia, "nominal_inertia")),
-      nominal_torque_constant_(checked_positive(nominal_torque_constant,
-                                                "nominal_torque_constant")) {}
+      nominal_torque_constant_(
+          checked_positive(nominal_torque_constant, "nominal_torque_constant")) {}
 
 double DisturbanceObserver::raw_disturbance(double current, double velocity) const {
   const double acceleration = (velocity - previous_velocity_) / filter_.sample_time();

@@ -12,11 +12,11 @@ void validate_observer_timing(double gain, double sample_time, const char* gain_
   require_positive(gain, gain_name);
   require_positive(sample_time, "sample_time");
   if (gain * sample_time > kMaxGainTimesSampleTime) {
-    throw std::invalid_argument(std::string(gain_name) + " * sample_time must be <= " +
-                                format_value(kMaxGainTimesSampleTime) + " (" + gain_name + " = " +
-                                format_value(gain) + " rad/s, sample_time = " +
-                                format_value(sample_time) + " s), got " +
-                                format_value(gain * sample_time));
+    throw std::invalid_argument(
+        std::string(gain_name) +
+        " * sample_time must be <= " + format_value(kMaxGainTimesSampleTime) + " (" + gain_name +
+        " = " + format_value(gain) + " rad/s, sample_time = " + format_value(sample_time) +
+        " s), got " + format_value(gain * sample_time));
   }
 }
 

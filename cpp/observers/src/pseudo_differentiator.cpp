@@ -13,11 +13,10 @@ void validate_differentiator_cutoff(double cutoff, double sample_time, const cha
   require_positive(sample_time, "sample_time");
   const double nyquist = M_PI / sample_time;
   if (!(cutoff < nyquist)) {
-    throw std::invalid_argument(std::string(cutoff_name) +
-                                " must be below the Nyquist rate pi / sample_time = " +
-                                format_value(nyquist) + " rad/s (sample_time = " +
-                                format_value(sample_time) + " s), got " + format_value(cutoff) +
-                                " rad/s");
+    throw std::invalid_argument(
+        std::string(cutoff_name) + " must be below the Nyquist rate pi / sample_time = " +
+        format_value(nyquist) + " rad/s (sample_time = " + format_value(sample_time) + " s), got " +
+        format_value(cutoff) + " rad/s");
   }
 }
 

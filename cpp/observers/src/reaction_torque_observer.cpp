@@ -12,8 +12,7 @@ ReactionTorqueObserver::ReactionTorqueObserver(double gain, double nominal_inert
   friction_.validate("friction");
 }
 
-double ReactionTorqueObserver::update(double current, double velocity,
-                                      double interactive_torque) {
+double ReactionTorqueObserver::update(double current, double velocity, double interactive_torque) {
   require_finite(current, "current");
   require_finite(velocity, "velocity");
   require_finite(interactive_torque, "interactive_torque");
@@ -22,8 +21,8 @@ double ReactionTorqueObserver::update(double current, double velocity,
     return estimate();
   }
   const double mean_velocity = 0.5 * (velocity + previous_velocity());
-  const double raw = raw_disturbance(current, velocity) - interactive_torque -
-                     friction_.torque(mean_velocity);
+  const double raw =
+      raw_disturbance(current, velocity) - interactive_torque - friction_.torque(mean_velocity);
   advance(raw, velocity);
   return estimate();
 }

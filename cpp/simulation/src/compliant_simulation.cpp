@@ -31,8 +31,8 @@ ContactState contact_state_of(const State& x, const ContactForces& contact, doub
   state.axle_position = Vector2(x[kFreeX], x[kFreeZ]);
   state.axle_velocity = Vector2(x[kN + kFreeX], x[kN + kFreeZ]);
   state.wheel_radius = radius;
-  state.floor_point = contact.contacts > 0 ? contact.point
-                                           : Vector2(state.axle_position - Vector2(0.0, radius));
+  state.floor_point =
+      contact.contacts > 0 ? contact.point : Vector2(state.axle_position - Vector2(0.0, radius));
   return state;
 }
 
@@ -45,19 +45,20 @@ void check_state(const State& x, long k, double t, double ts, double step, doubl
   for (int i = 0; i < 2 * kN; ++i) {
     if (!std::isfinite(x[i])) {
       throw SimulationError("compliant plant state " + std::to_string(i) + " became " +
-                            format_value(x[i]) + " during step " + std::to_string(k) + " (t = " +
-                            format_value(t) + " s to " + format_value(t + ts) + " s)");
+                            format_value(x[i]) + " during step " + std::to_string(k) +
+                            " (t = " + format_value(t) + " s to " + format_value(t + ts) + " s)");
     }
   }
   const double speed = std::hypot(x[kN + kFreeX], x[kN + kFreeZ]);
   double rate = 0.0;
   for (int i = kFreeWheel; i < kN; ++i) rate = std::max(rate, std::abs(x[kN + i]));
   if (speed > kMaxAxleSpeed || rate > kMaxLinkRate || penetration > 0.5 * radius) {
-    throw SimulationError(
-        "the compliant plant diverged during step " + std::to_string(k) + " (t = " +
-        format_value(t) + " s): axle speed " + format_value(speed) + " m/s, fastest joint " +
-        format_value(rate) + " rad/s, penetration " + format_value(penetration) +
-        " m (bounds 1e3 m/s, 1e4 rad/s, R/2; RK4 substep " + format_value(step) + " s)");
+    throw SimulationError("the compliant plant diverged during step " + std::to_string(k) +
+                          " (t = " + format_value(t) + " s): axle speed " + format_value(speed) +
+                          " m/s, fastest joint " + format_value(rate) + " rad/s, penetration " +
+                          format_value(penetration) +
+                          " m (bounds 1e3 m/s, 1e4 rad/s, R/2; RK4 substep " + format_value(step) +
+                          " s)");
   }
 }
 
@@ -89,7 +90,8 @@ struct HopTracker {
 SimulationLog simulate_compliant(const PlantParams& plant, Controller& controller,
                                  Environment& environment, const SimulationOptions& options,
                                  const FloorProfile& floor, std::vector<std::string> signal_names,
-                                 const ProgressCallback& progress, const InterruptCheck& interrupt) {
+                                 const ProgressCallback& progress,
+                                 const InterruptCheck& interrupt) {
   const double ts = controller.sample_time();
   const RobotModel model(plant.robot);
   const CompliantPlant compliant(model, floor, options.contact);
@@ -99,7 +101,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   const long substeps = steps * compliant.substeps(h, x);
   const double hc = ts / static_cast<double>(substeps);
   const long samples = static_cast<long>(std::floor(options.duration / ts + 1e-9)) + 1;
-  if (static_cast<double>(samples) * static_cast<double>(substeps) > SimulationOptions::kMaxPlantSteps) {
+  if (static_cast<double>(samples) * static_cast<double>(substeps) >
+      SimulationOptions::kMaxPlantSteps) {
     throw std::invalid_argument("plant_step = " + format_value(options.plant_step) +
                                 " s with the contact's " + std::to_string(substeps / steps) +
                                 " substeps over duration = " + format_value(options.duration) +
@@ -148,8 +151,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   // A stage's kinematics from the step start's (`anchor`, from sin and cos) by angle addition,
   // as the rigid loop's stages take theirs.
   const auto stage = [&](double t, const State& xs, const LinkKinematics& anchor) {
-    return derivative(t, xs, model.kinematics(xs.segment<5>(kFreeWheel), anchor), nullptr,
-                      nullptr, nullptr);
+    return derivative(t, xs, model.kinematics(xs.segment<5>(kFreeWheel), anchor), nullptr, nullptr,
+                      nullptr);
   };
 
   HopTracker hops;

@@ -14,15 +14,14 @@ namespace {
 void require_window(double start_time, double end_time) {
   if (std::isnan(start_time) || std::isnan(end_time) || !(end_time >= start_time)) {
     throw std::invalid_argument("end_time must be >= start_time (both not NaN), got start_time = " +
-                                format_value(start_time) + ", end_time = " +
-                                format_value(end_time));
+                                format_value(start_time) +
+                                ", end_time = " + format_value(end_time));
   }
 }
 
 }  // namespace
 
-ContactState ContactState::level(double wheel_radius, double wheel_angle,
-                                 double wheel_angle_rate) {
+ContactState ContactState::level(double wheel_radius, double wheel_angle, double wheel_angle_rate) {
   require_positive(wheel_radius, "wheel_radius");
   ContactState c;
   c.axle_position = Vector2(wheel_radius * wheel_angle, wheel_radius);
@@ -134,14 +133,16 @@ void ReferenceSpringDamperContact::sample(double time, const Vector5&, const Vec
         std::string("ReferenceSpringDamperContact measures (53)'s Δx from the controller's "
                     "position reference, but at t = ") +
         format_value(time) + " s it is (" + format_value(contact.reference_position) + " m, " +
-        format_value(contact.reference_velocity) + " m/s): the controller must publish signals "
-        "named '" + kReferencePositionSignal + "' (m) and '" + kReferenceVelocitySignal +
+        format_value(contact.reference_velocity) +
+        " m/s): the controller must publish signals "
+        "named '" +
+        kReferencePositionSignal + "' (m) and '" + kReferenceVelocitySignal +
         "' (m/s), as PaperController does; for a wall on the wheel's actual position use "
         "SpringDamperContact");
   }
   place(time, contact.reference_position + contact.wheel_radius);
-  held_force_ = force(contact.reference_position, contact.reference_velocity,
-                      contact.wheel_radius, placed_surface());
+  held_force_ = force(contact.reference_position, contact.reference_velocity, contact.wheel_radius,
+                      placed_surface());
 }
 
 }  // namespace twowheel

@@ -13,12 +13,11 @@ void SensorNoise::validate() const {
   require_finite(angle_std, "noise.angle_std");
   require_finite(rate_std, "noise.rate_std");
   for (int i = 0; i < 5; ++i) {
-    for (const auto& [values, name] : {std::pair{&angle_std, "noise.angle_std"},
-                                       std::pair{&rate_std, "noise.rate_std"}}) {
+    for (const auto& [values, name] :
+         {std::pair{&angle_std, "noise.angle_std"}, std::pair{&rate_std, "noise.rate_std"}}) {
       if ((*values)[i] < 0.0) {
         throw std::invalid_argument(std::string(name) + " must be >= 0 (rad, rad/s), got " +
-                                    format_value((*values)[i]) + " at index " +
-                                    std::to_string(i));
+                                    format_value((*values)[i]) + " at index " + std::to_string(i));
       }
     }
   }
@@ -43,7 +42,8 @@ void SensorModel::validate(double sample_time) const {
         (std::isfinite(counts) && counts > 9.007199254740992e15)) {
       throw std::invalid_argument("sensors.encoder_counts" + index +
                                   " must be a whole number of counts per revolution > 0, or inf "
-                                  "(not quantized), got " + format_value(counts));
+                                  "(not quantized), got " +
+                                  format_value(counts));
     }
     require_finite(angle_bias[i], ("sensors.angle_bias" + index).c_str());
     require_finite(rate_bias[i], ("sensors.rate_bias" + index).c_str());
@@ -51,12 +51,11 @@ void SensorModel::validate(double sample_time) const {
   validate_differentiator_cutoff(rate_cutoff, sample_time, "sensors.rate_cutoff");
   require_non_negative(delay, "sensors.delay");
   const double samples = delay / sample_time;
-  if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples) ||
-      samples > 1e6) {
-    throw std::invalid_argument("sensors.delay must be a whole number of samples of sample_time = " +
-                                format_value(sample_time) + " s (at most 1e6), got " +
-                                format_value(delay) + " s (" + format_value(samples) +
-                                " samples)");
+  if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples) || samples > 1e6) {
+    throw std::invalid_argument(
+        "sensors.delay must be a whole number of samples of sample_time = " +
+        format_value(sample_time) + " s (at most 1e6), got " + format_value(delay) + " s (" +
+        format_value(samples) + " samples)");
   }
 }
 
@@ -137,7 +136,8 @@ Sensors::Sensors(const SensorNoise& noise, const std::vector<SensorFault>& fault
   delay_samples_ = static_cast<long>(std::round(model_.delay / sample_time));
   if (model_.rates_from_counts) {
     for (int i = 0; i < 5; ++i) {
-      if (std::isfinite(model_.encoder_counts[i])) rate_filters_[i].emplace(model_.rate_cutoff, sample_time);
+      if (std::isfinite(model_.encoder_counts[i]))
+        rate_filters_[i].emplace(model_.rate_cutoff, sample_time);
     }
   }
   pending_.resize(static_cast<std::size_t>(delay_samples_ + 1));
@@ -206,14 +206,14 @@ std::string Sensors::non_finite_note(const Measurement& m) const {
     const double v = i < 5 ? m.q[i] : m.dq[i - 5];
     if (std::isfinite(v)) continue;
     const int coordinate = i % 5;
-    std::string note = std::string("; the measurement had ") + state_entry_name(i) + " = " +
-                       format_value(v);
+    std::string note =
+        std::string("; the measurement had ") + state_entry_name(i) + " = " + format_value(v);
     for (std::size_t f = 0; f < faults_.size(); ++f) {
       const SensorFault& fault = faults_[f];
       if (fault.coordinate == coordinate && fault.active(m.time)) {
-        note += " (sensor_faults[" + std::to_string(f) + "]: " + to_string(fault.mode) +
-                " on q[" + std::to_string(coordinate) + "] from " + format_value(fault.start_time) +
-                " s to " + format_value(fault.end_time) + " s)";
+        note += " (sensor_faults[" + std::to_string(f) + "]: " + to_string(fault.mode) + " on q[" +
+                std::to_string(coordinate) + "] from " + format_value(fault.start_time) + " s to " +
+                format_value(fault.end_time) + " s)";
         break;
       }
     }

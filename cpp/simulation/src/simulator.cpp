@@ -11,8 +11,8 @@
 #include "closed_loop_step.hpp"
 #include "compliant_simulation.hpp"
 #include "twowheel/core/errors.hpp"
-#include "twowheel/terrain/floor_contact.hpp"
 #include "twowheel/model/integrators.hpp"
+#include "twowheel/terrain/floor_contact.hpp"
 
 namespace twowheel {
 
@@ -20,7 +20,8 @@ PlantParams PlantParams::paper() {
   PlantParams p;
   p.robot.rotor_inertias = {0.5, 0.05, 0.05, 0.05};
   p.actuators[0] = ActuatorParams{2.0, 30.0, JointFriction::symmetric(0.96, 13.6)};
-  for (int i = 1; i < 4; ++i) p.actuators[i] = ActuatorParams{1.0, 20.0, JointFriction::symmetric(0.1, 0.1)};
+  for (int i = 1; i < 4; ++i)
+    p.actuators[i] = ActuatorParams{1.0, 20.0, JointFriction::symmetric(0.1, 0.1)};
   return p;
 }
 
@@ -80,8 +81,8 @@ void check_run_size(const SimulationOptions& options, double sample_time, long s
   const double steps = static_cast<double>(samples) * static_cast<double>(substeps);
   if (steps > SimulationOptions::kMaxPlantSteps) {
     throw std::invalid_argument(
-        "plant_step = " + format_value(options.plant_step) + " s over duration = " +
-        format_value(options.duration) + " s takes " + format_value(steps) +
+        "plant_step = " + format_value(options.plant_step) +
+        " s over duration = " + format_value(options.duration) + " s takes " + format_value(steps) +
         " RK4 steps, more than the " + format_value(SimulationOptions::kMaxPlantSteps) +
         " a run may take (about 20 min at 1 µs a step): raise plant_step or shorten duration");
   }
@@ -135,8 +136,7 @@ void advance_interval(FloorContact& contact, FloorContact::State& x, double t, d
     if (!std::isfinite(x[i])) {
       throw SimulationError("plant state " + std::string(state_entry_name(i)) + " became " +
                             format_value(x[i]) + " during step " + std::to_string(k) +
-                            " (t = " + format_value(t) + " s to " + format_value(t + ts) +
-                            " s)");
+                            " (t = " + format_value(t) + " s to " + format_value(t + ts) + " s)");
     }
   }
   // Finite but beyond what any robot of these parameters does: the integration diverged (a
@@ -146,10 +146,9 @@ void advance_interval(FloorContact& contact, FloorContact::State& x, double t, d
                             const char* unit) {
     throw SimulationError("plant state " + signal + " = " + format_value(value) + " " + unit +
                           " during step " + std::to_string(k) + " (t = " + format_value(t) +
-                          " s to " + format_value(t + ts) + " s) is beyond " +
-                          format_value(bound) + " " + unit +
-                          ": the integration diverged (plant_step = " + format_value(h) +
-                          " s too large for these parameters?)");
+                          " s to " + format_value(t + ts) + " s) is beyond " + format_value(bound) +
+                          " " + unit + ": the integration diverged (plant_step = " +
+                          format_value(h) + " s too large for these parameters?)");
   };
   if (axle_speed > kMaxAxleSpeed) diverged("axle speed", axle_speed, kMaxAxleSpeed, "m/s");
   for (int i = kBody; i < 5; ++i) {
@@ -162,9 +161,9 @@ void advance_interval(FloorContact& contact, FloorContact::State& x, double t, d
 }  // namespace
 
 SimulationLog simulate(const PlantParams& plant, const Controller& controller_parameters,
-                       const Environment& environment_parameters,
-                       const SimulationOptions& options, const FloorProfile& floor,
-                       const ProgressCallback& progress, const InterruptCheck& interrupt) {
+                       const Environment& environment_parameters, const SimulationOptions& options,
+                       const FloorProfile& floor, const ProgressCallback& progress,
+                       const InterruptCheck& interrupt) {
   plant.validate();
   const double ts = controller_parameters.sample_time();
   options.validate(ts);

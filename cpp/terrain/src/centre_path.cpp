@@ -16,10 +16,10 @@ namespace {
 // about it). The centre path is the highest candidate at every x.
 struct Candidate {
   enum Type { kLine, kAbove, kBelow } type;
-  double x0, x1;          // where it applies, m
-  Vector2 origin;         // line: a point on it; arcs: the centre
-  double slope = 0.0;     // line: dz/dx
-  double radius = 0.0;    // arcs, m
+  double x0, x1;        // where it applies, m
+  Vector2 origin;       // line: a point on it; arcs: the centre
+  double slope = 0.0;   // line: dz/dx
+  double radius = 0.0;  // arcs, m
 
   bool covers(double x) const { return x >= x0 && x <= x1; }
   double height(double x) const {
@@ -57,11 +57,13 @@ std::vector<Candidate> candidates_for(const FloorProfile& profile, double r) {
                    p.centre.x() + rho * std::min(u0.x(), u1.x()),
                    p.centre.x() + rho * std::max(u0.x(), u1.x()), p.centre, 0.0, rho});
   }
-  std::sort(corners.begin(), corners.end(),
-            [](const Vector2& a, const Vector2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  corners.erase(std::unique(corners.begin(), corners.end(),
-                            [](const Vector2& a, const Vector2& b) { return (a - b).norm() < 1e-12; }),
-                corners.end());
+  std::sort(corners.begin(), corners.end(), [](const Vector2& a, const Vector2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  corners.erase(
+      std::unique(corners.begin(), corners.end(),
+                  [](const Vector2& a, const Vector2& b) { return (a - b).norm() < 1e-12; }),
+      corners.end());
   for (const Vector2& c : corners) {
     out.push_back({Candidate::kAbove, c.x() - r, c.x() + r, c, 0.0, r});
   }
@@ -72,7 +74,8 @@ std::vector<Candidate> candidates_for(const FloorProfile& profile, double r) {
 // among a few instead of all (a rough floor has thousands).
 class CandidateIndex {
  public:
-  CandidateIndex(const std::vector<Candidate>& candidates, double x_begin, double x_end, double width)
+  CandidateIndex(const std::vector<Candidate>& candidates, double x_begin, double x_end,
+                 double width)
       : candidates_(candidates), x_begin_(x_begin), width_(width) {
     const int count = std::max(1, static_cast<int>(std::ceil((x_end - x_begin) / width)) + 1);
     buckets_.resize(static_cast<std::size_t>(count));
@@ -143,7 +146,10 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
   const auto highest = [&index](double xx) { return index.highest(xx); };
 
   // Sweep x, and where the highest candidate changes, bisect to the switch point.
-  struct Interval { int candidate; double x0, x1; };
+  struct Interval {
+    int candidate;
+    double x0, x1;
+  };
   std::vector<Interval> intervals;
   double x = x_begin;
   int active = highest(x);
@@ -156,7 +162,9 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
       continue;
     }
     double lo = x, hi = next;
-    for (int i = 0; i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(lo)); ++i) {
+    for (int i = 0; i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() *
+                                             std::max(1.0, std::abs(lo));
+         ++i) {
       const double mid = 0.5 * (lo + hi);
       (highest(mid) == active ? lo : hi) = mid;
     }
@@ -211,8 +219,9 @@ CentrePath::CentrePath(const FloorProfile& profile, double wheel_radius) : radiu
     Vector2 position, tangent, second;
     evaluate(s, s.start, position, tangent, second);
     if (!segments_.empty()) {
-      const double turn = std::atan2(previous_tangent.x() * tangent.y() - previous_tangent.y() * tangent.x(),
-                                     previous_tangent.dot(tangent));
+      const double turn =
+          std::atan2(previous_tangent.x() * tangent.y() - previous_tangent.y() * tangent.x(),
+                     previous_tangent.dot(tangent));
       if (turn >= 0.5 * M_PI - 1e-9) {
         // The wheel would have to rise vertically: a face as high as R (the jump check above
         // catches higher ones).
@@ -250,7 +259,8 @@ void CentrePath::evaluate(const Segment& s, double sigma, Vector2& c, Vector2& d
 }
 
 int CentrePath::stretch_at(double arc_length) const {
-  return static_cast<int>(std::upper_bound(kinks_.begin(), kinks_.end(), arc_length) - kinks_.begin());
+  return static_cast<int>(std::upper_bound(kinks_.begin(), kinks_.end(), arc_length) -
+                          kinks_.begin());
 }
 
 int CentrePath::piece_index(double sigma, int stretch) const {
@@ -299,8 +309,9 @@ CentrePathPoint CentrePath::at(double wheel_angle, int stretch) const {
 
 double CentrePath::kink_angle(int kink) const {
   if (kink < 0 || kink >= static_cast<int>(kinks_.size())) {
-    throw std::invalid_argument("kink must be in 0.." + std::to_string(static_cast<int>(kinks_.size()) - 1) +
-                                ", got " + std::to_string(kink));
+    throw std::invalid_argument("kink must be in 0.." +
+                                std::to_string(static_cast<int>(kinks_.size()) - 1) + ", got " +
+                                std::to_string(kink));
   }
   const double phi = kinks_[kink] / radius_;
   const Vector2 before = at(phi, kink).tangent, after = at(phi, kink + 1).tangent;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace twowheel {
 
 namespace {
@@ -14,9 +13,9 @@ namespace {
 using Basis = Eigen::Matrix<double, kNumCoordinates, kNumCoordinates - 1>;
 const Basis& wedged_basis() {
   static const Basis p = (Basis() << -1, 0, 0, 0,  //
-                          1, 0, 0, 0,               //
-                          0, 1, 0, 0,               //
-                          0, 0, 1, 0,               //
+                          1, 0, 0, 0,              //
+                          0, 1, 0, 0,              //
+                          0, 0, 1, 0,              //
                           0, 0, 0, 1)
                              .finished();
   return p;
@@ -88,16 +87,16 @@ FloorReaction FloorContact::reaction(const Vector5& q, const Vector5& dq, const 
   return reaction(k, dq, acceleration(k, dq, tau, wheel_force), tau, wheel_force);
 }
 
-FloorReaction FloorContact::reaction(const LinkKinematics& k, const Vector5& dq,
-                                     const Vector5& ddq, const Vector5& tau,
-                                     double wheel_force) const {
+FloorReaction FloorContact::reaction(const LinkKinematics& k, const Vector5& dq, const Vector5& ddq,
+                                     const Vector5& tau, double wheel_force) const {
   if (!wedged_) return model_.floor_reaction(k, dq, ddq, wheel_force);
   LinkKinematics before = k;  // the same angles, the path of the stretch before the kink
   before.path = path_.at(path_.kinks()[kink_] / path_.radius(), kink_);
   FloorReaction r = model_.floor_reaction(before, dq, ddq, wheel_force);
   // Two contacts: the torque about the axle is what the wheel's row leaves unbalanced.
   const DynamicsTerms terms = model_.dynamics_terms(k, dq);
-  r.axle_torque = (terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity - tau)[kWheel];
+  r.axle_torque =
+      (terms.mass_matrix * ddq + terms.coriolis_centrifugal + terms.gravity - tau)[kWheel];
   return r;
 }
 
@@ -129,8 +128,9 @@ void FloorContact::impact(State& x, int kink, int direction, bool come_to_rest) 
   const int next = direction > 0 ? kink + 1 : kink;
   const CentrePathPoint after = path_.at(phi, next);
   const Vector5 rolled =
-      model_.mass_matrix(model_.kinematics(q, after)).llt().solve(
-          model_.impact_momentum_map(q, tangent_before, after.tangent) * before);
+      model_.mass_matrix(model_.kinematics(q, after))
+          .llt()
+          .solve(model_.impact_momentum_map(q, tangent_before, after.tangent) * before);
   const double phi_rate = rolled[kWheel] + rolled[kBody];
   Vector5 velocity;
   if (!come_to_rest && direction * phi_rate > kRestSpeed) {
@@ -163,13 +163,13 @@ void FloorContact::leave_wedge_if_free(double t, const State& x, const Forces& f
   forces(t, q, dq, tau, wheel_force);
   const double phi = path_.kinks()[kink_] / path_.radius();
   const auto free_acceleration = [&](int stretch) {
-    const Vector5 ddq = model_.forward_dynamics(model_.kinematics(q, path_.at(phi, stretch)), dq, tau,
-                                                 wheel_force);
+    const Vector5 ddq =
+        model_.forward_dynamics(model_.kinematics(q, path_.at(phi, stretch)), dq, tau, wheel_force);
     return ddq[kWheel] + ddq[kBody];
   };
   const int stretch = free_acceleration(kink_ + 1) > 0.0 ? kink_ + 1
-                      : free_acceleration(kink_) < 0.0 ? kink_
-                                                       : -1;
+                      : free_acceleration(kink_) < 0.0   ? kink_
+                                                         : -1;
   if (stretch >= 0) {
     wedged_ = false;
     stretch_ = stretch;

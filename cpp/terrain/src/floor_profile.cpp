@@ -19,10 +19,14 @@ double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() 
 
 const char* to_string(FloorFeature::Kind kind) {
   switch (kind) {
-    case FloorFeature::Kind::kStep: return "step";
-    case FloorFeature::Kind::kRamp: return "ramp";
-    case FloorFeature::Kind::kBump: return "bump";
-    case FloorFeature::Kind::kRoughness: return "roughness";
+    case FloorFeature::Kind::kStep:
+      return "step";
+    case FloorFeature::Kind::kRamp:
+      return "ramp";
+    case FloorFeature::Kind::kBump:
+      return "bump";
+    case FloorFeature::Kind::kRoughness:
+      return "roughness";
   }
   return "feature";
 }
@@ -71,17 +75,20 @@ void FloorFeature::validate() const {
       std::abs(f.height) > 1e3) {
     throw std::invalid_argument(name + "must lie within |x| <= " + format_value(extent) +
                                 " m and |height| <= 1e3 m, got start = " + format_value(f.start) +
-                                " m, length = " + format_value(f.length) + " m, height = " +
-                                format_value(f.height) + " m");
+                                " m, length = " + format_value(f.length) +
+                                " m, height = " + format_value(f.height) + " m");
   }
   if (f.has_material() && !(std::isfinite(f.stiffness) && f.stiffness > 0.0)) {
-    throw std::invalid_argument(name + "stiffness must be a finite number > 0 N/m² (per metre of contact length), got " +
-                                format_value(f.stiffness));
+    throw std::invalid_argument(
+        name + "stiffness must be a finite number > 0 N/m² (per metre of contact length), got " +
+        format_value(f.stiffness));
   }
   if (f.has_material() != (f.damping == f.damping)) {
-    throw std::invalid_argument(name + "stiffness and damping go together (both set or neither), got "
-                                "stiffness = " + format_value(f.stiffness) + ", damping = " +
-                                format_value(f.damping));
+    throw std::invalid_argument(name +
+                                "stiffness and damping go together (both set or neither), got "
+                                "stiffness = " +
+                                format_value(f.stiffness) +
+                                ", damping = " + format_value(f.damping));
   }
   if (f.has_material() && !(std::isfinite(f.damping) && f.damping >= 0.0)) {
     throw std::invalid_argument(name + "damping must be a finite number >= 0 s/m, got " +
@@ -99,9 +106,9 @@ void FloorFeature::validate() const {
     case FloorFeature::Kind::kStep:
       if (f.height == 0.0) throw std::invalid_argument("step height must be nonzero, got 0");
       if (!(f.edge_radius <= std::abs(f.height))) {
-        throw std::invalid_argument("step edge_radius must be <= |height| = " +
-                                    format_value(std::abs(f.height)) + " m (the face it rounds), got " +
-                                    format_value(f.edge_radius) + " m");
+        throw std::invalid_argument(
+            "step edge_radius must be <= |height| = " + format_value(std::abs(f.height)) +
+            " m (the face it rounds), got " + format_value(f.edge_radius) + " m");
       }
       break;
     case FloorFeature::Kind::kRamp:
@@ -115,9 +122,9 @@ void FloorFeature::validate() const {
       require_positive(f.cell, "roughness cell");
       require_non_negative(f.height, "roughness amplitude");
       if (std::ceil(f.length / f.cell - 1e-9) > FloorProfile::kMaxRoughnessCells) {
-        throw std::invalid_argument("roughness length / cell must be <= " +
-                                    format_value(FloorProfile::kMaxRoughnessCells) + ", got " +
-                                    format_value(f.length / f.cell));
+        throw std::invalid_argument(
+            "roughness length / cell must be <= " + format_value(FloorProfile::kMaxRoughnessCells) +
+            ", got " + format_value(f.length / f.cell));
       }
       break;
   }
@@ -126,10 +133,10 @@ void FloorFeature::validate() const {
 FloorProfile& FloorProfile::add(const FloorFeature& f) {
   f.validate();
   if (f.start < end_) {
-    throw std::invalid_argument(std::string(to_string(f.kind)) + " at x = " +
-                                format_value(f.start) +
-                                " m overlaps the previous feature, which ends at x = " +
-                                format_value(end_) + " m (features go left to right)");
+    throw std::invalid_argument(
+        std::string(to_string(f.kind)) + " at x = " + format_value(f.start) +
+        " m overlaps the previous feature, which ends at x = " + format_value(end_) +
+        " m (features go left to right)");
   }
   const double z = level_;
   std::vector<Vertex> added;
@@ -156,7 +163,8 @@ FloorProfile& FloorProfile::add(const FloorFeature& f) {
       // The corners whose rounding gives the S arcs: the feet where the level floor meets the
       // tangent at the inflection, the crest where the two tangents meet.
       const double foot = rho * std::tan(0.5 * turn);
-      const double apex = std::copysign(0.5 * std::abs(f.height) + 0.5 * half * std::tan(turn), f.height);
+      const double apex =
+          std::copysign(0.5 * std::abs(f.height) + 0.5 * half * std::tan(turn), f.height);
       added = {{Vector2(f.start + foot, z), rho},
                {Vector2(f.start + half, z + apex), rho},
                {Vector2(f.start + f.length - foot, z), rho}};
@@ -193,8 +201,8 @@ void FloorProfile::append(const FloorFeature& feature, const std::vector<Vertex>
   const std::size_t kept_pieces = from < first_piece_.size() ? first_piece_[from] : 0;
   // What a rejected feature must restore: the profile stays as it was.
   const std::vector<ProfilePiece> old_tail(pieces_.begin() + kept_pieces, pieces_.end());
-  const std::vector<std::size_t> old_first(first_piece_.begin() + std::min(from, first_piece_.size()),
-                                           first_piece_.end());
+  const std::vector<std::size_t> old_first(
+      first_piece_.begin() + std::min(from, first_piece_.size()), first_piece_.end());
   const double old_fillet = old_count == 0 ? 0.0 : vertices_.back().fillet;
   const double old_end = end_, old_level = level_;
   for (const Vertex& v : vertices) {
@@ -246,9 +254,9 @@ void FloorProfile::rebuild_pieces(std::size_t from) {
     const Vector2 d2 = (next.point - here.point).normalized();
     const double turn = std::atan2(cross(d1, d2), d1.dot(d2));
     if (std::abs(std::abs(turn) - M_PI) < 1e-9) {
-      throw std::invalid_argument("the floor folds back on itself at x = " +
-                                  format_value(here.point.x()) +
-                                  " m (a step up and down at the same place?)");
+      throw std::invalid_argument(
+          "the floor folds back on itself at x = " + format_value(here.point.x()) +
+          " m (a step up and down at the same place?)");
     }
     const double rho = here.fillet;
     if (rho <= 0.0 || std::abs(turn) < 1e-12) continue;

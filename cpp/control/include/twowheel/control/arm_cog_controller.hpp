@@ -12,11 +12,11 @@ namespace twowheel {
 using Vector3 = Eigen::Matrix<double, 3, 1>;
 
 struct ArmCogGains {
-  double khp = 900.0;           ///< K_hp, s⁻² (Table 7)
-  double khv = 60.0;            ///< K_hv, s⁻¹ (Table 7)
-  double null_damping = 10.0;   ///< k_v of (36), s⁻¹ (the paper gives no value)
-  double null_stiffness = 0.0;  ///< posture stiffness towards q_cmd in the null space, s⁻²
-                                ///< (not in the paper, which has (36) only)
+  double khp = 900.0;              ///< K_hp, s⁻² (Table 7)
+  double khv = 60.0;               ///< K_hv, s⁻¹ (Table 7)
+  double null_damping = 10.0;      ///< k_v of (36), s⁻¹ (the paper gives no value)
+  double null_stiffness = 0.0;     ///< posture stiffness towards q_cmd in the null space, s⁻²
+                                   ///< (not in the paper, which has (36) only)
   bool project_null_space = true;  ///< apply (I − J⁺J) to the null-space term (errata 7)
   bool use_workspace_observer = true;
   double workspace_gain = 60.0;  ///< g_w, rad/s (Table 7)

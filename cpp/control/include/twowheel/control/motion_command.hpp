@@ -16,9 +16,9 @@ struct MotionSample {
 /// then accelerating at `acceleration` to `speed`, cruising, and decelerating to stop after
 /// `distance` (infinite: never stops).
 struct MotionProfile {
-  double start_time = 2.0;     ///< s: the robot balances in place before this (inf: always)
-  double speed = 0.1;          ///< m/s (signed: negative drives backwards)
-  double acceleration = 0.2;   ///< m/s², > 0
+  double start_time = 2.0;    ///< s: the robot balances in place before this (inf: always)
+  double speed = 0.1;         ///< m/s (signed: negative drives backwards)
+  double acceleration = 0.2;  ///< m/s², > 0
   double distance = std::numeric_limits<double>::infinity();  ///< m (inf: never stops)
 
   /// The reference at time t (s; not NaN, ±inf allowed), the travel relative to the start
@@ -51,8 +51,8 @@ struct MotionProfile {
 /// balance law is the lean that puts the COG there at the nominal arm posture.
 struct MotionGains {
   /// The defaults are robot_design()'s, the gains of the default PaperControllerConfig.
-  double position_gain = 1.0;     ///< k_x, s⁻², while following the profile
-  double velocity_gain = 2.0;     ///< k_v, s⁻¹, while following the profile
+  double position_gain = 1.0;  ///< k_x, s⁻², while following the profile
+  double velocity_gain = 2.0;  ///< k_v, s⁻¹, while following the profile
   /// Before the profile starts the robot only balances: the outer loop just damps its drift,
   /// a = −k_hold ẋ, gently enough that the lean it asks for stays below ~1e-3 rad for the drift
   /// left by a 0.05 rad start (docs/controller.md). s⁻¹.

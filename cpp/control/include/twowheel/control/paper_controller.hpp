@@ -66,12 +66,12 @@ struct PaperControllerConfig {
   /// free, 1/(M⁻¹)_jj of the nominal model at the initial posture.
   std::array<double, 4> nominal_inertias{{0.0, 0.0, 0.0, 0.0}};
   std::array<double, 4> nominal_torque_constants{{2.0, 1.0, 1.0, 1.0}};  ///< Ktn, N·m/A
-  std::array<double, 4> current_limits{{30.0, 20.0, 20.0, 20.0}};  ///< A, as the driver clips
+  std::array<double, 4> current_limits{{30.0, 20.0, 20.0, 20.0}};        ///< A, as the driver clips
   bool disturbance_compensation = true;  ///< feed the DOB estimates back
   JointFriction rtob_friction = JointFriction::symmetric(0.96, 13.6);  ///< identified, wheel
-  bool rtob_interactive_torque = true;   ///< remove τ_int from the model in the RTOB
-  bool pendulum_interaction = true;      ///< the θ̈_d term of (15)
-  bool arm_cog_control = true;           ///< false: the arm holds its joints (PD, Khp/Khv)
+  bool rtob_interactive_torque = true;  ///< remove τ_int from the model in the RTOB
+  bool pendulum_interaction = true;     ///< the θ̈_d term of (15)
+  bool arm_cog_control = true;          ///< false: the arm holds its joints (PD, Khp/Khv)
   /// Derivatives of measured signals (the joints' accelerations, θ̇_d and θ̈_d of (15)) through
   /// pseudo-differentiators s·g/(s + g) (PseudoDifferentiator), the default; false: raw
   /// backward differences (θ̈_d a double difference, a gain of 1/Ts²; cart_model_design()).
@@ -186,8 +186,9 @@ class PaperController : public Controller {
   /// `body_command` (rad), the compliant PD (25), the wheel motor's current.
   /// `raw_acceleration`: (5,) rad/s² by backward difference (for the RTOB, inside its own
   /// low-pass); `acceleration`: (5,) rad/s² pseudo-differentiated; `kinematics` at m.q.
-  void wheel_step(const Measurement& m, const Vector5& raw_acceleration, const Vector5& acceleration,
-                  const LinkKinematics& kinematics, const Travel& travel, double body_command);
+  void wheel_step(const Measurement& m, const Vector5& raw_acceleration,
+                  const Vector5& acceleration, const LinkKinematics& kinematics,
+                  const Travel& travel, double body_command);
   /// The arm: the COG task (32)-(36) (or a joint hold), then the three arm motors' currents.
   void arm_step(const Measurement& m, const LinkKinematics& kinematics);
 
@@ -212,7 +213,7 @@ class PaperController : public Controller {
   Vector2 arm_cog_command_ = Vector2::Zero();  // the second pendulum upright, at its length
   Vector3 posture_ = Vector3::Zero();
   double pendulum_angle_ = 0.0, pendulum_rate_ = 0.0;
-  Vector2 wheel_reference_ = Vector2::Zero();  // ∫∫ẍ_ref and ∫ẍ_ref at the next sample, m, m/s
+  Vector2 wheel_reference_ = Vector2::Zero();   // ∫∫ẍ_ref and ∫ẍ_ref at the next sample, m, m/s
   Vector2 motion_reference_ = Vector2::Zero();  // the motion loop's (x_ref, ẋ_ref) at this sample
   bool started_ = false;
   bool motion_started_ = false;

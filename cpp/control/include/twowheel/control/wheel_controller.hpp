@@ -33,10 +33,10 @@ struct WheelGains {
 /// ω_env² = K/M, 2 ζ_env ω_env = D/M, C_env = A/K (m/N, the static compliance).
 struct ComplianceParams {
   bool enabled = true;
-  double mass = 1.0;        ///< M_env (the scale is free; 1 normalizes it)
-  double damping = 20.0;    ///< D_env
-  double stiffness = 100.0; ///< K_env
-  double force_gain = 0.01; ///< A_env
+  double mass = 1.0;         ///< M_env (the scale is free; 1 normalizes it)
+  double damping = 20.0;     ///< D_env
+  double stiffness = 100.0;  ///< K_env
+  double force_gain = 0.01;  ///< A_env
 
   /// From (ω_env rad/s, ζ_env, C_env m/N) with M_env = 1.
   static ComplianceParams from_response(double natural_frequency, double damping_ratio,
@@ -98,8 +98,8 @@ class CompliantWheelController {
   WheelGains gains_;
   ComplianceParams compliance_;
   double sample_time_;
-  Eigen::Matrix2d transition_;    // exp(A Ts)
-  Eigen::Vector2d input_gain_;    // ∫₀^Ts exp(A s) ds · B
+  Eigen::Matrix2d transition_;                       // exp(A Ts)
+  Eigen::Vector2d input_gain_;                       // ∫₀^Ts exp(A s) ds · B
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();  // filter state at the next sample
   Eigen::Vector2d now_ = Eigen::Vector2d::Zero();    // (x_e, ẋ_e) at this sample
   double acceleration_ = 0.0;

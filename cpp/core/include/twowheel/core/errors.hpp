@@ -59,7 +59,8 @@ double element_in_storage_order(const Eigen::MatrixBase<Derived>& v, Eigen::Inde
 template <class Derived>
 Eigen::Index first_non_finite(const Eigen::MatrixBase<Derived>& v) {
   Eigen::Index i = 0;
-  while (i + 1 < v.size() && element_in_storage_order(v, i) - element_in_storage_order(v, i) == 0.0) {
+  while (i + 1 < v.size() &&
+         element_in_storage_order(v, i) - element_in_storage_order(v, i) == 0.0) {
     ++i;
   }
   return i;

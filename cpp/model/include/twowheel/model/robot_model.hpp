@@ -22,18 +22,18 @@
 /// so large that a result overflows (say |q̇| ~ 1e160 rad/s) throw SimulationError, so no
 /// method ever returns NaN or infinity.
 
+#include "twowheel/core/types.hpp"
 #include "twowheel/model/centre_path_point.hpp"
 #include "twowheel/model/robot_params.hpp"
-#include "twowheel/core/types.hpp"
 
 namespace twowheel {
 
 /// The floor's reaction on the wheel at one state (what the floor must supply for the motion).
 struct FloorReaction {
   Vector2 force = Vector2::Zero();  ///< (x, z) in the world, N
-  double normal = 0.0;      ///< component along the path's normal (away from the floor), N
-  double tangential = 0.0;  ///< component along the path's tangent (direction of travel), N
-  double axle_torque = 0.0; ///< its torque on the wheel about the axle, N·m, positive as φ
+  double normal = 0.0;              ///< component along the path's normal (away from the floor), N
+  double tangential = 0.0;          ///< component along the path's tangent (direction of travel), N
+  double axle_torque = 0.0;         ///< its torque on the wheel about the axle, N·m, positive as φ
 };
 
 /// What the dynamics need from q, computed once (RobotModel::kinematics): the sines and cosines
@@ -42,7 +42,7 @@ struct FloorReaction {
 /// code that wants several of them at one q (a controller step, a logged sample) builds one
 /// LinkKinematics and passes it to the overloads that take it.
 struct LinkKinematics {
-  Vector5 q = Vector5::Zero();  ///< (5,) rad, finite
+  Vector5 q = Vector5::Zero();                 ///< (5,) rad, finite
   double sin_alpha[4] = {0.0, 0.0, 0.0, 0.0};  ///< sin α_j
   double cos_alpha[4] = {1.0, 1.0, 1.0, 1.0};  ///< cos α_j
   CentrePathPoint path;  ///< the centre path at φ (CentrePathPoint::flat on a level floor)
@@ -228,12 +228,12 @@ class RobotModel {
   RobotParams params_;
   // Point masses above the axle, index 0 = body, 1..3 = arm link tips.
   double mass_[4];
-  double length_[4];        // l0, l1, l2, l3, m
-  double inertia_[4];       // I0, I1, I2, I3, kg·m²
-  double outboard_mass_[4]; // μ_j = Σ_{k ≥ j} m_k, kg: mass carried at or beyond link j
+  double length_[4];         // l0, l1, l2, l3, m
+  double inertia_[4];        // I0, I1, I2, I3, kg·m²
+  double outboard_mass_[4];  // μ_j = Σ_{k ≥ j} m_k, kg: mass carried at or beyond link j
   double total_mass_;
-  double carried_mass_;     // m0 + m1 + m2 + m3
-  double arm_mass_;         // m1 + m2 + m3
+  double carried_mass_;         // m0 + m1 + m2 + m3
+  double arm_mass_;             // m1 + m2 + m3
   double link_moment_[4];       // μ_j L_j, kg·m
   double link_coupling_[4][4];  // μ_max(a,b) L_a L_b, kg·m²
 };

@@ -14,15 +14,15 @@ namespace twowheel {
 /// shoulder joint is; the mass of arm link i sits at the tip of link i. Rotational inertias are
 /// about each mass's own point (body and links) or about the axle (wheel).
 struct RobotParams {
-  double wheel_mass = 8.5;   ///< m_w, kg: the lumped wheel(s); translates with the axle
-  double body_mass = 13.0;   ///< m0, kg: point mass at l0 from the axle
+  double wheel_mass = 8.5;  ///< m_w, kg: the lumped wheel(s); translates with the axle
+  double body_mass = 13.0;  ///< m0, kg: point mass at l0 from the axle
   std::array<double, 3> link_masses{{1.06, 0.84, 0.5}};  ///< m1..m3, kg: at the link tips
-  double wheel_radius = 0.2;  ///< R, m
+  double wheel_radius = 0.2;                             ///< R, m
   double body_length = 0.125;  ///< l0, m: axle to body mass and shoulder joint
   std::array<double, 3> link_lengths{{0.2, 0.2, 0.18}};  ///< l1..l3, m
-  double gravity = 9.81;  ///< g, m/s²: magnitude of gravity, acting along −Z
+  double gravity = 9.81;                         ///< g, m/s²: magnitude of gravity, acting along −Z
   double wheel_inertia = 0.5 * 8.5 * 0.2 * 0.2;  ///< I_w, kg·m²: about the axle (½ m_w R²)
-  double body_inertia = 0.0;  ///< I0, kg·m²: of the body about its mass point
+  double body_inertia = 0.0;                     ///< I0, kg·m²: of the body about its mass point
   std::array<double, 3> link_inertias{{0.0, 0.0, 0.0}};  ///< I1..I3, kg·m²: about the tips
   /// Reflected rotor inertia J·N² of the wheel motor and the three arm motors, kg·m², added to
   /// the diagonal of M at (θw, θ1, θ2, θ3) (Pinocchio and MuJoCo call it "armature"). Zero by

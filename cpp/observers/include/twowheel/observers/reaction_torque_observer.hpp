@@ -2,8 +2,8 @@
 /// \file reaction_torque_observer.hpp
 /// Reaction torque observer of one motor, paper eq. (48)–(49), Fig. 9.
 
-#include "twowheel/observers/disturbance_observer.hpp"
 #include "twowheel/model/friction.hpp"
+#include "twowheel/observers/disturbance_observer.hpp"
 
 namespace twowheel {
 

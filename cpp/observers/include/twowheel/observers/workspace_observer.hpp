@@ -2,8 +2,8 @@
 /// \file workspace_observer.hpp
 /// Workspace observer of the arm's COG task, paper Fig. 7.
 
-#include "twowheel/observers/low_pass_filter.hpp"
 #include "twowheel/core/types.hpp"
+#include "twowheel/observers/low_pass_filter.hpp"
 
 namespace twowheel {
 

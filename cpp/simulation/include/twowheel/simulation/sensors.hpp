@@ -48,8 +48,8 @@ struct SensorNoise {
 /// coordinates is the same with and without faults.
 struct SensorFault {
   enum class Mode { freeze, nan };
-  int coordinate = 1;  ///< index into q: 0 θw, 1 θ0 (the inclination sensor), 2..4 the arm
-  double start_time = 0.0;                                     ///< s
+  int coordinate = 1;       ///< index into q: 0 θw, 1 θ0 (the inclination sensor), 2..4 the arm
+  double start_time = 0.0;  ///< s
   double end_time = std::numeric_limits<double>::infinity();  ///< s
   Mode mode = Mode::freeze;
   bool active(double t) const { return t >= start_time && t < end_time; }

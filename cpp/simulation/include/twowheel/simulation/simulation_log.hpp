@@ -16,20 +16,20 @@ namespace twowheel {
 
 /// What the simulator logs of the plant at one sample t_k (SimulationLog::write).
 struct LogSample {
-  double time = 0.0;                             ///< t_k, s
-  Vector5 q = Vector5::Zero();                   ///< (5,) rad, true
-  Vector5 dq = Vector5::Zero();                  ///< (5,) rad/s, true
-  Measurement measurement;                       ///< what the controller saw
-  Vector4 currents = Vector4::Zero();            ///< (4,) A, the references from t_k
-  Vector4 motor_torques = Vector4::Zero();       ///< (4,) N·m, Kt·clip(I)
-  double wheel_position = 0.0;                   ///< R(θw + θ0), m
-  double wheel_force = 0.0;                      ///< N, the environment's, +X
-  Vector2 wheel_centre = Vector2::Zero();        ///< (2,) m, the axle's (x, z)
-  FloorReaction floor;                           ///< the floor's reaction on the wheel
-  bool wedged = false;                           ///< the wheel sits in a kink
-  Vector2 cog = Vector2::Zero();                 ///< (2,) m, true COG rel. axle
-  Vector2 arm_cog = Vector2::Zero();             ///< (2,) m, true arm COG rel. shoulder
-  double wheel_load_force = 0.0;                 ///< N, see SimulationLog::wheel_load_force
+  double time = 0.0;                        ///< t_k, s
+  Vector5 q = Vector5::Zero();              ///< (5,) rad, true
+  Vector5 dq = Vector5::Zero();             ///< (5,) rad/s, true
+  Measurement measurement;                  ///< what the controller saw
+  Vector4 currents = Vector4::Zero();       ///< (4,) A, the references from t_k
+  Vector4 motor_torques = Vector4::Zero();  ///< (4,) N·m, Kt·clip(I)
+  double wheel_position = 0.0;              ///< R(θw + θ0), m
+  double wheel_force = 0.0;                 ///< N, the environment's, +X
+  Vector2 wheel_centre = Vector2::Zero();   ///< (2,) m, the axle's (x, z)
+  FloorReaction floor;                      ///< the floor's reaction on the wheel
+  bool wedged = false;                      ///< the wheel sits in a kink
+  Vector2 cog = Vector2::Zero();            ///< (2,) m, true COG rel. axle
+  Vector2 arm_cog = Vector2::Zero();        ///< (2,) m, true arm COG rel. shoulder
+  double wheel_load_force = 0.0;            ///< N, see SimulationLog::wheel_load_force
 };
 
 /// A flight of the wheel in the compliant contact mode: from the last touch to the landing.
@@ -80,21 +80,21 @@ struct SimulationLog {
   /// plant's outputs.
   static constexpr Eigen::Index kFixedChannels = 1 + kStates + kInputs + kPlantOutputs;
 
-  Vector time = empty();                        ///< (n,) s
+  Vector time = empty();              ///< (n,) s
   Table q = empty(5), dq = empty(5);  ///< (n,5) rad, rad/s: the states
-  Table currents = empty(4);             ///< (n,4) A, the inputs
+  Table currents = empty(4);          ///< (n,4) A, the inputs
   // The plant's outputs, in the order of plant_output_labels().
   Table measured_q = empty(5), measured_dq = empty(5);  ///< (n,5)
-  Table motor_torques = empty(4);  ///< (n,4) N·m, Kt·clip(I)
-  Vector wheel_position = empty();   ///< (n,) m, the travel R(θw + θ0) (arc length on a profile)
-  Vector wheel_force = empty();      ///< (n,) N, true force on the wheel (+X), at t_k
-  Table wheel_centre = empty(2);  ///< (n,2) m, the axle's (x, z)
-  Table floor_force = empty(2);   ///< (n,2) N, the floor's reaction on the wheel
+  Table motor_torques = empty(4);                       ///< (n,4) N·m, Kt·clip(I)
+  Vector wheel_position = empty();  ///< (n,) m, the travel R(θw + θ0) (arc length on a profile)
+  Vector wheel_force = empty();     ///< (n,) N, true force on the wheel (+X), at t_k
+  Table wheel_centre = empty(2);    ///< (n,2) m, the axle's (x, z)
+  Table floor_force = empty(2);     ///< (n,2) N, the floor's reaction on the wheel
   Vector floor_normal_force = empty(), floor_tangential_force = empty();  ///< (n,) N
   Vector floor_axle_torque = empty();  ///< (n,) N·m, the floor's torque about the axle
   Vector wedged = empty();             ///< (n,) 1 where the wheel sits in a kink, else 0
-  Table cog = empty(2);         ///< (n,2) m, true COG rel. axle, (x, z)
-  Table arm_cog = empty(2);     ///< (n,2) m, true arm COG rel. shoulder, (x, z)
+  Table cog = empty(2);                ///< (n,2) m, true COG rel. axle, (x, z)
+  Table arm_cog = empty(2);            ///< (n,2) m, true arm COG rel. shoulder, (x, z)
   /// (n,) N: the true load the wheel's reaction torque observer estimates, as a horizontal
   /// force on the axle: (row θw of the level rolling model's M q̈ + H + G at the true q, q̇,
   /// q̈, minus the wheel's joint torque) / R. On the level floor with rigid rolling it is the
@@ -114,8 +114,8 @@ struct SimulationLog {
   double left_floor_time = std::numeric_limits<double>::quiet_NaN();  ///< s
   /// Compliant mode: the wheel's flights that ended in a landing, in order.
   std::vector<Hop> hops;
-  int impact_count = 0;             ///< impacts at kinks (plastic; every strike counts)
-  double impact_energy_loss = 0.0;  ///< J, kinetic energy the impacts removed
+  int impact_count = 0;                        ///< impacts at kinks (plastic; every strike counts)
+  double impact_energy_loss = 0.0;             ///< J, kinetic energy the impacts removed
   double sample_time = 0.0, plant_step = 0.0;  ///< s
 
   SimulationLog() = default;
@@ -123,7 +123,7 @@ struct SimulationLog {
   /// channel per name in `signal_names` after the plant's. Throws std::invalid_argument if a
   /// name is empty, repeated or one of the log's own labels, naming its index and the name.
   explicit SimulationLog(Eigen::Index samples, std::vector<std::string> signal_names = {});
-  SimulationLog(const SimulationLog& other);  ///< a deep copy
+  SimulationLog(const SimulationLog& other);      ///< a deep copy
   SimulationLog(SimulationLog&& other) noexcept;  ///< leaves `other` empty (0 samples)
   SimulationLog& operator=(SimulationLog other) noexcept;
   ~SimulationLog() = default;
@@ -144,9 +144,7 @@ struct SimulationLog {
   /// (n, 10) the states, q then dq; (n, 4) the inputs; (n, kPlantOutputs + k) the outputs.
   Table states() const { return channels(1, kStates); }
   Table inputs() const { return channels(1 + kStates, kInputs); }
-  Table outputs() const {
-    return channels(1 + kStates + kInputs, kPlantOutputs + signal_count());
-  }
+  Table outputs() const { return channels(1 + kStates + kInputs, kPlantOutputs + signal_count()); }
 
   /// The controller's signal names, in the order of `controller_signals`' columns.
   const std::vector<std::string>& signal_names() const { return signal_names_; }

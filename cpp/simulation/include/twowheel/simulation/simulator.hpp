@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "twowheel/model/actuator.hpp"
 #include "twowheel/control/controller.hpp"
+#include "twowheel/model/actuator.hpp"
+#include "twowheel/model/robot_model.hpp"
 #include "twowheel/simulation/environment.hpp"
 #include "twowheel/simulation/sensors.hpp"
 #include "twowheel/simulation/simulation_log.hpp"
 #include "twowheel/terrain/compliant_contact.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
-#include "twowheel/model/robot_model.hpp"
 
 namespace twowheel {
 
@@ -42,17 +42,17 @@ struct PlantParams {
 };
 
 struct SimulationOptions {
-  double duration = 10.0;   ///< s
+  double duration = 10.0;    ///< s
   double plant_step = 1e-3;  ///< the largest RK4 step, s: each controller interval Ts is
-                            ///< split into ⌈Ts / plant_step⌉ equal steps (the log's
-                            ///< plant_step is the step taken). 1e-3 s (at Ts = 1 ms one step
-                            ///< per sample, the currents held over it): halving it changes the paper
-                            ///< scenario's q by 1.8e-5 rad, θ0 by 2.7e-6 rad, the contact
-                            ///< force by 3.7 mN; halving again by 1.9e-6 rad
-                            ///< (tests/cpp/closed_loop_test)
-  double fall_angle = 0.8;  ///< |θ0| beyond this (rad) is a fall and ends the run
+                             ///< split into ⌈Ts / plant_step⌉ equal steps (the log's
+                             ///< plant_step is the step taken). 1e-3 s (at Ts = 1 ms one step
+                             ///< per sample, the currents held over it): halving it changes the
+                             ///< paper scenario's q by 1.8e-5 rad, θ0 by 2.7e-6 rad, the contact
+                             ///< force by 3.7 mN; halving again by 1.9e-6 rad
+                             ///< (tests/cpp/closed_loop_test)
+  double fall_angle = 0.8;   ///< |θ0| beyond this (rad) is a fall and ends the run
   Vector5 initial_q = (Vector5() << 0.0, 0.05, 0.8, -1.4, 0.6).finished();  ///< rad
-  Vector5 initial_dq = Vector5::Zero();  ///< rad/s
+  Vector5 initial_dq = Vector5::Zero();                                     ///< rad/s
   SensorNoise noise;
   std::vector<SensorFault> sensor_faults;  ///< applied after the noise, in order
   /// The wheel's contact with the floor: the axle free in the plane on a compliant tyre and
@@ -114,8 +114,8 @@ using InterruptCheck = std::function<void()>;
 inline constexpr long kProgressInterval = 1000;
 inline constexpr long kInterruptInterval = 256;
 SimulationLog simulate(const PlantParams& plant, const Controller& controller,
-                       const Environment& environment,
-                       const SimulationOptions& options, const FloorProfile& floor = FloorProfile(),
+                       const Environment& environment, const SimulationOptions& options,
+                       const FloorProfile& floor = FloorProfile(),
                        const ProgressCallback& progress = nullptr,
                        const InterruptCheck& interrupt = nullptr);
 

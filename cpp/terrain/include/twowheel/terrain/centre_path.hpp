@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "twowheel/core/types.hpp"
 #include "twowheel/model/centre_path_point.hpp"
 #include "twowheel/terrain/floor_profile.hpp"
-#include "twowheel/core/types.hpp"
 
 namespace twowheel {
 
@@ -43,7 +43,9 @@ class CentrePath {
   /// kinks (the simulator integrates a step slightly past a kink before it locates the crossing).
   CentrePathPoint at(double wheel_angle, int stretch) const;
   /// The path at wheel angle φ (rad) on the stretch that contains it.
-  CentrePathPoint at(double wheel_angle) const { return at(wheel_angle, stretch_at(radius_ * wheel_angle)); }
+  CentrePathPoint at(double wheel_angle) const {
+    return at(wheel_angle, stretch_at(radius_ * wheel_angle));
+  }
 
   /// The path is a chain of pieces (lines and arcs) whose curvature jumps where they meet.
   /// The piece of `stretch` that at() uses for arc length σ (m).
@@ -60,12 +62,12 @@ class CentrePath {
  private:
   struct Segment {
     bool is_arc = false;
-    double start = 0.0, end = 0.0;  // σ range, m
-    Vector2 origin = Vector2::Zero();  // a line's start point, an arc's centre, m
+    double start = 0.0, end = 0.0;        // σ range, m
+    Vector2 origin = Vector2::Zero();     // a line's start point, an arc's centre, m
     Vector2 direction = Vector2::Zero();  // a line's unit direction
-    double radius = 0.0;            // an arc's radius, m
-    double side = 1.0;              // +1: the path runs above the arc's centre, −1: below
-    double start_angle = 0.0;       // β at `start`, rad (c = o + r (sin β, side·cos β))
+    double radius = 0.0;                  // an arc's radius, m
+    double side = 1.0;                    // +1: the path runs above the arc's centre, −1: below
+    double start_angle = 0.0;             // β at `start`, rad (c = o + r (sin β, side·cos β))
   };
   // Position, dc/dσ and d²c/dσ² of `segment` at arc length σ (m).
   void evaluate(const Segment& segment, double arc_length, Vector2& c, Vector2& dc,

@@ -9,10 +9,10 @@
 
 #include <functional>
 
-#include "twowheel/terrain/centre_path.hpp"
-#include "twowheel/terrain/floor_profile.hpp"
 #include "twowheel/model/integrators.hpp"
 #include "twowheel/model/robot_model.hpp"
+#include "twowheel/terrain/centre_path.hpp"
+#include "twowheel/terrain/floor_profile.hpp"
 
 namespace twowheel {
 
@@ -86,8 +86,7 @@ class FloorContact {
   ///        reaction); computed here if null, with the direct kinematics at x as the anchor.
   ///        Given that same anchor, the result is the same to the bit; with an earlier anchor
   ///        (the simulator's) the stages' sines differ by round-off.
-  void step(double t, State& x, double h, const Forces& forces,
-            const StepStart* start = nullptr);
+  void step(double t, State& x, double h, const Forces& forces, const StepStart* start = nullptr);
 
   /// Impacts so far and the kinetic energy they removed (J, >= 0).
   int impact_count() const { return impact_count_; }

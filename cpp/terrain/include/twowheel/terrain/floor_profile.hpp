@@ -18,10 +18,10 @@ namespace twowheel {
 struct FloorFeature {
   enum class Kind { kStep, kRamp, kBump, kRoughness };
   Kind kind = Kind::kStep;
-  double start = 0.0;   ///< m: the step's edge, the ramp's foot, the bump's or roughness's start
-  double length = 0.0;  ///< m along x: 0 for a step; the ramp's, bump's or roughness's extent
-  double height = 0.0;  ///< m: the rise (negative: down); a bump's peak; roughness's amplitude
-  double cell = 0.0;    ///< m: roughness only, the spacing of its random heights
+  double start = 0.0;      ///< m: the step's edge, the ramp's foot, the bump's or roughness's start
+  double length = 0.0;     ///< m along x: 0 for a step; the ramp's, bump's or roughness's extent
+  double height = 0.0;     ///< m: the rise (negative: down); a bump's peak; roughness's amplitude
+  double cell = 0.0;       ///< m: roughness only, the spacing of its random heights
   std::uint64_t seed = 0;  ///< roughness only
   /// The surface's material for the compliant contact (CompliantContact), from this feature's
   /// start to the next feature's: normal stiffness per metre of contact length N/m² and
@@ -50,8 +50,9 @@ struct FloorFeature {
 template <FloorFeature::Kind K>
 struct FloorFeatureOf : FloorFeature {
   static constexpr Kind kKind = K;
-  static constexpr std::size_t kRequiredFields =
-      K == Kind::kStep ? 2 : K == Kind::kRoughness ? 5 : 3;
+  static constexpr std::size_t kRequiredFields = K == Kind::kStep        ? 2
+                                                 : K == Kind::kRoughness ? 5
+                                                                         : 3;
 
   FloorFeatureOf() { kind = K; }
   /// `feature`, which must be of kind K, as this type.
@@ -84,7 +85,7 @@ struct FloorFeatureOf : FloorFeature {
  private:
   // A member of the base as one of this type (what a visitor of this type's fields takes).
   template <class M>
-  static constexpr M FloorFeatureOf::*field(M FloorFeature::*member) {
+  static constexpr M FloorFeatureOf::* field(M FloorFeature::* member) {
     return member;
   }
 };
@@ -103,8 +104,8 @@ struct ProfilePiece {
   bool is_arc = false;
   bool concave = false;
   Vector2 start = Vector2::Zero(), end = Vector2::Zero();  ///< (x, z), m
-  Vector2 centre = Vector2::Zero();                          ///< (x, z), m, arcs only
-  double radius = 0.0;                                       ///< m, arcs only
+  Vector2 centre = Vector2::Zero();                        ///< (x, z), m, arcs only
+  double radius = 0.0;                                     ///< m, arcs only
 };
 
 /// The floor under the wheel, z(x) in m, flat z = 0 left of the first feature and level after
