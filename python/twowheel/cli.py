@@ -179,9 +179,10 @@ def _reproduce(args: argparse.Namespace) -> int:
             height = sweep[f"{controller}_first_failing_height_m"]
             print(f"Step-height sweep, {controller}: "
                   + (f"first fails at {height * 1e3:g} mm" if height is not None else "got over every height swept"))
-    for key in ("study", "study_ideal_sensors"):
+    for key in ("study", "study_cart_model"):
         for row in summary.get(key, {}).get("table", []):
-            print(f"Study ({summary[key]['sensors']} sensors), {row['controller']} at {row['height_m'] * 1e3:g} mm: "
+            print(f"Study ({summary[key]['design']} design, {summary[key]['sensors']} sensors), "
+                  f"{row['controller']} at {row['height_m'] * 1e3:g} mm: "
                   f"{row['passed']}/{row['runs']} passed (95 % Wilson [{row['wilson_low']:.2f}, {row['wilson_high']:.2f}])")
     return 0
 

@@ -27,13 +27,15 @@ FORMATS = ("png", "pdf")
 CONTACT_START, CONTACT_END = 4.5, 5.0  # s, the paper's force injection (Table 5)
 CARPET_HEIGHT = 0.01  # m, the experiment's carpets
 SWEEP_HEIGHTS = tuple(np.round(np.arange(0.002, 0.0161, 0.002), 4))  # m
-# The §6B study as `twowheel reproduce` runs it, once with the realistic sensors and once with
-# ideal ones: 2 x 4 controllers x 4 heights x 12 runs, sized to finish within a minute on 2 cores.
+# The §6B study as `twowheel reproduce` runs it, once with the default controller on the realistic
+# sensors and once with the paper's own motion loop (cart_model_design(), whose reference winds
+# up) on ideal ones: the default stops at every edge, so only the second can judge the claim
+# (docs/reproduce.md). 2 x 4 controllers x 4 heights x 12 runs, within a minute on 2 cores.
 STUDY_RUNS = 12
 STUDY_HEIGHTS = (0.008, 0.012, 0.014, 0.016)  # m
 STUDY_COMPLIANCES = (5e-5, 5e-4, 7.5e-4)  # m/N: Table 7's as printed, 10 times it (a misprinted exponent), 15 times
 STUDY_SEED = 0
-STUDY_SENSORS = {"study": "realistic", "study_ideal_sensors": "ideal"}  # summary key: sensors
+STUDIES = {"study": ("realistic", "default"), "study_cart_model": ("ideal", "cart_model")}  # key: sensors, design
 
 
 # --- the paper's simulation (§6A) -------------------------------------------------------------
@@ -657,10 +659,11 @@ def _save(fig, path: Path, fmt: str) -> Path:
 
 def run_reproduce_study(runs: int = STUDY_RUNS, heights: Sequence[float] = STUDY_HEIGHTS,
                         compliances: Sequence[float] = STUDY_COMPLIANCES, seed: int = STUDY_SEED,
-                        sensors: str = "realistic", executor=None, progress: bool = False):
+                        sensors: str = "realistic", design: str = "default", executor=None,
+                        progress: bool = False):
     """The §6B study at the size ``twowheel reproduce`` runs it (docs/reproduce.md, "The claim
     as a study"): the PD and the compliant wheel at each C (m/N) over each height (m), ``runs``
-    draws each, the default controller, with ``sensors`` (``"realistic"`` or ``"ideal"``).
+    draws each, with ``sensors`` (``"realistic"`` or ``"ideal"``) and the controller ``design``.
     Returns the :class:`twowheel.StudyResult`.
 
     Parameters
@@ -675,6 +678,8 @@ def run_reproduce_study(runs: int = STUDY_RUNS, heights: Sequence[float] = STUDY
         Seed of the draws.
     sensors : {"realistic", "ideal"}
         The sensors.
+    design : {"default", "robot", "cart_model"}
+        The controller design, as for :func:`twowheel.experiment.crossing_scenario`.
     executor : concurrent.futures.Executor, optional
         Where the runs go, as for :func:`twowheel.run_sweep`.
     progress : bool
@@ -682,8 +687,8 @@ def run_reproduce_study(runs: int = STUDY_RUNS, heights: Sequence[float] = STUDY
     """
     from .crossing_study import default_controllers, study
 
-    return study(heights, runs, default_controllers(compliances), seed=seed, sensors=sensors, executor=executor,
-                 progress=progress)
+    return study(heights, runs, default_controllers(compliances), seed=seed, sensors=sensors, design=design,
+                 executor=executor, progress=progress)
 
 
 def fig_study(result):
@@ -699,15 +704,18 @@ def fig_study(result):
     sensors = result.settings.get("sensors", "realistic")
     varied = "shifted carpets, start times, noise seeds" if sensors == "realistic" else "shifted carpets, start times"
     ax = result.plot()
-    ax.set_title(f"§6B as a study, {sensors} sensors: {runs} runs per point ({varied})", wrap=True)
+    design = result.settings.get("design", "default")
+    ax.set_title(f"§6B as a study, {design} controller design, {sensors} sensors: {runs} runs per point ({varied})",
+                 wrap=True)
     return ax.figure
 
 
-MECHANISM_HEIGHT = 0.014  # m: where the study's rows part (docs/reproduce.md)
+MECHANISM_HEIGHT = 0.012  # m: where the cart-model study's rows part (docs/reproduce.md)
 
 
 def run_study_mechanism(height: float = MECHANISM_HEIGHT, compliances: Sequence[float] = (5e-5, 7.5e-4),
-                        seed: int = STUDY_SEED, sensors: str = "ideal") -> dict[str, ExperimentRun]:
+                        seed: int = STUDY_SEED, sensors: str = "ideal",
+                        design: str = "cart_model") -> dict[str, ExperimentRun]:
     """One run of each controller on the study's first draw at ``height`` (the same carpets,
     start time and noise for all), kept whole to show why the rows differ: the compliance's
     offset x_e of the position command (``compliance_position``) against the axle's x.
@@ -722,11 +730,14 @@ def run_study_mechanism(height: float = MECHANISM_HEIGHT, compliances: Sequence[
         Seed of the study's draws.
     sensors : {"ideal", "realistic"}
         The sensors (ideal by default: the mechanism without the noise).
+    design : {"cart_model", "default", "robot"}
+        The controller design (the paper's own motion loop by default: the default controller
+        stops at every edge).
     """
     from .crossing_study import default_controllers, study_scenarios
 
     controllers = default_controllers(compliances)
-    scenarios, keys = study_scenarios([height], 1, controllers, seed, sensors=sensors)
+    scenarios, keys = study_scenarios([height], 1, controllers, seed, sensors=sensors, design=design)
     runs = {}
     for controller, scenario in zip(controllers, scenarios):
         result = simulate(scenario)
@@ -844,12 +855,12 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
                 **{f"{c}_first_failing_height_m": first_failing_height(table, c) for c in CONTROLLERS},
             }
             files.append(_save(fig_step_height_sweep(table), out / f"step_height_sweep.{format}", format).name)
-        for key, sensors in STUDY_SENSORS.items() if study_runs else ():
+        for key, (sensors, design) in STUDIES.items() if study_runs else ():
             say(f"the §6B study ({study_runs} runs x {len(STUDY_HEIGHTS)} heights x {len(STUDY_COMPLIANCES) + 1} "
-                f"controllers, {sensors} sensors) ...")
-            result = run_reproduce_study(study_runs, sensors=sensors, progress=progress)
+                f"controllers, {sensors} sensors, {design} controller design) ...")
+            result = run_reproduce_study(study_runs, sensors=sensors, design=design, progress=progress)
             summary[key] = result.to_dict()
-            name = "study_pass_rate" if sensors == "realistic" else f"study_pass_rate_{sensors}_sensors"
+            name = key.replace("study", "study_pass_rate", 1)
             files.append(_save(fig_study(result), out / f"{name}.{format}", format).name)
         if study_runs:
             say(f"the study's mechanism: one draw over {MECHANISM_HEIGHT * 1e3:g} mm carpets per controller ...")

@@ -39,7 +39,7 @@ def reproduced(tmp_path_factory):
 def test_every_figure_is_written_with_its_number_in_the_name(reproduced):
     out, summary, _ = reproduced
     expected = [f"{name}.png" for name in PAPER_FIGURES + EXPERIMENT_FIGURES] + [
-        "step_height_sweep.png", "study_pass_rate.png", "study_pass_rate_ideal_sensors.png", "study_mechanism.png"]
+        "step_height_sweep.png", "study_pass_rate.png", "study_pass_rate_cart_model.png", "study_mechanism.png"]
     assert summary["files"] == expected
     for name in expected:
         data = (out / name).read_bytes()
@@ -149,23 +149,39 @@ def test_every_figure_has_labelled_axes_with_units():
             assert re.search(r"\(.+\)", ax.get_ylabel()), ax.get_title()
 
 
-@pytest.mark.parametrize(("key", "sensors"), [("study", "realistic"), ("study_ideal_sensors", "ideal")])
-def test_the_summary_holds_the_study_table_with_its_intervals(reproduced, key, sensors):
+@pytest.mark.parametrize(("key", "sensors", "design"), [("study", "realistic", "default"),
+                                                       ("study_cart_model", "ideal", "cart_model")])
+def test_the_summary_holds_the_study_table_with_its_intervals(reproduced, key, sensors, design):
     from twowheel import crossing_study as cs
 
     study = reproduced[1][key]
-    assert study["sensors"] == sensors and study["runs"] == rp.STUDY_RUNS and study["pass_definition"] == cs.PASS_DEFINITION
+    assert study["sensors"] == sensors and study["design"] == design
+    assert study["runs"] == rp.STUDY_RUNS and study["pass_definition"] == cs.PASS_DEFINITION
     rows = {(row["controller"], row["height_m"]): row for row in study["table"]}
     labels = [c.label for c in cs.default_controllers(rp.STUDY_COMPLIANCES)]
     assert set(rows) == {(c, h) for c in labels for h in rp.STUDY_HEIGHTS}
     for row in rows.values():
         assert row["runs"] == rp.STUDY_RUNS and row["pass_rate"] == row["passed"] / row["runs"]
         assert (row["wilson_low"], row["wilson_high"]) == pytest.approx(cs.wilson_interval(row["passed"], row["runs"]))
-    # The mechanism docs/reproduce.md gives: at Table 7's C = 5e-5 m/N the compliance moves the
-    # position command by C·F, about 2 mm at the edge's force, too little to change an outcome,
-    # so that row and the PD's lie within each other's intervals at every height.
-    for height in rp.STUDY_HEIGHTS:
-        pd_row, table7 = rows[("pd", height)], rows[(labels[1], height)]
-        assert table7["wilson_low"] <= pd_row["pass_rate"] <= table7["wilson_high"], height
     stdout = reproduced[2]
-    assert f"Study ({sensors} sensors), pd at 8 mm: " in stdout
+    assert f"Study ({design} design, {sensors} sensors), pd at 8 mm: " in stdout
+
+
+def test_the_studies_verdicts_on_the_claim(reproduced):
+    # docs/reproduce.md, "The claim as a study". With the default controller every run stops at
+    # the first edge (its waiting reference pushes with at most k_x·b = 0.3 m/s²): no row passes
+    # anything, so the claim cannot be judged with it.
+    default = reproduced[1]["study"]["table"]
+    assert all(row["passed"] == 0 for row in default)
+    # With the paper's own motion loop (cart_model_design(), its reference winds up) on ideal
+    # sensors the claim holds at 8 mm: the compliant wheel at Table 7's C passes where the PD
+    # mostly fails, with disjoint 95 % intervals (measured 12/12 against 4/12); at 12 mm only
+    # the largest C passes (the compliance's offset C·F must reach centimetres).
+    rows = {(row["controller"], row["height_m"]): row for row in reproduced[1]["study_cart_model"]["table"]}
+    from twowheel import crossing_study as cs
+
+    labels = [c.label for c in cs.default_controllers(rp.STUDY_COMPLIANCES)]
+    pd_row, table7, largest = labels[0], labels[1], labels[-1]
+    assert rows[(table7, 0.008)]["wilson_low"] > rows[(pd_row, 0.008)]["wilson_high"]
+    assert rows[(largest, 0.012)]["passed"] > 0
+    assert rows[(pd_row, 0.012)]["passed"] == rows[(table7, 0.012)]["passed"] == 0
