@@ -47,8 +47,15 @@ build/cpp-tests/benchmarks/kernels_benchmark --benchmark_min_time=0.01
 
 if [ -f pyproject.toml ]; then
   echo "== Python tests (pytest) =="
-  # The full suite's extra (Pinocchio, Dask, the notebooks), the docs' and the linters'.
-  "$python" -m pip install -q ".[test-full,docs,lint]"
+  # One wheel, built once with the build tools installed above, for this venv and the numpy-1
+  # venv below (each `pip install .` would compile the extension again). Installed with the full
+  # suite's extra (Pinocchio, Dask, the notebooks), the docs' and the linters', then once more
+  # without dependencies so that it replaces an installed twowheel of the same version.
+  rm -rf build/dist
+  "$python" -m pip wheel -q --no-deps --no-build-isolation -w build/dist -C build-dir=build/wheel .
+  wheel="$(ls "$root"/build/dist/twowheel-*.whl)"
+  "$python" -m pip install -q "$wheel[test-full,docs,lint]"
+  "$python" -m pip install -q --force-reinstall --no-deps "$wheel"
   # The venv's bin first, so the tests find the installed `twowheel` console script.
   # On the machine's 2 cores (pytest-xdist, the `test` extra), a test file to a worker: the
   # tests of a file share its module fixtures (a compare.py run, the sdist, `twowheel
@@ -72,7 +79,8 @@ if [ -f pyproject.toml ]; then
   old="$root/build/venv-numpy1/bin/python"
   "$old" -m pip install -q --upgrade pip
   "$old" -m pip install -q "numpy>=1.26,<2" scipy pandas pytest pytest-xdist hypothesis
-  "$old" -m pip install -q .
+  "$old" -m pip install -q "$wheel"
+  "$old" -m pip install -q --force-reinstall --no-deps "$wheel"
   PATH="$(dirname "$old"):$PATH" "$old" -m pytest tests/python -q -n 2 --dist loadfile --no-loadscope-reorder \
     --ignore tests/python/test_pinocchio_crosscheck.py --ignore tests/python/test_stub.py
 fi
