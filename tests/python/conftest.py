@@ -60,6 +60,9 @@ SANITIZED = os.environ.get("TWOWHEEL_SANITIZED") == "1"
 _SLOW_UNDER_SANITIZERS = (
     "test_compare.py::",  # compare.py's timings and the NumPy reference's own RK4 loop
     "test_sweep.py::test_a_dask_process_cluster_gives_bitwise_the_same_table",
+    # `twowheel reproduce` with its two §6B studies, about 400 full runs (40 s here, ten minutes
+    # and more under ASan); test_study.py's small studies take the same C++ paths.
+    "test_reproduce.py::",
 )
 
 
