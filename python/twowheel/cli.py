@@ -236,9 +236,12 @@ def _tune(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     out = _output_file(args.out)
     params = args.params.split(",") if args.params else None
+    figure = _output_file(args.figure) if args.figure else None
+    if figure is not None:
+        _figure_format(figure)  # a bad suffix fails before the search, not after it
     result = tune(scenario, height=args.height * 1e-3, runs=args.runs, trials=args.trials, params=params,
                   tracking_bound=args.tracking_bound, seed=args.seed, storage=args.storage,
-                  study_name=args.study_name, workers=args.workers, progress=True)
+                  study_name=args.study_name, workers=args.workers, compare_runs=args.compare_runs, progress=True)
     if not result.best_gains:
         raise ValueError(f"no trial of {len(result.trials)} met the level-floor constraints "
                          f"(best score {result.best_value:.4g}: see twowheel.tuning.constraint_violation); nothing written")
@@ -248,9 +251,15 @@ def _tune(args: argparse.Namespace) -> int:
         for row in result.comparison.table.itertuples(index=False):
             lines.append(f"Held-out study ({row.runs} runs): {row.controller} passed {row.passed}/{row.runs}, "
                          f"95 % Wilson [{row.wilson_low:.2f}, {row.wilson_high:.2f}]")
+        lines.append("Verdict: the tuned gains " + ("beat" if result.beats_base else "do not beat")
+                     + " the base gains by more than the intervals (disjoint Wilson intervals).")
     text = tuned_scenario_toml(result.best_gains, args.scenario, scenario, comment="\n".join(lines))
     with atomic_path(out) as tmp:
         Path(tmp).write_text(text, encoding="utf-8")
+    if figure is not None:
+        with atomic_path(figure) as tmp:
+            result.plot().savefig(tmp, dpi=120, format=_figure_format(figure))
+        print(f"wrote {figure}")
     print("\n".join(lines))
     print(json.dumps(result.best_gains, indent=2))
     print(f"wrote {out}")
@@ -379,6 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     tun.add_argument("--study-name", default="twowheel-tune", help="the study's name in the storage (default: %(default)s)")
     tun.add_argument("--workers", type=int, help="threads (default: the machine's cores)")
     tun.add_argument("--out", default="tuned.toml", help="the scenario file to write with the best gains (default: %(default)s)")
+    tun.add_argument("--compare-runs", type=int, help="runs per row of the held-out comparison (default: --runs)")
+    tun.add_argument("--figure", help="also draw the search and the held-out comparison into this image (e.g. tune.png)")
     tun.set_defaults(handler=_tune)
     anim = commands.add_parser("animate", help="a GIF of a run: the robot over the floor, the floor's force")
     anim.add_argument("scenario", nargs="?", help="a TOML scenario file (default: the compliant wheel over two carpets)")

@@ -215,12 +215,70 @@ class TuningResult:
     comparison: StudyResult | None
 
     def summary(self) -> dict[str, Any]:
-        """JSON-ready: the best gains and value, and the comparison's rows."""
+        """JSON-ready: the best gains and value, the comparison's rows and its verdict."""
         out: dict[str, Any] = {"best_gains": self.best_gains, "best_value": self.best_value,
                                "trials": int(len(self.trials))}
         if self.comparison is not None:
             out["comparison"] = self.comparison.to_dict()["table"]
+            out["beats_base"] = self.beats_base
         return out
+
+    @property
+    def beats_base(self) -> bool | None:
+        """Whether the tuned gains beat the base gains by more than the intervals: on the held-out
+        draws, the tuned row's Wilson interval lies wholly above the base row's (the intervals
+        are disjoint). None without a comparison."""
+        if self.comparison is None:
+            return None
+        table = self.comparison.table.set_index("controller")
+        return bool(table.wilson_low["tuned gains"] > table.wilson_high["base gains"])
+
+    def plot(self, fig=None):
+        """The run in two panels: every trial's tuning pass rate (%) against its number, the
+        infeasible ones (a level-floor constraint violated) marked apart, and the best so far;
+        and the held-out comparison, the base and tuned gains' pass rates (%) with their 95 %
+        Wilson intervals. Returns the Figure (a new one outside pyplot when ``fig`` is None).
+
+        Parameters
+        ----------
+        fig : matplotlib Figure, optional
+            Where to draw (two axes side by side are added to it).
+        """
+        if fig is None:
+            from matplotlib.figure import Figure
+
+            fig = Figure(figsize=(10.0, 4.0), layout="constrained")
+        history, held_out = fig.subplots(1, 2, width_ratios=(2.2, 1.0))
+        trials = self.trials.sort_values("number")
+        numbers = trials.number.to_numpy()
+        values = trials.value.to_numpy(dtype=float)
+        feasible = values >= 0.0
+        history.plot(numbers[feasible], values[feasible] * 100, "o", color="C0", label="feasible trial")
+        history.plot(numbers[~feasible], np.zeros(int((~feasible).sum())), "x", color="C3",
+                     label="infeasible: a level-floor constraint violated (drawn at 0)")
+        best = np.maximum.accumulate(np.where(feasible, values, -np.inf))
+        shown = np.isfinite(best)
+        history.step(numbers[shown], best[shown] * 100, where="post", color="C0", alpha=0.6, label="best so far")
+        history.set_xlabel("trial number")
+        history.set_ylabel("pass rate on the tuning draws (%)")
+        history.set_ylim(-5, 105)
+        history.set_title("The search (trial 0: the base gains)")
+        history.legend(loc="best", fontsize="small")
+        if self.comparison is not None:
+            table = self.comparison.table
+            x = np.arange(len(table))
+            rate = table.pass_rate.to_numpy() * 100
+            low, high = table.wilson_low.to_numpy() * 100, table.wilson_high.to_numpy() * 100
+            held_out.bar(x, rate, color=["C7", "C0"][: len(table)], width=0.6)
+            held_out.errorbar(x, rate, yerr=[rate - low, high - rate], fmt="none", color="k", capsize=6)
+            held_out.set_xticks(x, [f"{c}\n({p}/{n})" for c, p, n in zip(table.controller, table.passed, table.runs)])
+            height_mm = float(table.height_m.iloc[0]) * 1e3
+            held_out.set_title(f"Held-out study at {height_mm:g} mm")
+        else:
+            held_out.text(0.5, 0.5, "no held-out comparison", ha="center", va="center", transform=held_out.transAxes)
+        held_out.set_ylabel("pass rate (%), 95 % Wilson interval")
+        held_out.set_ylim(0, 105)
+        return fig
 
 
 def _suggest(trial, name: str, base: float) -> float:

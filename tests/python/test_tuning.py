@@ -62,6 +62,41 @@ def test_a_second_call_resumes_from_the_storage(tuned):
     assert resumed.comparison is None
 
 
+def _comparison(base_passed: int, tuned_passed: int, runs: int) -> tw.StudyResult:
+    import pandas as pd
+
+    rows = [{"controller": name, "compliance_m_per_N": 5e-5, "height_m": 0.008, "runs": runs, "passed": passed, "pass_rate": passed / runs,
+             "wilson_low": tw.wilson_interval(passed, runs)[0], "wilson_high": tw.wilson_interval(passed, runs)[1]}
+            for name, passed in (("base gains", base_passed), ("tuned gains", tuned_passed))]
+    return tw.StudyResult(pd.DataFrame(), pd.DataFrame(rows), {})
+
+
+@pytest.mark.parametrize(("base_passed", "tuned_passed", "verdict"), [
+    (0, 8, True),   # 0-32 % against 68-100 %: disjoint
+    (2, 6, False),  # 7-59 % against 41-93 %: the better rate, but the intervals overlap
+    (4, 4, False),
+])
+def test_the_tuned_gains_beat_the_base_only_when_the_wilson_intervals_are_disjoint(base_passed, tuned_passed, verdict):
+    import pandas as pd
+
+    result = tuning.TuningResult({"wheel.kp": 1.0}, 1.0, pd.DataFrame(), None, _comparison(base_passed, tuned_passed, 8))
+    assert result.beats_base is verdict and result.summary()["beats_base"] is verdict
+    assert tuning.TuningResult({}, -1.0, pd.DataFrame(), None, None).beats_base is None
+
+
+def test_the_tuning_figure_shows_every_trial_and_the_held_out_rows_with_labelled_axes(tuned):
+    result, _ = tuned
+    fig = result.plot()
+    history, held_out = fig.axes
+    assert history.get_xlabel() == "trial number" and "(%)" in history.get_ylabel()
+    assert "(%)" in held_out.get_ylabel() and "Wilson" in held_out.get_ylabel()
+    # Every trial is a marker, feasible or not (the infeasible drawn at 0 %).
+    markers = sum(len(line.get_xdata()) for line in history.get_lines() if line.get_linestyle() == "None")
+    assert markers == len(result.trials)
+    bars = [patch.get_height() for patch in held_out.patches]
+    np.testing.assert_allclose(bars, result.comparison.table.pass_rate.to_numpy() * 100)
+
+
 def test_the_tuned_gains_load_back_as_a_scenario_file(tuned, tmp_path):
     result, _ = tuned
     source = tmp_path / "base.toml"
@@ -153,12 +188,19 @@ def test_the_tune_command_writes_a_loadable_scenario_and_refuses_bad_input(tmp_p
     assert bad.returncode == 2 and "unknown gain name 'wheel.kq' in params" in bad.stderr
     assert not (tmp_path / "x.toml").exists()
     out = tmp_path / "tuned.toml"
-    ran = subprocess.run([*command, "--trials", "1", "--runs", "1", "--params", "wheel.kp", "--out", str(out)],
-                         capture_output=True, text=True, env=env)
+    bad_figure = subprocess.run([*command, "--trials", "1", "--runs", "1", "--figure", str(tmp_path / "f.xyz"),
+                                 "--out", str(tmp_path / "x.toml")], capture_output=True, text=True, env=env)
+    assert bad_figure.returncode != 0 and "unknown figure format 'xyz'" in bad_figure.stderr
+    assert not (tmp_path / "x.toml").exists()  # refused before the search
+    out, figure = tmp_path / "tuned.toml", tmp_path / "tune.png"
+    ran = subprocess.run([*command, "--trials", "1", "--runs", "1", "--params", "wheel.kp", "--out", str(out),
+                          "--compare-runs", "2", "--figure", str(figure)], capture_output=True, text=True, env=env)
     assert ran.returncode == 0, ran.stderr
     loaded = tw.load_scenario(out)
     # One trial is the base's own gains: the file holds them, with the held-out study's rows.
     assert loaded.controller.wheel.kp == tw.load_scenario(source).controller.wheel.kp
     assert loaded.controller.pseudo_differentiation and loaded.name == "carpet steps, robot design"
     text = out.read_text(encoding="utf-8")
-    assert "# Held-out study (1 runs): base gains passed" in text and "tuned gains passed" in text
+    assert "# Held-out study (2 runs): base gains passed" in text and "tuned gains passed" in text
+    assert "# Verdict: the tuned gains" in text
+    assert figure.read_bytes().startswith(b"\x89PNG")
