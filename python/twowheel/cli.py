@@ -251,9 +251,11 @@ def _tune(args: argparse.Namespace) -> int:
         for row in result.comparison.table.itertuples(index=False):
             lines.append(f"Held-out study ({row.runs} runs): {row.controller} passed {row.passed}/{row.runs}, "
                          f"95 % Wilson [{row.wilson_low:.2f}, {row.wilson_high:.2f}]")
-        lines.append("Verdict: the tuned gains " + ("beat" if result.beats_base else "do not beat")
-                     + " the base gains by more than the intervals (disjoint Wilson intervals).")
-    text = tuned_scenario_toml(result.best_gains, args.scenario, scenario, comment="\n".join(lines))
+        lines.append("Verdict: the tuned gains " + ("beat the base gains by more than the intervals (the Wilson "
+                     "intervals are disjoint)." if result.beats_base else "do not beat the base gains by more than "
+                     "the intervals (the Wilson intervals overlap)."))
+    text = tuned_scenario_toml(result.best_gains, args.scenario, scenario, comment="\n".join(lines),
+                               name=f"{scenario.name} (tuned for {args.height:g} mm)")
     with atomic_path(out) as tmp:
         Path(tmp).write_text(text, encoding="utf-8")
     if figure is not None:

@@ -500,7 +500,7 @@ def _is_table_array(value: Any) -> bool:
 
 
 def tuned_scenario_toml(gains: Mapping[str, float], base_file: str | Path | None = None,
-                        scenario: Scenario | None = None, comment: str = "") -> str:
+                        scenario: Scenario | None = None, comment: str = "", name: str | None = None) -> str:
     """The TOML text of a scenario file: ``base_file``'s tables (or none: the paper's
     scenario) with the controller's ``gains`` set, loadable by :func:`twowheel.load_scenario`.
 
@@ -515,12 +515,14 @@ def tuned_scenario_toml(gains: Mapping[str, float], base_file: str | Path | None
         compliance fields); default: ``base_file`` loaded.
     comment : str
         Lines put first, as TOML comments.
+    name : str, optional
+        The scenario's ``name`` in the file (default: the base file's, or none).
     """
     from .scenario_file import load_scenario, tomllib
 
-    for name in gains:
-        if name not in SEARCH_SPACE:
-            raise ValueError(f"unknown gain name {name!r}; the gains are {sorted(SEARCH_SPACE)}")
+    for gain in gains:
+        if gain not in SEARCH_SPACE:
+            raise ValueError(f"unknown gain name {gain!r}; the gains are {sorted(SEARCH_SPACE)}")
     data: dict[str, Any] = {}
     if base_file is not None:
         data = tomllib.loads(Path(base_file).read_text(encoding="utf-8"))
@@ -545,6 +547,8 @@ def tuned_scenario_toml(gains: Mapping[str, float], base_file: str | Path | None
         controller["compliance"] = {"natural_frequency": float(compliance.natural_frequency),
                                     "damping_ratio": float(compliance.damping_ratio),
                                     "compliance": float(compliance.compliance)}
+    if name is not None:
+        data = {"name": str(name), **{k: v for k, v in data.items() if k != "name"}}
     lines = [f"# {line}" if line else "#" for line in comment.splitlines()]
     top = {k: v for k, v in data.items()}
     _toml_table(lines, top, "")

@@ -105,6 +105,10 @@ def test_the_tuned_gains_load_back_as_a_scenario_file(tuned, tmp_path):
                       'height = 0.012\n[[floor]]\nkind = "step"\nstart = 0.6\nheight = -0.012\n', encoding="utf-8")
     text = tuning.tuned_scenario_toml(result.best_gains, source, comment="tuned\nin a test")
     (tmp_path / "tuned.toml").write_text(text, encoding="utf-8")
+    renamed = tmp_path / "renamed.toml"
+    renamed.write_text(tuning.tuned_scenario_toml(result.best_gains, source, name="short carpets (tuned)"), encoding="utf-8")
+    assert tw.load_scenario(renamed).name == "short carpets (tuned)"
+    assert tw.load_scenario(renamed).controller.wheel.kp == result.best_gains["wheel.kp"]
     loaded = tw.load_scenario(tmp_path / "tuned.toml")
     assert text.startswith("# tuned\n# in a test\n")
     assert loaded.name == "short carpets" and len(loaded.floor.features) == 2
@@ -199,7 +203,7 @@ def test_the_tune_command_writes_a_loadable_scenario_and_refuses_bad_input(tmp_p
     loaded = tw.load_scenario(out)
     # One trial is the base's own gains: the file holds them, with the held-out study's rows.
     assert loaded.controller.wheel.kp == tw.load_scenario(source).controller.wheel.kp
-    assert loaded.controller.pseudo_differentiation and loaded.name == "carpet steps, robot design"
+    assert loaded.controller.pseudo_differentiation and loaded.name == "carpet steps, robot design (tuned for 12 mm)"
     text = out.read_text(encoding="utf-8")
     assert "# Held-out study (2 runs): base gains passed" in text and "tuned gains passed" in text
     assert "# Verdict: the tuned gains" in text
