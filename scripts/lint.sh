@@ -12,7 +12,7 @@ bin="$(dirname "$python")"
 echo "-- ruff"
 "$bin/ruff" check .
 
-echo "-- mypy (the whole package, with the extension's stub)"
+echo "-- mypy (the whole package, with the extension's stub, and tools/measure/)"
 "$python" -m mypy
 
 # Every C++ file of the repository, in the style of .clang-format.
