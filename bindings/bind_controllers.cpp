@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "bindings.hpp"
@@ -15,6 +17,7 @@
 #include "struct_binder.hpp"
 #include "twowheel/control/arm_cog_controller.hpp"
 #include "twowheel/control/balance_controller.hpp"
+#include "twowheel/control/lqr_controller.hpp"
 #include "twowheel/control/motion_command.hpp"
 #include "twowheel/control/wheel_controller.hpp"
 #include "twowheel/core/errors.hpp"
@@ -590,6 +593,85 @@ void bind_controller_parts(py::module_& m) {
   bind_arm_cog(m);
   bind_motion(m);
   bind_virtual_pendulum(m);
+}
+
+}  // namespace twowheel::bindings
+
+// ---- The LQR baseline (issue 16 item 5): its configuration and the controller. Bound after
+// bind_simulation, which binds the Controller base it derives from. ----
+namespace twowheel::bindings {
+
+namespace {
+py::object copy_of_lqr_controller(const py::object& self) {
+  if (!py::type::handle_of(self).is(py::type::of<LqrController>())) {
+    throw py::type_error(py::str(py::type::handle_of(self).attr("__name__")).cast<std::string>() +
+                         " subclasses LqrController: define its own __copy__ and __deepcopy__ "
+                         "(the C++ part alone would lose the subclass)");
+  }
+  return py::cast(LqrController(self.cast<const LqrController&>()));
+}
+}  // namespace
+
+void bind_lqr_controller(py::module_& m) {
+  StructBinder<LqrControllerConfig> config(m, "LqrControllerConfig", R"doc(
+Everything LqrController is configured by (docs/controller.md, "The LQR baseline"). The gain
+rows are zero by default: ``twowheel.lqr_design(...)`` returns a designed configuration.
+)doc");
+  config.doc("sample_time", "Ts, s.")
+      .doc("wheel_radius", "R of the controller's model, m.")
+      .doc("equilibrium_q",
+           "(5,) rad, the equilibrium the gain was designed about; its θw is not used.")
+      .doc("equilibrium_torques", "u_eq, (4,) N·m (wheel, arm 1-3).")
+      .doc("gain_wheel", "The wheel motor's row of K, (10,), N·m/rad and N·m·s/rad.")
+      .doc("gain_arm_1", "Arm motor 1's row of K, (10,).")
+      .doc("gain_arm_2", "Arm motor 2's row of K, (10,).")
+      .doc("gain_arm_3", "Arm motor 3's row of K, (10,).")
+      .doc("motion", "MotionProfile: the travel the wheel follows.")
+      .doc("tracking_error_bound",
+           "b, m: the reference waits beyond a lag of b and the travel error is clamped to ±b.")
+      .doc("nominal_torque_constants", "Ktn per motor, N·m/A.")
+      .doc("current_limits", "A per motor.")
+      .doc("wheel_friction",
+           "The identified wheel friction, compensated at the reference's rate (zero: none).")
+      .finish();
+  config.cls().def("validate", &LqrControllerConfig::validate,
+                   "Raise ValueError naming the first invalid field.");
+
+  py::classh<LqrController, Controller>(m, "LqrController", R"doc(
+State feedback u = u_eq + F̂(θ̇w_ref) − K (x − x_ref(t)) about an equilibrium, following the motion
+profile, the currents u / Ktn clipped at the limits (docs/controller.md, "The LQR baseline").
+Design it with ``twowheel.lqr_design``.
+
+Parameters
+----------
+config : LqrControllerConfig, optional
+)doc")
+      .def(py::init([](const std::optional<LqrControllerConfig>& configuration) {
+             return LqrController(configuration.value_or(LqrControllerConfig{}));
+           }),
+           py::arg("config") = py::none())
+      .def_property_readonly(
+          "config", [](const LqrController& self) { return frozen_copy(self.config()); },
+          "A read-only copy of the configuration (writes raise AttributeError).")
+      .def_property_readonly(
+          "gain", [](const LqrController& self) { return Eigen::MatrixXd(self.gain()); },
+          "K, (4, 10): the gain rows stacked (wheel, arm 1-3), a copy.")
+      .def("__copy__", [](const py::object& self) { return copy_of_lqr_controller(self); })
+      .def(
+          "__deepcopy__",
+          [](const py::object& self, const py::dict&) { return copy_of_lqr_controller(self); },
+          py::arg("memo"))
+      .def(py::pickle(
+          [](const LqrController& self) { return py::make_tuple(py::cast(self.config())); },
+          [](const py::tuple& state) {
+            if (state.size() != 1) throw std::runtime_error("invalid LqrController state");
+            return LqrController(state[0].cast<LqrControllerConfig>());
+          }))
+      .def("__repr__", [](const LqrController& self) {
+        const auto number = [](double x) { return py::repr(py::float_(x)).cast<std::string>(); };
+        return "LqrController(sample_time=" + number(self.config().sample_time) +
+               ", gain_norm=" + number(self.gain().norm()) + ")";
+      });
 }
 
 }  // namespace twowheel::bindings

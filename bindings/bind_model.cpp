@@ -6,11 +6,13 @@
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "twowheel/core/errors.hpp"
+#include "twowheel/model/linearization.hpp"
 #include "twowheel/model/robot_model.hpp"
 
 namespace twowheel::bindings {
@@ -507,6 +509,84 @@ tangent_before : array_like, shape (2,)
     dc/dφ before the kink, m/rad.
 tangent_after : array_like, shape (2,)
     dc/dφ after it, m/rad.
+)doc");
+
+  // The linearization for a state-feedback design (model/linearization.hpp).
+  py::class_<LinearizedPlant>(m, "LinearizedPlant", R"doc(
+The continuous-time linearization ``d(δx)/dt = A δx + B δu`` of the actuated plant about an
+equilibrium, from ``RobotModel.linearize``. State x = (q, dq), (10,) rad and rad/s; input u the
+four motor torques (wheel, arm 1, arm 2, arm 3), (4,) N·m; the body joint θ0 is passive.
+Read-only copies.
+)doc")
+      .def_property_readonly(
+          "a", [](const LinearizedPlant& p) { return Eigen::MatrixXd(p.a); },
+          "A, (10, 10): [[0, I], [-M⁻¹ ∂G/∂q, -M⁻¹ (∂H/∂dq + D)]], 1/s² and 1/s.")
+      .def_property_readonly(
+          "b", [](const LinearizedPlant& p) { return Eigen::MatrixXd(p.b); },
+          "B, (10, 4): [[0], [M⁻¹ S]], rad/(s²·N·m).")
+      .def_property_readonly(
+          "q", [](const LinearizedPlant& p) { return Vector5(p.q); }, "(5,) rad.")
+      .def_property_readonly(
+          "dq", [](const LinearizedPlant& p) { return Vector5(p.dq); }, "(5,) rad/s.")
+      .def_property_readonly(
+          "equilibrium_input",
+          [](const LinearizedPlant& p) { return Eigen::Vector4d(p.equilibrium_input); },
+          "u_eq, (4,) N·m: the motor torques that hold the equilibrium.")
+      .def("__repr__", [](const LinearizedPlant& p) {
+        std::ostringstream out;
+        out << "LinearizedPlant(q=[" << p.q.transpose() << "], equilibrium_input=["
+            << p.equilibrium_input.transpose() << "])";
+        return out.str();
+      });
+  cls.def(
+      "linearize",
+      [](const RobotModel& self, const ArrayLike& q, const std::optional<ArrayLike>& dq,
+         const std::optional<ArrayLike>& joint_damping) {
+        const Vector5 rates = dq ? to_vector5(dq->object, "dq") : Vector5::Zero();
+        const Eigen::Vector4d damping =
+            joint_damping ? Eigen::Vector4d(to_vector(joint_damping->object, "joint_damping", 4))
+                          : Eigen::Vector4d::Zero();
+        return linearize(self, to_vector5(q, "q"), rates, damping);
+      },
+      py::arg("q"), py::arg("dq") = py::none(), py::arg("joint_damping") = py::none(), R"doc(
+The continuous-time (A, B) of the plant with the motor torques as inputs, about the
+equilibrium (q, dq) on the level floor, derived analytically (docs/controller.md, "The LQR
+baseline"). The plant is this model's rigid bodies with its rotor inertias; friction is not in
+the model: ``joint_damping`` adds its viscous part (``twowheel.linearize(scenario)`` takes it
+from the scenario's actuators); the Coulomb part is left out (not linear).
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad: an equilibrium, the carried masses' COG above the axle (``upright_equilibrium``).
+dq : array_like, shape (5,), optional
+    rad/s; only the wheel's rate may be nonzero (rolling at a constant rate). Default zero.
+joint_damping : array_like, shape (4,), optional
+    Viscous friction at the wheel's and the arm motors' joints, N·m·s/rad, >= 0. Default zero.
+
+Returns
+-------
+LinearizedPlant
+
+Raises
+------
+ValueError
+    A q that is not an equilibrium (naming q and the body row's torque residual, N·m, and the
+    upright θ0), a nonzero rate other than the wheel's (naming dq), a negative damping.
+)doc");
+  cls.def(
+      "upright_equilibrium",
+      [](const RobotModel& self, const ArrayLike& q) {
+        return upright_equilibrium(self, to_vector5(q, "q"));
+      },
+      py::arg("q"), R"doc(
+q with θ0 set so that the carried masses' COG is straight above the axle: the upright
+equilibrium of q's arm posture, (5,) rad.
+
+Parameters
+----------
+q : array_like, shape (5,)
+    rad; its θ0 is replaced.
 )doc");
 }
 

@@ -33,5 +33,8 @@ void bind_environments(py::module_& m);
 /// PaperControllerConfig, Controller, PaperController, plant, simulate (bind_simulation.cpp);
 /// the configuration holds the gains of bind_controller_parts, simulate takes an Environment.
 void bind_simulation(py::module_& m);
+/// LqrControllerConfig and LqrController (bind_controllers.cpp, its last block); after
+/// bind_simulation, which binds the Controller base.
+void bind_lqr_controller(py::module_& m);
 
 }  // namespace twowheel::bindings

@@ -28,5 +28,6 @@ PYBIND11_MODULE(_core, m) {
   b::bind_controller_parts(m);  // the gains, before the configuration that holds them
   b::bind_environments(m);
   b::bind_simulation(m);
+  b::bind_lqr_controller(m);
   b::guard_uninitialized_instances(m);  // last: it covers every class
 }

@@ -37,7 +37,8 @@ endfunction()
 twowheel_add_layer(core SOURCES errors.cpp)
 target_link_libraries(twowheel_core PUBLIC Eigen3::Eigen)
 twowheel_add_layer(model DEPENDS core SOURCES
-  actuator.cpp free_plane_dynamics.cpp friction.cpp integrators.cpp robot_model.cpp robot_params.cpp
+  actuator.cpp free_plane_dynamics.cpp friction.cpp integrators.cpp linearization.cpp robot_model.cpp
+  robot_params.cpp
   virtual_pendulum.cpp)
 twowheel_add_layer(terrain DEPENDS model SOURCES
   centre_path.cpp compliant_contact.cpp floor_contact.cpp floor_profile.cpp)
@@ -47,7 +48,7 @@ twowheel_add_layer(observers DEPENDS model SOURCES
   workspace_observer.cpp)
 twowheel_add_layer(control DEPENDS observers SOURCES
   acceleration_controller.cpp arm_cog_controller.cpp balance_controller.cpp
-  motion_command.cpp paper_controller.cpp wheel_controller.cpp)
+  lqr_controller.cpp motion_command.cpp paper_controller.cpp wheel_controller.cpp)
 twowheel_add_layer(simulation DEPENDS control terrain SOURCES
   closed_loop_step.cpp compliant_plant.cpp compliant_simulation.cpp environment.cpp sensors.cpp
   simulation_log.cpp simulator.cpp)

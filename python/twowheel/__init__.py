@@ -44,6 +44,9 @@ from ._core import (
     FloorStep,
     FreeFloor,
     JointFriction,
+    LinearizedPlant,
+    LqrController,
+    LqrControllerConfig,
     Measurement,
     MotionGains,
     MotionProfile,
@@ -85,6 +88,7 @@ from . import sweep  # the module (callable as before, with a DeprecationWarning
 from .sweep import run_sweep
 from .crossing_study import StudyResult, WheelController, study, wilson_interval
 from .tuning import tune
+from .lqr import LinearPlant, linearize, lqr_design, lqr_scenario
 
 __all__ = [
     "AccelerationController",
@@ -114,6 +118,10 @@ __all__ = [
     "FloorStep",
     "FreeFloor",
     "JointFriction",
+    "LinearPlant",
+    "LinearizedPlant",
+    "LqrController",
+    "LqrControllerConfig",
     "Measurement",
     "MotionGains",
     "MotionProfile",
@@ -146,6 +154,9 @@ __all__ = [
     "free_plane_terms",
     "friction",
     "integrate",
+    "linearize",
+    "lqr_design",
+    "lqr_scenario",
     "quantize_angle",
     "load_scenario",
     "paper_scenario",

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorBump', 'FloorProfile', 'FloorRamp', 'FloorReaction', 'FloorRoughness', 'FloorStep', 'FreeFloor', 'JointFriction', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'SpringDamperObstacle', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
+__all__: list[str] = ['AccelerationController', 'ActuatorParams', 'ArmCogController', 'ArmCogGains', 'BalanceController', 'BalanceGains', 'CancelToken', 'CentrePath', 'CentrePathPoint', 'ComplianceParams', 'CompliantContact', 'CompliantWheelController', 'ConstantWheelForce', 'ContactForces', 'ContactParams', 'ContactState', 'Controller', 'DisturbanceObserver', 'Environment', 'FloorBump', 'FloorProfile', 'FloorRamp', 'FloorReaction', 'FloorRoughness', 'FloorStep', 'FreeFloor', 'JointFriction', 'LinearizedPlant', 'LqrController', 'LqrControllerConfig', 'Measurement', 'MotionGains', 'MotionProfile', 'MotionReference', 'PaperController', 'PaperControllerConfig', 'PlantParams', 'PseudoDifferentiator', 'ReactionTorqueObserver', 'ReferenceSpringDamperContact', 'RobotModel', 'RobotParams', 'RunCancelled', 'SensorFault', 'SensorModel', 'SensorNoise', 'SimulationError', 'SimulationLog', 'SimulationOptions', 'SpringDamperContact', 'SpringDamperObstacle', 'WheelGains', 'WorkspaceObserver', 'euler_step', 'free_plane_terms', 'integrate', 'quantize_angle', 'reduced_pendulum_model', 'rk4_step', 'rolling_constraint_jacobian', 'virtual_pendulum', 'weighted_pseudo_inverse']
 class SimulationError(RuntimeError):
     """
     A run produced a non-finite or otherwise unusable value; the message names the step, the time and the signal.
@@ -535,6 +535,33 @@ class RobotModel:
         """
         J.
         """
+    def linearize(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike | None = None, joint_damping: numpy.typing.ArrayLike | None = None) -> LinearizedPlant:
+        """
+        The continuous-time (A, B) of the plant with the motor torques as inputs, about the
+        equilibrium (q, dq) on the level floor, derived analytically (docs/controller.md, "The LQR
+        baseline"). The plant is this model's rigid bodies with its rotor inertias; friction is not in
+        the model: ``joint_damping`` adds its viscous part (``twowheel.linearize(scenario)`` takes it
+        from the scenario's actuators); the Coulomb part is left out (not linear).
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad: an equilibrium, the carried masses' COG above the axle (``upright_equilibrium``).
+        dq : array_like, shape (5,), optional
+            rad/s; only the wheel's rate may be nonzero (rolling at a constant rate). Default zero.
+        joint_damping : array_like, shape (4,), optional
+            Viscous friction at the wheel's and the arm motors' joints, N·m·s/rad, >= 0. Default zero.
+        
+        Returns
+        -------
+        LinearizedPlant
+        
+        Raises
+        ------
+        ValueError
+            A q that is not an equilibrium (naming q and the body row's torque residual, N·m, and the
+            upright θ0), a nonzero rate other than the wheel's (naming dq), a negative damping.
+        """
     @typing.overload
     def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5, 5)"]:
         """
@@ -591,6 +618,16 @@ class RobotModel:
         """
         J, the axle at path.position.
         """
+    def upright_equilibrium(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
+        """
+        q with θ0 set so that the carried masses' COG is straight above the axle: the upright
+        equilibrium of q's arm posture, (5,) rad.
+        
+        Parameters
+        ----------
+        q : array_like, shape (5,)
+            rad; its θ0 is replaced.
+        """
     def wheel_jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
         """
         Jacobian of the wheel centre's horizontal position, ``R * (1, 1, 0, 0, 0)``.
@@ -609,6 +646,42 @@ class RobotModel:
     def total_mass(self) -> float:
         """
         Total mass, kg.
+        """
+class LinearizedPlant:
+    """
+    The continuous-time linearization ``d(δx)/dt = A δx + B δu`` of the actuated plant about an
+    equilibrium, from ``RobotModel.linearize``. State x = (q, dq), (10,) rad and rad/s; input u the
+    four motor torques (wheel, arm 1, arm 2, arm 3), (4,) N·m; the body joint θ0 is passive.
+    Read-only copies.
+    """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m, n)"]:
+        """
+        A, (10, 10): [[0, I], [-M⁻¹ ∂G/∂q, -M⁻¹ (∂H/∂dq + D)]], 1/s² and 1/s.
+        """
+    @property
+    def b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m, n)"]:
+        """
+        B, (10, 4): [[0], [M⁻¹ S]], rad/(s²·N·m).
+        """
+    @property
+    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
+        """
+        (5,) rad/s.
+        """
+    @property
+    def equilibrium_input(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(4,)"]:
+        """
+        u_eq, (4,) N·m: the motor torques that hold the equilibrium.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(5,)"]:
+        """
+        (5,) rad.
         """
 class FloorStep:
     """
@@ -4145,6 +4218,186 @@ class CancelToken:
     def cancelled(self) -> bool:
         """
         bool, whether cancel() was called.
+        """
+class LqrControllerConfig:
+    """
+    Everything LqrController is configured by (docs/controller.md, "The LQR baseline"). The gain
+    rows are zero by default: ``twowheel.lqr_design(...)`` returns a designed configuration.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('sample_time', 'wheel_radius', 'equilibrium_q', 'equilibrium_torques', 'gain_wheel', 'gain_arm_1', 'gain_arm_2', 'gain_arm_3', 'motion', 'tracking_error_bound', 'nominal_torque_constants', 'current_limits', 'wheel_friction')
+    _required: typing.ClassVar[tuple] = tuple()
+    def __copy__(self) -> LqrControllerConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> LqrControllerConfig:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments: any of sample_time, wheel_radius, equilibrium_q, equilibrium_torques, gain_wheel, gain_arm_1, gain_arm_2, gain_arm_3, motion, tracking_error_bound, nominal_torque_constants, current_limits, wheel_friction.
+        """
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def _invalid_field(self, check: collections.abc.Callable, base: LqrControllerConfig | None = None) -> typing.Any:
+        """
+        The dotted name of the first field that makes ``check(obj)`` raise ValueError, the fields taken one at a time in order over the defaults (or over ``base``, which must pass; None if none does): the key an error is reported under, e.g. ``'balance.kpd'``.
+        """
+    def replace(self, **kwargs) -> LqrControllerConfig:
+        """
+        A new object with the given fields changed, e.g. ``p.replace(x=1.0)``.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first invalid field.
+        """
+    @property
+    def current_limits(self) -> typing.Any:
+        """
+        A per motor.
+        """
+    @current_limits.setter
+    def current_limits(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def equilibrium_q(self) -> typing.Any:
+        """
+        (5,) rad, the equilibrium the gain was designed about; its θw is not used.
+        """
+    @equilibrium_q.setter
+    def equilibrium_q(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def equilibrium_torques(self) -> typing.Any:
+        """
+        u_eq, (4,) N·m (wheel, arm 1-3).
+        """
+    @equilibrium_torques.setter
+    def equilibrium_torques(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def gain_arm_1(self) -> typing.Any:
+        """
+        Arm motor 1's row of K, (10,).
+        """
+    @gain_arm_1.setter
+    def gain_arm_1(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def gain_arm_2(self) -> typing.Any:
+        """
+        Arm motor 2's row of K, (10,).
+        """
+    @gain_arm_2.setter
+    def gain_arm_2(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def gain_arm_3(self) -> typing.Any:
+        """
+        Arm motor 3's row of K, (10,).
+        """
+    @gain_arm_3.setter
+    def gain_arm_3(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def gain_wheel(self) -> typing.Any:
+        """
+        The wheel motor's row of K, (10,), N·m/rad and N·m·s/rad.
+        """
+    @gain_wheel.setter
+    def gain_wheel(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def motion(self) -> typing.Any:
+        """
+        MotionProfile: the travel the wheel follows.
+        """
+    @motion.setter
+    def motion(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def nominal_torque_constants(self) -> typing.Any:
+        """
+        Ktn per motor, N·m/A.
+        """
+    @nominal_torque_constants.setter
+    def nominal_torque_constants(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def sample_time(self) -> typing.Any:
+        """
+        Ts, s.
+        """
+    @sample_time.setter
+    def sample_time(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def tracking_error_bound(self) -> typing.Any:
+        """
+        b, m: the reference waits beyond a lag of b and the travel error is clamped to ±b.
+        """
+    @tracking_error_bound.setter
+    def tracking_error_bound(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def wheel_friction(self) -> typing.Any:
+        """
+        The identified wheel friction, compensated at the reference's rate (zero: none).
+        """
+    @wheel_friction.setter
+    def wheel_friction(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def wheel_radius(self) -> typing.Any:
+        """
+        R of the controller's model, m.
+        """
+    @wheel_radius.setter
+    def wheel_radius(self, arg0: typing.Any) -> None:
+        ...
+class LqrController(Controller):
+    """
+    State feedback u = u_eq + F̂(θ̇w_ref) − K (x − x_ref(t)) about an equilibrium, following the motion
+    profile, the currents u / Ktn clipped at the limits (docs/controller.md, "The LQR baseline").
+    Design it with ``twowheel.lqr_design``.
+    
+    Parameters
+    ----------
+    config : LqrControllerConfig, optional
+    """
+    def __copy__(self) -> typing.Any:
+        ...
+    def __deepcopy__(self, memo: dict) -> typing.Any:
+        ...
+    def __getstate__(self) -> tuple[typing.Any]:
+        ...
+    def __init__(self, config: LqrControllerConfig | None = None) -> None:
+        ...
+    def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def config(self) -> typing.Any:
+        """
+        A read-only copy of the configuration (writes raise AttributeError).
+        """
+    @property
+    def gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(m, n)"]:
+        """
+        K, (4, 10): the gain rows stacked (wheel, arm 1-3), a copy.
         """
 def _simulate(plant: PlantParams, controller: Controller, environment: Environment, options: SimulationOptions, floor: FloorProfile = ..., progress: typing.Any = None, cancel: CancelToken | None = None) -> SimulationLog:
     """

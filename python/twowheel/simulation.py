@@ -40,8 +40,8 @@ class Scenario:
     ----------
     plant : PlantParams
         The true robot and motors.
-    controller : PaperControllerConfig or Controller
-        A configuration of the paper's controller, or a controller object. Every run has its
+    controller : PaperControllerConfig, LqrControllerConfig or Controller
+        A configuration of the paper's controller or of the LQR baseline, or a controller object. Every run has its
         own controller (a fresh one built from a ``PaperControllerConfig``, a copy of a
         controller object), so runs never share state and the object given is never written.
     environment : Environment
@@ -175,10 +175,12 @@ def _controller_for(scenario: Scenario) -> Controller:
     controller = scenario.controller
     if isinstance(controller, PaperControllerConfig):
         return PaperController(controller)
+    if isinstance(controller, _core.LqrControllerConfig):
+        return _core.LqrController(controller)
     if isinstance(controller, Controller):
         return _copy_for_run(controller, "controller")
     raise TypeError(
-        "scenario.controller must be a PaperControllerConfig or a Controller, "
+        "scenario.controller must be a PaperControllerConfig, an LqrControllerConfig or a Controller, "
         f"got {type(controller).__name__}"
     )
 

@@ -238,7 +238,7 @@ def test_bad_scenarios_are_rejected_up_front():
     scenario.options.plant_step = 1e-12
     with pytest.raises(ValueError, match="plant_step must be >= sample_time / 1e"):
         tw.simulate(scenario)
-    with pytest.raises(TypeError, match="scenario.controller must be a PaperControllerConfig or a Controller"):
+    with pytest.raises(TypeError, match="scenario.controller must be a PaperControllerConfig, an LqrControllerConfig or a Controller"):
         tw.simulate(tw.paper_scenario().replace(controller="paper"))
     with pytest.raises(TypeError, match="Scenario has no field 'robot'"):
         tw.paper_scenario().replace(robot=tw.RobotParams())
