@@ -86,7 +86,7 @@ from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, realistic_sensors, simulate
 from . import sweep  # the module (callable as before, with a DeprecationWarning)
 from .sweep import run_sweep
-from .crossing_study import StudyResult, WheelController, study, wilson_interval
+from .crossing_study import LqrRow, StudyResult, WheelController, study, wilson_interval
 from .tuning import tune
 from .lqr import LinearPlant, linearize, lqr_design, lqr_scenario
 
@@ -120,6 +120,7 @@ __all__ = [
     "JointFriction",
     "LinearPlant",
     "LinearizedPlant",
+    "LqrRow",
     "LqrController",
     "LqrControllerConfig",
     "Measurement",

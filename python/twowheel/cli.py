@@ -202,11 +202,13 @@ def _study(args: argparse.Namespace) -> int:
     import json
 
     from ._files import atomic_path
-    from .crossing_study import PASS_DEFINITION, default_controllers, study
+    from .crossing_study import PASS_DEFINITION, LqrRow, WheelController, default_controllers, study
 
     heights = [h * 1e-3 for h in _numbers(args.heights, "--heights")]
     compliances = _numbers(args.compliances, "--compliances") if args.compliances else []
-    controllers = default_controllers(compliances)
+    controllers: list[WheelController | LqrRow] = [*default_controllers(compliances)]
+    if args.lqr:
+        controllers.append(LqrRow())
     out = _output_folder(args.out)
     result = study(heights, args.runs, controllers, seed=args.seed, sensors=args.sensors, design=args.design,
                    workers=args.workers, progress=True)
@@ -364,6 +366,8 @@ def build_parser() -> argparse.ArgumentParser:
     stu.add_argument("--design", choices=("default", "robot", "cart_model"), default="default",
                      help="the default PaperControllerConfig(), its robot_design() or its cart_model_design() "
                           "(default: %(default)s)")
+    stu.add_argument("--lqr", action="store_true",
+                     help="add a row for the LQR baseline (twowheel.lqr_design on the same scenario; needs scipy)")
     stu.add_argument("--workers", type=int, help="threads (default: the machine's cores)")
     stu.add_argument("--out", default="twowheel-study", help="folder for study.png, study.json, study_runs.csv (default: %(default)s)")
     stu.set_defaults(handler=_study)

@@ -149,6 +149,42 @@ class WheelController:
                                               float(self.compliance))
 
 
+@dataclass(frozen=True)
+class LqrRow:
+    """A row of the study run by the LQR baseline instead of the paper's controller: the
+    :class:`~twowheel.LqrController` that :func:`twowheel.lqr_design` designs on the base
+    scenario (Bryson's weights of :mod:`twowheel.lqr`, about the upright equilibrium of the
+    initial arm posture), with each run's motion profile (start time, speed) and the base's
+    tracking-error bound; the wheel has no compliance. The ``controller`` column reads ``"lqr"``
+    (``"lqr continuous"`` for the continuous design).
+
+    Attributes
+    ----------
+    method : {"discrete", "continuous"}
+        The Riccati design (:func:`twowheel.lqr.lqr_gain`).
+    """
+
+    method: str = "discrete"
+
+    def __post_init__(self):
+        if self.method not in ("discrete", "continuous"):
+            raise ValueError(f"method must be 'discrete' or 'continuous', got {self.method!r}")
+
+    #: No compliance: the ``compliance_m_per_N`` column is NaN, as for the PD.
+    compliance = None
+
+    @property
+    def label(self) -> str:
+        """``"lqr"`` or ``"lqr continuous"``: the ``controller`` column."""
+        return "lqr" if self.method == "discrete" else "lqr continuous"
+
+    def design(self, base: Scenario):
+        """The LqrControllerConfig for ``base`` (:func:`twowheel.lqr_design`)."""
+        from .lqr import lqr_design
+
+        return lqr_design(base, method=self.method, sample_time=float(base.controller.sample_time))
+
+
 def default_controllers(compliances: Sequence[float] = (TABLE7_COMPLIANCE, 2.5e-4, 7.5e-4)) -> list[WheelController]:
     """The PD and the compliant wheel at each C_env (m/N); Table 7's C first by default.
 
@@ -177,7 +213,7 @@ class StudyResult:
     Attributes
     ----------
     runs : pandas.DataFrame
-        One row per run: ``controller`` (label), ``compliance_m_per_N`` (NaN for the PD),
+        One row per run: ``controller`` (label), ``compliance_m_per_N`` (NaN for the PD and the LQR),
         ``height_m``, ``run`` (index of the draw), ``shift_m``, ``start_time_s``, ``seed``,
         ``passed``, ``outcome``, ``final_x_m``, ``last_carpet_end_m``, ``fall_time_s``,
         ``max_abs_body_angle_rad``, ``error``. Bitwise the same for the same arguments.
@@ -257,6 +293,8 @@ def plot_study(table, ax=None, title: str | None = None):
         ax.fill_between(heights, rows.wilson_low * 100, rows.wilson_high * 100, color=color, alpha=0.12, linewidth=0)
         if controller == "pd":
             name = "conventional PD"
+        elif controller.startswith("lqr"):
+            name = "LQR state feedback" + (" (continuous design)" if controller != "lqr" else "")
         else:
             extra = controller.partition(" w=")[2]
             name = f"compliant, C = {rows.compliance_m_per_N.iloc[0]:.3g} m/N" + (f" (ω_env={extra.replace(' z=', ', ζ_env=')})" if extra else "")
@@ -294,7 +332,7 @@ def _run_scenario(base: Scenario, compliance: ComplianceParams, height: float, s
     return scenario
 
 
-def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[WheelController] | None = None,
+def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[WheelController | LqrRow] | None = None,
                     seed: int = 0, base: Scenario | None = None, shift_range=(0.0, 0.2), start_range=(1.0, 2.0),
                     carpets=CARPETS, speed: float | None = None, contact: ContactParams | None = None,
                     design: str = "default", sensors: str = "realistic"):
@@ -307,7 +345,7 @@ def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[W
         Carpet heights, m, > 0.
     runs : int
         Runs per controller and height, >= 1.
-    controllers : sequence of WheelController, optional
+    controllers : sequence of WheelController or LqrRow, optional
         The rows (default :func:`default_controllers`).
     seed : int
         Seed of the draws, >= 0.
@@ -352,8 +390,8 @@ def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[W
     if not controllers:
         raise ValueError("controllers must list at least one WheelController, got an empty list")
     for i, c in enumerate(controllers):
-        if not isinstance(c, WheelController):
-            raise TypeError(f"controllers[{i}] must be a WheelController, got {type(c).__name__}")
+        if not isinstance(c, (WheelController, LqrRow)):
+            raise TypeError(f"controllers[{i}] must be a WheelController or an LqrRow, got {type(c).__name__}")
     labels = [c.label for c in controllers]
     if len(set(labels)) != len(labels):
         raise ValueError(f"controllers must differ, got {labels}")
@@ -379,11 +417,16 @@ def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[W
     seeds = rng.integers(0, 2**31 - 1, size=(len(heights), runs))
     scenarios, keys = [], []
     for controller in controllers:
-        params = controller.params()
+        if isinstance(controller, LqrRow):
+            lqr_config, params = controller.design(base), ComplianceParams.off()
+        else:
+            lqr_config, params = None, controller.params()
         for i, height in enumerate(heights):
             for k in range(runs):
                 scenario = _run_scenario(base, params, float(height), float(shifts[i, k]), float(starts[i, k]),
                                          int(seeds[i, k]), carpets, speed, sensors)
+                if lqr_config is not None:  # the run's motion profile (start time, speed) on the LQR
+                    scenario.controller = lqr_config.replace(motion=scenario.controller.motion)
                 scenario.name = f"{controller.label} h={float(height):g} run {k}"
                 scenarios.append(scenario)
                 keys.append({"controller": controller.label,
@@ -395,7 +438,7 @@ def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[W
 
 
 def study(heights: Sequence[float] = (0.004, 0.008, 0.012, 0.016), runs: int = 20,
-          controllers: Sequence[WheelController] | None = None, *, seed: int = 0, base: Scenario | None = None,
+          controllers: Sequence[WheelController | LqrRow] | None = None, *, seed: int = 0, base: Scenario | None = None,
           shift_range=(0.0, 0.2), start_range=(1.0, 2.0), carpets=CARPETS, speed: float | None = None,
           contact: ContactParams | None = None, design: str = "default", sensors: str = "realistic",
           executor: concurrent.futures.Executor | None = None, workers: int | None = None,
@@ -410,8 +453,8 @@ def study(heights: Sequence[float] = (0.004, 0.008, 0.012, 0.016), runs: int = 2
         Carpet heights, m, each > 0 (at least one).
     runs : int
         Runs per controller and height, >= 1.
-    controllers : sequence of WheelController, optional
-        The rows (default :func:`default_controllers`: the PD, and the compliant wheel at
+    controllers : sequence of WheelController or LqrRow, optional
+        The rows (an :class:`LqrRow` runs the LQR baseline); default :func:`default_controllers`: the PD, and the compliant wheel at
         Table 7's C = 5e-5 m/N, 2.5e-4 and 7.5e-4 m/N, all with Table 7's ω_env = 5 rad/s,
         ζ_env = 1).
     seed : int

@@ -30,11 +30,13 @@ SWEEP_HEIGHTS = tuple(np.round(np.arange(0.002, 0.0161, 0.002), 4))  # m
 # The §6B study as `twowheel reproduce` runs it, once with the default controller on the realistic
 # sensors and once with the paper's own motion loop (cart_model_design(), whose reference winds
 # up) on ideal ones: the default stops at every edge, so only the second can judge the claim
-# (docs/reproduce.md). 2 x 4 controllers x 4 heights x 12 runs, within a minute on 2 cores.
+# (docs/reproduce.md). 2 x 5 controllers (the LQR row included) x 4 heights x 12 runs.
 STUDY_RUNS = 12
 STUDY_HEIGHTS = (0.008, 0.012, 0.014, 0.016)  # m
 STUDY_COMPLIANCES = (5e-5, 5e-4, 7.5e-4)  # m/N: Table 7's as printed, 10 times it (a misprinted exponent), 15 times
 STUDY_SEED = 0
+# The LQR baseline (issue 16 item 5) is a row of both studies: 48 runs more in each.
+STUDY_LQR = True
 STUDIES = {"study": ("realistic", "default"), "study_cart_model": ("ideal", "cart_model")}  # key: sensors, design
 
 
@@ -660,7 +662,7 @@ def _save(fig, path: Path, fmt: str) -> Path:
 def run_reproduce_study(runs: int = STUDY_RUNS, heights: Sequence[float] = STUDY_HEIGHTS,
                         compliances: Sequence[float] = STUDY_COMPLIANCES, seed: int = STUDY_SEED,
                         sensors: str = "realistic", design: str = "default", executor=None,
-                        progress: bool = False):
+                        progress: bool = False, lqr: bool = STUDY_LQR):
     """The §6B study at the size ``twowheel reproduce`` runs it (docs/reproduce.md, "The claim
     as a study"): the PD and the compliant wheel at each C (m/N) over each height (m), ``runs``
     draws each, with ``sensors`` (``"realistic"`` or ``"ideal"``) and the controller ``design``.
@@ -684,10 +686,15 @@ def run_reproduce_study(runs: int = STUDY_RUNS, heights: Sequence[float] = STUDY
         Where the runs go, as for :func:`twowheel.run_sweep`.
     progress : bool
         Show a progress bar.
+    lqr : bool
+        Add the LQR baseline's row (:class:`twowheel.LqrRow`, designed on the same scenario).
     """
-    from .crossing_study import default_controllers, study
+    from .crossing_study import LqrRow, WheelController, default_controllers, study
 
-    return study(heights, runs, default_controllers(compliances), seed=seed, sensors=sensors, design=design,
+    controllers: list[WheelController | LqrRow] = [*default_controllers(compliances)]
+    if lqr:
+        controllers.append(LqrRow())
+    return study(heights, runs, controllers, seed=seed, sensors=sensors, design=design,
                  executor=executor, progress=progress)
 
 
@@ -856,7 +863,7 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
             }
             files.append(_save(fig_step_height_sweep(table), out / f"step_height_sweep.{format}", format).name)
         for key, (sensors, design) in STUDIES.items() if study_runs else ():
-            say(f"the §6B study ({study_runs} runs x {len(STUDY_HEIGHTS)} heights x {len(STUDY_COMPLIANCES) + 1} "
+            say(f"the §6B study ({study_runs} runs x {len(STUDY_HEIGHTS)} heights x {len(STUDY_COMPLIANCES) + 1 + STUDY_LQR} "
                 f"controllers, {sensors} sensors, {design} controller design) ...")
             result = run_reproduce_study(study_runs, sensors=sensors, design=design, progress=progress)
             summary[key] = result.to_dict()

@@ -158,7 +158,7 @@ def test_the_summary_holds_the_study_table_with_its_intervals(reproduced, key, s
     assert study["sensors"] == sensors and study["design"] == design
     assert study["runs"] == rp.STUDY_RUNS and study["pass_definition"] == cs.PASS_DEFINITION
     rows = {(row["controller"], row["height_m"]): row for row in study["table"]}
-    labels = [c.label for c in cs.default_controllers(rp.STUDY_COMPLIANCES)]
+    labels = [c.label for c in cs.default_controllers(rp.STUDY_COMPLIANCES)] + (["lqr"] if rp.STUDY_LQR else [])
     assert set(rows) == {(c, h) for c in labels for h in rp.STUDY_HEIGHTS}
     for row in rows.values():
         assert row["runs"] == rp.STUDY_RUNS and row["pass_rate"] == row["passed"] / row["runs"]
@@ -185,3 +185,18 @@ def test_the_studies_verdicts_on_the_claim(reproduced):
     assert rows[(table7, 0.008)]["wilson_low"] > rows[(pd_row, 0.008)]["wilson_high"]
     assert rows[(largest, 0.012)]["passed"] > 0
     assert rows[(pd_row, 0.012)]["passed"] == rows[(table7, 0.012)]["passed"] == 0
+
+
+def test_the_lqr_rows_verdicts(reproduced):
+    # docs/reproduce.md, "The claim as a study": the LQR baseline (twowheel.LqrRow) on the same
+    # draws. With the default scenario's waiting reference it stops at the first edge like every
+    # row (0 of 12 everywhere, asserted above for the whole table); with the cart-model scenario's
+    # reference, which winds up (the travel error unbounded, the wheel at its torque limit), it
+    # passes 14 mm, where no row of the paper's controller passes any run (measured 12/12
+    # against 0/12), and none passes 16 mm.
+    if not rp.STUDY_LQR:
+        pytest.skip("the LQR row is off in twowheel reproduce")
+    rows = {(row["controller"], row["height_m"]): row for row in reproduced[1]["study_cart_model"]["table"]}
+    others = [key for key in rows if key[0] != "lqr" and key[1] == 0.014]
+    assert others and all(rows[("lqr", 0.014)]["wilson_low"] > rows[key]["wilson_high"] for key in others)
+    assert rows[("lqr", 0.016)]["passed"] == 0

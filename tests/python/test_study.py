@@ -223,3 +223,49 @@ def test_the_study_is_exported_from_experiment_and_the_package():
     assert experiment.study is tw.study is cs.study
     assert experiment.wilson_interval is tw.wilson_interval
     assert math.isclose(cs.TABLE7_COMPLIANCE, tw.ComplianceParams.paper_experiment().compliance)
+
+
+# --- the LQR baseline's row ----------------------------------------------------------------
+
+
+def test_an_lqr_row_runs_the_lqr_controller_on_the_same_draws():
+    controllers = [tw.WheelController(None), tw.LqrRow()]
+    scenarios, keys = cs.study_scenarios([0.004], 2, controllers, seed=3, **{**SMALL, "design": "cart_model"})
+    frame = pd.DataFrame(keys)
+    assert list(frame.controller) == ["pd", "pd", "lqr", "lqr"]
+    draws = ["height_m", "run", "shift_m", "start_time_s", "seed"]
+    pd.testing.assert_frame_equal(frame[frame.controller == "pd"][draws].reset_index(drop=True),
+                                  frame[frame.controller == "lqr"][draws].reset_index(drop=True))
+    assert frame.compliance_m_per_N.isna().all()
+    for scenario, key in zip(scenarios[2:], keys[2:]):
+        config = scenario.controller
+        assert isinstance(config, tw.LqrControllerConfig)
+        # The run's motion (its start time and the study's speed) on the LQR, the gain designed
+        # on the base scenario.
+        assert config.motion.start_time == key["start_time_s"] and config.motion.speed == SMALL["speed"]
+        assert np.abs(config.gain_wheel).max() > 0
+        assert config.tracking_error_bound == tw.PaperControllerConfig.cart_model_design().motion_gains.tracking_error_bound
+    with pytest.raises(ValueError, match="method must be 'discrete' or 'continuous', got 'x'"):
+        tw.LqrRow("x")
+    with pytest.raises(TypeError, match=r"controllers\[0\] must be a WheelController or an LqrRow, got str"):
+        cs.study_scenarios([0.004], 1, ["lqr"], **SMALL)
+
+
+def test_the_lqr_row_in_a_study_and_its_figure(two_threads):
+    result = small_study(controllers=[tw.WheelController(None), tw.LqrRow()], heights=[0.004], runs=1,
+                         design="cart_model", sensors="ideal")
+    assert list(result.table.controller) == ["pd", "lqr"]
+    assert result.runs[result.runs.controller == "lqr"].outcome.iloc[0] in ("completed", "fallen")
+    labels = [text.get_text() for text in result.plot().get_legend().get_texts()]
+    assert any(label.startswith("LQR state feedback") for label in labels)
+
+
+def test_the_study_command_adds_the_lqr_row(tmp_path):
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    ran = subprocess.run([sys.executable, "-m", "twowheel.cli", "study", "--heights", "4", "--runs", "1",
+                          "--compliances", "", "--lqr", "--design", "robot", "--sensors", "ideal", "--out", str(tmp_path)],
+                         capture_output=True, text=True, env=env)
+    assert ran.returncode == 0, ran.stderr
+    record = json.loads((tmp_path / "study.json").read_text())
+    assert [row["controller"] for row in record["table"]] == ["pd", "lqr"]
+    assert "lqr                      h =   4.0 mm:" in ran.stdout
