@@ -207,11 +207,21 @@ def _study(args: argparse.Namespace) -> int:
     heights = [h * 1e-3 for h in _numbers(args.heights, "--heights")]
     compliances = _numbers(args.compliances, "--compliances") if args.compliances else []
     controllers: list[WheelController | LqrRow] = [*default_controllers(compliances)]
+    base = None
+    if args.scenario:
+        if args.design != "default":
+            raise ValueError(f"--scenario gives the controller's design; --design {args.design} cannot be used with it")
+        from .scenario_file import load_scenario
+
+        base = load_scenario(args.scenario)
+        own = WheelController.from_params(base.controller.compliance)
+        if own not in controllers:
+            controllers.insert(1, own)  # the scenario's own compliance, after the PD
     if args.lqr:
         controllers.append(LqrRow())
     out = _output_folder(args.out)
-    result = study(heights, args.runs, controllers, seed=args.seed, sensors=args.sensors, design=args.design,
-                   workers=args.workers, progress=True)
+    result = study(heights, args.runs, controllers, seed=args.seed, base=base, sensors=args.sensors,
+                   design=args.design, workers=args.workers, progress=True)
     fig = result.plot().figure
     with atomic_path(out / "study.png") as tmp:
         fig.savefig(tmp, format="png", dpi=100)
@@ -219,8 +229,8 @@ def _study(args: argparse.Namespace) -> int:
         tmp.write_text(json.dumps(result.to_dict(), indent=2) + "\n", encoding="utf-8")
     with atomic_path(out / "study_runs.csv") as tmp:
         result.runs.to_csv(tmp, index=False)
-    print(f"{PASS_DEFINITION}; {args.runs} runs per cell, seed {args.seed}, {args.sensors} sensors, "
-          f"{args.design} controller design")
+    design = f"the gains of {args.scenario}" if args.scenario else f"{args.design} controller design"
+    print(f"{PASS_DEFINITION}; {args.runs} runs per cell, seed {args.seed}, {args.sensors} sensors, {design}")
     for row in result.table.itertuples(index=False):
         print(f"  {row.controller:<24} h = {row.height_m * 1e3:5.1f} mm: {row.passed:3d}/{row.runs:<3d} passed "
               f"({row.pass_rate:6.1%}, 95 % Wilson [{row.wilson_low:.1%}, {row.wilson_high:.1%}])")
@@ -377,6 +387,8 @@ def build_parser() -> argparse.ArgumentParser:
     stu.add_argument("--design", choices=("default", "robot", "cart_model"), default="default",
                      help="the default PaperControllerConfig(), its robot_design() or its cart_model_design() "
                           "(default: %(default)s)")
+    stu.add_argument("--scenario", help="a TOML scenario each run starts from: its robot, gains and contact (e.g. "
+                     "what twowheel tune wrote); its own compliance becomes a row")
     stu.add_argument("--lqr", action="store_true",
                      help="add a row for the LQR baseline (twowheel.lqr_design on the same scenario; needs scipy)")
     stu.add_argument("--workers", type=int, help="threads (default: the machine's cores)")

@@ -295,9 +295,11 @@ def plot_study(table, ax=None, title: str | None = None):
             name = "conventional PD"
         elif controller.startswith("lqr"):
             name = "LQR state feedback" + (" (continuous design)" if controller != "lqr" else "")
-        else:
+        elif controller.startswith("compliant C="):
             extra = controller.partition(" w=")[2]
             name = f"compliant, C = {rows.compliance_m_per_N.iloc[0]:.3g} m/N" + (f" (ω_env={extra.replace(' z=', ', ζ_env=')})" if extra else "")
+        else:
+            name = controller  # a label of the caller's own (e.g. "base gains")
         ax.errorbar(heights, rows.pass_rate * 100, yerr=[(rows.pass_rate - rows.wilson_low) * 100,
                                                          (rows.wilson_high - rows.pass_rate) * 100],
                     linestyle=styles[i % len(styles)], marker=markers[i % len(markers)], color=color, capsize=3,

@@ -9,6 +9,7 @@ import math
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -269,3 +270,27 @@ def test_the_study_command_adds_the_lqr_row(tmp_path):
     record = json.loads((tmp_path / "study.json").read_text())
     assert [row["controller"] for row in record["table"]] == ["pd", "lqr"]
     assert "lqr                      h =   4.0 mm:" in ran.stdout
+
+
+def test_the_figure_names_a_row_of_the_callers_own_by_its_label():
+    rows = [{"controller": label, "compliance_m_per_N": c, "height_m": h, "runs": 4, "passed": p, "pass_rate": p / 4,
+             "wilson_low": tw.wilson_interval(p, 4)[0], "wilson_high": tw.wilson_interval(p, 4)[1]}
+            for label, c in (("tuned gains", 1.8e-3), ("compliant C=5e-05", 5e-5)) for h, p in ((0.004, 4), (0.008, 1))]
+    labels = [text.get_text() for text in cs.plot_study(pd.DataFrame(rows)).get_legend().get_texts()]
+    assert labels == ["tuned gains (n = 4)", "compliant, C = 5e-05 m/N (n = 4)"]
+
+
+def test_the_study_command_starts_from_a_scenario_file_with_its_own_compliance_as_a_row(tmp_path):
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    tuned = Path(__file__).resolve().parents[2] / "scenarios" / "carpet_steps_tuned_8mm.toml"
+    command = [sys.executable, "-m", "twowheel.cli", "study", "--heights", "4", "--runs", "1", "--compliances", "",
+               "--sensors", "ideal", "--scenario", str(tuned), "--out", str(tmp_path)]
+    refused = subprocess.run([*command, "--design", "robot"], capture_output=True, text=True, env=env)
+    assert refused.returncode == 2 and "--design robot cannot be used with it" in refused.stderr
+    ran = subprocess.run(command, capture_output=True, text=True, env=env)
+    assert ran.returncode == 0, ran.stderr
+    record = json.loads((tmp_path / "study.json").read_text())
+    own = tw.load_scenario(tuned).controller.compliance
+    assert [row["controller"] for row in record["table"]] == ["pd", tw.WheelController.from_params(own).label]
+    assert record["table"][1]["compliance_m_per_N"] == pytest.approx(own.compliance, rel=1e-12)
+    assert record["design"] == "base scenario" and f"the gains of {tuned}" in ran.stdout
