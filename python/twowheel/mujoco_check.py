@@ -184,10 +184,10 @@ def with_contact(scenario: Any, contact: ContactParams) -> Any:
 
 
 def _stiffer(contact: ContactParams, factor: float) -> ContactParams:
-    """``contact`` with its tyre and floor stiffness multiplied by ``factor``."""
-    contact.tyre_stiffness *= factor
-    contact.floor_stiffness *= factor
-    return contact
+    """A copy of ``contact`` with its tyre and floor stiffness multiplied by ``factor``
+    (``contact`` itself is left unchanged)."""
+    return contact.replace(tyre_stiffness=contact.tyre_stiffness * factor,
+                           floor_stiffness=contact.floor_stiffness * factor)
 
 
 #: twowheel's contact modes by name: each takes the scenario the harness built and returns the

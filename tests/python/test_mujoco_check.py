@@ -92,6 +92,18 @@ def test_an_unknown_contact_mode_is_refused():
         mc.run_twowheel(mc.tilt_release(duration=0.01), mode="spongy")
 
 
+def test_the_stiffened_contact_is_a_copy_and_leaves_its_argument_unchanged():
+    # The "compliant_stiff" mode builds its contact with _stiffer: it must return a modified
+    # copy, so that a caller's ContactParams (or a shared default) is never stiffened in place.
+    original = tw.ContactParams(compliant=True, tyre_stiffness=3.0e7, floor_stiffness=4.0e6)
+    before = original.to_dict()
+    stiff = mc._stiffer(original, 100.0)
+    assert original.to_dict() == before
+    assert stiff is not original
+    assert (stiff.tyre_stiffness, stiff.floor_stiffness) == (3.0e9, 4.0e8)
+    assert stiff.replace(tyre_stiffness=3.0e7, floor_stiffness=4.0e6) == original
+
+
 # The compliant contact mode (docs/terrain.md, "MuJoCo cross-check of the compliant contact"):
 # twowheel's compliant contact at its defaults (the enveloping rubber tyre on carpet,
 # Hunt–Crossley damping, friction regularized over v_s = 0.05 m/s) against the same MuJoCo run
