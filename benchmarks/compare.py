@@ -29,6 +29,14 @@ Rows (best of N repeats each; see BEST_OF):
   twowheel logs every sample: the comparison leaves out the cost of twowheel's controller, in
   MuJoCo's favour. Without ``mujoco`` installed the rows are absent and their targets
   "not applicable";
+- the compliant contact (issue 14): the paper scenario with ``ContactParams(compliant=True)``
+  and the carpet crossing (``experiment.crossing_scenario``, two 1 cm carpets at 0.1 m/s),
+  each against its real-time target and the paper scenario's against MuJoCo's RK4 and Euler
+  (like for like: both the axle free in the plane on a soft contact, MuJoCo still without the
+  controller); and what the contact costs per step, from ``kernels_benchmark`` when it is
+  found: one ``CompliantContact::forces`` call on the level floor, at a carpet's edge and on
+  its top, one ``free_plane_acceleration`` (the 7-coordinate solve) and the rigid model's
+  ``forward_dynamics``, C++ time per call;
 - ``twowheel.run_sweep`` of 64 short paper scenarios (5 s each; 32 with ``--quick``) on one
   worker and on a pool of two threads (only on a machine with at least 2 cores): the speed-up
   from releasing the GIL for the C++ run.
@@ -97,11 +105,14 @@ TARGETS = {
     "vs_mujoco_euler_1x": "10 s paper scenario faster than MuJoCo's Euler on the exported robot (ratio >= 1)",
     "compliant_paper_1000x": "10 s paper scenario with the compliant contact at >= 1000x real time",
     "compliant_carpet_300x": "carpet crossing (two 1 cm carpets) with the compliant contact at >= 300x real time",
+    "compliant_vs_mujoco_rk4_5x": "10 s paper scenario with the compliant contact >= 5x faster per simulated second than MuJoCo's RK4 on the exported robot",
+    "compliant_vs_mujoco_euler_1x": "10 s paper scenario with the compliant contact faster than MuJoCo's Euler on the exported robot (ratio >= 1)",
     "interrupt_within_0_2s": "Ctrl-C stops simulate and run_sweep within 0.2 s in every mode (worst, s)",
 }
 DEFAULT_THRESHOLDS = {"fd_vs_pinocchio": 1.0, "real_time_1000x": 1000.0, "vs_solve_ivp_50x": 50.0,
                       "sweep_two_threads_1_7x": 1.7, "vs_mujoco_rk4_5x": 5.0, "vs_mujoco_euler_1x": 1.0,
                       "compliant_paper_1000x": 1000.0, "compliant_carpet_300x": 300.0,
+                      "compliant_vs_mujoco_rk4_5x": 5.0, "compliant_vs_mujoco_euler_1x": 1.0,
                       "interrupt_within_0_2s": 0.2}
 #: Targets whose value must be at most the threshold (the others: at least).
 AT_MOST = {"interrupt_within_0_2s"}
@@ -244,21 +255,34 @@ def find_kernels_benchmark(explicit):
     return None
 
 
-def cpp_forward_dynamics_seconds(binary):
-    """Per-call time of the C++ forward dynamics from kernels_benchmark, s (None if absent)."""
+#: The C++ kernels timed from kernels_benchmark: its benchmark name -> this table's row name.
+#: BM_CompliantContact's cases are its argument (benchmarks/kernels_benchmark.cpp).
+KERNELS = {
+    "BM_ForwardDynamics": "RobotModel::forward_dynamics (rigid rolling, 5 coordinates)",
+    "BM_FreePlaneAcceleration": "free_plane_acceleration (compliant, 7 coordinates)",
+    "BM_CompliantContact/case:0": "CompliantContact::forces, level floor",
+    "BM_CompliantContact/case:1": "CompliantContact::forces, at a carpet's edge",
+    "BM_CompliantContact/case:2": "CompliantContact::forces, on a carpet's top",
+}
+
+
+def cpp_kernel_seconds(binary, repetitions=5):
+    """Per-call C++ time of each of KERNELS from kernels_benchmark, s, by benchmark name (the
+    median of ``repetitions``; {} if the binary is absent)."""
     if binary is None or not binary.exists():
-        return None
+        return {}
+    names = "|".join(f"^{name}$" for name in KERNELS)
     out = subprocess.run(
-        [str(binary), "--benchmark_filter=BM_ForwardDynamics$", "--benchmark_format=json",
-         "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"],
+        [str(binary), f"--benchmark_filter={names}", "--benchmark_format=json",
+         f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true"],
         capture_output=True, text=True, check=True,
     )
-    runs = json.loads(out.stdout)["benchmarks"]
-    for run in runs:
-        if run.get("aggregate_name") in ("min", "median"):
+    seconds = {}
+    for run in json.loads(out.stdout)["benchmarks"]:
+        if run.get("aggregate_name") == "median":
             factor = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3}[run["time_unit"]]
-            return run["real_time"] * factor
-    return runs[0]["real_time"] * 1e-9
+            seconds[run["run_name"]] = run["real_time"] * factor
+    return seconds
 
 
 def machine_description():
@@ -282,6 +306,7 @@ def machine_description():
 
 def measure(quick: bool, kernels_benchmark):
     rows = []  # dicts: name, seconds, unit ("scenario" or "call"), note
+    kernels = cpp_kernel_seconds(kernels_benchmark, repetitions=3 if quick else 5)
 
     def scenario_row(name, seconds, note=""):
         rows.append({"name": name, "seconds": seconds, "per": "10 s scenario",
@@ -303,10 +328,15 @@ def measure(quick: bool, kernels_benchmark):
     steps = round(DURATION / run.plant_step)
     rigid_steps = round(DURATION / result.plant_step)
     compliant_seconds = best_of(lambda: tw.simulate(compliant), repeats=SCENARIO_BEST_OF)
+    contact_note = ""
+    if "BM_CompliantContact/case:0" in kernels and "BM_FreePlaneAcceleration" in kernels:
+        contact_note = (f"; of a step, four contacts {4e9 * kernels['BM_CompliantContact/case:0']:.0f} ns "
+                        f"and four solves {4e9 * kernels['BM_FreePlaneAcceleration']:.0f} ns (C++ kernels)")
     scenario_row(COMPLIANT_PAPER, compliant_seconds,
                  f"{steps} RK4 steps of {run.plant_step * 1e3:g} ms, {compliant_seconds / steps * 1e9:.0f} ns "
                  f"each, against rigid rolling's {rigid_steps} of "
-                 f"{rigid_seconds / rigid_steps * 1e9:.0f} ns (controller samples included in both)")
+                 f"{rigid_seconds / rigid_steps * 1e9:.0f} ns (controller samples included in both)"
+                 + contact_note)
     carpet = experiment.crossing_scenario("compliant", contact=tw.ContactParams(compliant=True))
     carpet_duration = carpet.options.duration
     carpet_seconds = best_of(lambda: tw.simulate(carpet), repeats=2 if quick else 3)
@@ -360,11 +390,17 @@ def measure(quick: bool, kernels_benchmark):
         aba = per_call(lambda: pin.aba(pmodel, pdata, p, dp, tau_p), calls)
         rows.append({"name": "Pinocchio: pin.aba (Python call)", "seconds": aba, "per": "call",
                      "real_time_factor": None, "note": "same robot as a 6-joint tree, unconstrained"})
-    kernel = cpp_forward_dynamics_seconds(kernels_benchmark)
+    kernel = kernels.get("BM_ForwardDynamics")
     if kernel is not None:
         rows.append({"name": "twowheel: forward_dynamics call overhead (Python - C++)",
                      "seconds": fd - kernel, "per": "call", "real_time_factor": None,
                      "note": f"C++ kernel {kernel * 1e9:.0f} ns (kernels_benchmark)"})
+    # What a plant step costs in C++: four RK4 stages, each one contact and one solve.
+    for name, label in KERNELS.items():
+        if name in kernels:
+            rows.append({"name": f"twowheel C++: {label}", "seconds": kernels[name],
+                         "per": "C++ call", "real_time_factor": None,
+                         "note": "kernels_benchmark, median"})
     if (os.cpu_count() or 1) >= 2:
         runs, one, two = sweep_seconds(quick, rounds=3 if quick else BEST_OF)
         per = f"sweep of {runs} x {SWEEP_RUN_DURATION:g} s runs"
@@ -388,7 +424,8 @@ def measure(quick: bool, kernels_benchmark):
 
 def ratios(rows):
     """Each row's time relative to the package's first row of the same kind ("x slower"): the
-    paper scenario, forward_dynamics, or the sweep on one worker."""
+    paper scenario, forward_dynamics, the C++ forward_dynamics kernel, or the sweep on one
+    worker."""
     first_of_kind = {}
     for r in rows:
         first_of_kind.setdefault(r["per"], r["seconds"])
@@ -403,6 +440,7 @@ def evaluate_targets(rows, thresholds, margin):
     ivp_row = next(r for r in rows if r["name"].startswith("NumPy reference + solve_ivp"))
     one, two = by_name.get("twowheel: run_sweep, 1 worker"), by_name.get("twowheel: run_sweep, 2 threads")
     rk4, euler = (by_name.get(MUJOCO_ROWS[i]) for i in ("RK4", "Euler"))
+    compliant = by_name.get(COMPLIANT_PAPER)
     values = {
         "vs_mujoco_rk4_5x": None if rk4 is None else rk4["ratio"],
         "vs_mujoco_euler_1x": None if euler is None else euler["ratio"],
@@ -414,10 +452,13 @@ def evaluate_targets(rows, thresholds, margin):
                                      for r in rows if r["per"] == "interrupt"),
         "compliant_paper_1000x": by_name[COMPLIANT_PAPER]["real_time_factor"] if COMPLIANT_PAPER in by_name else None,
         "compliant_carpet_300x": by_name[COMPLIANT_CARPET]["real_time_factor"] if COMPLIANT_CARPET in by_name else None,
+        "compliant_vs_mujoco_rk4_5x": None if rk4 is None or compliant is None else rk4["seconds"] / compliant["seconds"],
+        "compliant_vs_mujoco_euler_1x": None if euler is None or compliant is None else euler["seconds"] / compliant["seconds"],
     }
     # Targets that cannot apply on this machine: not measured, and not a miss.
     not_applicable = {"sweep_two_threads_1_7x": "needs 2 cores"} if values["sweep_two_threads_1_7x"] is None else {}
-    for name in ("vs_mujoco_rk4_5x", "vs_mujoco_euler_1x"):
+    for name in ("vs_mujoco_rk4_5x", "vs_mujoco_euler_1x", "compliant_vs_mujoco_rk4_5x",
+                 "compliant_vs_mujoco_euler_1x"):
         if values[name] is None:
             not_applicable[name] = "mujoco not installed"
     results = {}
@@ -454,7 +495,7 @@ def print_table(rows, targets, machine, quick):
           f"numpy {machine['numpy']}, twowheel {machine['twowheel']}"
           + ("; --quick" if quick else ""))
     print("Ratios: time / the package's time of the same kind (scenario rows against the paper "
-          "scenario, call rows against forward_dynamics); > 1 means slower than twowheel.")
+          "scenario, call rows against forward_dynamics, C++ call rows against its kernel); > 1 means slower than twowheel.")
     print("The NumPy rows use numpy_reference.StateFeedbackController, not the paper's controller.")
     for i, line in enumerate(lines):
         print("  ".join(cell.ljust(w) for cell, w in zip(line, widths)).rstrip())

@@ -254,32 +254,49 @@ void BM_FreePlaneCholeskyReference(benchmark::State& state) {
 }
 BENCHMARK(BM_FreePlaneCholeskyReference);
 
-/// The contact forces on the level floor, and on the carpet crossing's floor (two 1 cm carpets,
-/// the wheel on the first one's edge).
-void BM_CompliantContactLevel(benchmark::State& state) {
-  const twowheel::FloorProfile floor;
-  const twowheel::CompliantContact contact(floor, twowheel::ContactParams{}, 0.2);
-  twowheel::Vector2 centre(0.01, 0.2 - 2.3e-3);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(centre);
-    twowheel::ContactForces f = contact.forces(centre, twowheel::Vector2(0.1, 0.0), 0.45);
-    benchmark::DoNotOptimize(f);
-  }
-}
-BENCHMARK(BM_CompliantContactLevel);
+/// Where BM_CompliantContact evaluates the contact (its argument): the floor and the axle,
+/// the wheel at rest pressed 2.3 mm in, rolling at 0.1 m/s (φ̇ 0.45 rad/s: a slip of 10 mm/s).
+struct ContactCase {
+  const char* label;
+  twowheel::FloorProfile floor;
+  twowheel::Vector2 centre;  ///< m, the axle
+};
 
-void BM_CompliantContactCarpetEdge(benchmark::State& state) {
+/// The carpet crossing's floor (two 1 cm carpets).
+twowheel::FloorProfile carpets() {
   twowheel::FloorProfile floor;
   floor.add_step(0.5, 0.01).add_step(0.9, -0.01).add_step(1.3, 0.01).add_step(1.7, -0.01);
-  const twowheel::CompliantContact contact(floor, twowheel::ContactParams{}, 0.2);
-  twowheel::Vector2 centre(0.44, 0.2 - 2.3e-3);
+  return floor;
+}
+
+ContactCase contact_case(int index) {
+  const double pressed = 0.2 - 2.3e-3;  // m, the axle's height on the level floor
+  switch (index) {
+    case 0:  // one stretch of contact on the level floor (no profile pieces)
+      return {"level floor", twowheel::FloorProfile(), {0.01, pressed}};
+    case 1:  // the tyre against the first carpet's edge and the floor before it: two stretches
+      return {"carpet edge", carpets(), {0.44, pressed}};
+    default:  // on the first carpet's top, one stretch of a profile piece
+      return {"carpet top", carpets(), {0.7, 0.01 + pressed}};
+  }
+}
+
+/// One CompliantContact::forces call (the 8-node quadrature over each stretch in contact).
+void BM_CompliantContact(benchmark::State& state) {
+  const ContactCase c = contact_case(static_cast<int>(state.range(0)));
+  const twowheel::CompliantContact contact(c.floor, twowheel::ContactParams{}, 0.2);
+  twowheel::Vector2 centre = c.centre;
+  int stretches = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(centre);
     twowheel::ContactForces f = contact.forces(centre, twowheel::Vector2(0.1, 0.0), 0.45);
     benchmark::DoNotOptimize(f);
+    stretches = f.contacts;
   }
+  state.SetLabel(c.label);
+  state.counters["stretches"] = stretches;
 }
-BENCHMARK(BM_CompliantContactCarpetEdge);
+BENCHMARK(BM_CompliantContact)->DenseRange(0, 2)->ArgName("case");
 
 /// BM_PaperScenario10s with the compliant contact at its defaults (level floor), and its
 /// RK4 steps per second of simulated time as a counter.

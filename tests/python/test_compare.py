@@ -123,9 +123,16 @@ def test_compare_quick_runs_and_writes_a_well_formed_report(quick_report):
     assert set(report["targets"]) == {"fd_vs_pinocchio", "real_time_1000x", "vs_solve_ivp_50x",
                                       "sweep_two_threads_1_7x", "vs_mujoco_rk4_5x", "vs_mujoco_euler_1x",
                                       "compliant_paper_1000x", "compliant_carpet_300x",
+                                      "compliant_vs_mujoco_rk4_5x", "compliant_vs_mujoco_euler_1x",
                                       "interrupt_within_0_2s"}
     # MuJoCo on the exported robot, beside the paper scenario: the same 10 s, the same step.
     assert {"MuJoCo: exported robot, RK4", "MuJoCo: exported robot, Euler (its default)"} <= set(names)
+    # The compliant contact's rows, and its comparison with MuJoCo from their two times.
+    by_name = {row["name"]: row for row in report["rows"]}
+    compliant = by_name["twowheel: paper scenario, compliant contact"]
+    assert "twowheel: carpet crossing, compliant contact" in by_name
+    assert report["targets"]["compliant_vs_mujoco_rk4_5x"]["value"] == pytest.approx(
+        by_name["MuJoCo: exported robot, RK4"]["seconds"] / compliant["seconds"], rel=1e-12)
     for name, target in report["targets"].items():
         assert isinstance(target["met"], bool) and isinstance(target["passed_with_margin"], bool), name
         assert target["threshold"] > 0 and target["description"]

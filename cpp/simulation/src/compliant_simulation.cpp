@@ -134,13 +134,12 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     if (force_out) *force_out = force;
     return q;
   };
-  // ẋ at (t, x) with `angles` the kinematics of x's angles: the contact first (the
-  // environment reads where the wheel touches).
-  const auto derivative = [&](double t, const State& xs, const LinkKinematics& angles,
-                              ContactForces* contact_out, double* force_out, Vector7* applied_out) {
-    const ContactForces contact = compliant.contact_forces(xs);
+  // ẋ at (t, x) with `angles` the kinematics of x's angles and `contact` the contact at x
+  // (the environment reads where the wheel touches).
+  const auto derivative_with = [&](double t, const State& xs, const LinkKinematics& angles,
+                                   const ContactForces& contact, double* force_out,
+                                   Vector7* applied_out) {
     const Vector7 forces = applied(t, xs, contact, force_out);
-    if (contact_out) *contact_out = contact;
     if (applied_out) *applied_out = forces;
     const Vector7 ds = xs.tail<kN>();
     State out;
@@ -151,8 +150,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   // A stage's kinematics from the step start's (`anchor`, from sin and cos) by angle addition,
   // as the rigid loop's stages take theirs.
   const auto stage = [&](double t, const State& xs, const LinkKinematics& anchor) {
-    return derivative(t, xs, model.kinematics(xs.segment<5>(kFreeWheel), anchor), nullptr, nullptr,
-                      nullptr);
+    return derivative_with(t, xs, model.kinematics(xs.segment<5>(kFreeWheel), anchor),
+                           compliant.contact_forces(xs), nullptr, nullptr);
   };
 
   HopTracker hops;
@@ -166,7 +165,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     double force = 0.0;
     Vector7 forces;
     const LinkKinematics kinematics = model.kinematics(q);
-    State rate = derivative(t, x, kinematics, &contact, &force, &forces);
+    // The sample's contact serves the environment, the log and the first RK4 stage alike.
+    State rate = derivative_with(t, x, kinematics, contact, &force, &forces);
     LogSample sample = loop.sample(t, q, dq);
     sample.wheel_position = x[kFreeX];
     sample.wheel_force = force;
@@ -195,7 +195,8 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
       const double t0 = t + static_cast<double>(i) * hc;
       if (i > 0) {
         anchor = model.kinematics(x.segment<5>(kFreeWheel));
-        rate = derivative(t0, x, anchor, &contact, nullptr, nullptr);
+        contact = compliant.contact_forces(x);
+        rate = derivative_with(t0, x, anchor, contact, nullptr, nullptr);
       }
       hops.update(t0, contact, hc, log.hops);
       deepest = std::max(deepest, contact.penetration);

@@ -115,6 +115,7 @@ void CompliantContact::integrate(int piece, double from, double to, const Vector
                                  const Vector2& velocity, double wheel_rate,
                                  ContactForces& out) const {
   const double r = radius_, half = 0.5 * (to - from), middle = 0.5 * (to + from);
+  const double inverse_radius = 1.0 / r;
   const double k = stiffness(piece), alpha = damping(piece);
   const double mu = params_.friction_coefficient, v_s = params_.slip_velocity;
   // On an arc, the nodes are spread in its angle β (x = x_arc + ρ sin β): its height is then
@@ -130,47 +131,72 @@ void CompliantContact::integrate(int piece, double from, double to, const Vector
     angle_half = 0.5 * (angle(to) - angle(from));
     angle_middle = 0.5 * (angle(to) + angle(from));
   }
-  bool touched = false;
-  for (int node = 0; node < 8; ++node) {
-    const double offset = (node % 2 == 0 ? -1.0 : 1.0) * kNodes[node / 2];
-    double weight = half * kWeights[node / 2], xi = middle + half * offset;
-    if (arc) {
-      const double beta = angle_middle + angle_half * offset;
-      xi = arc->centre.x() + arc->radius * std::sin(beta);
-      weight = angle_half * kWeights[node / 2] * arc->radius * std::cos(beta);
+  // The 8 nodes side by side (Eigen's packets: two at a time with SSE2), so that their square
+  // roots and divisions overlap instead of queueing one node after another.
+  using Nodes = Eigen::Array<double, 8, 1>;
+  static const Nodes offsets = (Nodes() << -kNodes[0], kNodes[0], -kNodes[1], kNodes[1],
+                                -kNodes[2], kNodes[2], -kNodes[3], kNodes[3])
+                                   .finished();
+  static const Nodes weights = (Nodes() << kWeights[0], kWeights[0], kWeights[1], kWeights[1],
+                                kWeights[2], kWeights[2], kWeights[3], kWeights[3])
+                                   .finished();
+  Nodes xi, weight, floor_z;
+  if (arc) {
+    for (int node = 0; node < 8; ++node) {
+      const double beta = angle_middle + angle_half * offsets[node];
+      xi[node] = arc->centre.x() + arc->radius * std::sin(beta);
+      weight[node] = angle_half * weights[node] * arc->radius * std::cos(beta);
+      floor_z[node] = piece_height(piece, xi[node]);
     }
-    const double u = xi - centre.x();
-    const double r2 = r * r - u * u;
-    if (!(r2 > 0.0)) continue;
-    const double root = std::sqrt(r2);
-    const double floor_z = piece_height(piece, xi);
-    const double deflection = floor_z - (centre.y() - root);
-    if (!(deflection > 0.0)) continue;
-    touched = true;
-    const double slope = u / root;  // tan ψ, ψ the rim point's angle from the bottom
-    const double rate = -velocity.y() + slope * velocity.x();
-    // The vertical load per metre; along the rim's normal it is p / cos ψ = p R / √(R² − u²).
-    const double load = std::max(0.0, k * deflection * (1.0 + alpha * rate));
-    const double normal = load * r / root;
-    const Vector2 n(-u / r, root / r), t(root / r, u / r);
-    // The tread runs at R φ̇ however far the tyre is pressed in (its circumference does not
-    // shorten), so that rolling without slip is x = R φ as in the rigid model.
-    const double slip = velocity.dot(t) - r * wheel_rate;
-    const double friction = -mu * normal * slip / std::sqrt(slip * slip + v_s * v_s);
-    out.force += weight * (normal * n + friction * t);
-    out.axle_torque -= weight * r * friction;
-    out.normal_force += weight * normal;
-    out.tangential_force += weight * friction;
-    out.elastic_energy += weight * 0.5 * k * deflection * deflection;
-    if (deflection > out.penetration) {
-      out.point = Vector2(xi, floor_z);
-      out.normal = n;
-      out.penetration = deflection;
-      out.penetration_rate = rate;
-      out.slip_velocity = slip;
+  } else {
+    xi = middle + half * offsets;
+    weight = half * weights;
+    if (piece < 0) {
+      floor_z.setZero();
+    } else {
+      const ProfilePiece& p = pieces_[static_cast<std::size_t>(piece)];
+      const double gradient = (p.end.y() - p.start.y()) / (p.end.x() - p.start.x());
+      floor_z = p.start.y() + gradient * (xi - p.start.x());
     }
   }
-  if (touched) ++out.contacts;
+  const Nodes u = xi - centre.x();
+  const Nodes r2 = r * r - u.square();
+  const Nodes root = r2.max(0.0).sqrt();
+  const Nodes deflection = floor_z - (centre.y() - root);
+  const auto touching = (r2 > 0.0) && (deflection > 0.0);
+  if (!touching.any()) return;
+  ++out.contacts;
+  // Off the rim (r2 <= 0) the root is 0: 1 there keeps every node's numbers finite, and the
+  // nodes not touching weigh 0.
+  const Nodes inverse_root = touching.select(root, 1.0).inverse();
+  const Nodes slope = u * inverse_root;  // tan ψ, ψ the rim point's angle from the bottom
+  const Nodes rate = -velocity.y() + slope * velocity.x();
+  // The vertical load per metre; along the rim's normal it is p / cos ψ = p R / √(R² − u²).
+  const Nodes load = (k * deflection * (1.0 + alpha * rate)).max(0.0);
+  const Nodes normal = load * r * inverse_root;
+  // The rim's normal n = (−u, √(R² − u²))/R and tangent t = (√(R² − u²), u)/R.
+  const Nodes n_x = -u * inverse_radius, n_z = root * inverse_radius;
+  const Nodes t_x = n_z, t_z = u * inverse_radius;
+  // The tread runs at R φ̇ however far the tyre is pressed in (its circumference does not
+  // shorten), so that rolling without slip is x = R φ as in the rigid model.
+  const Nodes slip = velocity.x() * t_x + velocity.y() * t_z - r * wheel_rate;
+  const Nodes friction = -mu * normal * slip / (slip.square() + v_s * v_s).sqrt();
+  const Nodes w = touching.select(weight, 0.0);
+  out.force.x() += (w * (normal * n_x + friction * t_x)).sum();
+  out.force.y() += (w * (normal * n_z + friction * t_z)).sum();
+  out.axle_torque -= r * (w * friction).sum();
+  out.normal_force += (w * normal).sum();
+  out.tangential_force += (w * friction).sum();
+  out.elastic_energy += 0.5 * k * (w * deflection.square()).sum();
+  Eigen::Index deepest = 0;
+  const double depth = touching.select(deflection, -1.0).maxCoeff(&deepest);
+  if (depth > out.penetration) {
+    out.point = Vector2(xi[deepest], floor_z[deepest]);
+    out.normal = Vector2(n_x[deepest], n_z[deepest]);
+    out.penetration = depth;
+    out.penetration_rate = rate[deepest];
+    out.slip_velocity = slip[deepest];
+  }
 }
 
 void CompliantContact::add_piece(int piece, const Vector2& centre, const Vector2& velocity,
