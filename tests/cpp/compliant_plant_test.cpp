@@ -15,7 +15,8 @@
 namespace twowheel {
 namespace {
 
-SimulationLog compliant_paper_run(double plant_step, double duration) {
+SimulationLog compliant_paper_run(double plant_step, double duration,
+                                  double slip_velocity = ContactParams{}.slip_velocity) {
   const PlantParams plant = PlantParams::paper();
   PaperControllerConfig config;
   config.model = plant.robot;
@@ -24,6 +25,7 @@ SimulationLog compliant_paper_run(double plant_step, double duration) {
   options.duration = duration;
   options.plant_step = plant_step;
   options.contact.compliant = true;
+  options.contact.slip_velocity = slip_velocity;
   ReferenceSpringDamperContact contact = ReferenceSpringDamperContact::paper_injection();
   return simulate(plant, controller, contact, options);
 }
@@ -67,6 +69,31 @@ TEST(CompliantSimulation, TheDefaultStepIsWithinAQuarterEncoderCountOfConverged)
   std::printf("default step's |Δθ0| to the converged run <= %.3g rad (encoder count %.3g)\n",
               default_error, encoder_count);
   EXPECT_LT(default_error, encoder_count / 4.0);
+}
+
+// The friction rule's λh bound does not make one 1 ms step accurate: with a regularization 1.2
+// times the default's (v_s = 0.06 m/s, λh = 1.97 at 1 ms under twice the weight, so the rule
+// takes one RK4 step of 1 ms), one step is far outside the quarter encoder count, while one
+// step of 0.5 ms is inside it (measured 1.76e-3 rad at 1 ms, 2.1e-6 rad at 0.5 ms, each against
+// the run at 62.5 µs). A softer friction makes the 1 ms step worse, not better
+// (docs/performance.md, "Why the second substep stays").
+TEST(CompliantSimulation, OneStepOfOneMillisecondIsOutsideTheBoundEvenWithASofterFriction) {
+  const double h = SimulationOptions{}.plant_step, slip_velocity = 0.06;
+  const SimulationLog one = compliant_paper_run(h, 10.0, slip_velocity);
+  const SimulationLog half = compliant_paper_run(h / 2, 10.0, slip_velocity);
+  const SimulationLog fine = compliant_paper_run(h / 16, 10.0, slip_velocity);
+  ASSERT_FALSE(one.fell || half.fell || fine.fell);
+  ASSERT_EQ(one.time.size(), fine.time.size());
+  ASSERT_EQ(half.time.size(), fine.time.size());
+  EXPECT_EQ(one.plant_step, h);  // one substep: the friction's rule is met
+  EXPECT_EQ(half.plant_step, h / 2);
+  const double one_error = (one.q.col(kBody) - fine.q.col(kBody)).cwiseAbs().maxCoeff();
+  const double half_error = (half.q.col(kBody) - fine.q.col(kBody)).cwiseAbs().maxCoeff();
+  const double encoder_count = 2 * 3.14159265358979323846 / (1 << 17);
+  std::printf("v_s = %.3g m/s: |Δθ0| to the 62.5 µs run %.3g rad at 1 ms, %.3g rad at 0.5 ms\n",
+              slip_velocity, one_error, half_error);
+  EXPECT_GT(one_error, encoder_count / 4.0);
+  EXPECT_LT(half_error, encoder_count / 4.0);
 }
 
 }  // namespace
