@@ -296,6 +296,9 @@ workspace observer (g_w = 60 rad/s).
       .doc("project_null_space", "Apply (I − J⁺J).")
       .doc("use_workspace_observer", "Compensate with the workspace observer.")
       .doc("workspace_gain", "g_w, rad/s.")
+      .doc("body_acceleration_cutoff",
+           "g of the pseudo-differentiator giving θ̈0 from the measured θ̇0 with the workspace "
+           "observer off, rad/s, below the Nyquist rate π/Ts.")
       .finish();
 
   py::class_<ArmCogController>(m, "ArmCogController", R"doc(
@@ -364,6 +367,9 @@ dq : array_like, shape (5,)
     rad/s.
 )doc")
       .def_property_readonly("cog", &ArmCogController::cog, "Arm COG rel. shoulder, (2,) m.")
+      .def_property_readonly("body_acceleration", &ArmCogController::body_acceleration,
+                             "θ̈0 of the last update (the measured θ̇0 pseudo-differentiated), "
+                             "rad/s².")
       .def_property_readonly("workspace_reference", &ArmCogController::workspace_reference,
                              "ẍ' applied, (2,) m/s².")
       .def_property_readonly("sample_time", &ArmCogController::sample_time, "Ts, s.")
@@ -458,6 +464,14 @@ The outer loop from the trajectory error to the COG lean.
       .doc("tracking_error_bound",
            "b, m: the reference waits while the robot lags it by more than b/2 (stopped at b) "
            "and the error is clamped to ±b; inf: neither (before issue 15).")
+      .doc("integral_gain",
+           "k_i, s⁻³: the load integral grows at k_i·sat_b(x_ref − x); 0: no integral.")
+      .doc("integral_release_gain",
+           "k_u, s⁻²: the load integral also falls by k_u·(|ẋ − ẋ_c| − m) per s while the robot "
+           "runs faster than the commanded speed ẋ_c in the integral's direction by more than "
+           "the margin m.")
+      .doc("integral_release_margin", "m, m/s: the speed excess the release ignores.")
+      .doc("max_push", "m/s²: the load integral's limit, |I| ≤ max_push.")
       .finish();
   motion_gains.cls()
       .def_static("cart_model_default", &MotionGains::cart_model_default, R"doc(

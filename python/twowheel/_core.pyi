@@ -2520,7 +2520,7 @@ class ArmCogGains:
     workspace observer (g_w = 60 rad/s).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('khp', 'khv', 'null_damping', 'null_stiffness', 'project_null_space', 'use_workspace_observer', 'workspace_gain')
+    _fields: typing.ClassVar[tuple] = ('khp', 'khv', 'null_damping', 'null_stiffness', 'project_null_space', 'use_workspace_observer', 'workspace_gain', 'body_acceleration_cutoff')
     _required: typing.ClassVar[tuple] = tuple()
     def __copy__(self) -> ArmCogGains:
         ...
@@ -2532,7 +2532,7 @@ class ArmCogGains:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of khp, khv, null_damping, null_stiffness, project_null_space, use_workspace_observer, workspace_gain.
+        Keyword arguments: any of khp, khv, null_damping, null_stiffness, project_null_space, use_workspace_observer, workspace_gain, body_acceleration_cutoff.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2552,6 +2552,14 @@ class ArmCogGains:
         """
         The fields as a dict of values (owned copies); ``type(self)(**d)`` rebuilds it.
         """
+    @property
+    def body_acceleration_cutoff(self) -> typing.Any:
+        """
+        g of the pseudo-differentiator giving θ̈0 from the measured θ̇0 with the workspace observer off, rad/s, below the Nyquist rate π/Ts.
+        """
+    @body_acceleration_cutoff.setter
+    def body_acceleration_cutoff(self, arg0: typing.Any) -> None:
+        ...
     @property
     def khp(self) -> typing.Any:
         """
@@ -2663,6 +2671,11 @@ class ArmCogController:
             Arm joint acceleration references, rad/s².
         """
     @property
+    def body_acceleration(self) -> float:
+        """
+        θ̈0 of the last update (the measured θ̇0 pseudo-differentiated), rad/s².
+        """
+    @property
     def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "(2,)"]:
         """
         Arm COG rel. shoulder, (2,) m.
@@ -2766,7 +2779,7 @@ class MotionGains:
     The outer loop from the trajectory error to the COG lean.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('position_gain', 'velocity_gain', 'hold_velocity_gain', 'max_acceleration', 'tracking_error_bound')
+    _fields: typing.ClassVar[tuple] = ('position_gain', 'velocity_gain', 'hold_velocity_gain', 'max_acceleration', 'tracking_error_bound', 'integral_gain', 'integral_release_gain', 'integral_release_margin', 'max_push')
     _required: typing.ClassVar[tuple] = tuple()
     @staticmethod
     def cart_model_default() -> MotionGains:
@@ -2791,7 +2804,7 @@ class MotionGains:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments: any of position_gain, velocity_gain, hold_velocity_gain, max_acceleration, tracking_error_bound.
+        Keyword arguments: any of position_gain, velocity_gain, hold_velocity_gain, max_acceleration, tracking_error_bound, integral_gain, integral_release_gain, integral_release_margin, max_push.
         """
     def __reduce_ex__(self, protocol: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         ...
@@ -2820,12 +2833,44 @@ class MotionGains:
     def hold_velocity_gain(self, arg0: typing.Any) -> None:
         ...
     @property
+    def integral_gain(self) -> typing.Any:
+        """
+        k_i, s⁻³: the load integral grows at k_i·sat_b(x_ref − x); 0: no integral.
+        """
+    @integral_gain.setter
+    def integral_gain(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def integral_release_gain(self) -> typing.Any:
+        """
+        k_u, s⁻²: the load integral also falls by k_u·(|ẋ − ẋ_c| − m) per s while the robot runs faster than the commanded speed ẋ_c in the integral's direction by more than the margin m.
+        """
+    @integral_release_gain.setter
+    def integral_release_gain(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def integral_release_margin(self) -> typing.Any:
+        """
+        m, m/s: the speed excess the release ignores.
+        """
+    @integral_release_margin.setter
+    def integral_release_margin(self, arg0: typing.Any) -> None:
+        ...
+    @property
     def max_acceleration(self) -> typing.Any:
         """
         m/s².
         """
     @max_acceleration.setter
     def max_acceleration(self, arg0: typing.Any) -> None:
+        ...
+    @property
+    def max_push(self) -> typing.Any:
+        """
+        m/s²: the load integral's limit, |I| ≤ max_push.
+        """
+    @max_push.setter
+    def max_push(self, arg0: typing.Any) -> None:
         ...
     @property
     def position_gain(self) -> typing.Any:

@@ -41,7 +41,8 @@ Eigen::Matrix<double, 2, 3> arm_columns(const RobotModel& model, const Vector5& 
 }
 
 // Without the observer, q̈_ref solves the task equation (30) for the arm joints:
-// J_a q̈ + J̇q̇ + J_θ0 θ̈0 = K_hp (x_cmd − x) + K_hv (ẋ_cmd − ẋ), θ̈0 by backward difference.
+// J_a q̈ + J̇q̇ + J_θ0 θ̈0 = K_hp (x_cmd − x) + K_hv (ẋ_cmd − ẋ), θ̈0 the measured θ̇0
+// pseudo-differentiated: a step δ of θ̇0 over one interval gives (1 − e^{−g Ts}) δ / Ts.
 TEST(ArmCogController, WithoutTheObserverTheTaskEquationHolds) {
   const RobotModel model;
   const Vector5 q = posture(), dq0 = motion();
@@ -55,12 +56,51 @@ TEST(ArmCogController, WithoutTheObserverTheTaskEquationHolds) {
   const Eigen::Matrix<double, 2, 5> jacobian = model.arm_cog_jacobian(q);
   const Vector2 task =
       400.0 * (command - model.arm_cog(q)) + 40.0 * (velocity_command - jacobian * dq);
+  const double body_acceleration = (1.0 - std::exp(-100.0 * kTs)) * 0.002 / kTs;
+  EXPECT_NEAR(arm.body_acceleration(), body_acceleration, 1e-12 * body_acceleration);
   const Vector2 achieved = jacobian.rightCols<3>() * ddq + model.arm_cog_acceleration_bias(q, dq) +
-                           jacobian.col(kBody) * (0.002 / kTs);
+                           jacobian.col(kBody) * body_acceleration;
   EXPECT_LT((achieved - task).norm(), 1e-10 * task.norm())
       << achieved.transpose() << " vs " << task.transpose();
   EXPECT_LT((arm.cog() - model.arm_cog(q)).norm(), 1e-15);
   EXPECT_LT((arm.cog_velocity() - jacobian * dq).norm(), 1e-14);
+}
+
+// θ̈0 is the measured θ̇0 through the pseudo-differentiator s·g/(s + g) discretized exactly
+// (PseudoDifferentiator, as PaperController's θ̈_d), not the raw backward difference: a ramp
+// θ̇0 = θ̇0(0) + c·t from rest is differentiated as c (1 − a^k) at sample k, a = e^{−g Ts}, and
+// a step δ of θ̇0 as a kick δ (1 − a)/Ts decaying as a^k (the raw difference: δ/Ts, then 0).
+TEST(ArmCogController, WithoutTheObserverTheBodyAccelerationIsPseudoDifferentiated) {
+  const RobotModel model;
+  const Vector5 q = posture(), dq0 = motion();
+  const Vector2 command = model.arm_cog(q);
+  for (double cutoff : {30.0, 100.0, 1000.0}) {
+    ArmCogGains gains = plain_gains();
+    gains.body_acceleration_cutoff = cutoff;
+    const double a = std::exp(-cutoff * kTs);
+    ArmCogController ramp(gains, kWeights, kTs, q.tail<3>());
+    ramp.reset(model, q, dq0);
+    EXPECT_EQ(ramp.body_acceleration(), 0.0);
+    const double slope = 3.0;  // rad/s²
+    Vector5 dq = dq0;
+    for (int k = 1; k <= 200; ++k) {
+      dq[kBody] = dq0[kBody] + slope * k * kTs;
+      ramp.update(model, q, dq, command, Vector2::Zero());
+      const double expected = slope * (1.0 - std::pow(a, k));
+      ASSERT_NEAR(ramp.body_acceleration(), expected, 1e-9 * slope) << cutoff << " " << k;
+    }
+    ArmCogController step(gains, kWeights, kTs, q.tail<3>());
+    step.reset(model, q, dq0);
+    dq = dq0;
+    dq[kBody] += 2e-3;  // rad/s: a gyro's noise-sized jump
+    for (int k = 1; k <= 50; ++k) {
+      step.update(model, q, dq, command, Vector2::Zero());
+      const double expected = 2e-3 * (1.0 - a) / kTs * std::pow(a, k - 1);
+      ASSERT_NEAR(step.body_acceleration(), expected, 1e-12) << cutoff << " " << k;
+    }
+  }
+  // The default cut-off is PaperControllerConfig's differentiator_cutoff.
+  EXPECT_EQ(ArmCogGains{}.body_acceleration_cutoff, 100.0);
 }
 
 // The joint map is the minimum-W-norm solution: q̈ = W⁻¹ J_aᵀ λ for some λ (no component
@@ -181,6 +221,15 @@ TEST(ArmCogController, RejectsBadArgumentsNamingThemAndTheirValues) {
   EXPECT_INVALID_ARGUMENT(ArmCogController(gains, kWeights, kTs, posture_command),
                           "workspace_gain * sample_time must be <= 0.5 (workspace_gain = 600 "
                           "rad/s, sample_time = 0.001 s), got 0.6");
+  gains = ArmCogGains{};
+  gains.body_acceleration_cutoff = M_PI / kTs;  // at the Nyquist rate
+  EXPECT_INVALID_ARGUMENT(ArmCogController(gains, kWeights, kTs, posture_command),
+                          "body_acceleration_cutoff must be below the Nyquist rate pi / "
+                          "sample_time = 3141.592653589793 rad/s (sample_time = 0.001 s), got "
+                          "3141.592653589793 rad/s");
+  gains.body_acceleration_cutoff = 0.0;
+  EXPECT_INVALID_ARGUMENT(ArmCogController(gains, kWeights, kTs, posture_command),
+                          "body_acceleration_cutoff must be a finite number > 0, got 0");
 
   const RobotModel model;
   const Vector5 q = posture();

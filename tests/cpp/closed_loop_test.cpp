@@ -453,7 +453,7 @@ TEST(Simulator, ALevelStretchOfAProfileGivesTheFlatFloorsRun) {
 namespace twowheel {
 namespace {
 
-// A run's log and its steps are checked before they are taken: 1e5 s at 1 ms would log 57 GB,
+// A run's log and its steps are checked before they are taken: 1e5 s at 1 ms would log 50.4 GB,
 // and a 1 ns plant step would take 1e10 RK4 steps (about three hours), each refused naming the
 // option to change and what it would have cost.
 TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
@@ -470,10 +470,10 @@ TEST(Simulator, RefusesARunTooLargeToLogOrToStepBeforeStartingIt) {
     const std::string message = e.what();
     EXPECT_NE(
         message.find(
-            "duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 62 values"),
+            "duration = 1e+05 s at sample_time = 0.001 s logs 100000001 samples of 63 values"),
         std::string::npos)
         << message;
-    EXPECT_NE(message.find("49.6 GB, more than the 4 GB a run may log"), std::string::npos)
+    EXPECT_NE(message.find("50.4 GB, more than the 4 GB a run may log"), std::string::npos)
         << message;
   }
   options.duration = 10.0;

@@ -232,5 +232,88 @@ TEST(MotionReference, AfterAHoldTheReferenceIsAtMostTheBoundAhead) {
   EXPECT_NEAR(unbounded.update(0.0).position, p.evaluate(1.0 + 3.001).position, 1e-12);
 }
 
+MotionGains integral_gains() {
+  MotionGains gains;
+  gains.integral_gain = 0.5;  // s⁻³
+  gains.integral_release_gain = 20.0;
+  gains.integral_release_margin = 0.05;
+  gains.max_push = 0.95;
+  return gains;
+}
+
+// The load integral grows at k_i·e, linearly, up to max_push and stays there (held against an
+// edge at the waiting reference's bound, e = b); it is off (stays 0) with k_i = 0.
+TEST(LoadIntegrator, HeldAtTheBoundItGrowsAtKiTimesBThenStaysAtItsLimit) {
+  const double ts = 1e-3, b = 0.3;
+  LoadIntegrator integral(integral_gains(), ts);
+  EXPECT_EQ(integral.value(), 0.0);
+  for (int k = 1; k <= 10000; ++k) {
+    integral.update(b, 0.0);
+    ASSERT_NEAR(integral.value(), std::min(0.5 * b * k * ts, 0.95), 1e-12) << k;
+  }
+  EXPECT_EQ(integral.value(), 0.95);  // reached at 0.95 / (0.5 · 0.3) = 6.33 s
+  for (int k = 0; k < 100; ++k) integral.update(-b, 0.0);  // and back, symmetric
+  EXPECT_NEAR(integral.value(), 0.95 - 0.5 * b * 0.1, 1e-12);
+  MotionGains off = integral_gains();
+  off.integral_gain = 0.0;
+  LoadIntegrator none(off, ts);
+  for (int k = 0; k < 1000; ++k) none.update(b, 0.3);
+  EXPECT_EQ(none.value(), 0.0);
+  LoadIntegrator negative(integral_gains(), ts);
+  for (int k = 0; k < 10000; ++k) negative.update(-b, 0.0);
+  EXPECT_EQ(negative.value(), -0.95);
+}
+
+// Released, it unwinds at k_u·(|ẋ − ẋ_ref| − m) while the robot runs ahead of the reference in
+// the direction it pushes, to zero and not past it; an excess within the margin, or against its
+// direction, does not release it.
+TEST(LoadIntegrator, AReleasedRobotFasterThanItsReferenceUnwindsItToZero) {
+  const double ts = 1e-3;
+  LoadIntegrator integral(integral_gains(), ts);
+  for (int k = 0; k < 10000; ++k) integral.update(0.3, 0.0);
+  ASSERT_EQ(integral.value(), 0.95);
+  for (int k = 0; k < 1000; ++k) integral.update(0.0, 0.05);  // at the margin: held
+  EXPECT_EQ(integral.value(), 0.95);
+  for (int k = 0; k < 1000; ++k) integral.update(0.0, -0.2);  // slower than asked: held
+  EXPECT_EQ(integral.value(), 0.95);
+  // 0.15 m/s ahead: 20 · (0.15 − 0.05) = 2 m/s² per s, to zero after 0.475 s, then zero.
+  for (int k = 1; k <= 1000; ++k) {
+    integral.update(0.0, 0.15);
+    ASSERT_NEAR(integral.value(), std::max(0.0, 0.95 - 2.0 * k * ts), 1e-12) << k;
+  }
+  EXPECT_EQ(integral.value(), 0.0);
+  // Pushing backwards, the release is a robot faster backwards than its reference.
+  LoadIntegrator backwards(integral_gains(), ts);
+  for (int k = 0; k < 1000; ++k) backwards.update(-0.3, 0.0);
+  const double held = backwards.value();
+  EXPECT_NEAR(held, -0.15, 1e-12);
+  for (int k = 0; k < 10; ++k) backwards.update(0.0, 0.15);
+  EXPECT_EQ(backwards.value(), held);
+  for (int k = 0; k < 10; ++k) backwards.update(0.0, -0.15);
+  EXPECT_NEAR(backwards.value(), held + 2.0 * 10 * ts, 1e-12);
+}
+
+TEST(LoadIntegrator, RejectsBadArgumentsNamingThemAndTheirValues) {
+  MotionGains gains = integral_gains();
+  gains.integral_gain = -1.0;
+  EXPECT_INVALID_ARGUMENT(LoadIntegrator(gains, 1e-3),
+                          "motion_gains.integral_gain must be a finite number >= 0, got -1");
+  gains = integral_gains();
+  gains.max_push = std::numeric_limits<double>::infinity();
+  EXPECT_INVALID_ARGUMENT(LoadIntegrator(gains, 1e-3),
+                          "motion_gains.max_push must be a finite number >= 0, got inf");
+  gains = integral_gains();
+  gains.integral_release_margin = -0.01;
+  EXPECT_INVALID_ARGUMENT(
+      LoadIntegrator(gains, 1e-3),
+      "motion_gains.integral_release_margin must be a finite number >= 0, got -0.01");
+  EXPECT_INVALID_ARGUMENT(LoadIntegrator(integral_gains(), 0.0),
+                          "sample_time must be a finite number > 0, got 0");
+  LoadIntegrator integral(integral_gains(), 1e-3);
+  EXPECT_INVALID_ARGUMENT(integral.update(std::nan(""), 0.0), "error must be finite, got nan");
+  EXPECT_INVALID_ARGUMENT(integral.update(0.0, std::numeric_limits<double>::infinity()),
+                          "velocity_excess must be finite, got inf");
+}
+
 }  // namespace
 }  // namespace twowheel

@@ -175,9 +175,9 @@ TEST(PaperController, DeclaresItsSignalsAndWritesOneValueForEach) {
   config.model = PlantParams::paper().robot;
   PaperController controller(config);
   const std::vector<std::string> names = controller.signal_names();
-  ASSERT_EQ(names.size(), 18u);
+  ASSERT_EQ(names.size(), 19u);
   EXPECT_EQ(names.front(), "reference_position");
-  EXPECT_EQ(names.back(), "reference_clock_rate");  // (53)'s x^ref, ẋ^ref, then θ̈d and σ last
+  EXPECT_EQ(names.back(), "load_integral");  // (53)'s x^ref, ẋ^ref, then θ̈d, σ and I last
   // The four that were logged and read by nothing, and the COG (written, never read), are gone.
   for (const char* removed : {"reference_velocity", "wheel_acceleration_command",
                               "wheel_velocity_command", "wheel_acceleration_reference", "cog"}) {
@@ -192,10 +192,12 @@ TEST(PaperController, DeclaresItsSignalsAndWritesOneValueForEach) {
   // upright second pendulum (x = 0, z > 0); every other signal is written at every sample.
   EXPECT_TRUE((log.signal("reference_position").array().isNaN()).all());
   EXPECT_TRUE((log.signal("reference_clock_rate").array().isNaN()).all());
+  EXPECT_TRUE((log.signal("load_integral").array().isNaN()).all());
   EXPECT_TRUE((log.signal("cog_command_x").array() == 0.0).all());
   EXPECT_TRUE((log.signal("cog_command_z").array() > 0.1).all());
   for (const std::string& name : names) {
-    if (name == "reference_position" || name == "reference_clock_rate") continue;
+    if (name == "reference_position" || name == "reference_clock_rate" || name == "load_integral")
+      continue;
     EXPECT_TRUE(log.signal(name).allFinite()) << name;
   }
   // F_env is τ̂_reac / R, as documented.

@@ -17,7 +17,7 @@ PAPER_SIGNALS = ["reference_position", "body_angle_command", "wheel_position_com
                  "disturbance_estimate_arm_2", "disturbance_estimate_arm_3",
                  "cog_command_x", "cog_command_z", "pendulum_length", "pendulum_angle",
                  "wheel_reference_position", "wheel_reference_velocity",
-                 "pendulum_acceleration", "reference_clock_rate"]
+                 "pendulum_acceleration", "reference_clock_rate", "load_integral"]
 
 
 @pytest.fixture(scope="module")

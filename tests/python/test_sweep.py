@@ -96,7 +96,7 @@ def test_a_failing_run_is_reported_not_raised():
 
 def test_a_run_too_large_to_log_is_a_row_with_its_error_and_the_others_are_kept():
     huge = short_paper()
-    huge.options.duration = 1e5  # would log 49.6 GB: refused before anything is allocated
+    huge.options.duration = 1e5  # would log 50.4 GB: refused before anything is allocated
     table = tw.run_sweep([short_paper(), huge, short_paper()], progress=False, workers=1)
     assert list(table["outcome"]) == ["completed", "error", "completed"]
     assert table["error"][1].startswith("ValueError: duration = 1e+05 s") and "GB" in table["error"][1]

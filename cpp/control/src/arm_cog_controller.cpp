@@ -13,6 +13,7 @@ void ArmCogGains::validate() const {
   require_non_negative(null_damping, "null_damping");
   require_non_negative(null_stiffness, "null_stiffness");
   require_positive(workspace_gain, "workspace_gain");
+  require_positive(body_acceleration_cutoff, "body_acceleration_cutoff");
 }
 
 Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 2, 3>& jacobian,
@@ -43,7 +44,8 @@ ArmCogController::ArmCogController(const ArmCogGains& gains, const Vector3& weig
       weights_(weights),
       sample_time_(sample_time),
       posture_command_(posture_command),
-      observer_(checked_observer(gains, sample_time)) {
+      observer_(checked_observer(gains, sample_time)),
+      body_acceleration_filter_(checked_differentiator(gains, sample_time)) {
   require_finite(posture_command, "posture_command");
   weighted_pseudo_inverse(Eigen::Matrix<double, 2, 3>::Identity(), weights_);  // validates
 }
@@ -55,13 +57,20 @@ WorkspaceObserver ArmCogController::checked_observer(const ArmCogGains& gains, d
   return WorkspaceObserver(gains.workspace_gain, sample_time);
 }
 
+PseudoDifferentiator ArmCogController::checked_differentiator(const ArmCogGains& gains,
+                                                             double sample_time) {
+  validate_differentiator_cutoff(gains.body_acceleration_cutoff, sample_time,
+                                 "body_acceleration_cutoff");
+  return PseudoDifferentiator(gains.body_acceleration_cutoff, sample_time);
+}
+
 void ArmCogController::reset(const RobotModel& model, const Vector5& q, const Vector5& dq) {
   require_finite(dq, "dq");  // q is checked by the model
   cog_ = model.arm_cog(q);
   cog_velocity_ = model.arm_cog_jacobian(q) * dq;
   observer_.reset(cog_velocity_);
   reference_.setZero();
-  previous_body_rate_ = dq[kBody];
+  body_acceleration_filter_.reset(dq[kBody]);
 }
 
 Vector3 ArmCogController::update(const RobotModel& model, const Vector5& q, const Vector5& dq,
@@ -85,14 +94,15 @@ Vector3 ArmCogController::update(const RobotModel& model, const LinkKinematics& 
       gains_.khp * (cog_command - cog_) + gains_.khv * (cog_velocity_command - cog_velocity_);
   // The observer compares what was asked over the last interval with what the COG did.
   const Vector2 shortfall = observer_.update(reference_, cog_velocity_);
+  // θ̈0 pseudo-differentiated, not the raw backward difference (a gain of 1/Ts on the gyro's
+  // noise); advanced every sample so that switching the observer off finds it current.
+  const double body_acceleration = body_acceleration_filter_.update(dq[kBody]);
   if (gains_.use_workspace_observer) {
     reference_ = error_reference + shortfall;
   } else {
-    const double body_acceleration = (dq[kBody] - previous_body_rate_) / sample_time_;
     reference_ = error_reference - model.arm_cog_acceleration_bias(kinematics, dq) -
                  jacobian.col(kBody) * body_acceleration;
   }
-  previous_body_rate_ = dq[kBody];
   const Eigen::Matrix<double, 3, 2> pinv = weighted_pseudo_inverse(arm_jacobian, weights_);
   const Vector3 arm_q = q.tail<3>(), arm_dq = dq.tail<3>();
   Vector3 null_motion =

@@ -83,6 +83,32 @@ void MotionGains::validate() const {
         "motion_gains.tracking_error_bound must be > 0 m (inf: no bound), got " +
         format_value(tracking_error_bound));
   }
+  require_non_negative(integral_gain, "motion_gains.integral_gain");
+  require_non_negative(integral_release_gain, "motion_gains.integral_release_gain");
+  require_non_negative(integral_release_margin, "motion_gains.integral_release_margin");
+  require_non_negative(max_push, "motion_gains.max_push");
+}
+
+LoadIntegrator::LoadIntegrator(const MotionGains& gains, double sample_time)
+    : integral_gain_(gains.integral_gain),
+      release_gain_(gains.integral_release_gain),
+      release_margin_(gains.integral_release_margin),
+      max_push_(gains.max_push),
+      sample_time_(sample_time) {
+  gains.validate();
+  require_positive(sample_time, "sample_time");
+}
+
+void LoadIntegrator::update(double error, double velocity_excess) {
+  require_finite(error, "error");
+  require_finite(velocity_excess, "velocity_excess");
+  double next = value_ + sample_time_ * integral_gain_ * error;
+  const double beyond_margin = std::abs(velocity_excess) - release_margin_;
+  if (velocity_excess * value_ > 0.0 && beyond_margin > 0.0) {  // ahead, in the direction I pushes
+    const double release = sample_time_ * release_gain_ * beyond_margin;
+    next = value_ > 0.0 ? std::max(0.0, next - release) : std::min(0.0, next + release);
+  }
+  value_ = std::clamp(next, -max_push_, max_push_);
 }
 
 MotionGains MotionGains::cart_model_default() {

@@ -57,6 +57,8 @@ void PaperControllerConfig::validate() const {
   validate_observer_timing(rtob_gain, sample_time, "rtob_gain");
   validate_observer_timing(arm.workspace_gain, sample_time, "arm.workspace_gain");
   validate_differentiator_cutoff(differentiator_cutoff, sample_time, "differentiator_cutoff");
+  validate_differentiator_cutoff(arm.body_acceleration_cutoff, sample_time,
+                                 "arm.body_acceleration_cutoff");
 }
 
 PaperControllerConfig PaperControllerConfig::robot_design() {
@@ -112,7 +114,8 @@ constexpr const char* kSignalNames[] = {"reference_position",
                                         "wheel_reference_position",
                                         "wheel_reference_velocity",
                                         "pendulum_acceleration",
-                                        "reference_clock_rate"};
+                                        "reference_clock_rate",
+                                        "load_integral"};
 constexpr Eigen::Index kSignalCount = sizeof(kSignalNames) / sizeof(kSignalNames[0]);
 }  // namespace
 
@@ -132,8 +135,8 @@ void PaperController::write_signals(SignalValues values) const {
   values.segment<4>(6) = s.disturbance_estimates;
   values.segment<2>(10) = s.cog_command;
   values.segment<2>(12) << s.pendulum_length, s.pendulum_angle;
-  values.tail<4>() << s.wheel_reference_position, s.wheel_reference_velocity,
-      s.pendulum_acceleration, s.reference_clock_rate;
+  values.tail<5>() << s.wheel_reference_position, s.wheel_reference_velocity,
+      s.pendulum_acceleration, s.reference_clock_rate, s.load_integral;
 }
 
 void PaperController::reset(const Measurement& m) {
@@ -183,6 +186,7 @@ void PaperController::reset(const Measurement& m) {
   motion_reference_ = wheel_reference_;
   motion_started_ = false;
   reference_.emplace(config_.motion, config_.motion_gains.tracking_error_bound, ts);
+  load_integral_.emplace(config_.motion_gains, ts);
   const Vector2 nominal_cog = model_.cog(nominal_q);
   cog_height_ = nominal_cog.y();
   cog_lean_offset_ = std::atan2(nominal_cog.x(), nominal_cog.y());
@@ -250,7 +254,7 @@ double PaperController::motion_step(double time, const Travel& travel) {
   const RobotParams& p = model_.params();
   // Motion outer loop: acceleration wanted → COG lean → body-angle command.
   const MotionGains& mg = config_.motion_gains;
-  double x_ref = std::numeric_limits<double>::quiet_NaN(), v_ref = 0.0, wanted;
+  double x_ref = std::numeric_limits<double>::quiet_NaN(), v_ref = 0.0, wanted, integral = 0.0;
   if (time < config_.motion.start_time) {
     wanted = -mg.hold_velocity_gain * travel.velocity;  // balancing in place: only damp the drift
     motion_reference_ = Vector2(travel.position, travel.velocity);
@@ -271,8 +275,17 @@ double PaperController::motion_step(double time, const Travel& travel) {
     wanted =
         ref.acceleration + mg.position_gain * error + mg.velocity_gain * (v_ref - travel.velocity);
     signals_.reference_clock_rate = reference_->clock_rate();
+    // The load integral on top of the clipped PD part: it holds a steady load and pushes while
+    // held, within its own limit max_push (LoadIntegrator); it is advanced after its use.
+    integral = load_integral_->value();
+    signals_.load_integral = integral;
+    // Released, the robot is measured against the speed commanded, the profile's (σ = 1), not
+    // the waiting reference's: a robot rolling back to an edge it is held at is not released.
+    const double commanded =
+        config_.motion.evaluate(config_.motion.start_time + reference_->profile_time()).velocity;
+    load_integral_->update(error, travel.velocity - commanded);
   }
-  wanted = std::clamp(wanted, -mg.max_acceleration, mg.max_acceleration);
+  wanted = std::clamp(wanted, -mg.max_acceleration, mg.max_acceleration) + integral;
   // An inverted pendulum accelerates by leaning its COG forward by z·a/g. With the COG task
   // the arm's COG stays above the shoulder and the body leans; the lean that moves the whole
   // COG by z·a/g is a·z / (g·l0): a lean θ0 moves the carried COG by l0·θ0 ((m0 + M1) l0 θ0

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "twowheel/model/robot_model.hpp"
+#include "twowheel/observers/pseudo_differentiator.hpp"
 #include "twowheel/observers/workspace_observer.hpp"
 
 namespace twowheel {
@@ -20,6 +21,12 @@ struct ArmCogGains {
   bool project_null_space = true;  ///< apply (I − J⁺J) to the null-space term (errata 7)
   bool use_workspace_observer = true;
   double workspace_gain = 60.0;  ///< g_w, rad/s (Table 7)
+  /// g of the pseudo-differentiator s·g/(s + g) that gives θ̈0 from the measured θ̇0 when the
+  /// workspace observer is off, rad/s, 0 < g < π/Ts (the paper's "pseudo-differentiator"; 100,
+  /// PaperControllerConfig's differentiator_cutoff: docs/controller.md, "Pseudo-differentiation").
+  double body_acceleration_cutoff = 100.0;
+  /// Checks the gains; body_acceleration_cutoff only for > 0 (its Nyquist bound needs Ts: the
+  /// controller checks it).
   void validate() const;
 
   /// Every field once, in declaration order, as `visit("name", &ArmCogGains::name)`:
@@ -34,6 +41,7 @@ struct ArmCogGains {
     visit("project_null_space", &ArmCogGains::project_null_space);
     visit("use_workspace_observer", &ArmCogGains::use_workspace_observer);
     visit("workspace_gain", &ArmCogGains::workspace_gain);
+    visit("body_acceleration_cutoff", &ArmCogGains::body_acceleration_cutoff);
   }
 };
 
@@ -51,13 +59,13 @@ Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 
 /// see docs/controller.md.) Each sample:
 ///   ẍ_ref = K_hp (x_cmd − x) + K_hv (ẋ_cmd − ẋ)                                        (35)
 ///   ẍ'    = ẍ_ref + ẍ_err   (workspace observer on)  or  ẍ_ref − J̇q̇ − J_θ0 θ̈0 (off; θ̈0
-///           by backward difference)
+///           the measured θ̇0 pseudo-differentiated at body_acceleration_cutoff)
 ///   q̈_ref = J_a⁺ ẍ' + P (k_v (q̇_cmd − q̇) + k_p (q_cmd − q)),  P = I − J_a⁺ J_a or I  (32)–(36)
 /// with J_a the COG Jacobian over (θ1, θ2, θ3) and W the arm's nominal inertias.
 class ArmCogController {
  public:
   /// \param gains validated (ArmCogGains::validate), workspace_gain·sample_time within
-  /// kMaxGainTimesSampleTime \param weights (3,) the diagonal of W, kg·m², finite and > 0
+  /// kMaxGainTimesSampleTime, body_acceleration_cutoff below π/sample_time \param weights (3,) the diagonal of W, kg·m², finite and > 0
   /// \param sample_time Ts, s, > 0 \param posture_command q_cmd of the null-space term, (3,) rad,
   /// finite. Bad values throw std::invalid_argument naming the argument.
   ArmCogController(const ArmCogGains& gains, const Vector3& weights, double sample_time,
@@ -78,6 +86,9 @@ class ArmCogController {
   const Vector2& workspace_reference() const { return reference_; }
   const Vector2& cog() const { return cog_; }
   const Vector2& cog_velocity() const { return cog_velocity_; }
+  /// θ̈0 of the last update, rad/s²: the measured θ̇0 pseudo-differentiated (used only with the
+  /// workspace observer off; 0 after reset).
+  double body_acceleration() const { return body_acceleration_filter_.output(); }
   const ArmCogGains& gains() const { return gains_; }
   const WorkspaceObserver& observer() const { return observer_; }
   /// The diagonal of W, (3,) kg·m².
@@ -89,6 +100,7 @@ class ArmCogController {
 
  private:
   static WorkspaceObserver checked_observer(const ArmCogGains& gains, double sample_time);
+  static PseudoDifferentiator checked_differentiator(const ArmCogGains& gains, double sample_time);
 
   ArmCogGains gains_;
   Vector3 weights_;
@@ -97,7 +109,7 @@ class ArmCogController {
   WorkspaceObserver observer_;
   Vector2 reference_ = Vector2::Zero();  // ẍ' applied over the last interval
   Vector2 cog_ = Vector2::Zero(), cog_velocity_ = Vector2::Zero();
-  double previous_body_rate_ = 0.0;
+  PseudoDifferentiator body_acceleration_filter_;
 };
 
 }  // namespace twowheel

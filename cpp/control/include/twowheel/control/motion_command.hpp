@@ -41,7 +41,8 @@ struct MotionProfile {
 };
 
 /// Outer loop: the acceleration wanted from the tracking error,
-///   a = a_ref + k_x sat_b(x_ref − x) + k_v (ẋ_ref − ẋ), clipped to ±max_acceleration,
+///   a = clip(a_ref + k_x sat_b(x_ref − x) + k_v (ẋ_ref − ẋ), ±max_acceleration) + I,
+/// I the load integral (LoadIntegrator: k_i = integral_gain, 0 by default, off; |I| ≤ max_push),
 /// sat_b clamping the error to ±tracking_error_bound (b), and the reference waiting
 /// (MotionReference) while the robot lags it by more than b,
 /// with the profile starting from wherever the robot is at its start time; before that,
@@ -65,6 +66,21 @@ struct MotionGains {
   /// and waits at b (MotionReference), and the error is clamped to ±b, so a robot held back does
   /// not wind the loop up; inf: neither (the loop before issue 15).
   double tracking_error_bound = 0.3;
+  /// k_i, s⁻³: the load integral I (LoadIntegrator) grows at k_i sat_b(x_ref − x), so a steady
+  /// load (a drag, a slope) is held with no steady tracking error; 0: no integral (the default).
+  double integral_gain = 0.0;
+  /// k_u, s⁻²: while the robot runs faster than the commanded speed ẋ_c (the profile's, not
+  /// the waiting reference's) in the direction I pushes by more than the margin m, I also falls
+  /// by k_u·(|ẋ − ẋ_c| − m) per s (to zero, not beyond): the integral holds a load and does not
+  /// push a robot that is already faster than commanded, as one released over an edge.
+  double integral_release_gain = 20.0;
+  /// m, m/s: the speed excess the release ignores, above the ripple of a steady cruise (whose
+  /// one-sided mean would otherwise bias I and leave a steady error).
+  double integral_release_margin = 0.05;
+  /// m/s²: |I| ≤ max_push, so |a| ≤ max_acceleration + max_push. 0.5: the lean for 0.8 m/s² is
+  /// 0.31 rad, 0.49 rad short of the 0.8 rad fall angle, a push of about 29 N held by the lean
+  /// (docs/controller.md, "Motion").
+  double max_push = 0.5;
 
   /// The defaults before issue 15, tuned with the balance gains designed on the cart model (13)
   /// (BalanceGains::default_design) and the cart model's lean: k_x = 3, k_v = 4, k_hold = 0.1,
@@ -96,7 +112,39 @@ struct MotionGains {
     visit("hold_velocity_gain", &MotionGains::hold_velocity_gain);
     visit("max_acceleration", &MotionGains::max_acceleration);
     visit("tracking_error_bound", &MotionGains::tracking_error_bound);
+    visit("integral_gain", &MotionGains::integral_gain);
+    visit("integral_release_gain", &MotionGains::integral_release_gain);
+    visit("integral_release_margin", &MotionGains::integral_release_margin);
+    visit("max_push", &MotionGains::max_push);
   }
+};
+
+/// The motion loop's load integral I, m/s²: the acceleration a steady load takes (a drag F
+/// held by the lean it asks for, a slope, an edge the robot pushes against). Each sample, after
+/// its value has been used, I advances by
+///   I += Ts·k_i·e,                e = sat_b(x_ref − x) (m), the tracking error the loop sees;
+///   I −= Ts·k_u·(|ẋ − ẋ_c| − m)   while the robot runs faster than the commanded speed ẋ_c in
+///                                 I's direction ((ẋ − ẋ_c)·I > 0) by more than m, to zero but
+///                                 not past it;
+/// then is clamped to ±max_push. Held at the waiting reference (e = b), I grows at k_i·b to
+/// max_push; released, it unwinds as soon as the robot moves faster than the reference.
+class LoadIntegrator {
+ public:
+  /// \param gains its integral_gain, integral_release_gain, _margin, max_push (checked by
+  /// MotionGains::validate) \param sample_time Ts, s, > 0; std::invalid_argument otherwise.
+  LoadIntegrator(const MotionGains& gains, double sample_time);
+
+  /// I, m/s².
+  double value() const { return value_; }
+  /// Advances one sample. \param error e = sat_b(x_ref − x), m \param velocity_excess
+  /// ẋ − ẋ_c, m/s, ẋ_c the commanded speed (PaperController: the profile's velocity at the
+  /// waiting reference's profile time); both finite (std::invalid_argument naming them).
+  void update(double error, double velocity_excess);
+  void reset() { value_ = 0.0; }
+
+ private:
+  double integral_gain_, release_gain_, release_margin_, max_push_, sample_time_;
+  double value_ = 0.0;
 };
 
 /// The profile's reference with a clock that waits. With L the robot's lag behind the

@@ -165,6 +165,8 @@ class PaperController : public Controller {
   ///   wheel_reference_velocity    ẋ^ref, m/s
   ///   pendulum_acceleration       θ̈_d as the controller estimates it, rad/s²
   ///   reference_clock_rate        σ of the waiting reference (1: on time), NaN before it starts
+  ///   load_integral               I of the motion loop (LoadIntegrator) used at this sample,
+  ///                               m/s² (0 with integral_gain = 0), NaN before the motion starts
   std::vector<std::string> signal_names() const override;
   void write_signals(SignalValues values) const override;
 
@@ -203,6 +205,7 @@ class PaperController : public Controller {
   std::array<std::optional<PseudoDifferentiator>, 5> acceleration_filters_;
   std::optional<PseudoDifferentiator> pendulum_rate_filter_, pendulum_acceleration_filter_;
   std::optional<MotionReference> reference_;
+  std::optional<LoadIntegrator> load_integral_;
   double lean_gain_ = 0.0;  // sin θ_lean per m/s²: M10 / (R·g·Σm·lever), s²/m
   Measurement previous_;
   LinkKinematics anchor_;  // the last kinematics from sin and cos (RobotModel::kinematics)
@@ -227,7 +230,7 @@ class PaperController : public Controller {
     Vector2 cog_command = Vector2::Constant(kNaN);
     double pendulum_length = kNaN, pendulum_angle = kNaN;
     double wheel_reference_position = kNaN, wheel_reference_velocity = kNaN;
-    double pendulum_acceleration = kNaN, reference_clock_rate = kNaN;
+    double pendulum_acceleration = kNaN, reference_clock_rate = kNaN, load_integral = kNaN;
   };
   LoggedSignals signals_;
 };
