@@ -481,7 +481,13 @@ The defaults before issue 15 (``PaperControllerConfig.cart_model_design()``), tu
 )doc")
       .def_static("robot_design", &MotionGains::robot_design, R"doc(
 The defaults (``MotionGains()``, ``PaperControllerConfig.robot_design()``): k_x = 1, k_v = 2,
-k_hold = 0.03, 0.3 m/s² (with the true lean, 1 m/s² asks for 0.39 rad), error bound 0.3 m.
+k_hold = 0.03, 0.3 m/s² (with the true lean, 1 m/s² asks for 0.39 rad), error bound 0.3 m; the
+load integral k_i = 0.3, k_u = 20, margin 0.05 m/s, max_push = 0.5 m/s².
+)doc")
+      .def_static("robot_design_without_integral", &MotionGains::robot_design_without_integral,
+                  R"doc(
+``robot_design()`` without the load integral (``integral_gain = 0``): the defaults of issue 15
+before it.
 )doc");
 
   py::class_<MotionReference>(m, "MotionReference", R"doc(

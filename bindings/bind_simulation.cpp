@@ -232,7 +232,12 @@ gives a value and the documented choices elsewhere (docs/controller.md).
 The controller designed on the corrected model for a real robot (issue 15, docs/controller.md),
 the defaults since issue 15: ``BalanceGains.robot_default()``, pseudo-differentiation at
 100 rad/s, the lean with the wheel's reaction and ``MotionGains.robot_design()`` (the waiting
-reference). Set ``model`` to the plant's.
+reference, the load integral). Set ``model`` to the plant's.
+)doc");
+  config.cls().def_static("robot_design_without_integral",
+                          &PaperControllerConfig::robot_design_without_integral, R"doc(
+``robot_design()`` with ``MotionGains.robot_design_without_integral()``: the default of issue 15
+before the motion loop's load integral.
 )doc");
   config.cls().def_static("cart_model_design", &PaperControllerConfig::cart_model_design, R"doc(
 The defaults before issue 15, everything designed on the cart model (13), which does not hold

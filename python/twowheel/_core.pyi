@@ -2792,7 +2792,14 @@ class MotionGains:
     def robot_design() -> MotionGains:
         """
         The defaults (``MotionGains()``, ``PaperControllerConfig.robot_design()``): k_x = 1, k_v = 2,
-        k_hold = 0.03, 0.3 m/s² (with the true lean, 1 m/s² asks for 0.39 rad), error bound 0.3 m.
+        k_hold = 0.03, 0.3 m/s² (with the true lean, 1 m/s² asks for 0.39 rad), error bound 0.3 m; the
+        load integral k_i = 0.3, k_u = 20, margin 0.05 m/s, max_push = 0.5 m/s².
+        """
+    @staticmethod
+    def robot_design_without_integral() -> MotionGains:
+        """
+        ``robot_design()`` without the load integral (``integral_gain = 0``): the defaults of issue 15
+        before it.
         """
     def __copy__(self) -> MotionGains:
         ...
@@ -3348,7 +3355,13 @@ class PaperControllerConfig:
         The controller designed on the corrected model for a real robot (issue 15, docs/controller.md),
         the defaults since issue 15: ``BalanceGains.robot_default()``, pseudo-differentiation at
         100 rad/s, the lean with the wheel's reaction and ``MotionGains.robot_design()`` (the waiting
-        reference). Set ``model`` to the plant's.
+        reference, the load integral). Set ``model`` to the plant's.
+        """
+    @staticmethod
+    def robot_design_without_integral() -> PaperControllerConfig:
+        """
+        ``robot_design()`` with ``MotionGains.robot_design_without_integral()``: the default of issue 15
+        before the motion loop's load integral.
         """
     def __copy__(self) -> PaperControllerConfig:
         ...

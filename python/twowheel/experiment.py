@@ -25,15 +25,18 @@ SENSORS = ("ideal", "realistic")
 ``"realistic"``: a real robot's sensors (``realistic_sensors``: 17-bit encoders, a MEMS gyro's
 noise and bias)."""
 
-DESIGNS = ("default", "robot", "cart_model")
+DESIGNS = ("default", "robot", "robot_without_integral", "cart_model")
 """``"default"``: the default controller (``PaperControllerConfig()``), since issue 15 the one
 designed on the corrected model; ``"robot"``: that design by name,
-``PaperControllerConfig.robot_design()``; ``"cart_model"``: the defaults before issue 15,
+``PaperControllerConfig.robot_design()``; ``"robot_without_integral"``: it without the motion
+loop's load integral, ``PaperControllerConfig.robot_design_without_integral()`` (the default
+before the integral); ``"cart_model"``: the defaults before issue 15,
 ``PaperControllerConfig.cart_model_design()`` (docs/controller.md)."""
 
 _DESIGN_CONFIGS = {
     "default": PaperControllerConfig,
     "robot": PaperControllerConfig.robot_design,
+    "robot_without_integral": PaperControllerConfig.robot_design_without_integral,
     "cart_model": PaperControllerConfig.cart_model_design,
 }
 

@@ -13,7 +13,8 @@ file only lists what differs from the paper's scenario::
     friction = { coulomb = 0.96, viscous = 13.6 }   # or coulomb_pos, viscous_neg, ...
 
     [controller]                  # PaperControllerConfig; preset = "default" | "robot_design"
-    dob_gain = 30.0               #   | "cart_model_design" | "paper_printed" first sets the whole
+    dob_gain = 30.0               #   | "robot_design_without_integral" | "cart_model_design"
+                                  #   | "paper_printed" first sets the whole
                                   #   controller (docs/controller.md), the keys then change it
     [controller.balance]          # kpd/kvd, natural_frequency/damping_ratio, or preset =
     preset = "default"            #   "default" | "cart_model" | "paper_printed" | "paper_response"
@@ -313,6 +314,7 @@ def _load_controller(reader: _Reader, data: dict, config: _core.PaperControllerC
         designs = {
             "default": _core.PaperControllerConfig,
             "robot_design": _core.PaperControllerConfig.robot_design,
+            "robot_design_without_integral": _core.PaperControllerConfig.robot_design_without_integral,
             "cart_model_design": _core.PaperControllerConfig.cart_model_design,
             "paper_printed": _core.PaperControllerConfig.paper_printed,
         }

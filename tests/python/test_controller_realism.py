@@ -221,7 +221,11 @@ def test_after_the_contact_the_body_returns_to_its_cruise_within_five_seconds():
     # 1 mrad of its cruise value (its mean over the last second) within 5 s, and stays. The
     # value just before the contact, which `twowheel reproduce`'s recovery compares with, is
     # with robot_design()'s motion loop still the start's transient (docs/controller.md).
+    # A claim of the design without the motion loop's load integral, by name: the integral adds
+    # the loop's slowest mode (poles −0.27 ± 0.36j), and the default takes 6.9 s (16 s run).
     scenario = robot_scenario()
+    scenario.controller = scenario.controller.replace(
+        motion_gains=tw.MotionGains.robot_design_without_integral())
     scenario.options.duration = 15.0
     result = tw.simulate(scenario)
     assert result.outcome == "completed"

@@ -12,13 +12,10 @@ import pytest
 
 import twowheel as tw
 
-KI = 0.3  # s⁻³, the integral gain these tests run (MotionGains.integral_gain)
-
-
 def integral_gains(base: tw.MotionGains | None = None) -> tw.MotionGains:
+    """The default's gains (MotionGains.robot_design(), the load integral on: k_i = 0.3 s⁻³)."""
     gains = tw.MotionGains() if base is None else base
-    if gains.integral_gain == 0.0:
-        gains.integral_gain = KI
+    assert gains.integral_gain == 0.3
     return gains
 
 
@@ -174,6 +171,9 @@ def test_the_arm_body_acceleration_cutoff_at_or_above_nyquist_is_refused():
 
 
 def test_the_integral_and_the_cutoff_load_from_a_scenario_file(tmp_path):
+    before = tmp_path / "before.toml"
+    before.write_text('[controller]\npreset = "robot_design_without_integral"\n')
+    assert tw.load_scenario(before).controller.motion_gains.integral_gain == 0.0
     path = tmp_path / "integral.toml"
     path.write_text("[controller.motion_gains]\nintegral_gain = 0.3\nmax_push = 0.4\n"
                     "[controller.arm]\nbody_acceleration_cutoff = 50.0\n")
@@ -184,3 +184,20 @@ def test_the_integral_and_the_cutoff_load_from_a_scenario_file(tmp_path):
     bad.write_text("[controller.motion_gains]\nmax_push = -1.0\n")
     with pytest.raises(tw.ScenarioFileError, match=r"max_push"):
         tw.load_scenario(bad)
+
+
+def test_the_default_has_the_integral_and_the_default_before_it_is_available_by_name():
+    default = tw.PaperControllerConfig()
+    gains = default.motion_gains
+    assert (gains.integral_gain, gains.integral_release_gain, gains.integral_release_margin, gains.max_push) == (0.3, 20.0, 0.05, 0.5)
+    assert default == tw.PaperControllerConfig.robot_design()
+    before = tw.PaperControllerConfig.robot_design_without_integral()
+    assert before.motion_gains == tw.MotionGains.robot_design_without_integral()
+    assert before.motion_gains.integral_gain == 0.0
+    assert before.replace(motion_gains=gains) == default
+    assert tw.MotionGains.cart_model_default().integral_gain == 0.0
+    assert tw.PaperControllerConfig.cart_model_design().motion_gains.integral_gain == 0.0
+    # By name in a scenario file and in the experiment.
+    from twowheel.experiment import DESIGNS, crossing_scenario
+    assert "robot_without_integral" in DESIGNS
+    assert crossing_scenario(design="robot_without_integral").controller.motion_gains.integral_gain == 0.0

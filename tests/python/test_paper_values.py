@@ -180,8 +180,9 @@ def test_the_paper_scenarios_contact_force_is_zero_outside_4_5_to_5_s(paper_refe
 
 @pytest.mark.xfail(strict=True, reason=(
     "issue 14's 'Done when', measured: with x^ref = ∫∫ẍ^ref ((53) as its symbols read, the "
-    "default) the force acts from 4.501 to 4.615 s, 23.0 % of the window above 1 N (21.6 % with "
-    "cart_model_design()): the reference follows the wheel out of the obstacle. The reading that "
+    "default) the force acts from 4.501 to 4.614 s, 22.8 % of the window above 1 N with the "
+    "motion loop's load integral (23.0 % without it, 21.6 % with cart_model_design()): the "
+    "reference follows the wheel out of the obstacle. The reading that "
     "sustains it, the motion profile's reference (obstacle_reference='motion', 99.8 %), grows it "
     "to 260 N and every design falls (docs/reproduce.md, 'Which x^ref')"))
 def test_the_paper_scenarios_contact_force_exceeds_1_N_for_80_percent_of_the_window(paper_reference_run):

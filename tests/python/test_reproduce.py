@@ -87,13 +87,16 @@ def test_cog_stays_within_its_command_band(reproduced):
 
 def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
     # The paper: the conventional PD failed to get over the carpets, the compliant wheel
-    # passed. This model with the default controller (issue 15) on the default tyre contact
-    # (issue 14; docs/reproduce.md): neither gets over any carpet of the sweep, both stop at the
-    # first edge upright, pressed against it without an impact (the tyre envelops the edge):
-    # while its reference waits the motion loop pushes with at most k_x·b = 0.3 m/s², too little
-    # to climb even 2 mm, and it has no integral action. (The design before issue 15 passed 1 cm
-    # only because its reference wound up: test_the_cart_model_design_passes_the_carpets_by_
-    # winding_up.)
+    # passed. This model with the default controller (issue 15, with the motion loop's load
+    # integral) on the default tyre contact (issue 14; docs/reproduce.md): neither gets over the
+    # 1 cm carpets, both stop at the first edge upright, without an impact (the tyre envelops the
+    # edge): a rigid wheel needs 78 N to be pushed over 1 cm, more than the 68 N a lean at the
+    # fall angle holds, and the integral's limit allows a lean command of 0.31 rad. Pushing and
+    # thrown back by the edge, the robot rocks against it, so it ends up to 6 cm short of where
+    # a rigid wheel touches (without the integral, pressed at the edge, within 2 cm of it). Of
+    # the sweep both pass 2 mm (33.5 N for a rigid wheel, less for the tyre) and neither from
+    # 4 mm. (The design before issue 15 passed 1 cm only because its reference wound up:
+    # test_the_cart_model_design_passes_the_carpets_by_winding_up.)
     summary = reproduced[1]
     for controller in ("pd", "compliant"):
         outcome = summary["experiment"][controller]
@@ -101,12 +104,13 @@ def test_experiment_outcomes_as_the_simulation_has_them(reproduced):
         # The axle where the rigid wheel would touch the 1 cm edge at 0.5 m: 0.5 − sqrt(R² − (R − h)²);
         # the tyre, pressed into the carpet, stops short of it.
         touching = 0.5 - math.sqrt(0.2**2 - 0.19**2)
-        assert touching - 0.03 < outcome["final_x_m"] < touching, outcome
+        assert touching - 0.065 < outcome["final_x_m"] < touching, outcome
         assert outcome["impacts"] == 0
     sweep = summary["step_height_sweep"]
-    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.002)
-    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.002)
-    assert not any(sweep["pd_passed"]) and not any(sweep["compliant_passed"])
+    assert sweep["pd_first_failing_height_m"] == pytest.approx(0.004)
+    assert sweep["compliant_first_failing_height_m"] == pytest.approx(0.004)
+    assert sweep["pd_passed"][0] and sweep["compliant_passed"][0]  # 2 mm
+    assert not any(sweep["pd_passed"][1:]) and not any(sweep["compliant_passed"][1:])
 
 
 def test_the_cart_model_design_passes_the_carpets_by_winding_up():

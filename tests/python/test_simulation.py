@@ -40,9 +40,13 @@ def _recovery_after_contact(result, tolerance=1e-3):
 
 def test_the_robot_recovers_from_both_contact_models():
     # docs/reproduce.md: the wall returns θ0 within 1 mrad of the cruise 4.56 s after the
-    # contact; the paper's (53) pushes the wheel back 33 cm and the motion loop needs 8.2 s to
-    # catch up. Both 16 s, so the last second is the cruise.
+    # contact without the motion loop's load integral (a claim of that design, by name: the
+    # integral adds the loop's slowest mode, and the default takes 6.9 s); the paper's (53)
+    # pushes the wheel back 30 cm and the default's motion loop needs 9.0 s to catch up (8.2 s
+    # without the integral). Both 16 s, so the last second is the cruise.
     wall = tw.paper_scenario("wall")
+    wall.controller = wall.controller.replace(
+        motion_gains=tw.MotionGains.robot_design_without_integral())
     wall.options.duration = 16.0
     assert _recovery_after_contact(tw.simulate(wall)) < 5.0
     reference = tw.paper_scenario()

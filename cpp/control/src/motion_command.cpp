@@ -118,6 +118,7 @@ MotionGains MotionGains::cart_model_default() {
   gains.hold_velocity_gain = 0.1;
   gains.max_acceleration = 1.0;
   gains.tracking_error_bound = std::numeric_limits<double>::infinity();
+  gains.integral_gain = 0.0;
   return gains;
 }
 
@@ -128,6 +129,16 @@ MotionGains MotionGains::robot_design() {
   gains.hold_velocity_gain = 0.03;
   gains.max_acceleration = 0.3;
   gains.tracking_error_bound = 0.3;
+  gains.integral_gain = 0.3;
+  gains.integral_release_gain = 20.0;
+  gains.integral_release_margin = 0.05;
+  gains.max_push = 0.5;
+  return gains;
+}
+
+MotionGains MotionGains::robot_design_without_integral() {
+  MotionGains gains = robot_design();
+  gains.integral_gain = 0.0;
   return gains;
 }
 

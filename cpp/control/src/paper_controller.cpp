@@ -71,6 +71,12 @@ PaperControllerConfig PaperControllerConfig::robot_design() {
   return config;
 }
 
+PaperControllerConfig PaperControllerConfig::robot_design_without_integral() {
+  PaperControllerConfig config = robot_design();
+  config.motion_gains = MotionGains::robot_design_without_integral();
+  return config;
+}
+
 PaperControllerConfig PaperControllerConfig::cart_model_design() {
   PaperControllerConfig config;
   const RobotParams nominal;

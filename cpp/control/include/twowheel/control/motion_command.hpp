@@ -67,8 +67,10 @@ struct MotionGains {
   /// not wind the loop up; inf: neither (the loop before issue 15).
   double tracking_error_bound = 0.3;
   /// k_i, s⁻³: the load integral I (LoadIntegrator) grows at k_i sat_b(x_ref − x), so a steady
-  /// load (a drag, a slope) is held with no steady tracking error; 0: no integral (the default).
-  double integral_gain = 0.0;
+  /// load (a drag, a slope) is held with no steady tracking error; 0: no integral
+  /// (robot_design_without_integral()). 0.3: the loop s³ + k_v s² + k_x s + k_i has its poles at
+  /// −1.45 and −0.27 ± 0.36j (ζ = 0.6); held at e = b it reaches max_push in 5.6 s.
+  double integral_gain = 0.3;
   /// k_u, s⁻²: while the robot runs faster than the commanded speed ẋ_c (the profile's, not
   /// the waiting reference's) in the direction I pushes by more than the margin m, I also falls
   /// by k_u·(|ẋ − ẋ_c| − m) per s (to zero, not beyond): the integral holds a load and does not
@@ -88,8 +90,11 @@ struct MotionGains {
   static MotionGains cart_model_default();
   /// The defaults, for the lean with the wheel's reaction (which realizes the acceleration
   /// asked for): k_x = 1 s⁻², k_v = 2 s⁻¹ (a double pole at −1 rad/s), k_hold = 0.03 s⁻¹,
-  /// 0.3 m/s², b = 0.3 m (docs/controller.md, "Motion").
+  /// 0.3 m/s², b = 0.3 m, and the load integral k_i = 0.3 s⁻³, k_u = 20 s⁻², m = 0.05 m/s,
+  /// max_push = 0.5 m/s² (docs/controller.md, "Motion").
   static MotionGains robot_design();
+  /// robot_design() without the load integral (k_i = 0): the defaults of issue 15 before it.
+  static MotionGains robot_design_without_integral();
 
   /// Both accelerations check the gains first (validate()).
   /// Before the profile starts: a = −k_hold ẋ, clipped to ±max_acceleration, m/s².

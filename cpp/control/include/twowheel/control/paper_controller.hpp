@@ -88,9 +88,13 @@ struct PaperControllerConfig {
   /// The controller designed on the corrected model for a real robot (issue 15,
   /// docs/controller.md), the defaults since issue 15: BalanceGains::robot_default(),
   /// pseudo-differentiation at 100 rad/s, the lean with the wheel's reaction,
-  /// MotionGains::robot_design() (the waiting reference). `model` is the default RobotParams
+  /// MotionGains::robot_design() (the waiting reference, the load integral). `model` is the
+  /// default RobotParams
   /// (set it to the plant's).
   static PaperControllerConfig robot_design();
+  /// robot_design() with MotionGains::robot_design_without_integral(): the default of issue 15
+  /// before the motion loop's load integral.
+  static PaperControllerConfig robot_design_without_integral();
   /// The defaults before issue 15, everything designed on the cart model (13), which does not
   /// hold for this robot (docs/errata.md): BalanceGains::default_design() (Kpd = 108.6,
   /// Kvd = 12.2), raw backward differences, the cart model's lean, MotionGains::
