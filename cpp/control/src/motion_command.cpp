@@ -83,6 +83,32 @@ void MotionGains::validate() const {
         "motion_gains.tracking_error_bound must be > 0 m (inf: no bound), got " +
         format_value(tracking_error_bound));
   }
+  require_non_negative(integral_gain, "motion_gains.integral_gain");
+  require_non_negative(integral_release_gain, "motion_gains.integral_release_gain");
+  require_non_negative(integral_release_margin, "motion_gains.integral_release_margin");
+  require_non_negative(max_push, "motion_gains.max_push");
+}
+
+LoadIntegrator::LoadIntegrator(const MotionGains& gains, double sample_time)
+    : integral_gain_(gains.integral_gain),
+      release_gain_(gains.integral_release_gain),
+      release_margin_(gains.integral_release_margin),
+      max_push_(gains.max_push),
+      sample_time_(sample_time) {
+  gains.validate();
+  require_positive(sample_time, "sample_time");
+}
+
+void LoadIntegrator::update(double error, double velocity_excess) {
+  require_finite(error, "error");
+  require_finite(velocity_excess, "velocity_excess");
+  double next = value_ + sample_time_ * integral_gain_ * error;
+  const double beyond_margin = std::abs(velocity_excess) - release_margin_;
+  if (velocity_excess * value_ > 0.0 && beyond_margin > 0.0) {  // ahead, in the direction I pushes
+    const double release = sample_time_ * release_gain_ * beyond_margin;
+    next = value_ > 0.0 ? std::max(0.0, next - release) : std::min(0.0, next + release);
+  }
+  value_ = std::clamp(next, -max_push_, max_push_);
 }
 
 MotionGains MotionGains::cart_model_default() {
@@ -92,6 +118,7 @@ MotionGains MotionGains::cart_model_default() {
   gains.hold_velocity_gain = 0.1;
   gains.max_acceleration = 1.0;
   gains.tracking_error_bound = std::numeric_limits<double>::infinity();
+  gains.integral_gain = 0.0;
   return gains;
 }
 
@@ -102,6 +129,16 @@ MotionGains MotionGains::robot_design() {
   gains.hold_velocity_gain = 0.03;
   gains.max_acceleration = 0.3;
   gains.tracking_error_bound = 0.3;
+  gains.integral_gain = 0.3;
+  gains.integral_release_gain = 20.0;
+  gains.integral_release_margin = 0.05;
+  gains.max_push = 0.5;
+  return gains;
+}
+
+MotionGains MotionGains::robot_design_without_integral() {
+  MotionGains gains = robot_design();
+  gains.integral_gain = 0.0;
   return gains;
 }
 

@@ -88,9 +88,13 @@ struct PaperControllerConfig {
   /// The controller designed on the corrected model for a real robot (issue 15,
   /// docs/controller.md), the defaults since issue 15: BalanceGains::robot_default(),
   /// pseudo-differentiation at 100 rad/s, the lean with the wheel's reaction,
-  /// MotionGains::robot_design() (the waiting reference). `model` is the default RobotParams
+  /// MotionGains::robot_design() (the waiting reference, the load integral). `model` is the
+  /// default RobotParams
   /// (set it to the plant's).
   static PaperControllerConfig robot_design();
+  /// robot_design() with MotionGains::robot_design_without_integral(): the default of issue 15
+  /// before the motion loop's load integral.
+  static PaperControllerConfig robot_design_without_integral();
   /// The defaults before issue 15, everything designed on the cart model (13), which does not
   /// hold for this robot (docs/errata.md): BalanceGains::default_design() (Kpd = 108.6,
   /// Kvd = 12.2), raw backward differences, the cart model's lean, MotionGains::
@@ -165,6 +169,8 @@ class PaperController : public Controller {
   ///   wheel_reference_velocity    ẋ^ref, m/s
   ///   pendulum_acceleration       θ̈_d as the controller estimates it, rad/s²
   ///   reference_clock_rate        σ of the waiting reference (1: on time), NaN before it starts
+  ///   load_integral               I of the motion loop (LoadIntegrator) used at this sample,
+  ///                               m/s² (0 with integral_gain = 0), NaN before the motion starts
   std::vector<std::string> signal_names() const override;
   void write_signals(SignalValues values) const override;
 
@@ -203,6 +209,7 @@ class PaperController : public Controller {
   std::array<std::optional<PseudoDifferentiator>, 5> acceleration_filters_;
   std::optional<PseudoDifferentiator> pendulum_rate_filter_, pendulum_acceleration_filter_;
   std::optional<MotionReference> reference_;
+  std::optional<LoadIntegrator> load_integral_;
   double lean_gain_ = 0.0;  // sin θ_lean per m/s²: M10 / (R·g·Σm·lever), s²/m
   Measurement previous_;
   LinkKinematics anchor_;  // the last kinematics from sin and cos (RobotModel::kinematics)
@@ -227,7 +234,7 @@ class PaperController : public Controller {
     Vector2 cog_command = Vector2::Constant(kNaN);
     double pendulum_length = kNaN, pendulum_angle = kNaN;
     double wheel_reference_position = kNaN, wheel_reference_velocity = kNaN;
-    double pendulum_acceleration = kNaN, reference_clock_rate = kNaN;
+    double pendulum_acceleration = kNaN, reference_clock_rate = kNaN, load_integral = kNaN;
   };
   LoggedSignals signals_;
 };
