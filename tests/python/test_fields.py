@@ -250,6 +250,18 @@ def _expected(name: str) -> tw.Scenario:
             {"kind": "step", "start": 1.3, "height": 0.01}, {"kind": "step", "start": 1.7, "height": -0.01},
         ])
         s.options.duration = 25.0
+    elif name == "carpet_steps_tuned_8mm":
+        # What `twowheel tune scenarios/carpet_steps.toml --height 8` wrote (docs/reproduce.md).
+        s = _expected("carpet_steps")
+        s.name = "carpet steps (tuned for 8 mm)"
+        config = s.controller
+        config.compliance = tw.ComplianceParams.from_response(2.4953323881584346, 1.0, 0.0018263675012401704)
+        balance, wheel, motion = config.balance, config.wheel, config.motion_gains
+        balance.kpd, balance.kvd = 54.14306111409079, 11.458730350766519
+        wheel.kp, wheel.kv = 2191.577695437091, 19.634183500433874
+        motion.position_gain, motion.velocity_gain = 2.841716308815723, 1.765234683958553
+        config.balance, config.wheel, config.motion_gains = balance, wheel, motion
+        s.controller = config
     elif name == "conventional_pd_drag":
         s.name = "conventional PD with drag"
         s.controller.compliance = tw.ComplianceParams.off()

@@ -1,7 +1,7 @@
 """How fast the waiting reference lets the robot go over carpets, and how far it lags.
 
-Measures, with ``PaperControllerConfig.robot_design()`` on the ``realistic`` sensors
-(``twowheel.experiment.crossing_scenario(..., sensors="realistic", design="robot")``, a 0.1 m/s
+Measures, with ``PaperControllerConfig.robot_design_without_integral()`` on the ``realistic`` sensors
+(``twowheel.experiment.crossing_scenario(..., sensors="realistic", design="robot_without_integral")``, a 0.1 m/s
 command from 1 s), for both wheel controllers over two carpets of 14 and 20 mm: the outcome, the
 largest forward and backward axle speeds after the start (m/s; the backward one is an edge
 throwing the wheel back), the largest lag of the wheel behind the profile's reference (m) and
@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     for height in args.heights:
         for controller in CONTROLLERS:
-            scenario = crossing_scenario(controller, carpet_floor(height), sensors="realistic", design="robot")
+            scenario = crossing_scenario(controller, carpet_floor(height), sensors="realistic", design="robot_without_integral")
             r = tw.simulate(scenario)
             x = r.wheel_centre[:, 0]
             moving = r.time >= scenario.controller.motion.start_time

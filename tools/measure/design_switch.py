@@ -1,7 +1,7 @@
 """What switching the default controller to the robot design moved: both designs side by side.
 
 Measures, with ``PaperControllerConfig.cart_model_design()`` (the default before issue 15) and
-``robot_design()`` (the default since), what ``twowheel reproduce`` reports and a few runs
+``robot_design_without_integral()`` (the default since), what ``twowheel reproduce`` reports and a few runs
 beside it, on ideal sensors: on ``twowheel.paper_scenario()`` ((53)) and
 ``paper_scenario("wall")``, run for 16 s, the contact force above 1 N over 4.5-5.0 s (%), its
 peak (N), the RTOB's RMS error (% of the peak torque), the peak θ0 (rad), θ0 just before the
@@ -30,7 +30,7 @@ import twowheel as tw
 from twowheel.experiment import CONTROLLERS, carpet_floor, crossing_outcome, crossing_scenario
 from twowheel.reproduce import CARPET_HEIGHT, SWEEP_HEIGHTS, ExperimentRun, PaperRun, experiment_summary, paper_summary
 
-DESIGNS = {"cart_model_design": "cart_model", "robot_design": "robot"}  # name: crossing_scenario's design
+DESIGNS = {"cart_model_design": "cart_model", "robot_design_without_integral": "robot_without_integral"}  # name: crossing_scenario's design
 DRAG_FORCE, DRAG_START = -10.0, 3.0  # N (against the travel), s
 
 

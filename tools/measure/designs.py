@@ -4,7 +4,8 @@ run them in.
 Every script names the design a documented number belongs to (docs/controller.md, "The robot
 design": ``PaperControllerConfig.robot_design()``, ``cart_model_design()``, ``paper_printed()``)
 instead of taking ``PaperControllerConfig()``, so a number keeps its meaning when the default
-changes. Imported by the scripts beside it (``python tools/measure/<script>.py`` puts this folder
+changes. The numbers of issue 15's sections were measured on its design, which the load integral
+has since changed: those scripts name it ``robot_design_without_integral()``. Imported by the scripts beside it (``python tools/measure/<script>.py`` puts this folder
 on ``sys.path``).
 """
 
@@ -19,6 +20,7 @@ import twowheel as tw
 #: The designs by the name docs/controller.md gives them.
 DESIGNS: dict[str, Callable[[], tw.PaperControllerConfig]] = {
     "robot_design": tw.PaperControllerConfig.robot_design,
+    "robot_design_without_integral": tw.PaperControllerConfig.robot_design_without_integral,
     "cart_model_design": tw.PaperControllerConfig.cart_model_design,
     "paper_printed": tw.PaperControllerConfig.paper_printed,
 }

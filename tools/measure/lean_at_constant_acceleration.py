@@ -1,6 +1,6 @@
 """The lean that realizes a constant travel acceleration: the formula against the simulation.
 
-Measures, with ``PaperControllerConfig.robot_design()`` on a free floor (the paper's robot and
+Measures, with ``PaperControllerConfig.robot_design_without_integral()`` on a free floor (the paper's robot and
 arm posture, the travel profile accelerating at 0.2 m/s² from 1 s to 0.8 m/s): the lean of the
 passive row of (4), θ0 = asin(M10·a / (R·g·Σm·l0)) (rad), against the simulated steady θ0 over
 3-4.8 s; the controller's lean command against that formula less the balance law's lag
@@ -26,7 +26,7 @@ import twowheel as tw
 MEASURED_ACCELERATION = 0.2  # m/s², the profile's acceleration of the simulated run
 
 
-def lean_formulas(acceleration: float, design: str = "robot_design") -> dict[str, float]:
+def lean_formulas(acceleration: float, design: str = "robot_design_without_integral") -> dict[str, float]:
     """The leans for ``acceleration`` (m/s²) at the paper scenario's arm posture, rad: ``true``
     (the passive row of (4) with the wheel's reaction), ``command`` (that less the balance
     law's lag a/(R·K_pd) with ``design``'s K_pd), ``cart`` (the cart model's atan(a·z/(g·l0)));
@@ -49,7 +49,7 @@ def lean_formulas(acceleration: float, design: str = "robot_design") -> dict[str
     }
 
 
-def simulated_lean(design: str = "robot_design") -> tuple[float, float]:
+def simulated_lean(design: str = "robot_design_without_integral") -> tuple[float, float]:
     """The steady θ0 and its command (rad), means over 3-4.8 s of a run accelerating at
     :data:`MEASURED_ACCELERATION` from 1 s on a free floor."""
     scenario = tw.paper_scenario()
@@ -80,7 +80,7 @@ def main(argv: list[str] | None = None) -> None:
         return
     f = lean_formulas(MEASURED_ACCELERATION)
     theta0, command = simulated_lean()
-    print(f"robot_design at a = {MEASURED_ACCELERATION} m/s²: formula {f['true']:.4f} rad, simulated steady "
+    print(f"robot_design_without_integral at a = {MEASURED_ACCELERATION} m/s²: formula {f['true']:.4f} rad, simulated steady "
           f"theta0 {theta0:.4f} rad ({100 * abs(theta0 / f['true'] - 1):.1f} % off)")
     print(f"  command {command:.4f} rad against the formula less a/(R K_pd) {f['command']:.4f} rad")
     print(f"  cart model's lean {f['cart']:.4f} rad (the true lean is {f['true'] / f['cart']:.1f} times it); "

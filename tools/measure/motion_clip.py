@@ -1,7 +1,7 @@
 """The motion loop's acceleration clip on the paper scenario: which clips keep the robot up.
 
 Measures, on ``twowheel.paper_scenario()`` (10 s, (53) read as printed, ``obstacle_reference =
-"acceleration"``) with ``PaperControllerConfig.robot_design()`` and its motion gains' clip
+"acceleration"``) with ``PaperControllerConfig.robot_design_without_integral()`` and its motion gains' clip
 ``max_acceleration`` set to 1.0, 0.7, 0.5 and 0.3 m/s²: the outcome (and the fall time, s), the
 peak passive angle θ0 (rad), and the spells from the contact on (4.5 s) in which the wheel motor
 stays at its torque limit (s; N·m) for 10 ms or longer. The leans each clip asks for are
@@ -28,7 +28,7 @@ CLIPS = (1.0, 0.7, 0.5, 0.3)  # m/s²
 MIN_SPELL = 0.01  # s: a spell at the torque limit shorter than this is not listed
 
 
-def clip_run(clip: float, design: str = "robot_design") -> tuple[tw.Scenario, tw.SimulationResult]:
+def clip_run(clip: float, design: str = "robot_design_without_integral") -> tuple[tw.Scenario, tw.SimulationResult]:
     """The paper scenario with ``design``'s motion clip set to ``clip`` (m/s²)."""
     scenario = paper_scenario(design)
     config = scenario.controller

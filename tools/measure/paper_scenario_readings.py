@@ -1,7 +1,7 @@
 """The paper scenario under the three readings of (53)'s x^ref, for two controller designs.
 
 Measures, for each ``PaperControllerConfig.obstacle_reference`` ("acceleration", "motion",
-"compliance") with ``PaperControllerConfig.robot_design()`` and ``cart_model_design()`` on
+"compliance") with ``PaperControllerConfig.robot_design_without_integral()`` and ``cart_model_design()`` on
 ``twowheel.paper_scenario()`` (10 s): the outcome and the end time (s), the fraction of the
 injection window 4.5-5.0 s with the contact force above 1 N (%), the first and last instants of
 contact (s), the peak force (N) and the peak passive angle θ0 (rad); for the motion reading the
@@ -25,7 +25,7 @@ import twowheel as tw
 from twowheel.reproduce import CONTACT_START, PaperRun, paper_summary
 
 READINGS = ("acceleration", "motion", "compliance")
-DESIGNS = ("robot_design", "cart_model_design")
+DESIGNS = ("robot_design_without_integral", "cart_model_design")
 
 
 def reading_run(design: str, reading: str) -> PaperRun:
@@ -83,7 +83,7 @@ def main(argv: list[str] | None = None) -> None:
         for design in DESIGNS:
             run = reading_run(design, reading)
             print(f"{reading:12s} {design:17s}: {describe(run)}")
-            if reading == "motion" and design == "robot_design":
+            if reading == "motion" and design == "robot_design_without_integral":
                 motion_trace(run)
             if reading == "acceleration":
                 print(f"    {reference_lead(run)}")

@@ -1,14 +1,14 @@
 """Sensor noise through the controller's differentiation: the wheel torque's spread and falls.
 
 Measures, on ``twowheel.paper_scenario(contact)`` (10 s; ``--contact``, (53) by default): the
-wheel torque's standard deviation (N·m) without noise, with ``PaperControllerConfig.robot_design()`` (pseudo-differentiation at
+wheel torque's standard deviation (N·m) without noise, with ``PaperControllerConfig.robot_design_without_integral()`` (pseudo-differentiation at
 100 rad/s) and ``cart_model_design()`` (raw backward differences); then, for seeds 1-3, with
 2e-4 rad on every angle and 2e-3 rad/s on every rate (``SensorNoise``) and with the
-``realistic`` sensors (``twowheel.realistic_sensors``), robot_design's standard deviation as a
+``realistic`` sensors (``twowheel.realistic_sensors``), robot_design_without_integral's standard deviation as a
 ratio of its noise-free one, and whether (and when, s) cart_model_design falls under the same
 noise. With ``--cutoff-sweep``: the same ratios for the cut-off g = 30, 100, 300 rad/s
 (``differentiator_cutoff``) on the intermediate version the cut-off was chosen on
-(robot_design with ``tracking_error_bound`` = 0.05 m, ``hold_velocity_gain`` = 0.1 s⁻¹,
+(robot_design_without_integral with ``tracking_error_bound`` = 0.05 m, ``hold_velocity_gain`` = 0.1 s⁻¹,
 ``max_acceleration`` = 1 m/s²).
 
 Quoted by docs/controller.md, "Pseudo-differentiation", measured on the wall (``--contact
@@ -31,7 +31,7 @@ from twowheel.simulation import PAPER_CONTACTS
 
 SEEDS = (1, 2, 3)
 CUTOFFS = (30.0, 100.0, 300.0)  # rad/s
-# The version the cut-off was chosen on: robot_design's motion gains with these (m, s⁻¹, m/s²).
+# The version the cut-off was chosen on: robot_design_without_integral's motion gains with these (m, s⁻¹, m/s²).
 INTERMEDIATE = {"tracking_error_bound": 0.05, "hold_velocity_gain": 0.1, "max_acceleration": 1.0}
 Changes = Mapping[str, float]
 NO_CHANGES: Changes = {}
@@ -93,9 +93,9 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if args.cutoff_sweep:
         for cutoff in CUTOFFS:
-            print(f"g {cutoff:.0f} rad/s: " + ratios("robot_design", args.contact, {**INTERMEDIATE, "differentiator_cutoff": cutoff}))
+            print(f"g {cutoff:.0f} rad/s: " + ratios("robot_design_without_integral", args.contact, {**INTERMEDIATE, "differentiator_cutoff": cutoff}))
         return
-    print("robot_design: " + ratios("robot_design", args.contact))
+    print("robot_design: " + ratios("robot_design_without_integral", args.contact))
     free, _ = torque_spread("cart_model_design", args.contact)
     falls = []
     for sensors in ("noise", "realistic"):

@@ -1,6 +1,6 @@
 """The waiting reference's error bound b: climbing a ramp against racing over carpets.
 
-Measures, with ``PaperControllerConfig.robot_design()``'s motion gains at (k_x, k_v) = (1, 2),
+Measures, with ``PaperControllerConfig.robot_design_without_integral()``'s motion gains at (k_x, k_v) = (1, 2),
 k_hold = 0.03 s⁻¹, the clip the doc names (``--clip``, 1 m/s²) and ``tracking_error_bound`` b =
 0.05, 0.2, 0.3, 0.5 m: on ``twowheel.paper_scenario()`` with a 5 % ramp (rising 5 cm over 1 m
 from x = 0.1 m) instead of the obstacle, how high the wheel has climbed by 6 s (mm); and with the
@@ -38,13 +38,13 @@ def set_motion_gains(scenario: tw.Scenario, bound: float, clip: float) -> tw.Sce
 
 def ramp_climb_with(bound: float, clip: float) -> float:
     """How high the wheel centre has risen by the end of the 5 % ramp's run, m."""
-    return ramp_climb(set_motion_gains(ramp_scenario("robot_design"), bound, clip))
+    return ramp_climb(set_motion_gains(ramp_scenario("robot_design_without_integral"), bound, clip))
 
 
 def carpet_crossing(bound: float, clip: float, height: float) -> str:
     """The conventional PD over two carpets of ``height`` m: outcome, final x (m), the largest
     forward axle speed after the start (m/s)."""
-    scenario = set_motion_gains(crossing_scenario("pd", carpet_floor(height), design="robot"), bound, clip)
+    scenario = set_motion_gains(crossing_scenario("pd", carpet_floor(height), design="robot_without_integral"), bound, clip)
     r = tw.simulate(scenario)
     moving = r.time >= scenario.controller.motion.start_time
     speed = np.gradient(r.wheel_centre[:, 0], r.time)[moving]

@@ -2,7 +2,7 @@
 
 Measures, on ``twowheel.paper_scenario(contact)`` run for 16 s with ``contact`` "wall" (the
 obstacle on the wheel's actual position) and "reference" ((53) as printed), each with
-``PaperControllerConfig.robot_design()`` and ``cart_model_design()``: the peak contact force (N);
+``PaperControllerConfig.robot_design_without_integral()`` and ``cart_model_design()``: the peak contact force (N);
 the RTOB's RMS error over 4.5-5.5 s against the true torque through its own lag (% of the peak
 torque); the peak passive angle θ0 (rad); θ0 just before the contact (rad); the cruise θ0 (its
 mean over 15-16 s, rad) and from when on θ0 stays within 1 mrad of it (s after the contact's
@@ -31,7 +31,7 @@ DURATION = 16.0  # s: the cruise value is θ0's mean over its last second
 CRUISE_FROM = 15.0  # s
 TOLERANCE = 1e-3  # rad, as paper_summary's recovery
 CONTACTS = ("wall", "reference")
-DESIGNS = ("robot_design", "cart_model_design")
+DESIGNS = ("robot_design_without_integral", "cart_model_design")
 
 
 def back_to_cruise(result: tw.SimulationResult) -> tuple[float, float]:
