@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> None:
               f"(95 % Wilson {row.wilson_low:.0%}-{row.wilson_high:.0%})")
     if args.figure:
         ax = tw.StudyResult(per_run, table, {}).plot()
-        ax.set_title("Tuned for 8 mm by twowheel tune, judged on held-out draws (seed 1)")
+        ax.set_title("Gains tuned for 8 mm, on held-out draws (seed 1)")
         ax.figure.savefig(args.figure, dpi=100)
         print(f"wrote {args.figure}")
 
