@@ -16,6 +16,22 @@ pybind11_add_module(_core
   conversions.cpp
 )
 target_link_libraries(_core PRIVATE twowheel::twowheel twowheel_warnings)
+
+# Build time of the extension (docs/performance.md, "Building"). Every binding source includes
+# pybind11 and its Eigen, NumPy and STL casters, about 4.5 s of CPU per source to parse: they are
+# precompiled once (11 s) for the 12 sources. ccache (4.7) does not cache a compile that uses a
+# precompiled header unless configured to be sloppy, so a tree built through a compiler launcher
+# (the ccache of a developer's tree) keeps its cache instead.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(_twowheel_pch_default OFF)
+else()
+  set(_twowheel_pch_default ON)
+endif()
+option(TWOWHEEL_BINDINGS_PCH "Precompile the pybind11 headers of the binding sources" ${_twowheel_pch_default})
+if(TWOWHEEL_BINDINGS_PCH)
+  target_precompile_headers(_core PRIVATE <pybind11/pybind11.h> <pybind11/eigen.h> <pybind11/numpy.h>
+                                          <pybind11/stl.h>)
+endif()
 if(DEFINED SKBUILD_PROJECT_VERSION)
   set(_twowheel_version "${SKBUILD_PROJECT_VERSION}")
 else()

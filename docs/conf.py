@@ -2,7 +2,10 @@
 
 Build it (from the repository root, with the package and the ``docs`` extra installed):
 
-    python -m sphinx -W --keep-going -b html docs build/docs
+    python -m sphinx -j auto -W --keep-going -b html docs build/docs
+
+``-j auto`` reads and writes the pages in one process per core (the notebooks execute in
+parallel, one kernel each); every extension used here declares itself parallel-safe.
 
 The existing Markdown pages are read by MyST (myst-nb), the API pages are generated from the
 docstrings (autosummary, numpydoc), and the notebooks in ``notebooks/`` are copied in and executed

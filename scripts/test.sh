@@ -70,7 +70,7 @@ if [ -f pyproject.toml ]; then
   # The site from a clean tree, warnings as errors (the notebooks are executed as it builds).
   echo "== Documentation (Sphinx, warnings as errors) =="
   rm -rf build/docs docs/api/generated docs/notebooks
-  "$python" -m sphinx -W --keep-going -q -b html docs build/docs
+  "$python" -m sphinx -j auto -W --keep-going -q -b html docs build/docs
 
   # The package supports numpy 1.x as well as 2.x: run the suite once more against numpy 1.26
   # (without the test-only dependencies, which may need numpy 2).
