@@ -32,6 +32,16 @@ if(TWOWHEEL_BINDINGS_PCH)
   target_precompile_headers(_core PRIVATE <pybind11/pybind11.h> <pybind11/eigen.h> <pybind11/numpy.h>
                                           <pybind11/stl.h>)
 endif()
+# The 12 binding sources in two unity sources of 6 (one per core of a 2-core machine): each
+# instantiates pybind11's templates once instead of six times, 84 s of CPU for the binding
+# sources against 130 s with the precompiled header alone (docs/performance.md, "Building").
+# Off by default: in a unity source, names at namespace scope of one binding file (its
+# anonymous namespace included) meet those of the other five, so two files may not each define
+# a helper of the same name.
+option(TWOWHEEL_BINDINGS_UNITY "Compile the binding sources as two unity sources" OFF)
+if(TWOWHEEL_BINDINGS_UNITY)
+  set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+endif()
 if(DEFINED SKBUILD_PROJECT_VERSION)
   set(_twowheel_version "${SKBUILD_PROJECT_VERSION}")
 else()
