@@ -415,7 +415,9 @@ def measure(quick: bool, kernels_benchmark):
     import interrupt_child
 
     for mode in ("cpp", "sweep") if quick else interrupt_child.MODES:
-        delay, answer = interrupt_child.measure(mode)
+        # The timeout only detects a child that never answers; the delay is what is measured.
+        # 60 s was once too short for the sweep child at a load average of about 10.
+        delay, answer = interrupt_child.measure(mode, timeout=180.0)
         rows.append({"name": f"twowheel: Ctrl-C to KeyboardInterrupt, {mode}", "seconds": delay,
                      "per": "interrupt", "real_time_factor": None,
                      "note": "" if answer.startswith("interrupted") else f"answer {answer!r}"})
