@@ -35,10 +35,11 @@ endif()
 # The 12 binding sources in two unity sources of 6 (one per core of a 2-core machine): each
 # instantiates pybind11's templates once instead of six times, 84 s of CPU for the binding
 # sources against 130 s with the precompiled header alone (docs/performance.md, "Building").
-# Off by default: in a unity source, names at namespace scope of one binding file (its
+# On by default. The price: in a unity source, names at namespace scope of one binding file (its
 # anonymous namespace included) meet those of the other five, so two files may not each define
-# a helper of the same name.
-option(TWOWHEEL_BINDINGS_UNITY "Compile the binding sources as two unity sources" OFF)
+# a helper of the same name (the compiler says so: a redefinition error, never a silent clash).
+# -DTWOWHEEL_BINDINGS_UNITY=OFF compiles them one by one.
+option(TWOWHEEL_BINDINGS_UNITY "Compile the binding sources as two unity sources" ON)
 if(TWOWHEEL_BINDINGS_UNITY)
   set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 endif()
