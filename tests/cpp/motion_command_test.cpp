@@ -251,7 +251,7 @@ TEST(LoadIntegrator, HeldAtTheBoundItGrowsAtKiTimesBThenStaysAtItsLimit) {
     integral.update(b, 0.0);
     ASSERT_NEAR(integral.value(), std::min(0.5 * b * k * ts, 0.95), 1e-12) << k;
   }
-  EXPECT_EQ(integral.value(), 0.95);  // reached at 0.95 / (0.5 · 0.3) = 6.33 s
+  EXPECT_EQ(integral.value(), 0.95);                       // reached at 0.95 / (0.5 · 0.3) = 6.33 s
   for (int k = 0; k < 100; ++k) integral.update(-b, 0.0);  // and back, symmetric
   EXPECT_NEAR(integral.value(), 0.95 - 0.5 * b * 0.1, 1e-12);
   MotionGains off = integral_gains();

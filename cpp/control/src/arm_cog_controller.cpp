@@ -58,7 +58,7 @@ WorkspaceObserver ArmCogController::checked_observer(const ArmCogGains& gains, d
 }
 
 PseudoDifferentiator ArmCogController::checked_differentiator(const ArmCogGains& gains,
-                                                             double sample_time) {
+                                                              double sample_time) {
   validate_differentiator_cutoff(gains.body_acceleration_cutoff, sample_time,
                                  "body_acceleration_cutoff");
   return PseudoDifferentiator(gains.body_acceleration_cutoff, sample_time);

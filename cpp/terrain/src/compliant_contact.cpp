@@ -134,8 +134,8 @@ void CompliantContact::integrate(int piece, double from, double to, const Vector
   // The 8 nodes side by side (Eigen's packets: two at a time with SSE2), so that their square
   // roots and divisions overlap instead of queueing one node after another.
   using Nodes = Eigen::Array<double, 8, 1>;
-  static const Nodes offsets = (Nodes() << -kNodes[0], kNodes[0], -kNodes[1], kNodes[1],
-                                -kNodes[2], kNodes[2], -kNodes[3], kNodes[3])
+  static const Nodes offsets = (Nodes() << -kNodes[0], kNodes[0], -kNodes[1], kNodes[1], -kNodes[2],
+                                kNodes[2], -kNodes[3], kNodes[3])
                                    .finished();
   static const Nodes weights = (Nodes() << kWeights[0], kWeights[0], kWeights[1], kWeights[1],
                                 kWeights[2], kWeights[2], kWeights[3], kWeights[3])

@@ -65,7 +65,8 @@ Eigen::Matrix<double, 3, 2> weighted_pseudo_inverse(const Eigen::Matrix<double, 
 class ArmCogController {
  public:
   /// \param gains validated (ArmCogGains::validate), workspace_gain·sample_time within
-  /// kMaxGainTimesSampleTime, body_acceleration_cutoff below π/sample_time \param weights (3,) the diagonal of W, kg·m², finite and > 0
+  /// kMaxGainTimesSampleTime, body_acceleration_cutoff below π/sample_time \param weights (3,) the
+  /// diagonal of W, kg·m², finite and > 0
   /// \param sample_time Ts, s, > 0 \param posture_command q_cmd of the null-space term, (3,) rad,
   /// finite. Bad values throw std::invalid_argument naming the argument.
   ArmCogController(const ArmCogGains& gains, const Vector3& weights, double sample_time,
