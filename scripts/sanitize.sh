@@ -28,7 +28,11 @@ start=$(date +%s)
 
 echo "== C++ and the extension with ASan + UBSan (build/sanitize) =="
 # -O1 -g without NDEBUG: readable reports, and Eigen's own bounds assertions stay on.
+# The binding sources one by one, without the precompiled header: in a unity source, GCC's
+# -Wmaybe-uninitialized (an error under -Werror) misfires inside pybind11's Eigen caster when
+# the sanitizers instrument it.
 "$cmake_bin" -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTWOWHEEL_BINDINGS_UNITY=OFF -DTWOWHEEL_BINDINGS_PCH=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTWOWHEEL_SANITIZE=ON -DTWOWHEEL_WERROR=ON \
   -DBUILD_TESTING=ON -DTWOWHEEL_BUILD_PYTHON=ON -DTWOWHEEL_BUILD_BENCHMARKS=OFF \
   -DPython3_EXECUTABLE="$python" -DPython_EXECUTABLE="$python" \
