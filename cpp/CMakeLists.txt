@@ -53,6 +53,29 @@ twowheel_add_layer(simulation DEPENDS control terrain SOURCES
   closed_loop_step.cpp compliant_plant.cpp compliant_simulation.cpp environment.cpp sensors.cpp
   simulation_log.cpp simulator.cpp)
 
+# Build time (docs/performance.md, "Building"): nearly every source of the library includes
+# Eigen and the same standard headers, about 1 s of CPU per source to parse. They are
+# precompiled once for all six layers (the layers' flags are the same), 50 s of CPU for the
+# library against 75 s. The object code is the same: the force-included headers are the ones
+# every source includes anyway, and no source configures Eigen with a macro. Off under a
+# compiler launcher, as for the bindings (bindings/CMakeLists.txt): ccache does not cache a
+# compile that uses a precompiled header.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(_twowheel_library_pch_default OFF)
+else()
+  set(_twowheel_library_pch_default ON)
+endif()
+option(TWOWHEEL_LIBRARY_PCH "Precompile Eigen and the standard headers of the library's sources"
+       ${_twowheel_library_pch_default})
+if(TWOWHEEL_LIBRARY_PCH)
+  target_precompile_headers(twowheel_core PRIVATE
+    <Eigen/Core> <Eigen/LU> <Eigen/Cholesky>
+    <algorithm> <cmath> <functional> <limits> <memory> <stdexcept> <string> <vector>)
+  foreach(layer model terrain observers control simulation)
+    target_precompile_headers(twowheel_${layer} REUSE_FROM twowheel_core)
+  endforeach()
+endif()
+
 # Everything: what the Python extension, the tests and the benchmarks link.
 add_library(twowheel INTERFACE)
 add_library(twowheel::twowheel ALIAS twowheel)

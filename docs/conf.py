@@ -91,8 +91,18 @@ def _absolute_value_substitutions() -> str:
 
 rst_prolog = _absolute_value_substitutions()
 
-html_theme = "furo"
+# Sphinx's own theme. Furo, the theme before, renders the whole navigation tree of the 190 pages
+# into every page and rewrites it with BeautifulSoup: 54 s of the build against 35 s with this
+# one (docs/performance.md, "Building"), which put the README's docs command over its 3 minutes.
+html_theme = "alabaster"
 html_title = f"twowheel {release}"
+html_theme_options = {
+    "description": "a two-wheel mobile manipulator: dynamics, observers, control",
+    "page_width": "1180px",  # the guides' tables are wide
+    "sidebar_width": "250px",
+    "fixed_sidebar": True,
+}
+html_sidebars = {"**": ["about.html", "searchfield.html", "navigation.html", "relations.html"]}
 
 # Links in the Markdown pages to files outside docs/ (sources, tests, the README) point at the
 # repository's page for them, so they work on the site too (the base is pyproject.toml's Source).
