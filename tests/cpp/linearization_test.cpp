@@ -9,16 +9,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "test_support.hpp"
+
 namespace twowheel {
 namespace {
 
-RobotParams params_with_inertias() {
-  RobotParams p;
-  p.body_inertia = 0.21;
-  p.link_inertias = {0.011, 0.007, 0.003};
-  p.rotor_inertias = {0.5, 0.05, 0.04, 0.03};
-  return p;
-}
+using testing::params_with_inertias;
 
 // q̈(x, u) with the motor torques u (4,) and a viscous damping D at the motors' joints.
 Vector5 acceleration(const RobotModel& model, const Vector5& q, const Vector5& dq,

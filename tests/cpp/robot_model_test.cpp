@@ -20,16 +20,8 @@ namespace twowheel {
 namespace {
 
 using testing::kPi;
+using testing::params_with_inertias;
 using testing::RandomStates;
-
-// Parameters with every optional term switched on, so no term hides behind a zero.
-RobotParams params_with_inertias() {
-  RobotParams p;
-  p.body_inertia = 0.21;
-  p.link_inertias = {0.011, 0.007, 0.003};
-  p.rotor_inertias = {0.5, 0.05, 0.04, 0.03};
-  return p;
-}
 
 class RobotModelTest : public ::testing::TestWithParam<bool> {
  protected:
