@@ -149,7 +149,9 @@ void BM_Rk4PlantStep(benchmark::State& state) {
 BENCHMARK(BM_Rk4PlantStep);
 
 /// The whole paper scenario: PlantParams::paper(), the paper's controller on the plant's own
-/// model, the spring–damper obstacle from 4.5 s to 5.0 s, 10 s at Ts = 1 ms and h = Ts.
+/// model, the spring–damper obstacle of (52)–(53) on the controller's reference from 4.5 s to
+/// 5.0 s (ReferenceSpringDamperContact, paper_scenario()'s environment), 10 s at Ts = 1 ms and
+/// h = Ts.
 /// Reported per scenario, with its real-time factor as a counter.
 void BM_PaperScenario10s(benchmark::State& state) {
   const twowheel::PlantParams plant = twowheel::PlantParams::paper();
@@ -159,7 +161,8 @@ void BM_PaperScenario10s(benchmark::State& state) {
   options.duration = 10.0;
   for (auto _ : state) {
     twowheel::PaperController controller(config);
-    twowheel::SpringDamperContact contact = twowheel::SpringDamperContact::paper_injection();
+    twowheel::ReferenceSpringDamperContact contact =
+        twowheel::ReferenceSpringDamperContact::paper_injection();
     twowheel::SimulationLog log = twowheel::simulate(plant, controller, contact, options);
     benchmark::DoNotOptimize(log.q.data());
     if (log.fell) state.SkipWithError("the robot fell in the paper scenario");
@@ -310,7 +313,8 @@ void BM_CompliantPaperScenario10s(benchmark::State& state) {
   double plant_step = 0.0;
   for (auto _ : state) {
     twowheel::PaperController controller(config);
-    twowheel::SpringDamperContact contact = twowheel::SpringDamperContact::paper_injection();
+    twowheel::ReferenceSpringDamperContact contact =
+        twowheel::ReferenceSpringDamperContact::paper_injection();
     twowheel::SimulationLog log = twowheel::simulate(plant, controller, contact, options);
     benchmark::DoNotOptimize(log.q.data());
     plant_step = log.plant_step;

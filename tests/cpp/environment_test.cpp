@@ -225,6 +225,96 @@ TEST(Simulator, HandsTheEnvironmentThePaperControllersPublishedReference) {
   EXPECT_EQ(log.controller_signals(0, position), log.wheel_position[0]);
 }
 
+// The same environment without the claim that its force is held over the interval: the run
+// asks it at every integrator stage, with the stage's contact state, as before the shortcut.
+class AskedAtEveryStage : public Environment {
+ public:
+  explicit AskedAtEveryStage(const Environment& target) : target_(target.clone()) {}
+  AskedAtEveryStage(const AskedAtEveryStage& other)
+      : target_(other.target_->clone()), stage_calls_(other.stage_calls_) {}
+  std::unique_ptr<Environment> clone() const override {
+    return std::make_unique<AskedAtEveryStage>(*this);
+  }
+  void reset() override { target_->reset(); }
+  void sample(double time, const Vector5& q, const Vector5& dq,
+              const ContactState& contact) override {
+    target_->sample(time, q, dq, contact);
+  }
+  double wheel_force(double time, const Vector5& q, const Vector5& dq,
+                     const ContactState& contact) const override {
+    ++*stage_calls_;
+    return target_->wheel_force(time, q, dq, contact);
+  }
+  long stage_calls() const { return *stage_calls_; }
+
+ private:
+  std::unique_ptr<Environment> target_;
+  std::shared_ptr<long> stage_calls_ = std::make_shared<long>(0);  // shared with the run's clone
+};
+
+// Every entry of the two logs the same double (NaN where the other has NaN: the signals a
+// controller leaves unwritten).
+void expect_same_log(const SimulationLog& a, const SimulationLog& b, const std::string& what) {
+  ASSERT_EQ(a.samples(), b.samples()) << what;
+  ASSERT_EQ(a.outputs().cols(), b.outputs().cols()) << what;
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  long differing = 0;
+  for (Eigen::Index k = 0; k < a.samples(); ++k) {
+    differing += !same(a.time[k], b.time[k]);
+    for (Eigen::Index i = 0; i < a.states().cols(); ++i)
+      differing += !same(a.states()(k, i), b.states()(k, i));
+    for (Eigen::Index i = 0; i < a.inputs().cols(); ++i)
+      differing += !same(a.inputs()(k, i), b.inputs()(k, i));
+    for (Eigen::Index i = 0; i < a.outputs().cols(); ++i)
+      differing += !same(a.outputs()(k, i), b.outputs()(k, i));
+  }
+  EXPECT_EQ(differing, 0) << what;
+  EXPECT_EQ(a.fell, b.fell) << what;
+  EXPECT_EQ(a.impact_count, b.impact_count) << what;
+}
+
+// Environment::force_held_over_interval: the environments that claim it give, asked once a
+// sample, the run they give asked at every stage, to the bit; on rigid rolling (level and with
+// a step, where the contact's impacts re-evaluate the forces within an interval) and on the
+// compliant contact. SpringDamperContact reads the axle at each stage and does not claim it.
+TEST(Simulator, AnEnvironmentsForceHeldOverTheIntervalIsWhatEveryStageWouldBeGiven) {
+  EXPECT_FALSE(SpringDamperContact::paper_injection().force_held_over_interval());
+  const FreeFloor free_floor;
+  const ConstantWheelForce push(-3.0, 4.5, 4.8);
+  const ReferenceSpringDamperContact obstacle = ReferenceSpringDamperContact::paper_injection();
+  FloorProfile step;
+  step.add_step(0.12, 0.002);
+  struct Case {
+    const char* name;
+    const Environment& environment;
+    bool compliant;
+    const FloorProfile& floor;
+  };
+  const FloorProfile level;
+  const Case cases[] = {{"free floor", free_floor, false, level},
+                        {"constant force", push, false, level},
+                        {"(53) contact", obstacle, false, level},
+                        {"(53) contact over a step", obstacle, false, step},
+                        {"(53) contact, compliant", obstacle, true, level}};
+  for (const Case& c : cases) {
+    EXPECT_TRUE(c.environment.force_held_over_interval()) << c.name;
+    PaperRun run;
+    run.options.duration = 5.2;
+    run.options.contact.compliant = c.compliant;
+    const SimulationLog held = run(c.environment, c.floor);
+    const AskedAtEveryStage asked(c.environment);
+    const SimulationLog direct = run(asked, c.floor);
+    EXPECT_GT(asked.stage_calls(), 3 * direct.samples()) << c.name << ": not asked at the stages";
+    expect_same_log(held, direct, c.name);
+    if (&c.environment != &free_floor) {
+      EXPECT_LT(held.wheel_force.minCoeff(), -1.0) << c.name << ": the force never acted";
+    }
+    if (&c.floor == &step) {
+      EXPECT_GT(held.impact_count, 0) << c.name << ": no impact";
+    }
+  }
+}
+
 // One environment instance and one plant, options and floor read by four runs at once (each
 // with its own copy of one controller): every run is bitwise the serial one.
 TEST(Simulator, FourThreadsSharingOneEnvironmentGiveTheSerialResultBitwise) {

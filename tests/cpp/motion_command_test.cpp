@@ -207,6 +207,34 @@ TEST(MotionReference, AHeldRobotSeesTheLagApproachTheBoundGeometrically) {
   EXPECT_LT(held.clock_rate(), 1e-4);
 }
 
+// MotionReference evaluates its own profile, validated once at construction, without
+// MotionProfile::evaluate's per-call checks: on a robot that follows it exactly (rate 1) each
+// sample is the checked evaluate() at the same profile time plus the start, to the bit; over
+// every phase of a trapezoid, a triangle and a backward profile.
+TEST(MotionReference, OnTimeItIsTheCheckedProfileEvaluationToTheBit) {
+  const double ts = 1e-3;
+  for (const MotionProfile& p :
+       {profile(0.3, 0.1, 0.2, 0.5), profile(0.0, 0.4, 0.5, 0.05), profile(0.2, -0.2, 0.3, 0.4)}) {
+    MotionReference reference(p, 0.1, ts);
+    const double start_position = 0.37;
+    reference.start(start_position);
+    // The profile's time is the rate-1 clock's sum of Ts's, as the reference advances it.
+    double profile_time = 0.0;
+    MotionSample expected = p.evaluate(p.start_time);
+    MotionSample got = reference.update(start_position);
+    for (int k = 0; k < 7000; ++k) {
+      ASSERT_EQ(got.position, start_position + expected.position) << "sample " << k;
+      ASSERT_EQ(got.velocity, expected.velocity) << "sample " << k;
+      ASSERT_EQ(got.acceleration, expected.acceleration) << "sample " << k;
+      ASSERT_EQ(reference.clock_rate(), 1.0);
+      profile_time += ts;
+      expected = p.evaluate(p.start_time + profile_time);
+      got = reference.update(got.position);
+    }
+    EXPECT_EQ(expected.position, std::copysign(p.distance, p.speed)) << "not past the end";
+  }
+}
+
 // Released after being held, the reference is at most b ahead: the robot catches up a bounded
 // lag, not the distance the profile covered while it was held.
 TEST(MotionReference, AfterAHoldTheReferenceIsAtMostTheBoundAhead) {

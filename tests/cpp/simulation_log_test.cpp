@@ -111,6 +111,66 @@ TEST(SimulationLog, StatesInputsAndOutputsAreTheNamedChannels) {
   EXPECT_EQ(log.sample_stride(), SimulationLog::kFixedChannels + 1);
 }
 
+// SimulationLog::write fills a sample's row through one cursor over the buffer, not through the
+// views: each view must read back the very field of LogSample it names, at that row only.
+TEST(SimulationLog, AWrittenSampleReadsBackThroughEveryView) {
+  SimulationLog log(3, {"s"});
+  log.controller_signals.setConstant(-7.0);
+  LogSample sample;
+  double next = 1.0;  // every channel its own value
+  const auto fill = [&next](auto& values) {
+    for (Eigen::Index i = 0; i < values.size(); ++i) values[i] = next++;
+  };
+  sample.time = next++;
+  fill(sample.q);
+  fill(sample.dq);
+  fill(sample.measurement.q);
+  fill(sample.measurement.dq);
+  fill(sample.currents);
+  fill(sample.motor_torques);
+  sample.wheel_position = next++;
+  sample.wheel_force = next++;
+  fill(sample.wheel_centre);
+  fill(sample.floor.force);
+  sample.floor.normal = next++;
+  sample.floor.tangential = next++;
+  sample.floor.axle_torque = next++;
+  sample.wedged = true;
+  fill(sample.cog);
+  fill(sample.arm_cog);
+  sample.wheel_load_force = next++;
+  log.time.setZero();  // rows 0 and 2 must stay so
+  log.states().setZero();
+  log.inputs().setZero();
+  log.outputs().leftCols(SimulationLog::kPlantOutputs).setZero();
+  log.write(1, sample);
+  EXPECT_EQ(log.time[1], sample.time);
+  EXPECT_EQ(log.q.row(1).transpose(), sample.q);
+  EXPECT_EQ(log.dq.row(1).transpose(), sample.dq);
+  EXPECT_EQ(log.currents.row(1).transpose(), sample.currents);
+  EXPECT_EQ(log.measured_q.row(1).transpose(), sample.measurement.q);
+  EXPECT_EQ(log.measured_dq.row(1).transpose(), sample.measurement.dq);
+  EXPECT_EQ(log.motor_torques.row(1).transpose(), sample.motor_torques);
+  EXPECT_EQ(log.wheel_position[1], sample.wheel_position);
+  EXPECT_EQ(log.wheel_force[1], sample.wheel_force);
+  EXPECT_EQ(log.wheel_centre.row(1).transpose(), sample.wheel_centre);
+  EXPECT_EQ(log.floor_force.row(1).transpose(), sample.floor.force);
+  EXPECT_EQ(log.floor_normal_force[1], sample.floor.normal);
+  EXPECT_EQ(log.floor_tangential_force[1], sample.floor.tangential);
+  EXPECT_EQ(log.floor_axle_torque[1], sample.floor.axle_torque);
+  EXPECT_EQ(log.wedged[1], 1.0);
+  EXPECT_EQ(log.cog.row(1).transpose(), sample.cog);
+  EXPECT_EQ(log.arm_cog.row(1).transpose(), sample.arm_cog);
+  EXPECT_EQ(log.wheel_load_force[1], sample.wheel_load_force);
+  EXPECT_EQ(log.signal("s")[1], -7.0) << "the controller's signals are not the sample's";
+  for (const Eigen::Index k : {0, 2}) {
+    EXPECT_EQ(log.time[k] + log.states().row(k).norm() + log.inputs().row(k).norm() +
+                  log.outputs().row(k).head(SimulationLog::kPlantOutputs).norm(),
+              0.0)
+        << "row " << k << " was written";
+  }
+}
+
 TEST(SimulationLog, RefusesSignalNamesThatWouldMakeALabelAmbiguous) {
   EXPECT_EQ(message_of({"a", ""}), "signal_names()[1] must not be empty");
   EXPECT_EQ(message_of({"a", "b", "a"}), "signal_names()[2] = 'a' repeats signal_names()[0]");

@@ -9,22 +9,23 @@
 
 namespace twowheel {
 
-MotionSample MotionProfile::evaluate(double t) const {
-  // A NaN time fails every comparison below and would read as "stopped at the end".
-  if (std::isnan(t)) throw std::invalid_argument("t must be a time in s, got nan");
-  validate();  // the fields are public: a zero acceleration would give NaN ramps
-  const double tau = t - start_time;
-  if (tau <= 0.0 || speed == 0.0 || distance == 0.0) return MotionSample{};
-  const double v = std::abs(speed), a = acceleration;
-  const double sign = speed > 0 ? 1.0 : -1.0;
+namespace {
+
+// MotionProfile::evaluate for a profile known to be valid: a MotionReference validates its own
+// copy once, at construction, instead of at its two evaluations a sample.
+MotionSample evaluate_valid(const MotionProfile& profile, double t) {
+  const double tau = t - profile.start_time;
+  if (tau <= 0.0 || profile.speed == 0.0 || profile.distance == 0.0) return MotionSample{};
+  const double v = std::abs(profile.speed), a = profile.acceleration;
+  const double sign = profile.speed > 0 ? 1.0 : -1.0;
   double t_ramp = v / a, d_ramp = 0.5 * v * t_ramp;
   double v_peak = v;
-  if (2.0 * d_ramp > distance) {  // triangular profile: never reaches the speed
-    t_ramp = std::sqrt(distance / a);
+  if (2.0 * d_ramp > profile.distance) {  // triangular profile: never reaches the speed
+    t_ramp = std::sqrt(profile.distance / a);
     v_peak = a * t_ramp;
-    d_ramp = 0.5 * distance;
+    d_ramp = 0.5 * profile.distance;
   }
-  const double t_cruise = (distance - 2.0 * d_ramp) / v_peak;
+  const double t_cruise = (profile.distance - 2.0 * d_ramp) / v_peak;
   double s = 0.0, ds = 0.0, dds = 0.0;
   if (tau < t_ramp) {
     s = 0.5 * a * tau * tau, ds = a * tau, dds = a;
@@ -32,11 +33,20 @@ MotionSample MotionProfile::evaluate(double t) const {
     s = d_ramp + v_peak * (tau - t_ramp), ds = v_peak;
   } else if (tau < 2.0 * t_ramp + t_cruise) {
     const double r = 2.0 * t_ramp + t_cruise - tau;
-    s = distance - 0.5 * a * r * r, ds = a * r, dds = -a;
+    s = profile.distance - 0.5 * a * r * r, ds = a * r, dds = -a;
   } else {
-    s = distance;
+    s = profile.distance;
   }
   return MotionSample{sign * s, sign * ds, sign * dds};
+}
+
+}  // namespace
+
+MotionSample MotionProfile::evaluate(double t) const {
+  // A NaN time fails every comparison below and would read as "stopped at the end".
+  if (std::isnan(t)) throw std::invalid_argument("t must be a time in s, got nan");
+  validate();  // the fields are public: a zero acceleration would give NaN ramps
+  return evaluate_valid(*this, t);
 }
 
 void MotionProfile::validate() const {
@@ -166,19 +176,19 @@ MotionSample MotionReference::update(double position) {
   const double start = profile_.start_time;
   if (first_) {
     first_ = false;
-    MotionSample sample = profile_.evaluate(start);
+    MotionSample sample = evaluate_valid(profile_, start);
     sample.position += start_position_;
     return sample;
   }
   // The clock's rate σ: 1 while the lag L (in the direction of travel) is at most b/2,
   // falling linearly to 0 at L = b; the reference moves at σ times the profile's velocity.
   const double direction = profile_.speed < 0.0 ? -1.0 : 1.0;
-  const MotionSample now = profile_.evaluate(start + profile_time_);
+  const MotionSample now = evaluate_valid(profile_, start + profile_time_);
   const double lag = direction * (start_position_ + now.position - position);
   rate_ = std::isinf(error_bound_) ? 1.0 : std::clamp(2.0 * (1.0 - lag / error_bound_), 0.0, 1.0);
   waiting_ = rate_ < 1.0;
   profile_time_ += rate_ * sample_time_;
-  MotionSample next = profile_.evaluate(start + profile_time_);
+  MotionSample next = evaluate_valid(profile_, start + profile_time_);
   next.position += start_position_;
   next.velocity *= rate_;
   next.acceleration *= rate_;

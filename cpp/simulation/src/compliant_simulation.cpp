@@ -118,8 +118,13 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   log.plant_step = hc;
   ClosedLoopStep loop(plant, controller, options, ts, log, progress);
 
+  // An environment whose force only its sample() decides is asked at the sample and held over
+  // the interval's stages (Environment::force_held_over_interval).
+  const bool force_held = environment.force_held_over_interval();
+  double sample_force = 0.0;
   // The generalized forces besides the contact's at (t, x): the motors through their
   // actuators (current held, friction at the joint's rate) and the environment's force on x.
+  // `force_out` is given at a sample (which asks the environment), null at the stages.
   const auto applied = [&](double t, const State& xs, const ContactForces& contact,
                            double* force_out) {
     Vector7 q = Vector7::Zero();
@@ -128,10 +133,13 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
       q[motor_row[j]] = plant.actuators[j].joint_torque(currents[j], xs[kN + motor_row[j]]);
     }
     const Vector5 qs = xs.segment<5>(kFreeWheel), dqs = xs.segment<5>(kN + kFreeWheel);
-    const double force = checked_wheel_force(
-        environment, t, qs, dqs, loop.with_reference(contact_state_of(xs, contact, radius)));
+    const double force =
+        force_held && !force_out
+            ? sample_force
+            : checked_wheel_force(environment, t, qs, dqs,
+                                  loop.with_reference(contact_state_of(xs, contact, radius)));
     q[kFreeX] += force;
-    if (force_out) *force_out = force;
+    if (force_out) *force_out = sample_force = force;
     return q;
   };
   // ẋ at (t, x) with `angles` the kinematics of x's angles and `contact` the contact at x

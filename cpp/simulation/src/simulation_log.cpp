@@ -122,24 +122,34 @@ SimulationLog& SimulationLog::operator=(SimulationLog other) noexcept {
 }
 
 void SimulationLog::write(Eigen::Index k, const LogSample& sample) {
-  time[k] = sample.time;
-  q.row(k) = sample.q.transpose();
-  dq.row(k) = sample.dq.transpose();
-  currents.row(k) = sample.currents.transpose();
-  measured_q.row(k) = sample.measurement.q.transpose();
-  measured_dq.row(k) = sample.measurement.dq.transpose();
-  motor_torques.row(k) = sample.motor_torques.transpose();
-  wheel_position[k] = sample.wheel_position;
-  wheel_force[k] = sample.wheel_force;
-  wheel_centre.row(k) = sample.wheel_centre.transpose();
-  floor_force.row(k) = sample.floor.force.transpose();
-  floor_normal_force[k] = sample.floor.normal;
-  floor_tangential_force[k] = sample.floor.tangential;
-  floor_axle_torque[k] = sample.floor.axle_torque;
-  wedged[k] = sample.wedged ? 1.0 : 0.0;
-  cog.row(k) = sample.cog.transpose();
-  arm_cog.row(k) = sample.arm_cog.transpose();
-  wheel_load_force[k] = sample.wheel_load_force;
+  // A sample's channels are contiguous, in seat()'s order: one cursor writes them in sequence.
+  // Through the 18 views, each with its run-time stride, the same stores took about three
+  // times the instructions (simulation_log_test: AWrittenSampleReadsBackThroughEveryView).
+  double* const first = storage_.get() + k * channel_count();
+  double* out = first;
+  const auto put = [&out](const auto& values) {
+    for (Eigen::Index i = 0; i < values.size(); ++i) *out++ = values[i];
+  };
+  *out++ = sample.time;
+  put(sample.q);
+  put(sample.dq);
+  put(sample.currents);
+  put(sample.measurement.q);
+  put(sample.measurement.dq);
+  put(sample.motor_torques);
+  *out++ = sample.wheel_position;
+  *out++ = sample.wheel_force;
+  put(sample.wheel_centre);
+  put(sample.floor.force);
+  *out++ = sample.floor.normal;
+  *out++ = sample.floor.tangential;
+  *out++ = sample.floor.axle_torque;
+  *out++ = sample.wedged ? 1.0 : 0.0;
+  put(sample.cog);
+  put(sample.arm_cog);
+  *out++ = sample.wheel_load_force;
+  assert(out == first + kFixedChannels);
+  (void)first;
 }
 
 void SimulationLog::write_signals(Eigen::Index k, const Controller& controller) {

@@ -198,15 +198,27 @@ SimulationLog simulate(const PlantParams& plant, const Controller& controller_pa
   const double wheel_radius = plant.robot.wheel_radius;
   FloorContact contact(model, floor);
   contact.reset(options.initial_q);
-  const FloorContact::Forces forces = [&](double t, const Vector5& q, const Vector5& dq,
-                                          Vector5& tau, double& force) {
+  // The motors' torques (5,) N·m at q̇ from the currents held over the interval.
+  const auto joint_torques = [&](const Vector5& dq, Vector5& tau) {
     tau.setZero();
     const Vector4& currents = loop.currents();
     for (int j = 0; j < 4; ++j) {
       tau[motor_joint[j]] = plant.actuators[j].joint_torque(currents[j], dq[motor_joint[j]]);
     }
-    force = checked_wheel_force(environment, t, q, dq,
-                                loop.with_reference(contact_state(contact, wheel_radius, q, dq)));
+  };
+  // The wheel as the environment sees it at (q, q̇), with the reference of the last sample.
+  const auto wheel_contact = [&](const Vector5& q, const Vector5& dq) {
+    return loop.with_reference(contact_state(contact, wheel_radius, q, dq));
+  };
+  // An environment whose force only its sample() decides is asked once a sample, not at every
+  // stage with a contact state built for it (Environment::force_held_over_interval).
+  const bool force_held = environment.force_held_over_interval();
+  double sample_force = 0.0;
+  const FloorContact::Forces forces = [&](double t, const Vector5& q, const Vector5& dq,
+                                          Vector5& tau, double& force) {
+    joint_torques(dq, tau);
+    force = force_held ? sample_force
+                       : checked_wheel_force(environment, t, q, dq, wheel_contact(q, dq));
   };
 
   // The last sample's kinematics computed by sin and cos: later samples within a series step
@@ -217,15 +229,16 @@ SimulationLog simulate(const PlantParams& plant, const Controller& controller_pa
     const double t = static_cast<double>(k) * ts;
     const Vector5 q = x.head<5>(), dq = x.tail<5>();
     loop.control(k, t, q, dq);
-    environment.sample(t, q, dq, loop.with_reference(contact_state(contact, wheel_radius, q, dq)));
+    const ContactState wheel = wheel_contact(q, dq);
+    environment.sample(t, q, dq, wheel);
     // Log sample k. The forces and q̈ at t_k give the floor's reaction and are also the
     // first RK4 stage of the step from t_k; one set of sines and cosines serves them and the
     // COGs.
     LogSample sample = loop.sample(t, q, dq);
     sample.wheel_position = plant.robot.wheel_radius * (q[kWheel] + q[kBody]);
     Vector5 tau;
-    double force = 0.0;
-    forces(t, q, dq, tau, force);
+    joint_torques(dq, tau);
+    const double force = sample_force = checked_wheel_force(environment, t, q, dq, wheel);
     sample.wheel_force = force;
     FloorContact::StepStart start;
     const LinkKinematics kinematics = contact.kinematics(q, anchor);

@@ -75,6 +75,12 @@ class Environment {
   /// \param dq (5,) rad/s \param contact the wheel at this stage
   virtual double wheel_force(double time, const Vector5& q, const Vector5& dq,
                              const ContactState& contact) const = 0;
+  /// True for an environment whose wheel_force() ignores its arguments, depending only on what
+  /// the last sample() set: the run then evaluates it once per sample interval and holds it
+  /// over the integrator's stages, without building a ContactState for each stage. The force is
+  /// the same either way (a shortcut, not a change of law); false unless a class says so, as
+  /// for any Python subclass.
+  virtual bool force_held_over_interval() const { return false; }
 };
 
 /// Flat, free floor: no force.
@@ -84,6 +90,7 @@ class FreeFloor : public Environment {
   double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
     return 0.0;
   }
+  bool force_held_over_interval() const override { return true; }
 };
 
 /// A known horizontal force on the wheel (N, +X) over the sample intervals whose start lies in
@@ -104,6 +111,7 @@ class ConstantWheelForce : public Environment {
   double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
     return active_ ? force_ : 0.0;
   }
+  bool force_held_over_interval() const override { return true; }
   double force() const { return force_; }
   double start_time() const { return start_time_; }
   double end_time() const { return end_time_; }
@@ -235,6 +243,7 @@ class ReferenceSpringDamperContact : public SpringDamperObstacle {
   double wheel_force(double, const Vector5&, const Vector5&, const ContactState&) const override {
     return held_force_;
   }
+  bool force_held_over_interval() const override { return true; }
 
  private:
   double held_force_ = 0.0;
