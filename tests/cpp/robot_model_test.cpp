@@ -220,6 +220,36 @@ TEST_P(RobotModelTest, UprightIsUnstableAndHangingIsStable) {
   EXPECT_LT(model.forward_dynamics(q, Vector5::Zero(), Vector5::Zero())[kBody], 0.0);
 }
 
+// On the level floor (CentrePathPoint::flat: c' = (R, 0), c'' = 0) M, H and the wheel's row of
+// the inverse dynamics leave out their terms in c'_z and c''. Checked against the general
+// formulas on a path point whose c'_z and c'' are 1e-200 instead of 0: their terms are then
+// far below the rounding of every sum, so the two agree to the bit exactly when the shortcut
+// drops nothing but those terms (a dropped term of the level floor's own would show).
+TEST_P(RobotModelTest, TheLevelFloorsShortcutsLeaveOutOnlyZeros) {
+  RandomStates rng(14);
+  constexpr double kTiny = 1e-200;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vector5 q = rng.uniform(kPi), dq = rng.uniform(3.0), ddq = rng.uniform(10.0);
+    const Vector5 tau = rng.uniform(5.0);
+    const double force = rng.uniform(20.0)[0];
+    const CentrePathPoint level = CentrePathPoint::flat(model.params().wheel_radius, q[0] + q[1]);
+    CentrePathPoint general = level;
+    general.tangent.y() = kTiny;
+    general.curvature = Vector2(kTiny, -kTiny);
+    const LinkKinematics on_level = model.kinematics(q, level);
+    const LinkKinematics on_general = model.kinematics(q, general);
+    ASSERT_EQ(model.mass_matrix(on_level), model.mass_matrix(on_general)) << "trial " << trial;
+    ASSERT_EQ(model.coriolis_centrifugal(on_level, dq), model.coriolis_centrifugal(on_general, dq))
+        << "trial " << trial;
+    ASSERT_EQ(model.forward_dynamics(on_level, dq, tau, force),
+              model.forward_dynamics(on_general, dq, tau, force))
+        << "trial " << trial;
+    ASSERT_EQ(model.interactive_torque(on_level, dq, ddq, kWheel, 0.0),
+              model.interactive_torque(on_general, dq, ddq, kWheel, 0.0))
+        << "trial " << trial;
+  }
+}
+
 TEST(RobotModel, RotorInertiaAddsToTheActuatedDiagonalOnly) {
   RobotParams with_rotors;
   with_rotors.rotor_inertias = {0.5, 0.05, 0.04, 0.03};

@@ -34,6 +34,11 @@ const Matrix5& coordinate_map() {
   return t;
 }
 
+// The level floor's path point (CentrePathPoint::flat): tangent (R, 0), no curvature.
+bool level(const CentrePathPoint& path) {
+  return path.tangent.y() == 0.0 && path.curvature.x() == 0.0 && path.curvature.y() == 0.0;
+}
+
 // Tᵀ v, the generalized force in q of a generalized force v in P.
 Vector5 to_joint_space(const Vector5& v) {
   Vector5 out;
@@ -168,11 +173,14 @@ Matrix5 RobotModel::assemble_mass_matrix(const LinkKinematics& t) const {
   const double* s = t.sin_alpha;
   const double* c = t.cos_alpha;
   // Ma in P = (φ, α0..α3): the wheel's entry, the φ–α_a row and the α block.
-  const double wheel = total_mass_ * (tx * tx + tz * tz) + params_.wheel_inertia;
+  // On the level floor c'_z = 0: its terms are left out (assemble_coriolis_centrifugal).
+  const bool on_level = level(t.path);
+  const double wheel =
+      total_mass_ * (on_level ? tx * tx : tx * tx + tz * tz) + params_.wheel_inertia;
   double cross[4];
   double links[4][4];
   for (int a = 0; a < 4; ++a) {
-    cross[a] = link_moment_[a] * (tx * c[a] - tz * s[a]);
+    cross[a] = link_moment_[a] * (on_level ? tx * c[a] : tx * c[a] - tz * s[a]);
     links[a][a] = link_coupling_[a][a] + inertia_[a];
     for (int b = a + 1; b < 4; ++b) {
       links[a][b] = links[b][a] = link_coupling_[a][b] * (c[a] * c[b] + s[a] * s[b]);
@@ -224,10 +232,14 @@ Vector5 RobotModel::assemble_coriolis_centrifugal(const LinkKinematics& t,
   // h in P: h_φ = m (c'·c'') φ̇² − Σ_j μ_j L_j (c'_x sin α_j + c'_z cos α_j) α̇_j² and
   // h_αi = μ_i L_i (c''_x cos α_i − c''_z sin α_i) φ̇² + Σ_j μ_max(i,j) L_i L_j sin(α_i − α_j) α̇_j².
   Vector5 h;
-  h[0] = total_mass_ * (tx * kx + tz * kz) * phi_rate_sq;
+  // On the level floor, c' = (R, 0) and c'' = 0: the terms in c'_z and c'' are zero, and
+  // leaving them out leaves every sum as it was (x + 0 = x; robot_model_test:
+  // TheLevelFloorsShortcutsLeaveOutOnlyZeros). The same in M and in the wheel's row.
+  const bool on_level = level(t.path);
+  h[0] = on_level ? 0.0 : total_mass_ * (tx * kx + tz * kz) * phi_rate_sq;
   for (int j = 0; j < 4; ++j) {
-    h[0] -= link_moment_[j] * (tx * s[j] + tz * c[j]) * omega_sq[j];
-    h[1 + j] = link_moment_[j] * (kx * c[j] - kz * s[j]) * phi_rate_sq;
+    h[0] -= link_moment_[j] * (on_level ? tx * s[j] : tx * s[j] + tz * c[j]) * omega_sq[j];
+    h[1 + j] = on_level ? 0.0 : link_moment_[j] * (kx * c[j] - kz * s[j]) * phi_rate_sq;
   }
   for (int i = 0; i < 4; ++i) {
     for (int j = i + 1; j < 4; ++j) {
@@ -398,15 +410,21 @@ double RobotModel::wheel_row_inverse_dynamics(const LinkKinematics& t, const Vec
   const double tx = t.path.tangent.x(), tz = t.path.tangent.y();
   const double kx = t.path.curvature.x(), kz = t.path.curvature.y();
   const double phi_rate = dq[kWheel] + dq[kBody], phi_acc = ddq[kWheel] + ddq[kBody];
-  double row = (total_mass_ * (tx * tx + tz * tz) + params_.wheel_inertia) * phi_acc +
-               params_.rotor_inertias[0] * ddq[kWheel] +
-               total_mass_ * ((tx * kx + tz * kz) * phi_rate * phi_rate + params_.gravity * tz);
+  // On the level floor the terms in c'_z and c'' are zero and left out
+  // (assemble_coriolis_centrifugal).
+  const bool on_level = level(t.path);
+  double row =
+      (total_mass_ * (on_level ? tx * tx : tx * tx + tz * tz) + params_.wheel_inertia) * phi_acc +
+      params_.rotor_inertias[0] * ddq[kWheel] +
+      (on_level ? 0.0
+                : total_mass_ * ((tx * kx + tz * kz) * phi_rate * phi_rate + params_.gravity * tz));
   double omega = 0.0, alpha_acc = 0.0;
   for (int j = 0; j < 4; ++j) {
     omega += dq[kBody + j];
     alpha_acc += ddq[kBody + j];
     const double s = t.sin_alpha[j], c = t.cos_alpha[j];
-    row += link_moment_[j] * ((tx * c - tz * s) * alpha_acc - (tx * s + tz * c) * omega * omega);
+    row += link_moment_[j] * ((on_level ? tx * c : tx * c - tz * s) * alpha_acc -
+                              (on_level ? tx * s : tx * s + tz * c) * omega * omega);
   }
   return row;
 }
