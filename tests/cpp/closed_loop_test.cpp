@@ -375,6 +375,25 @@ TEST(Simulator, RunsItsOwnCloneOfTheControllerAndLeavesTheCallersUntouched) {
 }
 
 // plant_step is the largest step: an interval of Ts = 1 ms takes ⌈Ts / plant_step⌉ equal steps.
+// The motors' torques are computed once a sample from the held currents (the stages subtract
+// each joint's friction from them): the logged ones are ActuatorParams::motor_torque of the
+// logged currents, to the bit, at every sample of a run whose wheel current saturates.
+TEST(Simulator, TheMotorsTorquesAreThoseOfTheHeldCurrents) {
+  ClosedLoopRun run;
+  run.options.duration = 3.0;
+  run.plant.actuators[0].current_limit = 2.0;  // the start's balancing asks for more
+  const SimulationLog log = run();
+  int saturated = 0;
+  for (Eigen::Index k = 0; k < log.samples(); ++k) {
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_EQ(log.motor_torques(k, j), run.plant.actuators[j].motor_torque(log.currents(k, j)))
+          << "sample " << k << ", motor " << j;
+    }
+    saturated += std::abs(log.currents(k, 0)) > 2.0;
+  }
+  EXPECT_GT(saturated, 0) << "the current limit never cut the torque";
+}
+
 TEST(Simulator, ThePlantStepIsTheLargestStepThatSplitsTheSampleEvenly) {
   for (const auto& [requested, taken] : {std::pair{3e-4, 2.5e-4}, std::pair{2.5e-4, 2.5e-4},
                                          std::pair{2e-3, 1e-3}, std::pair{0.4e-3, 1e-3 / 3}}) {

@@ -67,6 +67,7 @@ void ClosedLoopStep::control(long k, double t, const Vector5& q, const Vector5& 
                             " (t = " + format_value(t) + " s)" + sensors_.non_finite_note(m));
     }
   }
+  for (int j = 0; j < 4; ++j) motor_torques_[j] = plant_.actuators[j].motor_torque(currents_[j]);
   log_.write_signals(k, controller_);
   // The environment samples after the controller, with the reference it just published.
   for (int i = 0; i < 2; ++i) {
@@ -82,8 +83,7 @@ LogSample ClosedLoopStep::sample(double t, const Vector5& q, const Vector5& dq) 
   sample.dq = dq;
   sample.measurement = measurement_;
   sample.currents = currents_;
-  for (int j = 0; j < 4; ++j)
-    sample.motor_torques[j] = plant_.actuators[j].motor_torque(currents_[j]);
+  sample.motor_torques = motor_torques_;
   return sample;
 }
 

@@ -38,6 +38,9 @@ class ClosedLoopStep {
   void control(long k, double t, const Vector5& q, const Vector5& dq);
   /// The currents of the last control(), A: (wheel, arm 1, arm 2, arm 3).
   const Vector4& currents() const { return currents_; }
+  /// The motors' torques of those currents, N·m (ActuatorParams::motor_torque): fixed over the
+  /// interval, so a stage's joint torque is this less the joint's friction at its rate.
+  const Vector4& motor_torques() const { return motor_torques_; }
   /// `contact` with the reference the controller published at the last sample, held over the
   /// interval: x^ref (m) and ẋ^ref (m/s) of its signals kReferencePositionSignal and
   /// kReferenceVelocitySignal, NaN where it publishes none.
@@ -71,6 +74,7 @@ class ClosedLoopStep {
   Vector2 reference_;
   Measurement measurement_;
   Vector4 currents_ = Vector4::Zero();
+  Vector4 motor_torques_ = Vector4::Zero();
   long logged_ = 0;
 };
 

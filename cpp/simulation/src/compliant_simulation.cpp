@@ -128,9 +128,9 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
   const auto applied = [&](double t, const State& xs, const ContactForces& contact,
                            double* force_out) {
     Vector7 q = Vector7::Zero();
-    const Vector4& currents = loop.currents();
+    const Vector4& motor = loop.motor_torques();  // fixed over the interval
     for (int j = 0; j < 4; ++j) {
-      q[motor_row[j]] = plant.actuators[j].joint_torque(currents[j], xs[kN + motor_row[j]]);
+      q[motor_row[j]] = motor[j] - plant.actuators[j].friction.torque(xs[kN + motor_row[j]]);
     }
     const Vector5 qs = xs.segment<5>(kFreeWheel), dqs = xs.segment<5>(kN + kFreeWheel);
     const double force =
