@@ -123,8 +123,9 @@ SimulationLog& SimulationLog::operator=(SimulationLog other) noexcept {
 
 void SimulationLog::write(Eigen::Index k, const LogSample& sample) {
   // A sample's channels are contiguous, in seat()'s order: one cursor writes them in sequence.
-  // Through the 18 views, each with its run-time stride, the same stores took about three
-  // times the instructions (simulation_log_test: AWrittenSampleReadsBackThroughEveryView).
+  // Through the 18 views, each with its run-time stride, the same stores took about four
+  // times the instructions (callgrind; simulation_log_test:
+  // AWrittenSampleReadsBackThroughEveryView).
   double* const first = storage_.get() + k * channel_count();
   double* out = first;
   const auto put = [&out](const auto& values) {
