@@ -30,9 +30,11 @@ echo "== C++ and the extension with ASan + UBSan (build/sanitize) =="
 # -O1 -g without NDEBUG: readable reports, and Eigen's own bounds assertions stay on.
 # The binding sources one by one, without the precompiled header: in a unity source, GCC's
 # -Wmaybe-uninitialized (an error under -Werror) misfires inside pybind11's Eigen caster when
-# the sanitizers instrument it.
+# the sanitizers instrument it. The library's sources without theirs too: the build-time
+# shortcuts stay out of the tree that looks for memory errors (the Release tree of
+# scripts/test.sh builds with them).
 "$cmake_bin" -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DTWOWHEEL_BINDINGS_UNITY=OFF -DTWOWHEEL_BINDINGS_PCH=OFF \
+  -DTWOWHEEL_BINDINGS_UNITY=OFF -DTWOWHEEL_BINDINGS_PCH=OFF -DTWOWHEEL_LIBRARY_PCH=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTWOWHEEL_SANITIZE=ON -DTWOWHEEL_WERROR=ON \
   -DBUILD_TESTING=ON -DTWOWHEEL_BUILD_PYTHON=ON -DTWOWHEEL_BUILD_BENCHMARKS=OFF \
   -DPython3_EXECUTABLE="$python" -DPython_EXECUTABLE="$python" \
