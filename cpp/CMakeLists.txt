@@ -32,6 +32,12 @@ function(twowheel_add_layer layer)
   # -fPIC build.
   set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden
                                              VISIBILITY_INLINES_HIDDEN ON)
+  # Floating-point results unchanged, only the C library's side channels dropped: math calls
+  # need not set errno (sqrt, expm1 and friends inline or skip the errno wrapper) and the
+  # compiler need not keep floating-point exceptions observable (fenv is never read here).
+  # The trajectories of the paper scenario and the suite are bitwise those of the plain flags.
+  target_compile_options(${target} PRIVATE
+    $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno -fno-trapping-math>)
 endfunction()
 
 twowheel_add_layer(core SOURCES errors.cpp)

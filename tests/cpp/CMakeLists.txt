@@ -7,6 +7,7 @@ function(twowheel_add_test name)
 endfunction()
 
 include(GoogleTest)
+twowheel_add_test(errors_test)
 twowheel_add_test(robot_params_test)
 twowheel_add_test(robot_model_test)
 twowheel_add_test(linearization_test)

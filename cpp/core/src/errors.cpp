@@ -14,10 +14,8 @@ std::string format_value(double value) {
   return std::string(buffer, result.ptr);
 }
 
-void require_finite(double value, const char* name) {
-  if (!std::isfinite(value)) {
-    throw std::invalid_argument(std::string(name) + " must be finite, got " + format_value(value));
-  }
+void throw_not_finite(double value, const char* name) {
+  throw std::invalid_argument(std::string(name) + " must be finite, got " + format_value(value));
 }
 
 void require_positive(double value, const char* name) {

@@ -8,6 +8,7 @@
 /// - a run asked to stop throws twowheel::RunCancelled (Python: twowheel.RunCancelled; SIGINT
 ///   in Python's main thread raises KeyboardInterrupt instead).
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -31,8 +32,15 @@ class RunCancelled : public std::runtime_error {
 /// Formats a double the way error messages show it (shortest round-trip form; nan, inf, -inf).
 std::string format_value(double value);
 
-/// Throws std::invalid_argument unless `value` is finite.
-void require_finite(double value, const char* name);
+/// Throws std::invalid_argument naming `name` and `value` (a non-finite value): the cold path
+/// of require_finite(double), out of line so that the check itself inlines.
+[[noreturn]] void throw_not_finite(double value, const char* name);
+
+/// Throws std::invalid_argument unless `value` is finite. Inline: it guards several values of
+/// every RK4 stage, where the out-of-line call was about 2 % of a paper-scenario run (callgrind).
+inline void require_finite(double value, const char* name) {
+  if (!std::isfinite(value)) throw_not_finite(value, name);
+}
 
 /// Throws std::invalid_argument unless `value` is finite and > 0.
 void require_positive(double value, const char* name);
