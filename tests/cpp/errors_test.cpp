@@ -14,8 +14,8 @@ namespace {
 
 TEST(RequireFinite, PassesEveryKindOfFiniteDouble) {
   using limits = std::numeric_limits<double>;
-  for (const double value : {0.0, -0.0, 1.0, -30.0, limits::max(), limits::lowest(),
-                             limits::min(), limits::denorm_min(), -limits::denorm_min()}) {
+  for (const double value : {0.0, -0.0, 1.0, -30.0, limits::max(), limits::lowest(), limits::min(),
+                             limits::denorm_min(), -limits::denorm_min()}) {
     EXPECT_NO_THROW(require_finite(value, "value")) << value;
   }
 }
