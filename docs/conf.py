@@ -102,7 +102,7 @@ html_theme_options = {
     "sidebar_width": "250px",
     "fixed_sidebar": True,
 }
-html_sidebars = {"**": ["about.html", "searchfield.html", "navigation.html", "relations.html"]}
+html_sidebars = {"**": ["about.html", "searchbox.html", "navigation.html", "relations.html"]}  # in every Sphinx >= 7
 
 # Links in the Markdown pages to files outside docs/ (sources, tests, the README) point at the
 # repository's page for them, so they work on the site too (the base is pyproject.toml's Source).
