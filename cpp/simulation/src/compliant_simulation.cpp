@@ -130,7 +130,7 @@ SimulationLog simulate_compliant(const PlantParams& plant, Controller& controlle
     Vector7 q = Vector7::Zero();
     const Vector4& motor = loop.motor_torques();  // fixed over the interval
     for (int j = 0; j < 4; ++j) {
-      q[motor_row[j]] = motor[j] - plant.actuators[j].friction.torque(xs[kN + motor_row[j]]);
+      q[motor_row[j]] = plant.actuators[j].joint_torque_from_motor(motor[j], xs[kN + motor_row[j]]);
     }
     const Vector5 qs = xs.segment<5>(kFreeWheel), dqs = xs.segment<5>(kN + kFreeWheel);
     const double force =

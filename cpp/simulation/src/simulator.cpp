@@ -199,12 +199,13 @@ SimulationLog simulate(const PlantParams& plant, const Controller& controller_pa
   FloorContact contact(model, floor);
   contact.reset(options.initial_q);
   // The joints' torques (5,) N·m at q̇ from the currents held over the interval: the motors'
-  // (fixed over it) less the friction (ActuatorParams::joint_torque).
+  // (fixed over it) less the friction (ActuatorParams::joint_torque_from_motor).
   const auto joint_torques = [&](const Vector5& dq, Vector5& tau) {
     tau.setZero();
     const Vector4& motor = loop.motor_torques();
     for (int j = 0; j < 4; ++j) {
-      tau[motor_joint[j]] = motor[j] - plant.actuators[j].friction.torque(dq[motor_joint[j]]);
+      tau[motor_joint[j]] =
+          plant.actuators[j].joint_torque_from_motor(motor[j], dq[motor_joint[j]]);
     }
   };
   // The wheel as the environment sees it at (q, q̇), with the reference of the last sample.

@@ -21,10 +21,16 @@ struct ActuatorParams {
     return torque_constant * std::clamp(current_reference, -current_limit, current_limit);
   }
 
-  /// Torque on the joint, N·m: motor_torque(current) − friction.torque(velocity). Inline,
-  /// like friction.torque: the plant calls it four times per RK4 stage.
+  /// Torque on the joint, N·m: motor_torque(current) − friction.torque(velocity).
   double joint_torque(double current_reference, double velocity) const {
-    return motor_torque(current_reference) - friction.torque(velocity);
+    return joint_torque_from_motor(motor_torque(current_reference), velocity);
+  }
+
+  /// The same from the motor's torque `motor` (N·m) already computed: the simulator holds the
+  /// current over a sample interval, so it computes motor_torque once a sample and this at
+  /// each RK4 stage. Inline, like friction.torque: four calls per stage.
+  double joint_torque_from_motor(double motor, double velocity) const {
+    return motor - friction.torque(velocity);
   }
 
   /// Throws std::invalid_argument naming `name`.field.
