@@ -48,5 +48,11 @@ if(DEFINED SKBUILD_PROJECT_VERSION)
 else()
   set(_twowheel_version "${PROJECT_VERSION}")
 endif()
+# In the sanitizer tree (scripts/sanitize.sh) the binding sources at -O0: ASan and UBSan check
+# them as fully as at -O1, their compile takes half the time (bind_controllers.cpp 49 s against
+# 97 s, one compile each), and the library they call keeps the tree's -O1.
+if(TWOWHEEL_SANITIZE)
+  target_compile_options(_core PRIVATE -O0)
+endif()
 target_compile_definitions(_core PRIVATE TWOWHEEL_VERSION="${_twowheel_version}")
 install(TARGETS _core DESTINATION twowheel)

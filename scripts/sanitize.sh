@@ -27,15 +27,15 @@ build="$root/build/sanitize"
 start=$(date +%s)
 
 echo "== C++ and the extension with ASan + UBSan (build/sanitize) =="
-# -O1 -g without NDEBUG: readable reports, and Eigen's own bounds assertions stay on.
-# The binding sources one by one, without the precompiled header: in a unity source, GCC's
-# -Wmaybe-uninitialized (an error under -Werror) misfires inside pybind11's Eigen caster when
-# the sanitizers instrument it. The library's sources without theirs too: the build-time
-# shortcuts stay out of the tree that looks for memory errors (the Release tree of
-# scripts/test.sh builds with them).
+# -O1 -g1 without NDEBUG: reports with file and line, and Eigen's own bounds assertions stay on.
+# The extension's own sources at -O0 (bindings/CMakeLists.txt, under TWOWHEEL_SANITIZE), with
+# their unity sources and precompiled headers as in the Release tree: at -O1 GCC's
+# -Wmaybe-uninitialized (an error under -Werror) misfires inside pybind11's Eigen caster in a
+# unity source, and at -O0 the warning is not computed. This tree's build went from 531 s to
+# 260 s of wall time (docs/reliability.md, "Sanitizers").
 "$cmake_bin" -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DTWOWHEEL_BINDINGS_UNITY=OFF -DTWOWHEEL_BINDINGS_PCH=OFF -DTWOWHEEL_LIBRARY_PCH=OFF \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTWOWHEEL_SANITIZE=ON -DTWOWHEEL_WERROR=ON \
+  -DTWOWHEEL_BINDINGS_UNITY=ON -DTWOWHEEL_BINDINGS_PCH=ON -DTWOWHEEL_LIBRARY_PCH=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTWOWHEEL_SANITIZE=ON -DTWOWHEEL_WERROR=ON \
   -DBUILD_TESTING=ON -DTWOWHEEL_BUILD_PYTHON=ON -DTWOWHEEL_BUILD_BENCHMARKS=OFF \
   -DPython3_EXECUTABLE="$python" -DPython_EXECUTABLE="$python" \
   -Dpybind11_DIR="$("$python" -m pybind11 --cmakedir)" >/dev/null
