@@ -376,7 +376,7 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--format", choices=("png", "pdf"), default="png", help="figure format (default: %(default)s)")
     rep.add_argument("--no-experiment", action="store_true", help="only the paper's simulation (Fig. 12-16)")
     rep.set_defaults(handler=_reproduce)
-    stu = commands.add_parser("study", help="the carpet experiment as a study: pass rates with 95 % intervals")
+    stu = commands.add_parser("study", help="the carpet experiment as a study: pass rates with 95 %% intervals")
     stu.add_argument("--heights", default="4,8,12,16", help="carpet heights, mm, comma-separated (default: %(default)s)")
     stu.add_argument("--runs", type=int, default=20, help="runs per controller and height (default: %(default)s)")
     stu.add_argument("--compliances", default="5e-5,2.5e-4,7.5e-4",

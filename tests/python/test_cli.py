@@ -43,6 +43,25 @@ def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
     assert "tilt must be a finite angle with |tilt| < pi/2 rad, got 2.0" in capsys.readouterr().err
 
 
+COMMANDS = ("demo", "simulate", "reproduce", "study", "tune", "animate", "export", "fit-friction")
+
+
+def test_help_lists_every_command_and_each_commands_help_prints(capsys):
+    # argparse formats help texts with %: a bare "95 % intervals" was a TypeError on --help.
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--help"])
+    assert exit_info.value.code == 0
+    out = capsys.readouterr().out
+    for command in COMMANDS:
+        assert command in out
+    assert "pass rates with 95 % intervals" in " ".join(out.split())  # as wrapped
+    for command in COMMANDS:
+        with pytest.raises(SystemExit) as exit_info:
+            main([command, "--help"])
+        assert exit_info.value.code == 0, command
+        assert capsys.readouterr().out.startswith(f"usage: twowheel {command}"), command
+
+
 def test_the_console_script_is_installed():
     exe = shutil.which("twowheel")
     assert exe is not None
