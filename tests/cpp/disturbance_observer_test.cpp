@@ -102,6 +102,56 @@ TEST(AccelerationController, StaysStableUpToTheStatedInertiaMismatch) {
   EXPECT_FALSE(std::abs(velocity) < 1e6) << "expected divergence past the bound";
 }
 
+// A motor whose torque constant is Kt = Ktn + ΔKt, with no load and J = Mn, under the constant
+// acceleration reference kConstantReference; returns the last sample's acceleration, and the
+// current and the observer's estimate at it.
+constexpr double kConstantReference = 1.5;  // rad/s²
+
+struct TorqueConstantRun {
+  double acceleration, current, estimate;
+};
+
+TorqueConstantRun run_torque_constant_mismatch(double torque_constant, double gain, bool compensate,
+                                               int samples) {
+  AccelerationController control(DisturbanceObserver(gain, kInertia, kKt, kTs),
+                                 AccelerationController::kNoLimit, compensate);
+  MotorPlant motor{kInertia, torque_constant, kTs};
+  control.reset(motor.velocity);
+  TorqueConstantRun r{0.0, 0.0, 0.0};
+  for (int k = 0; k < samples; ++k) {
+    r.current = control.update(kConstantReference, motor.velocity);
+    r.acceleration = motor.step(r.current, 0.0);
+    r.estimate = control.observer().estimate();
+    if (!std::isfinite(motor.velocity) || std::abs(motor.velocity) > 1e12) break;
+  }
+  return r;
+}
+
+TEST(AccelerationController, ATorqueConstantMismatchIsTheDisturbanceMinusDeltaKtI) {
+  // (41)-(45): τ_dis = τ_l + ΔM q̈ − ΔKt I. With no load and J = Mn, what the observer sees is
+  // −ΔKt·I, and feeding it back makes the motor follow q̈_ref as if Kt were Ktn; without it the
+  // plain feed-forward I = Mn q̈_ref / Ktn gives q̈ = (Kt/Ktn) q̈_ref.
+  const double reference = kConstantReference;
+  for (const double ratio : {0.7, 1.4}) {
+    const double kt = ratio * kKt, delta_kt = kt - kKt;
+    const TorqueConstantRun with = run_torque_constant_mismatch(kt, kGain, true, 400);
+    EXPECT_NEAR(with.acceleration, reference, 1e-3 * reference) << "Kt/Ktn = " << ratio;
+    // The estimate lags the current by the observer's filter; the current is constant by now.
+    EXPECT_NEAR(with.estimate, -delta_kt * with.current, 1e-3 * std::abs(delta_kt * with.current))
+        << "Kt/Ktn = " << ratio;
+    EXPECT_NEAR(with.current, kInertia * reference / kt, 1e-3 * with.current);
+    const TorqueConstantRun without = run_torque_constant_mismatch(kt, kGain, false, 5);
+    EXPECT_NEAR(without.acceleration, ratio * reference, 1e-12) << "Kt/Ktn = " << ratio;
+  }
+  // Kt/Ktn scales the loop as Mn/M does (the inertia test above): the same bound at g·Ts = 0.5.
+  const double gain = 0.5 / kTs;
+  EXPECT_TRUE(std::abs(run_torque_constant_mismatch(4.5 * kKt, gain, true, 300).acceleration -
+                       reference) < 1e-3);
+  EXPECT_FALSE(std::abs(run_torque_constant_mismatch(5.5 * kKt, gain, true, 300).acceleration) <
+               1e6)
+      << "expected divergence past the bound";
+}
+
 TEST(AccelerationController, SaturatesAndTellsTheObserverTheAppliedCurrent) {
   AccelerationController control(DisturbanceObserver(kGain, kInertia, kKt, kTs), 1.0);
   control.reset(0.0);
