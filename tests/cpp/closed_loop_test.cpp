@@ -560,6 +560,41 @@ TEST(Simulator, ACancelTokenSetElsewhereStopsTheRunHoldingACopyWithRunCancelled)
 
 // Issue 15: the default is the design on the corrected model, and the designs before it stay
 // by name, differing only in the designed parts.
+TEST(PaperController, TheAutomaticNominalInertiaIsWhatEachMotorFeelsWithTheOtherJointsFree) {
+  // Mn_j = 0 asks for the inertia motor j drives with every other joint free, at the initial
+  // arm posture and an upright body. Measured here as a physical response, not by inverting M:
+  // a torque τ at joint j alone, from rest, changes q̈_j by τ·(M⁻¹)_jj, so Mn_j = τ / Δq̈_j.
+  const PlantParams plant = PlantParams::paper();
+  PaperControllerConfig config;
+  config.model = plant.robot;
+  Measurement start;
+  start.q = SimulationOptions{}.initial_q;  // the paper scenario's (0, 0.05, 0.8, -1.4, 0.6)
+  PaperController automatic(config);
+  automatic.reset(start);
+  const RobotModel model(plant.robot);
+  Vector5 upright = start.q;
+  upright[kBody] = 0.0;
+  const Vector5 at_rest = Vector5::Zero();
+  const Vector5 unloaded = model.forward_dynamics(upright, at_rest, Vector5::Zero(), 0.0);
+  const int motor_joint[4] = {kWheel, kArm1, kArm2, kArm3};
+  for (int j = 0; j < 4; ++j) {
+    const double torque = 1.0;  // N·m
+    const Vector5 pushed =
+        model.forward_dynamics(upright, at_rest, torque * Vector5::Unit(motor_joint[j]), 0.0);
+    const double felt = torque / (pushed[motor_joint[j]] - unloaded[motor_joint[j]]);
+    EXPECT_NEAR(automatic.nominal_inertias()[j], felt, 1e-9 * felt) << "motor " << j;
+  }
+  // The value docs/errata.md quotes for the wheel: rotor 0.5 kg·m² and the robot it turns.
+  EXPECT_NEAR(automatic.nominal_inertias()[0], 0.578, 5e-4);
+  // A value given is used as given, and leaves the other motors automatic.
+  config.nominal_inertias = {{0.6, 0.0, 0.0, 0.0}};
+  PaperController given(config);
+  given.reset(start);
+  EXPECT_EQ(given.nominal_inertias()[0], 0.6);
+  for (int j = 1; j < 4; ++j)
+    EXPECT_EQ(given.nominal_inertias()[j], automatic.nominal_inertias()[j]);
+}
+
 TEST(PaperControllerConfig, TheDefaultIsTheRobotDesignAndTheDesignsBeforeAreNamed) {
   const PaperControllerConfig fallback, robot = PaperControllerConfig::robot_design();
   const PaperControllerConfig cart = PaperControllerConfig::cart_model_design();
