@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,6 +36,41 @@ TEST(CompliantWheelController, WithoutComplianceIsThePdOf22WithTheFeedforward) {
   CompliantWheelController pd(printed, ComplianceParams::off(), kTs);
   EXPECT_DOUBLE_EQ(pd.update(x_cmd, v_cmd, a_cmd, x, v, 0.0),
                    900.0 * (x_cmd - x) + 60.0 * (v_cmd - v));
+}
+
+// Table 7's Kp = 900, Kv = 60 are (27)'s ω_p² and 2 ζ_p ω_p for ω_p = 30 rad/s, ζ_p = 1: with
+// an ideal acceleration loop (ẍ = ẍ_ref held over each sample) a position step is followed as
+// the critically damped x(t) = X (1 − (1 + ω_p t) e^{−ω_p t}), without overshoot. The sampled
+// loop departs from the continuous one by 0.57 % of the step; ζ_p = 0.75 (Kv = 45) would
+// overshoot by 2.8 %.
+TEST(CompliantWheelController, TheDefaultPdIsCriticallyDampedAtThirtyRadiansPerSecond) {
+  const WheelGains gains;  // the defaults: Table 7's
+  EXPECT_EQ(gains.kp, 900.0);
+  EXPECT_EQ(gains.kv, 60.0);
+  const double omega = std::sqrt(gains.kp), step = 0.01;  // rad/s, m
+  EXPECT_EQ(gains.kv / (2.0 * omega), 1.0);
+  const auto follow = [&](const WheelGains& pd, double* overshoot) {
+    CompliantWheelController wheel(pd, ComplianceParams::off(), kTs);
+    double x = 0.0, v = 0.0, worst = 0.0, highest = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      const double t = k * kTs;
+      const double closed_form = step * (1.0 - (1.0 + omega * t) * std::exp(-omega * t));
+      worst = std::max(worst, std::abs(x - closed_form));
+      highest = std::max(highest, x);
+      const double a = wheel.update(step, 0.0, 0.0, x, v, 0.0);
+      x += v * kTs + 0.5 * a * kTs * kTs;  // the double integrator, exact over a held ẍ
+      v += a * kTs;
+    }
+    *overshoot = highest / step - 1.0;
+    return worst / step;
+  };
+  double overshoot = 0.0;
+  EXPECT_LT(follow(gains, &overshoot), 0.01);
+  EXPECT_LT(overshoot, 1e-3);
+  WheelGains underdamped = gains;
+  underdamped.kv = 45.0;  // ζ_p = 0.75
+  follow(underdamped, &overshoot);
+  EXPECT_GT(overshoot, 0.02);
 }
 
 // The exact solution of ẍ_e + 2ζω ẋ_e + ω² x_e = ω² C F from rest, F held from t = 0.
