@@ -502,7 +502,8 @@ def _is_table_array(value: Any) -> bool:
 def tuned_scenario_toml(gains: Mapping[str, float], base_file: str | Path | None = None,
                         scenario: Scenario | None = None, comment: str = "", name: str | None = None) -> str:
     """The TOML text of a scenario file: ``base_file``'s tables (or none: the paper's
-    scenario) with the controller's ``gains`` set, loadable by :func:`twowheel.load_scenario`.
+    scenario) with the controller's ``gains`` set and the realistic sensors the gains were
+    tuned with (``[sensors] preset = "realistic"``), loadable by :func:`twowheel.load_scenario`.
 
     Parameters
     ----------
@@ -547,6 +548,11 @@ def tuned_scenario_toml(gains: Mapping[str, float], base_file: str | Path | None
         controller["compliance"] = {"natural_frequency": float(compliance.natural_frequency),
                                     "damping_ratio": float(compliance.damping_ratio),
                                     "compliance": float(compliance.compliance)}
+    # The search and the held-out study ran with the realistic sensors (level_floor_scenario,
+    # study): the file says so, so that it simulates what was judged. The rates from encoder
+    # counts are part of the loop the gains were chosen for: the shipped
+    # carpet_steps_tuned_8mm.toml balances with them and falls with exact rates.
+    data["sensors"] = {"preset": "realistic"}
     if name is not None:
         data = {"name": str(name), **{k: v for k, v in data.items() if k != "name"}}
     lines = [f"# {line}" if line else "#" for line in comment.splitlines()]

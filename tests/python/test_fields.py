@@ -262,6 +262,7 @@ def _expected(name: str) -> tw.Scenario:
         motion.position_gain, motion.velocity_gain = 2.841716308815723, 1.765234683958553
         config.balance, config.wheel, config.motion_gains = balance, wheel, motion
         s.controller = config
+        s.options = tw.realistic_sensors(s.options)  # the sensors it was tuned with
     elif name == "conventional_pd_drag":
         s.name = "conventional PD with drag"
         s.controller.compliance = tw.ComplianceParams.off()

@@ -117,6 +117,28 @@ def test_the_tuned_gains_load_back_as_a_scenario_file(tuned, tmp_path):
     assert loaded.controller.compliance.compliance == pytest.approx(result.best_gains["compliance.compliance"], rel=1e-12)
     assert loaded.controller.compliance.natural_frequency == pytest.approx(5.0, rel=1e-12)
     assert loaded.controller.balance.kpd == tw.load_scenario(source).controller.balance.kpd  # not searched
+    # The sensors the search and the study used: the file simulates what was judged.
+    realistic = tw.realistic_sensors(tw.SimulationOptions())
+    assert loaded.options.sensors == realistic.sensors
+    assert loaded.options.noise == realistic.noise
+
+
+def test_the_shipped_tuned_scenario_stays_up_as_shipped():
+    # It was tuned and judged with the realistic sensors; with exact rates the same gains fall
+    # while balancing in place (docs/reproduce.md, "Tuning the gains for the carpets").
+    from twowheel import scenarios
+
+    scenario = tw.load_scenario(scenarios.path("carpet_steps_tuned_8mm"))
+    assert scenario.options.sensors == tw.SensorModel.realistic()
+    result = tw.simulate(scenario)
+    assert not result.fell and result.outcome == "completed"
+    assert result.wheel_centre[-1, 0] > 2.0  # over both carpets
+    exact = scenario.replace()
+    options = exact.options
+    options.sensors = tw.SensorModel()
+    options.noise = tw.SensorNoise()
+    exact.options = options
+    assert tw.simulate(exact).fell
 
 
 def test_the_constraints_count_a_fall_saturation_and_a_tracking_error():
