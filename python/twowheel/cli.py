@@ -105,7 +105,10 @@ def _run_and_report(scenario, out: Path, stem: str) -> None:
         "fall_time_s": result.fall_time,
         "left_floor_time_s": result.left_floor_time,
         "peak_body_angle_rad": float(abs(result.body_angle).max()),
-        "peak_wheel_force_N": float(abs(result.wheel_force).max()),
+        "peak_wheel_force_N": float(abs(result.wheel_force).max()),  # the environment's (obstacle)
+        # The floor's reaction on the wheel (traction, and the steps' push on a floor with features).
+        "peak_floor_horizontal_force_N": float(abs(result.floor_force_x).max()),
+        "peak_floor_normal_force_N": float(abs(result.floor_normal_force).max()),
         "peak_wheel_torque_Nm": float(abs(result.wheel_torque).max()),
         "travel_m": float(result.wheel_position[-1] - result.wheel_position[0]),
     }
@@ -114,7 +117,9 @@ def _run_and_report(scenario, out: Path, stem: str) -> None:
              f"the wheel LEFT THE FLOOR at {result.left_floor_time:.3f} s." if result.left_floor else
              "the robot stayed up."))
     print(f"  peak |θ0| {summary['peak_body_angle_rad']:.4f} rad; "
-          f"peak contact force {summary['peak_wheel_force_N']:.1f} N; travel {summary['travel_m']:.3f} m")
+          f"peak environment force {summary['peak_wheel_force_N']:.1f} N; "
+          f"peak floor force {summary['peak_floor_horizontal_force_N']:.1f} N horizontal, "
+          f"{summary['peak_floor_normal_force_N']:.1f} N normal; travel {summary['travel_m']:.3f} m")
     axes = result.plot()
     with atomic_path(out / f"{stem}.png") as tmp:
         axes[0].figure.savefig(tmp, format="png", dpi=120)

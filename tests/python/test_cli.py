@@ -38,6 +38,18 @@ def test_simulate_runs_a_scenario_file(tmp_path, capsys):
     assert "bad.toml, line 2: robot.body_mass" in capsys.readouterr().err
 
 
+def test_simulate_reports_the_floors_force_beside_the_environments(tmp_path, capsys):
+    # Over the carpets the environment (free) pushes nothing; the floor's steps do.
+    assert main(["simulate", "carpet_steps", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    summary = json.loads((tmp_path / "carpet_steps.json").read_text())
+    assert summary["peak_wheel_force_N"] == 0.0
+    assert summary["peak_floor_horizontal_force_N"] > 20.0
+    assert summary["peak_floor_normal_force_N"] > 150.0  # about the robot's weight, and more at the edges
+    assert (f"peak floor force {summary['peak_floor_horizontal_force_N']:.1f} N horizontal, "
+            f"{summary['peak_floor_normal_force_N']:.1f} N normal") in out
+
+
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--tilt", "2.0"]) == 2
     assert "tilt must be a finite angle with |tilt| < pi/2 rad, got 2.0" in capsys.readouterr().err
