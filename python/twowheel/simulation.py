@@ -229,14 +229,14 @@ def simulate(scenario: Scenario | None = None, *, progress: bool | Any = False,
     if progress is True:
         from tqdm.auto import tqdm
 
-        total = round(scenario.options.duration, 3)
-        bar = tqdm(total=total, unit="s", desc=scenario.name, delay=1.0,
+        duration = round(scenario.options.duration, 3)  # s
+        bar = tqdm(total=duration, unit="s", desc=scenario.name, delay=1.0,
                    bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}]")
         sample_time = controller.sample_time()
 
-        def report(done: int, total: int) -> None:
+        def report(done: int, samples: int) -> None:
             # The last sample is at the duration, one past the samples' count × Ts: clamp.
-            bar.update(min(total, round(done * sample_time, 3)) - bar.n)  # honours the delay
+            bar.update(min(duration, round(done * sample_time, 3)) - bar.n)  # honours the delay
 
         callback = report
     elif progress is False or progress is None:

@@ -358,3 +358,35 @@ def test_the_body_angle_follows_the_corrected_16_17_where_its_assumptions_hold()
           f"{paper_formula:.1%} for (17) with l0 alone; {slow_dob:.1%} with the paper's 30 rad/s DOB")
     assert all(value < 0.05 for value in results.values())
     assert paper_formula > 0.2  # (13) without the reaction torque does not describe the robot
+
+
+class _RecordingBar:
+    """Stands in for tqdm: records the bar's total and where its updates leave it."""
+
+    made: list = []
+
+    def __init__(self, total, **kwargs):
+        self.total, self.n = total, 0.0
+        _RecordingBar.made.append(self)
+
+    def update(self, step):
+        self.n += step
+
+    def close(self):
+        pass
+
+
+def test_the_progress_bar_ends_at_the_duration_in_seconds(monkeypatch):
+    # The callback's sample count once shadowed the bar's total in seconds, so the clamp compared
+    # seconds with samples and the bar ended one sample past its total (tqdm warned on long runs).
+    import tqdm.auto
+
+    monkeypatch.setattr(tqdm.auto, "tqdm", _RecordingBar)
+    scenario = tw.paper_scenario()
+    options = scenario.options
+    options.duration = 1.5
+    scenario.options = options
+    tw.simulate(scenario, progress=True)
+    bar = _RecordingBar.made[-1]
+    assert bar.total == 1.5
+    assert bar.n == pytest.approx(1.5, abs=1e-12)
