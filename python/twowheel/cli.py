@@ -139,8 +139,16 @@ def _simulate(args: argparse.Namespace) -> int:
         return 0
     if args.scenario is None:
         raise ValueError("give a scenario file or a shipped scenario's name (twowheel simulate --list)")
-    # A path that exists is a file; otherwise a shipped scenario's name (carpet_steps).
-    file = args.scenario if Path(args.scenario).exists() else scenarios.path(args.scenario)
+    # A path that exists is a file; otherwise a shipped scenario's name (carpet_steps). A name
+    # with a folder in it, or one no shipped scenario has, is a file that is missing.
+    stem = args.scenario[:-5] if args.scenario.endswith(".toml") else args.scenario
+    if Path(args.scenario).exists():
+        file = args.scenario
+    elif Path(args.scenario).name == args.scenario and stem in scenarios.names():
+        file = str(scenarios.path(stem))
+    else:
+        raise FileNotFoundError(errno.ENOENT, "no such file, nor a shipped scenario's name (twowheel simulate "
+                                "--list)", args.scenario)
     scenario = load_scenario(file)
     _run_and_report(scenario, _output_folder(args.out), Path(file).stem)
     return 0

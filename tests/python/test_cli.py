@@ -188,6 +188,9 @@ def test_a_missing_input_is_named(tmp_path, command):
     missing = tmp_path / "nowhere" / ("data.csv" if command == "fit-friction" else "run.toml")
     completed = run_cli(command, missing, cwd=tmp_path)
     assert_one_line_error(completed, command, missing)
+    if command == "simulate":  # a missing file, not an unknown shipped scenario
+        assert_one_line_error(completed, command, "no such file")
+        assert_one_line_error(run_cli(command, "run.toml", cwd=tmp_path), command, "run.toml: no such file")
 
 
 def test_the_figure_format_is_the_files_own_suffix(tmp_path, friction_csv):
