@@ -8,6 +8,7 @@ floor there).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -50,8 +51,13 @@ class FreeFallResult:
 
     @property
     def max_energy_error(self) -> float:
-        """Largest |E(t) - E(0)| relative to the largest kinetic energy reached."""
-        return float(np.max(np.abs(self.total_energy - self.total_energy[0])) / np.max(self.kinetic_energy))
+        """Largest |E(t) - E(0)| relative to the largest kinetic energy reached; released upright
+        (no motion, no kinetic energy) 0 when the energy stays exact, inf otherwise."""
+        error = float(np.max(np.abs(self.total_energy - self.total_energy[0])))
+        peak = float(np.max(self.kinetic_energy))
+        if peak == 0.0:
+            return 0.0 if error == 0.0 else math.inf
+        return error / peak
 
 
 def free_fall(

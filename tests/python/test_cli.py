@@ -7,6 +7,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import warnings
 from pathlib import Path
 
 import pytest
@@ -48,6 +49,16 @@ def test_simulate_reports_the_floors_force_beside_the_environments(tmp_path, cap
     assert summary["peak_floor_normal_force_N"] > 150.0  # about the robot's weight, and more at the edges
     assert (f"peak floor force {summary['peak_floor_horizontal_force_N']:.1f} N horizontal, "
             f"{summary['peak_floor_normal_force_N']:.1f} N normal") in out
+
+
+def test_demo_released_upright_reports_no_energy_error_and_no_nan(tmp_path, capsys):
+    # Released exactly upright nothing moves: the error relative to the peak kinetic energy (0)
+    # was 0/0, a NaN and a NumPy warning.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert main(["demo", "--out", str(tmp_path), "--tilt", "0", "--duration", "0.5"]) == 0
+    out = capsys.readouterr().out
+    assert "relative to the peak kinetic energy: 0.00e+00" in out and "nan" not in out
 
 
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
