@@ -263,6 +263,8 @@ CASES = [
     pytest.param(lambda: friction.fit_friction(velocity=[], torque=[]), FrictionDataError, ["no samples"], id="fit_friction-empty"),
     pytest.param(lambda: friction.fit_friction(velocity=[1.0, nan], torque=[1.0, 2.0]), FrictionDataError, ["sample 1", "not finite"], id="fit_friction-nan"),
     pytest.param(lambda: friction.fit_friction(velocity=[1.0, 2.0], torque=[1.0]), FrictionDataError, ["same length", "got 2 and 1"], id="fit_friction-lengths"),
+    pytest.param(lambda: friction.fit_friction(friction.FrictionData(np.array([1.0, 2.0, -1.0]), np.array([1.0, 2.0]))), FrictionDataError, ["same length", "got 3 and 2"], id="fit_friction-data-lengths"),
+    pytest.param(lambda: friction.fit_friction([[1.0, 2.0], [3.0, 4.0]]), TypeError, ["data must be a FrictionData", "list"], id="fit_friction-data-list"),
     pytest.param(lambda: friction.fit_friction(velocity=[1.0, 2.0], torque=[1.0, 2.0], directions="up"), FrictionDataError, ["directions", "'up'"], id="fit_friction.directions"),
     pytest.param(lambda: friction.fit_friction(velocity=[1.0, 2.0], torque=[1.0, 2.0], loss="l1"), FrictionDataError, ["loss", "'l1'"], id="fit_friction.loss"),
     pytest.param(lambda: friction.fit_friction(velocity="fast", torque=[1.0]), TypeError, ["velocity", "str"], id="fit_friction.velocity-str"),

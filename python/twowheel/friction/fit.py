@@ -202,19 +202,23 @@ def fit_friction(data=None, *, velocity=None, torque=None, directions: str = "bo
         Too few distinct velocities in a fitted direction, only one sign when both are asked,
         no samples, non-finite values, or unknown options.
     """
-    from .data import FrictionDataError
+    from .data import FrictionData, FrictionDataError
 
     if data is not None:
         if velocity is not None or torque is not None:
             raise TypeError("give either data or velocity and torque, not both")
-        v, t, source = data.velocity, data.torque, data.source
+        if not isinstance(data, FrictionData):
+            raise TypeError(f"data must be a FrictionData (or pass velocity= and torque=), got {type(data).__name__}")
+        source = data.source
+        v = _samples(data.velocity, "data.velocity")
+        t = _samples(data.torque, "data.torque")
     else:
         if velocity is None or torque is None:
             raise TypeError("fit_friction needs data, or velocity and torque")
         v = _samples(velocity, "velocity")
         t = _samples(torque, "torque")
-        if v.shape != t.shape:
-            raise FrictionDataError(f"{source}: velocity and torque must have the same length, got {v.size} and {t.size}")
+    if v.shape != t.shape:
+        raise FrictionDataError(f"{source}: velocity and torque must have the same length, got {v.size} and {t.size}")
     if directions not in ("both", "positive", "negative"):
         raise FrictionDataError(f"directions must be 'both', 'positive' or 'negative', got {directions!r}")
     if loss not in ("huber", "linear"):
