@@ -51,8 +51,19 @@ def _figure_format(path: Path) -> str:
     matplotlib can write; ValueError naming the path otherwise."""
     from matplotlib.figure import Figure
 
+    import shutil
+
+    import matplotlib
+
     fmt = path.suffix[1:].lower() or "png"
     supported = Figure().canvas.get_supported_filetypes()
+    # PGF is written through a TeX installation (pgf.texsystem, xelatex by default): without
+    # one matplotlib fails only when saving, after the work that made the figure.
+    if "pgf" in supported and shutil.which(matplotlib.rcParams["pgf.texsystem"]) is None:
+        supported = {k: v for k, v in supported.items() if k != "pgf"}
+        if fmt == "pgf":
+            raise ValueError(f"{path}: the pgf format needs {matplotlib.rcParams['pgf.texsystem']}, which is "
+                             f"not installed; use one of {', '.join(sorted(supported))}")
     if fmt not in supported:
         raise ValueError(f"{path}: unknown figure format {fmt!r} (from the file's suffix); "
                          f"use one of {', '.join(sorted(supported))}")

@@ -397,8 +397,14 @@ def tune(scenario: Scenario, *, height: float = 0.012, runs: int = 8, trials: in
     try:
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=min(10, max(1, trials // 4)))
-        tuner = optuna.create_study(direction="maximize", sampler=sampler, storage=storage,
-                                    study_name=study_name, load_if_exists=True)
+        try:
+            tuner = optuna.create_study(direction="maximize", sampler=sampler, storage=storage,
+                                        study_name=study_name, load_if_exists=True)
+        except Exception as error:  # SQLAlchemy's own errors: a bad URL, a folder that is missing
+            if storage is None:
+                raise
+            reason = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+            raise ValueError(f"storage {storage!r} cannot be opened: {reason}") from error
         done = sum(1 for t in tuner.trials if t.state == optuna.trial.TrialState.COMPLETE)
         if not tuner.trials:
             # The base's own gains first: the tuner's reference point, and a feasible start.

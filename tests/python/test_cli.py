@@ -215,6 +215,12 @@ def test_the_figure_format_is_the_files_own_suffix(tmp_path, friction_csv):
     completed = run_cli("fit-friction", friction_csv, "--plot", "out.d/fit.xyz", cwd=tmp_path)
     assert_one_line_error(completed, "fit-friction", "fit.xyz", "unknown figure format 'xyz'")
     assert not (tmp_path / "out.d").exists(), "nothing is written for a refused figure"
+    # PGF goes through TeX: without it the refusal comes before the work, in one line.
+    import matplotlib
+
+    if shutil.which(matplotlib.rcParams["pgf.texsystem"]) is None:
+        completed = run_cli("fit-friction", friction_csv, "--plot", "fit.pgf", cwd=tmp_path)
+        assert_one_line_error(completed, "fit-friction", "fit.pgf", "needs")
 
 
 def test_an_os_error_during_the_run_is_one_line_naming_the_target(monkeypatch, capsys):

@@ -230,3 +230,12 @@ def test_the_tune_command_writes_a_loadable_scenario_and_refuses_bad_input(tmp_p
     assert "# Held-out study (2 runs): base gains passed" in text and "tuned gains passed" in text
     assert "# Verdict: the tuned gains" in text
     assert figure.read_bytes().startswith(b"\x89PNG")
+
+
+def test_a_storage_that_cannot_be_opened_is_a_value_error_naming_it(tmp_path):
+    # SQLAlchemy's own errors (not ValueErrors) came out of `twowheel tune` as tracebacks.
+    import_or_skip("optuna")
+    missing_folder = f"sqlite:///{tmp_path / 'no' / 'such' / 'folder' / 'tune.db'}"
+    for storage in ("bogus://x", "not a url", missing_folder):
+        with pytest.raises(ValueError, match=r"storage '.*' cannot be opened: "):
+            tw.tune(base(), trials=1, runs=1, storage=storage, progress=False)
