@@ -80,7 +80,7 @@ from ._core import (
     virtual_pendulum,
     weighted_pseudo_inverse,
 )
-from . import friction
+from . import friction, scenarios  # scenarios: the shipped files, tw.scenarios.path(name)
 from .export import to_mjcf, to_urdf
 from .scenario_file import ScenarioFileError, load_scenario
 from .simulation import Scenario, SimulationResult, paper_scenario, realistic_sensors, simulate
@@ -166,6 +166,7 @@ __all__ = [
     "rk4_step",
     "rolling_constraint_jacobian",
     "run_sweep",
+    "scenarios",
     "simulate",
     "study",
     "sweep",

@@ -247,3 +247,15 @@ def test_the_balance_presets_and_a_bad_controller_preset(tmp_path):
     path.write_text('[controller]\nobstacle_reference = "wheel"\n')
     with pytest.raises(tw.ScenarioFileError, match=r"controller\.obstacle_reference.*'acceleration', 'motion' or 'compliance'"):
         tw.load_scenario(path)
+
+
+def test_the_shipped_scenarios_are_reached_from_the_package_alone():
+    # In a fresh interpreter: the README's `twowheel.scenarios.path(name)` after `import twowheel`
+    # alone (it was an AttributeError unless twowheel.scenarios had been imported).
+    import subprocess
+    import sys
+
+    code = "import twowheel as tw; print(tw.scenarios.path('carpet_steps').name)"
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip() == "carpet_steps.toml"
