@@ -129,6 +129,48 @@ def _positive_finite(name: str, value: Any, upper: float = math.inf) -> float:
     return number
 
 
+def _checked_frame_options(fps: Any, speed: Any, max_frames: Any) -> tuple[float, float]:
+    """``fps`` and ``speed`` as floats, ``max_frames`` checked; TypeError or ValueError naming them."""
+    fps = _positive_finite("fps", fps, MAX_FPS)
+    speed = _positive_finite("speed", speed)
+    if max_frames is not None:
+        if isinstance(max_frames, bool) or not isinstance(max_frames, numbers.Integral):
+            raise TypeError(f"max_frames must be an integer >= 1 or None, got {type(max_frames).__name__} {max_frames!r}")
+        if max_frames < 1:
+            raise ValueError(f"max_frames must be an integer >= 1 or None, got {max_frames!r}")
+    return fps, speed
+
+
+def check_animation_options(path: str | Path, *, fps: float = 25, speed: float = 1.0,
+                            max_frames: int | None = None) -> Path:
+    """The checks :func:`animate` makes of its path and options, for a caller that wants them
+    before the run it will animate (``twowheel animate``). Returns ``path`` as a Path.
+
+    Parameters
+    ----------
+    path : str or Path
+        The GIF to write (it must end in .gif).
+    fps : float, optional
+        Frames per second of the GIF, in (0, MAX_FPS].
+    speed : float, optional
+        Simulated seconds per second of playback, > 0.
+    max_frames : int or None, optional
+        At most this many frames (>= 1), or no limit.
+
+    Raises
+    ------
+    ValueError
+        ``path`` not ending in .gif, or a bad ``fps``, ``speed`` or ``max_frames`` (named).
+    TypeError
+        ``fps``, ``speed`` or ``max_frames`` not a number.
+    """
+    target = Path(path)
+    if target.suffix.lower() != ".gif":
+        raise ValueError(f"path must end in .gif, got {str(path)!r}")
+    _checked_frame_options(fps, speed, max_frames)
+    return target
+
+
 def frame_indices(result: SimulationResult, *, fps: float = 25, speed: float = 1.0, max_frames: int | None = None) -> np.ndarray:
     """Sample indices of the frames, (m,) int; the options are keyword-only.
 
@@ -144,13 +186,7 @@ def frame_indices(result: SimulationResult, *, fps: float = 25, speed: float = 1
     fps : float, optional
         Frames per second of the GIF (> 0).
     """
-    fps = _positive_finite("fps", fps, MAX_FPS)
-    speed = _positive_finite("speed", speed)
-    if max_frames is not None:
-        if isinstance(max_frames, bool) or not isinstance(max_frames, numbers.Integral):
-            raise TypeError(f"max_frames must be an integer >= 1 or None, got {type(max_frames).__name__} {max_frames!r}")
-        if max_frames < 1:
-            raise ValueError(f"max_frames must be an integer >= 1 or None, got {max_frames!r}")
+    fps, speed = _checked_frame_options(fps, speed, max_frames)
     time = np.asarray(result.time, dtype=float)
     n = len(time)
     if n == 0:
@@ -239,9 +275,7 @@ def animate(
         ``fps``, ``speed`` or ``max_frames`` not a number, ``result`` or ``scenario`` of the
         wrong type.
     """
-    target = Path(path)
-    if target.suffix.lower() != ".gif":
-        raise ValueError(f"path must end in .gif, got {str(path)!r}")
+    target = check_animation_options(path, fps=fps, speed=speed, max_frames=max_frames)
     geometry = _Geometry(result, scenario)
     indices = frame_indices(result, fps=fps, speed=speed, max_frames=max_frames)
     fps = float(fps)

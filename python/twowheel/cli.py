@@ -82,8 +82,9 @@ def _demo(args: argparse.Namespace) -> int:
     from .demo import free_fall, plot_free_fall
 
     out = _output_folder(args.out)
-    _run_and_report(paper_scenario(), out, "demo_paper_scenario")
+    # The free fall first: it checks --tilt and --duration before the paper scenario's run.
     result = free_fall(tilt=args.tilt, duration=args.duration)
+    _run_and_report(paper_scenario(), out, "demo_paper_scenario")
     print()
     print(f"Without control: the robot released at rest with the body tilted {args.tilt} rad")
     if result.fall_time is None:
@@ -166,7 +167,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _animate(args: argparse.Namespace) -> int:
-    from .animation import animate
+    from .animation import animate, check_animation_options
     from .experiment import crossing_scenario
     from .scenario_file import load_scenario
     from .simulation import simulate
@@ -179,8 +180,10 @@ def _animate(args: argparse.Namespace) -> int:
         stem = "carpet_crossing"
     if args.duration is not None:
         scenario.options.duration = args.duration
+    # The animation's options and path are checked before the run, not after it.
+    path = check_animation_options(_output_file(args.out if args.out else f"{stem}.gif"), fps=args.fps,
+                                   speed=args.speed)
     result = simulate(scenario, progress=True)
-    path = _output_file(args.out if args.out else f"{stem}.gif")
     animate(result, scenario, path, fps=args.fps, speed=args.speed, progress=True)
     print(f"Scenario {scenario.name!r}: {result.outcome} after {result.time[-1]:.2f} s; animation: {path}")
     return 0

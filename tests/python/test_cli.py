@@ -61,6 +61,26 @@ def test_demo_released_upright_reports_no_energy_error_and_no_nan(tmp_path, caps
     assert "relative to the peak kinetic energy: 0.00e+00" in out and "nan" not in out
 
 
+@pytest.mark.parametrize("arguments, message", [
+    (["animate", "--fps", "0"], "fps must be a finite number in (0, "),
+    (["animate", "--speed", "nan"], "speed must be a finite number > 0, got nan"),
+    (["animate", "--out", "run.png"], "path must end in .gif, got 'run.png'"),
+    (["demo", "--tilt", "2.0"], "tilt must be a finite angle"),
+    (["demo", "--duration", "-1"], "duration"),
+])
+def test_bad_options_are_refused_before_any_run(arguments, message, tmp_path, monkeypatch, capsys):
+    # Checked first: a bad option used to surface only after the simulation it was for.
+    import twowheel.simulation
+
+    def no_run(*args, **kwargs):
+        raise AssertionError("simulated before checking the options")
+
+    monkeypatch.setattr(twowheel.simulation, "simulate", no_run)
+    monkeypatch.chdir(tmp_path)
+    assert main(arguments + (["--out", str(tmp_path)] if arguments[0] == "demo" else [])) == 2
+    assert message in capsys.readouterr().err
+
+
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--tilt", "2.0"]) == 2
     assert "tilt must be a finite angle with |tilt| < pi/2 rad, got 2.0" in capsys.readouterr().err
