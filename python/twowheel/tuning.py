@@ -368,6 +368,8 @@ def tune(scenario: Scenario, *, height: float = 0.012, runs: int = 8, trials: in
     level_base = level_floor_scenario(scenario, seed, travel, extra.get("speed"))
     if executor is not None and workers is not None:
         raise TypeError("workers applies to the default thread pool; size your executor instead")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers must be an integer >= 1 (or None: all cores), got {workers!r}")
     owned = executor is None
     if executor is None:
         import os

@@ -164,6 +164,8 @@ def test_the_level_floor_check_of_the_paper_gains_is_feasible():
     ({"height": 0.0}, ValueError, r"height must be a finite number > 0 m, got 0.0"),
     ({"params": ["wheel.kq"]}, ValueError, r"unknown gain name 'wheel.kq' in params"),
     ({"params": []}, ValueError, "params must name at least one gain"),
+    ({"workers": 0}, ValueError, r"workers must be an integer >= 1 \(or None: all cores\), got 0"),
+    ({"workers": -2}, ValueError, r"workers must be an integer >= 1 \(or None: all cores\), got -2"),
     ({"study_options": {"carpet": ()}}, ValueError, r"unknown study_options \['carpet'\]"),
 ])
 def test_bad_tuning_arguments_name_the_argument_and_value(changes, error, match):
