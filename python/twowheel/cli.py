@@ -78,6 +78,21 @@ def _os_error_message(error: OSError) -> str:
     return f"{path}: {reason}" if path is not None else reason
 
 
+def _scenario_file(name: str) -> str:
+    """A scenario argument as a file: a path that exists, else a shipped scenario's name
+    (``carpet_steps``, ``twowheel simulate --list``). A name with a folder in it, or one no
+    shipped scenario has, is a file that is missing (FileNotFoundError naming it)."""
+    from . import scenarios
+
+    stem = name[:-5] if name.endswith(".toml") else name
+    if Path(name).exists():
+        return name
+    if Path(name).name == name and stem in scenarios.names():
+        return str(scenarios.path(stem))
+    raise FileNotFoundError(errno.ENOENT, "no such file, nor a shipped scenario's name (twowheel simulate --list)",
+                            name)
+
+
 def _demo(args: argparse.Namespace) -> int:
     from .demo import free_fall, plot_free_fall
 
@@ -151,16 +166,7 @@ def _simulate(args: argparse.Namespace) -> int:
         return 0
     if args.scenario is None:
         raise ValueError("give a scenario file or a shipped scenario's name (twowheel simulate --list)")
-    # A path that exists is a file; otherwise a shipped scenario's name (carpet_steps). A name
-    # with a folder in it, or one no shipped scenario has, is a file that is missing.
-    stem = args.scenario[:-5] if args.scenario.endswith(".toml") else args.scenario
-    if Path(args.scenario).exists():
-        file = args.scenario
-    elif Path(args.scenario).name == args.scenario and stem in scenarios.names():
-        file = str(scenarios.path(stem))
-    else:
-        raise FileNotFoundError(errno.ENOENT, "no such file, nor a shipped scenario's name (twowheel simulate "
-                                "--list)", args.scenario)
+    file = _scenario_file(args.scenario)
     scenario = load_scenario(file)
     _run_and_report(scenario, _output_folder(args.out), Path(file).stem)
     return 0
@@ -173,7 +179,7 @@ def _animate(args: argparse.Namespace) -> int:
     from .simulation import simulate
 
     if args.scenario:
-        scenario = load_scenario(args.scenario)
+        scenario = load_scenario(_scenario_file(args.scenario))
         stem = Path(args.scenario).stem
     else:
         scenario = crossing_scenario("compliant")
@@ -240,7 +246,7 @@ def _study(args: argparse.Namespace) -> int:
             raise ValueError(f"--scenario gives the controller's design; --design {args.design} cannot be used with it")
         from .scenario_file import load_scenario
 
-        base = load_scenario(args.scenario)
+        base = load_scenario(_scenario_file(args.scenario))
         own = WheelController.from_params(base.controller.compliance)
         if own not in controllers:
             controllers.insert(1, own)  # the scenario's own compliance, after the PD
@@ -272,7 +278,8 @@ def _tune(args: argparse.Namespace) -> int:
     from .scenario_file import load_scenario
     from .tuning import tune, tuned_scenario_toml
 
-    scenario = load_scenario(args.scenario)
+    base_file = _scenario_file(args.scenario)
+    scenario = load_scenario(base_file)
     out = _output_file(args.out)
     params = args.params.split(",") if args.params else None
     figure = _output_file(args.figure) if args.figure else None
@@ -293,7 +300,7 @@ def _tune(args: argparse.Namespace) -> int:
         lines.append("Verdict: the tuned gains " + ("beat the base gains by more than the intervals (the Wilson "
                      "intervals are disjoint)." if result.beats_base else "do not beat the base gains by more than "
                      "the intervals (the Wilson intervals overlap)."))
-    text = tuned_scenario_toml(result.best_gains, args.scenario, scenario, comment="\n".join(lines),
+    text = tuned_scenario_toml(result.best_gains, base_file, scenario, comment="\n".join(lines),
                                name=f"{scenario.name} (tuned for {args.height:g} mm)")
     with atomic_path(out) as tmp:
         Path(tmp).write_text(text, encoding="utf-8")
@@ -315,7 +322,7 @@ def _export(args: argparse.Namespace) -> int:
     if args.scenario is not None:
         from .scenario_file import load_scenario
 
-        scenario = load_scenario(args.scenario)
+        scenario = load_scenario(_scenario_file(args.scenario))
         plant, floor = scenario.plant, scenario.floor
     # Built before the file is opened: a floor that cannot be exported writes nothing.
     text = to_mjcf(plant, floor) if args.format == "mjcf" else to_urdf(plant)
@@ -414,15 +421,15 @@ def build_parser() -> argparse.ArgumentParser:
     stu.add_argument("--design", choices=("default", "robot", "cart_model"), default="default",
                      help="the default PaperControllerConfig(), its robot_design() or its cart_model_design() "
                           "(default: %(default)s)")
-    stu.add_argument("--scenario", help="a TOML scenario each run starts from: its robot, gains and contact (e.g. "
-                     "what twowheel tune wrote); its own compliance becomes a row")
+    stu.add_argument("--scenario", help="a TOML scenario file or a shipped scenario's name, each run's start: its robot, "
+                     "gains and contact (e.g. what twowheel tune wrote); its own compliance becomes a row")
     stu.add_argument("--lqr", action="store_true",
                      help="add a row for the LQR baseline (twowheel.lqr_design on the same scenario; needs scipy)")
     stu.add_argument("--workers", type=int, help="threads (default: the machine's cores)")
     stu.add_argument("--out", default="twowheel-study", help="folder for study.png, study.json, study_runs.csv (default: %(default)s)")
     stu.set_defaults(handler=_study)
     tun = commands.add_parser("tune", help="tune the gains of a TOML scenario for carpets (needs twowheel[tune])")
-    tun.add_argument("scenario", help="the TOML scenario whose gains to tune")
+    tun.add_argument("scenario", help="the TOML scenario file (or a shipped scenario's name) whose gains to tune")
     tun.add_argument("--height", type=float, default=12.0, help="carpet height, mm (default: %(default)s)")
     tun.add_argument("--runs", type=int, default=8, help="study runs per trial (default: %(default)s)")
     tun.add_argument("--trials", type=int, default=40, help="the budget of trials (default: %(default)s)")
@@ -437,7 +444,8 @@ def build_parser() -> argparse.ArgumentParser:
     tun.add_argument("--figure", help="also draw the search and the held-out comparison into this image (e.g. tune.png)")
     tun.set_defaults(handler=_tune)
     anim = commands.add_parser("animate", help="a GIF of a run: the robot over the floor, the floor's force")
-    anim.add_argument("scenario", nargs="?", help="a TOML scenario file (default: the compliant wheel over two carpets)")
+    anim.add_argument("scenario", nargs="?", help="a TOML scenario file or a shipped scenario's name (default: the "
+                      "compliant wheel over two carpets)")
     anim.add_argument("--out", help="the GIF to write (default: <scenario>.gif)")
     anim.add_argument("--fps", type=float, default=20.0, help="frames per second (default: %(default)s)")
     anim.add_argument("--speed", type=float, default=1.0, help="simulated seconds per second shown (default: %(default)s)")
@@ -447,7 +455,7 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--format", choices=("mjcf", "urdf"), required=True, help="MJCF or URDF")
     exp.add_argument("--out", required=True, help="the file to write")
     exp.add_argument("--scenario", help="take the plant's robot (and, for MJCF, the floor) from this "
-                     "TOML scenario (default: Table 6, RobotParams(), on a level floor)")
+                     "TOML scenario file or shipped scenario (default: Table 6, RobotParams(), on a level floor)")
     exp.set_defaults(handler=_export)
     fit = commands.add_parser("fit-friction", help="fit Coulomb + viscous friction to constant-velocity data")
     fit.add_argument("data", help="CSV (velocity, torque[, time]) or NPZ with the same names")

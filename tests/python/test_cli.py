@@ -81,6 +81,17 @@ def test_bad_options_are_refused_before_any_run(arguments, message, tmp_path, mo
     assert message in capsys.readouterr().err
 
 
+def test_every_command_that_takes_a_scenario_takes_a_shipped_scenarios_name(tmp_path, capsys):
+    assert main(["export", "--format", "mjcf", "--scenario", "carpet_steps", "--out", str(tmp_path / "r.xml")]) == 0
+    assert "<mujoco" in (tmp_path / "r.xml").read_text()
+    assert main(["animate", "paper_force_injection", "--duration", "0.2", "--fps", "5",
+                 "--out", str(tmp_path / "p.gif")]) == 0
+    assert (tmp_path / "p.gif").read_bytes()[:3] == b"GIF"
+    capsys.readouterr()
+    assert main(["export", "--format", "urdf", "--scenario", "no_such_scenario", "--out", str(tmp_path / "x")]) == 2
+    assert "no_such_scenario: no such file, nor a shipped scenario's name" in capsys.readouterr().err
+
+
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--tilt", "2.0"]) == 2
     assert "tilt must be a finite angle with |tilt| < pi/2 rad, got 2.0" in capsys.readouterr().err
