@@ -231,13 +231,23 @@ def _numbers(text: str, name: str) -> list[float]:
     return values
 
 
+def _carpet_heights_mm(values: list[float], option: str) -> list[float]:
+    """Carpet heights given in mm, checked as the user typed them, in m."""
+    import math
+
+    for value in values:
+        if not (math.isfinite(value) and value > 0.0):
+            raise ValueError(f"{option} must be carpet heights in mm, finite and > 0, got {value:g}")
+    return [value * 1e-3 for value in values]
+
+
 def _study(args: argparse.Namespace) -> int:
     import json
 
     from ._files import atomic_path
     from .crossing_study import PASS_DEFINITION, LqrRow, WheelController, default_controllers, study
 
-    heights = [h * 1e-3 for h in _numbers(args.heights, "--heights")]
+    heights = _carpet_heights_mm(_numbers(args.heights, "--heights"), "--heights")
     compliances = _numbers(args.compliances, "--compliances") if args.compliances else []
     controllers: list[WheelController | LqrRow] = [*default_controllers(compliances)]
     base = None
@@ -285,7 +295,8 @@ def _tune(args: argparse.Namespace) -> int:
     figure = _output_file(args.figure) if args.figure else None
     if figure is not None:
         _figure_format(figure)  # a bad suffix fails before the search, not after it
-    result = tune(scenario, height=args.height * 1e-3, runs=args.runs, trials=args.trials, params=params,
+    (height,) = _carpet_heights_mm([args.height], "--height")
+    result = tune(scenario, height=height, runs=args.runs, trials=args.trials, params=params,
                   tracking_bound=args.tracking_bound, seed=args.seed, storage=args.storage,
                   study_name=args.study_name, workers=args.workers, compare_runs=args.compare_runs, progress=True)
     if not result.best_gains:

@@ -92,6 +92,17 @@ def test_every_command_that_takes_a_scenario_takes_a_shipped_scenarios_name(tmp_
     assert "no_such_scenario: no such file, nor a shipped scenario's name" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("arguments, message", [
+    (["study", "--heights", "4,-4"], "--heights must be carpet heights in mm, finite and > 0, got -4"),
+    (["study", "--heights", "nan"], "--heights must be carpet heights in mm, finite and > 0, got nan"),
+    (["tune", "carpet_steps", "--height", "-1"], "--height must be carpet heights in mm, finite and > 0, got -1"),
+])
+def test_carpet_heights_are_refused_in_the_millimetres_typed(arguments, message, tmp_path, capsys):
+    # They were refused after the conversion, in metres: "heights must be ... > 0 m, got -0.004".
+    assert main(arguments + ["--out", str(tmp_path / ("t.toml" if arguments[0] == "tune" else "s"))]) == 2
+    assert message in capsys.readouterr().err
+
+
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--tilt", "2.0"]) == 2
     assert "tilt must be a finite angle with |tilt| < pi/2 rad, got 2.0" in capsys.readouterr().err
