@@ -168,6 +168,8 @@ def _simulate(args: argparse.Namespace) -> int:
         raise ValueError("give a scenario file or a shipped scenario's name (twowheel simulate --list)")
     file = _scenario_file(args.scenario)
     scenario = load_scenario(file)
+    if args.duration is not None:
+        scenario.options.duration = args.duration
     _run_and_report(scenario, _output_folder(args.out), Path(file).stem)
     return 0
 
@@ -414,6 +416,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim = commands.add_parser("simulate", help="run a TOML scenario (--list: the shipped examples)")
     sim.add_argument("scenario", nargs="?", help="a TOML scenario file, or a shipped scenario's name")
     sim.add_argument("--list", action="store_true", help="list the shipped scenarios and their files")
+    sim.add_argument("--duration", type=float, help="simulate this long instead of the scenario's duration, s")
     sim.add_argument("--out", default="twowheel-out", help="folder for the figure and summary (default: %(default)s)")
     sim.set_defaults(handler=_simulate)
     rep = commands.add_parser("reproduce", help="the paper's figures, the carpet experiment and the step-height sweep")

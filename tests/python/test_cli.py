@@ -103,6 +103,13 @@ def test_carpet_heights_are_refused_in_the_millimetres_typed(arguments, message,
     assert message in capsys.readouterr().err
 
 
+def test_simulate_takes_a_duration(tmp_path, capsys):
+    assert main(["simulate", "carpet_steps", "--duration", "0.5", "--out", str(tmp_path)]) == 0
+    assert json.loads((tmp_path / "carpet_steps.json").read_text())["duration_s"] == 0.5
+    assert main(["simulate", "carpet_steps", "--duration", "-1", "--out", str(tmp_path)]) == 2
+    assert "duration" in capsys.readouterr().err
+
+
 def test_demo_rejects_a_bad_tilt_with_a_message(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--tilt", "2.0"]) == 2
     assert "tilt must be a finite angle with |tilt| < pi/2 rad, got 2.0" in capsys.readouterr().err
@@ -125,6 +132,12 @@ def test_help_lists_every_command_and_each_commands_help_prints(capsys):
             main([command, "--help"])
         assert exit_info.value.code == 0, command
         assert capsys.readouterr().out.startswith(f"usage: twowheel {command}"), command
+
+
+def test_python_dash_m_twowheel_is_the_command():
+    completed = subprocess.run([sys.executable, "-m", "twowheel", "--version"], capture_output=True, text=True,
+                               check=True)
+    assert completed.stdout.startswith("twowheel ")
 
 
 def test_the_console_script_is_installed():

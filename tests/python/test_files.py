@@ -135,14 +135,7 @@ def test_a_figure_that_fails_half_way_leaves_no_partial_file_from_the_cli(tmp_pa
     from twowheel import cli
 
     out = tmp_path / "out"
-    with pytest.raises((OSError, SystemExit)):
-        cli.main(["simulate", str(scenario), "--out", str(out), "--duration", "0.2"]) if _has_duration_flag() else \
-            cli.main(["simulate", str(scenario), "--out", str(out)])
+    # The OS error is reported as the CLI's one-line error (status 2), and nothing half-written stays.
+    assert cli.main(["simulate", str(scenario), "--out", str(out), "--duration", "0.2"]) == 2
     leftovers = [p.name for p in out.rglob("*")] if out.exists() else []
     assert not [name for name in leftovers if name.endswith(".png") or name.endswith(".tmp")], leftovers
-
-
-def _has_duration_flag() -> bool:
-    from twowheel import cli
-
-    return "--duration" in Path(cli.__file__).read_text(encoding="utf-8")
