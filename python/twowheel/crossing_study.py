@@ -412,6 +412,12 @@ def study_scenarios(heights: Sequence[float], runs: int, controllers: Sequence[W
         options.contact = contact
         base.options = options
 
+    # A carpet at or above the axle is a wall no wheel climbs: mostly millimetres typed as metres.
+    radius = float(base.plant.robot.wheel_radius)
+    for h in heights:
+        if h >= radius:
+            raise ValueError(f"heights are in m and must be below the wheel radius {radius:g} m (a step at or above "
+                             f"the axle cannot be climbed), got {h!r}")
     # One draw per (height, run), shared by every controller (the paired design).
     rng = np.random.default_rng(seed)
     shifts = rng.uniform(shift_low, shift_high, size=(len(heights), runs))

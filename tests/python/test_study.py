@@ -87,6 +87,7 @@ def test_wilson_interval_refuses_bad_counts(arguments, match):
     ({"heights": []}, "heights must list at least one"),
     ({"heights": [0.01, 0.0]}, r"heights must be finite and > 0 m, got 0.0"),
     ({"heights": [-0.01]}, r"heights must be finite and > 0 m, got -0.01"),
+    ({"heights": [8.0]}, r"heights are in m and must be below the wheel radius 0.2 m .*, got 8.0"),
     ({"runs": 0}, "runs must be >= 1, got 0"),
     ({"controllers": []}, "controllers must list at least one"),
     ({"shift_range": (0.1, 0.0)}, "shift_range must be finite"),
