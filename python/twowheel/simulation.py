@@ -69,12 +69,30 @@ class Scenario:
         **changes
             Fields of the scenario to replace, by name (``name``, ``plant``, ``controller``, ...).
         """
+        fields = [field.name for field in dataclasses.fields(self)]
+        for key in changes:
+            if key not in fields:
+                raise TypeError(f"Scenario has no field {key!r}; the fields are {', '.join(fields)}")
+        if "name" in changes and not isinstance(changes["name"], str):
+            raise TypeError(f"name must be a str, got {type(changes['name']).__name__} {changes['name']!r}")
         new = copy.deepcopy(self)
         for key, value in changes.items():
-            if not hasattr(new, key) or key.startswith("_"):
-                raise TypeError(f"Scenario has no field {key!r}")
             setattr(new, key, value)
         return new
+
+    def __deepcopy__(self, memo: dict) -> Scenario:
+        # A Python subclass of Controller or Environment is copied as a run copies it (a fresh
+        # instance with a deep copy of its attributes, or its own __deepcopy__): the bound
+        # classes' own deepcopy refuses subclasses, which made replace(), sweep.grid and
+        # lqr_scenario fail on a scenario that simulate() runs.
+        copied = {}
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, (Controller, Environment)) and type(value).__module__ != _core.__name__:
+                copied[field.name] = _copy_for_run(value, field.name)
+            else:
+                copied[field.name] = copy.deepcopy(value, memo)
+        return Scenario(**copied)
 
 
 #: The paper scenario's obstacle models (:func:`paper_scenario`'s ``contact``).

@@ -390,3 +390,57 @@ def test_the_progress_bar_ends_at_the_duration_in_seconds(monkeypatch):
     bar = _RecordingBar.made[-1]
     assert bar.total == 1.5
     assert bar.n == pytest.approx(1.5, abs=1e-12)
+
+
+class _HoldStill(tw.Controller):
+    """A Python controller with a gain of its own: zero currents scaled by nothing."""
+
+    def __init__(self, gain=0.0):
+        super().__init__()
+        self.gain = gain
+
+    def sample_time(self):
+        return 1e-3
+
+    def reset(self, measurement):
+        pass
+
+    def update(self, measurement):
+        return [self.gain * measurement.q[1], 0.0, 0.0, 0.0]
+
+
+class _Push(tw.Environment):
+    def __init__(self, force=1.0):
+        super().__init__()
+        self.force = force
+
+    def wheel_force(self, time, q, dq, contact):
+        return self.force
+
+
+def test_a_scenario_with_python_subclasses_copies_as_a_run_copies_them():
+    # replace(), copy.deepcopy, sweep.grid and lqr_scenario deep-copy the scenario; the bound
+    # classes' own deepcopy refused Python subclasses ("cannot pickle '_HoldStill' object").
+    import copy
+
+    scenario = tw.paper_scenario().replace(controller=_HoldStill(2.0), environment=_Push(3.0))
+    scenario.options.duration = 0.3
+    renamed = scenario.replace(name="renamed")
+    copied = copy.deepcopy(scenario)
+    for other in (renamed, copied):
+        assert type(other.controller) is _HoldStill and other.controller is not scenario.controller
+        assert other.controller.gain == 2.0
+        assert type(other.environment) is _Push and other.environment.force == 3.0
+        np.testing.assert_array_equal(tw.simulate(other).states, tw.simulate(scenario).states)
+    copied.controller.gain = 5.0  # the copy's own
+    assert scenario.controller.gain == 2.0
+    rows = tw.sweep.grid(scenario, {"options.duration": [0.1, 0.2]})
+    assert [r.options.duration for r in rows] == [0.1, 0.2]
+
+
+def test_replace_names_only_fields_and_a_name_is_a_str():
+    scenario = tw.paper_scenario()
+    with pytest.raises(TypeError, match=r"Scenario has no field 'replace'; the fields are plant, controller"):
+        scenario.replace(replace=1)
+    with pytest.raises(TypeError, match=r"name must be a str, got int 5"):
+        scenario.replace(name=5)
