@@ -48,7 +48,8 @@ __all__ = ["ScenarioSet", "grid", "random_overrides", "run_sweep", "set_path", "
 
 #: The summary columns of :func:`run_sweep`'s table, after ``name`` and the override columns.
 SUMMARY_COLUMNS = (
-    "outcome",               # "completed", "fell" or "left_floor"
+    "outcome",               # "completed", "fell", "left_floor", or "error" (the run raised: the
+                             # error column says why, the numbers are NaN, fell False, impacts 0)
     "fell",                  # bool: |θ0| passed the fall angle
     "fall_time",             # s, NaN if it did not fall
     "duration",              # s simulated (the last sample's time)
@@ -406,7 +407,8 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
             row.update(overrides[i])
         row.update({column: summary[column] for column in SUMMARY_COLUMNS})
         rows.append(row)
-    columns = ["name", *(overrides[0] if overrides else []), *SUMMARY_COLUMNS]
+    # An override of the name itself is the name column (grid(base, name=[...])), not a second one.
+    columns = ["name", *(path for path in (overrides[0] if overrides else []) if path != "name"), *SUMMARY_COLUMNS]
     frame = pd.DataFrame(rows, columns=columns)
     if keep_results:
         frame["result"] = pd.Series([result for _, result in outcomes], dtype=object)

@@ -183,3 +183,11 @@ def test_a_dask_process_cluster_gives_bitwise_the_same_table(two_hundred, thread
         table = tw.run_sweep(two_hundred, executor=client.get_executor(), keep_results=True,
                          progress=False)
     assert_same(table, threaded)
+
+
+def test_an_override_of_the_name_is_the_name_column_not_a_second_one():
+    base = tw.paper_scenario()
+    base.options.duration = 0.05
+    table = tw.run_sweep(tw.sweep.grid(base, name=["a", "b"]), progress=False)
+    assert list(table.columns).count("name") == 1
+    assert table["name"].tolist() == ["a", "b"]
