@@ -219,12 +219,12 @@ TEST(ClosedLoop, TheCartModelDesignsPassiveAngleReturnsToItsValueBeforeContact) 
   EXPECT_LT(last_outside, 12.0);
 }
 
-// The default plant step h = Ts = 1 ms against h/2, h/4, h/8 on the paper scenario (10 s, the
-// force injection). Measured (max over the 10 s and the five coordinates):
-//   1 ms → 0.5 ms: |Δq| 1.83e-5 rad (θ3, set during the recovery from θ0 = 0.05 in the first
-//     0.5 s), |Δθ0| 2.7e-6 rad, |ΔF| 3.7 mN (peak contact force 66.3 N);
-//   0.5 → 0.25 ms: 1.91e-6 rad; 0.25 → 0.125 ms: 1.59e-7 rad.
-// Successive ratios 9.6 and 12.0, not RK4's 16: the plant is not smooth everywhere. The contact
+// The default plant step h = Ts = 1 ms against h/2, h/4, h/8 on the wall variant of the paper
+// scenario (10 s, the contact on the wheel's position). Measured (max over the 10 s and the five
+// coordinates; the numbers this test prints):
+//   1 ms → 0.5 ms: |Δq| 8.6e-6 rad, |Δθ0| 3.6e-6 rad, |ΔF| 0.21 mN;
+//   0.5 → 0.25 ms: 1.5e-6 rad; 0.25 → 0.125 ms: 1.9e-7 rad.
+// Successive ratios 5.6 and 8.3, not RK4's 16: the plant is not smooth everywhere. The contact
 // force is continuous but kinks (its time derivative jumps) where the damping ramp ends at 1 mm
 // and where the push-only clip lets go at 4.62 s; a step containing a kink has a local error
 // O(h²), so that part converges at second order (ratio 4; θw, which the contact moves, shrinks
@@ -236,10 +236,12 @@ TEST(ClosedLoop, TheCartModelDesignsPassiveAngleReturnsToItsValueBeforeContact) 
 // error of first order, e.g. a force held over a sample or a step-unaligned switch in time,
 // gives 2 and fails). With ratios ≥ 4 the changes are a geometric series and the default's
 // distance from the converged trajectory is at most (1 + 1/4 + 1/16 + …)·|Δq| = (4/3)·|Δq|
-// = 2.4e-5 rad (measured against h/32: 1.64e-5 rad). The bound: one count of a 17-bit absolute
+// = 1.1e-5 rad. The bound: one count of a 17-bit absolute
 // encoder (2¹⁷ counts per turn, common on servo joints), 2π/2¹⁷ = 4.8e-5 rad. A 2000-line
 // quadrature wheel encoder's count is 7.9e-4 rad, and scenarios/conventional_pd_drag.toml's
 // inclination noise is 1e-4 rad: the 1 ms step's error is below what such sensors resolve.
+// The wall variant of the paper scenario (paper_scenario("wall")); the paper scenario itself,
+// (53) on the reference, is test_simulation.py's (within two counts on the wheel, one elsewhere).
 TEST(Simulator, TheDefaultPlantStepIsWithinAnEncoderCountOfConvergedAndTheErrorShrinksWithTheStep) {
   const double h = SimulationOptions{}.plant_step;
   EXPECT_EQ(h, 1e-3);  // the numbers above are for this default

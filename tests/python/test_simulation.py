@@ -444,3 +444,25 @@ def test_replace_names_only_fields_and_a_name_is_a_str():
         scenario.replace(replace=1)
     with pytest.raises(TypeError, match=r"name must be a str, got int 5"):
         scenario.replace(name=5)
+
+
+def test_the_default_plant_step_on_the_paper_scenario_is_within_two_encoder_counts_of_converged():
+    # The paper scenario as shipped ((53) on the reference); closed_loop_test.cpp checks the wall
+    # variant. Halving the 1 ms step four times: the change shrinks faster than second order,
+    # and the default's own error, (4/3) of the first change (Richardson), is below one 17-bit
+    # count on the body and arm joints and below two on the wheel, driven 30 cm back by the push
+    # (measured: 1.7 counts on θw, 0.24 at most on the others, 2.5 mN of contact force).
+    runs = []
+    for step in (1e-3, 5e-4, 2.5e-4, 1.25e-4):
+        scenario = tw.paper_scenario()
+        scenario.options.plant_step = step
+        runs.append(tw.simulate(scenario))
+        assert not runs[-1].fell and runs[-1].q.shape == runs[0].q.shape
+    changes = [np.abs(a.q - b.q).max(axis=0) for a, b in zip(runs, runs[1:])]
+    largest = [change.max() for change in changes]
+    assert largest[0] / largest[1] > 4.0 and largest[1] / largest[2] > 4.0
+    count = 2 * np.pi / 2**17
+    error = 4.0 / 3.0 * changes[0]
+    assert error[0] < 2 * count
+    assert np.all(error[1:] < count)
+    assert np.abs(runs[0].wheel_force - runs[1].wheel_force).max() < 0.01
