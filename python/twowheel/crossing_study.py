@@ -31,6 +31,7 @@ from __future__ import annotations
 import concurrent.futures
 import copy
 import math
+import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -82,8 +83,11 @@ def wilson_interval(passed: int, runs: int, z: float = Z95) -> tuple[float, floa
         raise ValueError(f"runs must be >= 1, got {runs}")
     if not 0 <= passed <= runs:
         raise ValueError(f"passed must be in [0, runs = {runs}], got {passed}")
-    if not (isinstance(z, (int, float)) and math.isfinite(z) and z > 0):
+    if isinstance(z, bool) or not isinstance(z, numbers.Real):
+        raise TypeError(f"z must be a finite number > 0, got {type(z).__name__} {z!r}")
+    if not (math.isfinite(z) and z > 0):
         raise ValueError(f"z must be a finite number > 0, got {z!r}")
+    z = float(z)
     n = float(runs)
     p = passed / n
     denominator = 1.0 + z * z / n

@@ -19,6 +19,7 @@ Riccati solvers (the ``lqr`` extra: ``pip install twowheel[lqr]``).
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from typing import Any
 
@@ -206,8 +207,11 @@ def lqr_gain(plant: LinearPlant, q=None, r=None, *, method: str = "discrete", sa
     """
     if method not in ("discrete", "continuous"):
         raise ValueError(f"method must be 'discrete' or 'continuous', got {method!r}")
-    if not (isinstance(sample_time, (int, float)) and math.isfinite(sample_time) and sample_time > 0):
+    if isinstance(sample_time, bool) or not isinstance(sample_time, numbers.Real):
+        raise TypeError(f"sample_time must be a finite number > 0 s, got {type(sample_time).__name__} {sample_time!r}")
+    if not (math.isfinite(sample_time) and sample_time > 0):
         raise ValueError(f"sample_time must be a finite number > 0 s, got {sample_time!r}")
+    sample_time = float(sample_time)
     default_q, default_r = bryson_weights(plant)
     q = default_q if q is None else _matrix("Q", q, (10, 10))
     r = default_r if r is None else _matrix("R", r, (4, 4))

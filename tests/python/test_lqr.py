@@ -221,3 +221,10 @@ def test_the_lqr_controller_runs_bitwise_again_and_pickles():
     assert np.array_equal(copied.gain, controller.gain) and copied.gain.shape == (4, 10)
     assert controller.signal_names()[:3] == ["reference_position", "wheel_reference_position",
                                              "wheel_reference_velocity"]
+
+
+def test_the_design_takes_any_real_sample_time():
+    design = tw.lqr_design(sample_time=np.float32(1e-3))
+    assert design.sample_time == pytest.approx(1e-3, rel=1e-7)
+    with pytest.raises(TypeError, match="sample_time must be a finite number > 0 s, got bool True"):
+        tw.lqr_design(sample_time=True)

@@ -295,3 +295,12 @@ def test_the_study_command_starts_from_a_scenario_file_with_its_own_compliance_a
     assert [row["controller"] for row in record["table"]] == ["pd", tw.WheelController.from_params(own).label]
     assert record["table"][1]["compliance_m_per_N"] == pytest.approx(own.compliance, rel=1e-12)
     assert record["design"] == "base scenario" and f"the gains of {tuned}" in ran.stdout
+
+
+def test_wilson_interval_takes_any_real_z_and_refuses_a_bool():
+    # np.float32(1.96) was refused as "not a finite number > 0"; True was taken as z = 1.
+    assert tw.wilson_interval(1, 2, z=np.float32(1.96)) == pytest.approx(tw.wilson_interval(1, 2, z=1.96), rel=1e-7)
+    with pytest.raises(TypeError, match="z must be a finite number > 0, got bool True"):
+        tw.wilson_interval(1, 2, z=True)
+    with pytest.raises(ValueError, match="z must be a finite number > 0, got -1"):
+        tw.wilson_interval(1, 2, z=-1)
