@@ -159,6 +159,13 @@ def set_path(scenario: Scenario, path: str, value: Any) -> None:
         raise TypeError(f"{path} cannot be set to {value!r} ({type(value).__name__}): {first}") from None
     except ValueError as error:
         raise ValueError(f"{path} cannot be set to {value!r}: {error}") from None
+    except AttributeError as error:
+        if path in str(error):
+            raise
+        # A read-only field of the bindings ("property of 'JointFriction' object has no setter").
+        first = str(error).splitlines()[0]
+        raise AttributeError(f"{path} cannot be set ({first}): it is read-only; set the field that holds it "
+                             "as a whole") from None
 
 
 def _with_overrides(base: Scenario, overrides: Mapping[str, Any], name: str) -> Scenario:
@@ -206,7 +213,12 @@ def grid(base: Scenario, overrides: Mapping[str, Iterable[Any]] | None = None,
     >>> [scenario.name for scenario in runs]
     ['paper[0]', 'paper[1]']
     """
-    axes = {path: list(values) for path, values in _override_mapping(overrides, more).items()}
+    axes = {}
+    for path, values in _override_mapping(overrides, more).items():
+        if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
+            raise TypeError(f"grid: the values of {path!r} must be a list of values, got {type(values).__name__} "
+                            f"{values!r} (one value: [{values!r}])")
+        axes[path] = list(values)
     paths = list(axes)
     rows = [dict(zip(paths, combination)) for combination in itertools.product(*axes.values())]
     scenarios = [_with_overrides(base, row, f"{base.name}[{i}]") for i, row in enumerate(rows)]
@@ -368,8 +380,10 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
             raise TypeError(f"scenarios[{i}] must be a Scenario, got {type(scenario).__name__}")
     if executor is not None and workers is not None:
         raise TypeError("workers applies to the default thread pool; size your executor instead")
-    if workers is not None and workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers}")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers must be an integer >= 1 (or None: all cores), got {workers!r}")
+    if not isinstance(progress, bool):
+        raise TypeError(f"progress must be True or False, got {type(progress).__name__} {progress!r}")
 
     owned = executor is None
     pool = (concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)

@@ -92,7 +92,7 @@ def test_the_deprecated_spellings_warn_and_give_the_same_table(old):
 def test_the_deprecated_call_still_checks_its_arguments():
     with pytest.warns(DeprecationWarning), pytest.raises(TypeError, match=r"run_sweep\(\) takes 1 positional"):
         tw.sweep([short_paper()], None)
-    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="workers must be >= 1, got 0"):
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match=r"workers must be an integer >= 1 \(or None: all cores\), got 0"):
         tw.sweep([short_paper()], workers=0)
 
 

@@ -191,3 +191,15 @@ def test_an_override_of_the_name_is_the_name_column_not_a_second_one():
     table = tw.run_sweep(tw.sweep.grid(base, name=["a", "b"]), progress=False)
     assert list(table.columns).count("name") == 1
     assert table["name"].tolist() == ["a", "b"]
+
+
+def test_sweep_inputs_that_were_taken_or_refused_without_their_name():
+    base = tw.paper_scenario()
+    with pytest.raises(TypeError, match=r"grid: the values of 'options.duration' must be a list of values, got float 1.0"):
+        tw.sweep.grid(base, {"options.duration": 1.0})
+    with pytest.raises(AttributeError, match=r"controller.rtob_friction.coulomb_pos cannot be set .*read-only"):
+        tw.sweep.set_path(base, "controller.rtob_friction.coulomb_pos", 1.0)
+    with pytest.raises(TypeError, match=r"progress must be True or False, got str 'no'"):
+        tw.run_sweep([base], progress="no")
+    with pytest.raises(ValueError, match=r"workers must be an integer >= 1 \(or None: all cores\), got 1.5"):
+        tw.run_sweep([base], workers=1.5, progress=False)
