@@ -320,7 +320,12 @@ class SimulationResult:
 
         if ax is None:
             _, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7), constrained_layout=True)
+        from matplotlib.axes import Axes
+
         axes = np.asarray(ax, dtype=object).ravel()
+        for a in axes:
+            if not isinstance(a, Axes):
+                raise TypeError(f"ax must hold 3 matplotlib Axes (body angle, torque, force), got {type(a).__name__}")
         if axes.size != 3:
             raise ValueError(f"ax must hold 3 axes (body angle, torque, force), got {axes.size}")
         lines = [
@@ -334,7 +339,11 @@ class SimulationResult:
         axes[0].set_ylabel("body angle (rad)")
         axes[1].set_ylabel("wheel torque (N·m)")
         axes[2].set_ylabel("force on the wheel (N)")
-        axes[2].set_xlabel("time (s)")
+        # Time on every axis that no axis below it shares its x with (all three side by side,
+        # only the bottom one when stacked with a shared x).
+        for i, a in enumerate(axes):
+            if not any(a.get_shared_x_axes().joined(a, b) for b in axes[i + 1:]):
+                a.set_xlabel("time (s)")
         for a in axes:
             if a.get_legend_handles_labels()[0]:
                 a.legend(loc="best")

@@ -111,8 +111,19 @@ def test_plot_returns_its_lines_axes_and_figure(result):
         assert drawn[0] is drawn.axes[0] and list(drawn) == list(drawn.axes)  # as the axes were
     finally:
         plt.close(drawn.figure)
-    with pytest.raises(ValueError, match="ax must hold 3 axes"):
+    with pytest.raises(TypeError, match="ax must hold 3 matplotlib Axes .*, got object"):
         result.plot(ax=[object()])
+    with pytest.raises(TypeError, match="ax must hold 3 matplotlib Axes .*, got int"):
+        result.plot(ax=5)
+    figure, row = plt.subplots(1, 2)
+    with pytest.raises(ValueError, match="ax must hold 3 axes .*, got 2"):
+        result.plot(ax=row)
+    plt.close(figure)
+    # Stacked with a shared x, time labels the bottom axis only; side by side, every axis.
+    assert [a.get_xlabel() for a in result.plot().axes] == ["", "", "time (s)"]
+    figure, row = plt.subplots(1, 3)
+    assert [a.get_xlabel() for a in result.plot(ax=row).axes] == ["time (s)"] * 3
+    plt.close("all")
 
 
 def test_the_repr_is_a_few_lines(result):
