@@ -284,6 +284,12 @@ def lqr_design(scenario: Scenario | None = None, q=None, r=None, *, method: str 
 
 def lqr_scenario(scenario: Scenario | None = None, **design: Any) -> Scenario:
     """``scenario`` (default the paper's) with its controller replaced by :func:`lqr_design`'s
-    (keyword arguments go to it)."""
+    (keyword arguments go to it).
+
+    On the paper scenario itself the LQR falls (at 5.39 s): it publishes the motion profile's
+    reference as (53)'s x^ref, which keeps moving into the obstacle, so the force grows to
+    229 N, as with ``obstacle_reference="motion"`` for the paper's controller
+    (docs/reproduce.md, "Which x^ref"). On ``paper_scenario("wall")`` it completes (peak 65 N).
+    """
     scenario = _scenario_or_default(scenario)
     return scenario.replace(controller=lqr_design(scenario, **design), name=f"{scenario.name} (LQR)")

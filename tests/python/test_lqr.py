@@ -228,3 +228,12 @@ def test_the_design_takes_any_real_sample_time():
     assert design.sample_time == pytest.approx(1e-3, rel=1e-7)
     with pytest.raises(TypeError, match="sample_time must be a finite number > 0 s, got bool True"):
         tw.lqr_design(sample_time=True)
+
+
+def test_on_the_paper_scenario_the_lqrs_reference_keeps_the_push_on_and_it_falls():
+    # The LQR publishes the motion profile's reference as (53)'s x^ref (the "motion" reading).
+    on_the_reference = tw.simulate(tw.lqr_scenario())
+    assert on_the_reference.fell and 5.0 < on_the_reference.fall_time < 5.6
+    assert np.abs(on_the_reference.wheel_force).max() > 200.0
+    on_the_wall = tw.simulate(tw.lqr_scenario(tw.paper_scenario("wall")))
+    assert on_the_wall.outcome == "completed" and np.abs(on_the_wall.wheel_force).max() < 100.0
