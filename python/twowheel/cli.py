@@ -49,11 +49,10 @@ def _output_file(path: str | Path) -> Path:
 def _figure_format(path: Path) -> str:
     """The figure format from the file's own suffix (PNG without one), checked against what
     matplotlib can write; ValueError naming the path otherwise."""
-    from matplotlib.figure import Figure
-
     import shutil
 
     import matplotlib
+    from matplotlib.figure import Figure
 
     fmt = path.suffix[1:].lower() or "png"
     supported = Figure().canvas.get_supported_filetypes()
