@@ -53,6 +53,8 @@ rm -rf "$stage"
 mkdir -p "$stage"
 cp -r python/twowheel "$stage/twowheel"
 find "$stage/twowheel" -name '_core*.so' -delete
+# The shipped scenarios, where the wheel installs them (CMakeLists.txt: twowheel/scenarios).
+cp scenarios/*.toml "$stage/twowheel/scenarios/"
 so="$(find "$build/bindings" -maxdepth 1 -name '_core*.so' | head -n 1)"
 [ -n "$so" ] || { echo "sanitize.sh: no _core*.so in $build/bindings" >&2; exit 1; }
 cp "$so" "$stage/twowheel/"
