@@ -331,6 +331,20 @@ def run_one(scenario: Scenario, keep_result: bool = False, cancel: CancelToken |
     return summary, result if keep_result else None
 
 
+def _pool_for(executor: concurrent.futures.Executor | None,
+              workers: int | None) -> tuple[concurrent.futures.Executor, bool]:
+    """The executor runs go to, and whether it is ours to shut down: ``executor`` as given, or
+    a thread pool of ``workers`` threads (None: one per core). TypeError for both at once,
+    ValueError for a ``workers`` that is not an integer >= 1 (run_sweep, tuning.tune)."""
+    if executor is not None and workers is not None:
+        raise TypeError("workers applies to the default thread pool; size your executor instead")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers must be an integer >= 1 (or None: all cores), got {workers!r}")
+    if executor is not None:
+        return executor, False
+    return concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1), True
+
+
 def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None, progress: bool = True,
               keep_results: bool = False, workers: int | None = None):
     """Run many scenarios and tabulate them.
@@ -378,16 +392,9 @@ def run_sweep(scenarios, *, executor: concurrent.futures.Executor | None = None,
     for i, scenario in enumerate(scenarios):
         if not isinstance(scenario, Scenario):
             raise TypeError(f"scenarios[{i}] must be a Scenario, got {type(scenario).__name__}")
-    if executor is not None and workers is not None:
-        raise TypeError("workers applies to the default thread pool; size your executor instead")
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
-        raise ValueError(f"workers must be an integer >= 1 (or None: all cores), got {workers!r}")
     if not isinstance(progress, bool):
         raise TypeError(f"progress must be True or False, got {type(progress).__name__} {progress!r}")
-
-    owned = executor is None
-    pool = (concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)
-            if executor is None else executor)
+    pool, owned = _pool_for(executor, workers)
     # Runs in this process's threads see the token; one in another process could not.
     in_process = isinstance(pool, concurrent.futures.ThreadPoolExecutor)
     cancel = CancelToken() if in_process else None

@@ -42,6 +42,7 @@ import numpy as np
 from ._core import FloorProfile
 from .crossing_study import CARPETS, StudyResult, WheelController, study, study_scenarios
 from .simulation import Scenario, realistic_sensors
+from .sweep import _pool_for
 
 #: The searchable gains: name -> (how the range is given, low, high, log scale). "relative"
 #: ranges multiply the base scenario's value; "absolute" ones are the values themselves.
@@ -366,17 +367,7 @@ def tune(scenario: Scenario, *, height: float = 0.012, runs: int = 8, trials: in
     study_scenarios([height], 1, None, seed, scenario, **extra)  # checks the options before any trial
     travel = max(a + b for a, b in extra.get("carpets", CARPETS)) + 0.5
     level_base = level_floor_scenario(scenario, seed, travel, extra.get("speed"))
-    if executor is not None and workers is not None:
-        raise TypeError("workers applies to the default thread pool; size your executor instead")
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
-        raise ValueError(f"workers must be an integer >= 1 (or None: all cores), got {workers!r}")
-    owned = executor is None
-    if executor is None:
-        import os
-
-        pool: concurrent.futures.Executor = concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1)
-    else:
-        pool = executor
+    pool, owned = _pool_for(executor, workers)
 
     def evaluate(gains: dict[str, float]) -> tuple[float, dict[str, Any]]:
         candidate = apply_gains(scenario, gains)
