@@ -10,6 +10,7 @@ typed in: see docs/reproduce.md for what they were when this was written.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import math
 from collections.abc import Callable, Sequence
@@ -862,10 +863,18 @@ def reproduce(out: str | Path = "twowheel-reproduce", format: str = "png", exper
                 **{f"{c}_first_failing_height_m": first_failing_height(table, c) for c in CONTROLLERS},
             }
             files.append(_save(fig_step_height_sweep(table), out / f"step_height_sweep.{format}", format).name)
+        # The LQR row is designed with scipy, an optional dependency (the 'lqr' extra): without
+        # it the study runs its other rows and says so, as the README's command must work on
+        # the core install.
+        lqr = STUDY_LQR and importlib.util.find_spec("scipy") is not None
+        if study_runs:
+            summary["study_lqr_row"] = lqr
+            if STUDY_LQR and not lqr:
+                say("the study's LQR row is left out: it needs scipy (the 'lqr' extra: pip install 'twowheel[lqr]')")
         for key, (sensors, design) in STUDIES.items() if study_runs else ():
-            say(f"the §6B study ({study_runs} runs x {len(STUDY_HEIGHTS)} heights x {len(STUDY_COMPLIANCES) + 1 + STUDY_LQR} "
+            say(f"the §6B study ({study_runs} runs x {len(STUDY_HEIGHTS)} heights x {len(STUDY_COMPLIANCES) + 1 + lqr} "
                 f"controllers, {sensors} sensors, {design} controller design) ...")
-            result = run_reproduce_study(study_runs, sensors=sensors, design=design, progress=progress)
+            result = run_reproduce_study(study_runs, sensors=sensors, design=design, progress=progress, lqr=lqr)
             summary[key] = result.to_dict()
             name = key.replace("study", "study_pass_rate", 1)
             files.append(_save(fig_study(result), out / f"{name}.{format}", format).name)

@@ -204,3 +204,16 @@ def test_the_lqr_rows_verdicts(reproduced):
     others = [key for key in rows if key[0] != "lqr" and key[1] == 0.014]
     assert others and all(rows[("lqr", 0.014)]["wilson_low"] > rows[key]["wilson_high"] for key in others)
     assert rows[("lqr", 0.016)]["passed"] == 0
+
+
+def test_without_scipy_the_study_leaves_the_lqr_row_out_and_says_so(tmp_path, monkeypatch):
+    # The README's `pip install . && twowheel reproduce` installs no scipy (an optional
+    # dependency, the 'lqr' extra): the command stopped at the study with an ImportError.
+    monkeypatch.setitem(sys.modules, "scipy", None)  # import scipy fails
+    lines: list[str] = []
+    summary = rp.reproduce(tmp_path, sweep_heights=None, study_runs=1, log=lines.append)
+    assert summary["study_lqr_row"] is False
+    assert any("the study's LQR row is left out: it needs scipy" in line for line in lines)
+    for key in rp.STUDIES:
+        controllers = {row["controller"] for row in summary[key]["table"]}
+        assert "pd" in controllers and not any("lqr" in name for name in controllers)
